@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(texgraph VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(TEXGRAPH_BUILD_TESTS "Build the test suite" ON)
+option(TEXGRAPH_BUILD_BENCHMARKS "Build benchmarks" ON)
+option(TEXGRAPH_BUILD_PYTHON "Build the Python module" ON)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TexgraphDependencies)
+
+# -Wno-missing-field-initializers: node specs use aggregate initialisation with trailing defaults.
+set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers)
+
+add_subdirectory(framework)
+add_subdirectory(nodes)
+add_subdirectory(tools)
+
+if(TEXGRAPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

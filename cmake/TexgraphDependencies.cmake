@@ -1,0 +1,22 @@
+# Finds every third-party dependency (all from Debian 12 packages, see tools/install-deps.sh).
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+find_package(glm REQUIRED)
+if(NOT TARGET glm::glm)
+  add_library(glm::glm INTERFACE IMPORTED)
+  target_include_directories(glm::glm INTERFACE ${GLM_INCLUDE_DIRS})
+endif()
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+# Debian's OpenImageIOConfig lists OpenCV's include folder; tools/install-deps.sh installs
+# libopencv-core-dev so that folder exists and CMake can generate.
+find_package(OpenImageIO CONFIG REQUIRED)

@@ -1,0 +1,30 @@
+#pragma once
+// Writes a file atomically: the content goes to a temporary file in the same folder, which is
+// renamed over the destination on commit(). An interrupted or failed write leaves the old file as it was.
+#include <filesystem>
+#include <string>
+
+namespace texgraph {
+
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path destination);
+  ~AtomicFile();  // removes the temporary file unless committed
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  // Where to write. Its extension is the destination's, so format-by-extension writers work.
+  const std::string& temp_path() const { return temp_; }
+  // fsyncs and renames the temporary file over the destination. Throws std::runtime_error on failure.
+  void commit();
+
+ private:
+  std::filesystem::path destination_;
+  std::string temp_;
+  bool committed_ = false;
+};
+
+// Writes `bytes` to `path` atomically.
+void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
+
+}  // namespace texgraph

@@ -1,0 +1,61 @@
+#pragma once
+// Contacts: where the scratcher came within the threshold of the scratchee, in the scratchee's
+// UV space. Structure of arrays so histogramming and serialization stream through memory.
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "texgraph/value.h"
+
+namespace texgraph {
+
+class Contacts final : public Value {
+ public:
+  // One entry per kept query, all arrays the same length.
+  std::vector<glm::vec2> uv;         // on the chosen UV set; U right, V up (glTF-style V is converted at import)
+  std::vector<glm::vec3> position;   // closest point on the scratchee, world space
+  std::vector<uint32_t> triangle;    // scratchee triangle index
+  std::vector<float> distance;       // scratcher point to surface (signed: < 0 means penetrating)
+  std::vector<float> time;           // seconds
+  std::vector<uint32_t> point_id;    // scratcher sample point id
+  std::vector<uint32_t> pair;        // scratcher/scratchee pair index
+  std::vector<float> depth;          // threshold - distance (>= 0): how far inside the threshold
+  std::vector<float> wear;           // Archard-style: depth * sliding distance since previous sample
+  std::vector<glm::vec2> direction;  // unit sliding direction in UV space (axial), (0,0) if unknown
+  std::vector<int32_t> previous;     // index of the same point's contact on the previous sample of the same
+                                     // stroke (same pair, same UV island), or -1: strokes for segment splatting
+
+  float threshold = 0.f;
+  size_t size() const { return uv.size(); }
+  void reserve(size_t n);
+  void resize(size_t n);
+  // Appends every entry of `o` (previous indices are rebased).
+  void append(const Contacts& o);
+
+  std::string type_name() const override { return "contacts"; }
+  size_t byte_size() const override;
+  bool serialize(std::ostream& out) const override;
+  std::string summary() const override;
+  static ValuePtr read(std::istream& in);
+};
+
+// UDIM tile of a UV coordinate: 1001 + floor(u) + 10 * floor(v). u in [0,1) is tile column 0.
+int udim_of(glm::vec2 uv);
+
+// The scratchee's UV layout: triangles in UV space with island ids, for island-aware filtering and padding.
+class UvLayout final : public Value {
+ public:
+  std::vector<glm::vec2> uv;
+  std::vector<glm::uvec3> triangles;  // indices into uv
+  std::vector<uint32_t> island;       // per triangle; triangles sharing UV edges share an island
+
+  std::string type_name() const override { return "uvlayout"; }
+  size_t byte_size() const override;
+  bool serialize(std::ostream& out) const override;
+  std::string summary() const override;
+  static ValuePtr read(std::istream& in);
+};
+
+}  // namespace texgraph

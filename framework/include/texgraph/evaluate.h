@@ -1,0 +1,82 @@
+#pragma once
+// Evaluating a resolved graph: plan from the requested outputs, reuse cached values, run the rest
+// on oneTBB (independent branches concurrently), and report what happened.
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "texgraph/graph.h"
+#include "texgraph/value.h"
+
+namespace texgraph {
+
+// Set from any thread (or a signal handler) to stop an evaluation; it ends within about a second.
+class CancelToken {
+ public:
+  void cancel() { flag_.store(true, std::memory_order_relaxed); }
+  void reset() { flag_.store(false, std::memory_order_relaxed); }
+  bool cancelled() const { return flag_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<bool> flag_{false};
+};
+
+struct NodeStats {
+  std::string id, type;
+  double seconds = 0;   // compute or load time in this evaluation
+  bool computed = false;  // false = cache hit (in memory, on disk, or not needed because downstream was a hit)
+  std::string source;     // "computed", "memory", "disk", "skipped"
+  size_t bytes = 0;
+  std::string summary;
+};
+
+struct EvalResult {
+  std::map<std::string, std::map<std::string, ValuePtr>> values;  // output node id -> port -> value
+  std::vector<NodeStats> nodes;  // every node the requested outputs depend on, in topological order
+  double total_seconds = 0;
+  size_t computed_count() const;
+  ValuePtr value(const std::string& node, const std::string& port = "") const;
+};
+
+struct CacheOptions {
+  bool use_disk = true;
+  std::filesystem::path disk_dir;            // empty = $XDG_CACHE_HOME/texgraph or ~/.cache/texgraph
+  uint64_t disk_budget_bytes = 20ull << 30;  // LRU eviction above this
+  uint64_t memory_budget_bytes = 0;          // 0 = a quarter of physical memory
+};
+
+struct EvalOptions {
+  int threads = 0;  // 0 = all cores
+  std::function<void(const std::string& node, double fraction)> progress;
+  const CancelToken* cancel = nullptr;
+  int64_t max_image_pixels = int64_t(1) << 28;  // ceiling checked before allocation (256 Mpixel)
+  bool dry_run = false;                         // plan only: stats say what would be a hit
+};
+
+class Cache;
+
+// Owns the in-process cache; evaluations through one Evaluator share it (thread-safe).
+class Evaluator {
+ public:
+  explicit Evaluator(CacheOptions cache = {});
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  // Throws ComputeError (a node failed) or CancelledError.
+  EvalResult evaluate(const ResolvedGraph& graph, const EvalOptions& options = {});
+
+  Cache& cache();
+  static std::filesystem::path default_cache_dir();
+
+ private:
+  std::unique_ptr<Cache> cache_;
+};
+
+}  // namespace texgraph

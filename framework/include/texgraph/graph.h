@@ -1,0 +1,106 @@
+#pragma once
+// A graph document (format 1, contract section 1): load it, inspect and set its parameters, and
+// resolve it into a validated, ready-to-evaluate form. Every problem is collected into one GraphError.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "texgraph/errors.h"
+#include "texgraph/node.h"
+
+namespace texgraph {
+
+inline constexpr int kGraphFormatVersion = 1;
+
+struct Source {
+  std::string node;
+  std::string port;  // empty = the node's first output
+};
+
+struct NodeInstance {
+  std::string id;
+  std::string type;
+  json params = json::object();  // as written in the file (plus bound parameters and --set)
+  std::map<std::string, std::vector<Source>> inputs;
+  bool input_is_list = false;
+  std::string doc;
+};
+
+struct GraphParameter {
+  std::string name;
+  json default_value;
+  json value;  // default unless set
+  std::vector<std::string> bind;  // "node.param"
+  std::string doc;
+  std::optional<double> min, max;
+  std::vector<json> choices;
+};
+
+// A node after resolution: params complete (defaults filled, paths resolved) and validated.
+struct ResolvedNode {
+  std::string id;
+  const struct NodeType* type = nullptr;
+  json params;
+  std::vector<std::pair<std::string, std::vector<Source>>> inputs;  // in the spec's port order
+  std::vector<std::string> input_files;  // resolved InputPath files (not builtin), fingerprinted into the key
+  uint64_t local_hash_lo = 0, local_hash_hi = 0;  // hash of type, version, params, hash_extra
+};
+
+struct ResolvedGraph {
+  std::string file;                       // for messages
+  std::filesystem::path out_dir;          // absolute
+  std::vector<std::string> outputs;       // node ids
+  std::map<std::string, ResolvedNode> nodes;
+  std::vector<std::string> topo_order;    // every node, dependencies first
+  bool allow_outside_out = false;
+};
+
+class Graph {
+ public:
+  // Throws GraphError (malformed JSON with line and column, unknown keys, bad structure...).
+  static Graph load_file(const std::filesystem::path& path);
+  // `name` is used in messages; relative paths resolve against `base_dir`.
+  static Graph load_string(const std::string& text, const std::filesystem::path& base_dir,
+                           const std::string& name = "<string>");
+
+  const std::string& file() const { return file_; }
+  const std::filesystem::path& base_dir() const { return base_dir_; }
+  const std::string& description() const { return description_; }
+  const std::map<std::string, GraphParameter>& parameters() const { return parameters_; }
+  const std::map<std::string, NodeInstance>& nodes() const { return nodes_; }
+  const std::vector<std::string>& outputs() const { return outputs_; }
+
+  // Sets a graph parameter (NAME) or any node param (node.param). Throws GraphError if the name is unknown
+  // (with a did-you-mean). Value types and ranges are checked by resolve().
+  void set(const std::string& name, const json& value);
+  // "NAME=VALUE" as given to --set: VALUE parsed as JSON, or taken as a bare string if it is not JSON.
+  void set_assignment(const std::string& assignment);
+  static json parse_set_value(const std::string& text);
+  // Restricts evaluation to these nodes (default: the graph's outputs).
+  void set_outputs(std::vector<std::string> outputs);
+
+  // Validates everything and resolves params and paths. Throws GraphError listing every problem.
+  ResolvedGraph resolve(const std::filesystem::path& out_dir, bool allow_outside_out = false) const;
+
+ private:
+  std::string file_;
+  std::filesystem::path base_dir_;
+  std::string description_;
+  std::map<std::string, GraphParameter> parameters_;
+  std::map<std::string, NodeInstance> nodes_;
+  std::vector<std::string> outputs_;
+  bool outputs_explicit_ = false;
+  json set_node_params_ = json::object();  // node.param overrides: {"node": {"param": value}}
+  std::vector<Diagnostic> pending_;        // problems found by set() that resolve() reports too
+  friend class GraphLoader;
+};
+
+// Where the shipped graphs and resources live (next to an installed graphrun, or the source tree).
+std::vector<std::filesystem::path> shipped_graph_dirs();
+// A bare graph name: the working folder first, then the shipped graphs. Returns the input if not found.
+std::filesystem::path find_graph_file(const std::string& name_or_path);
+
+}  // namespace texgraph

@@ -1,0 +1,194 @@
+#pragma once
+// Declaring a node type: its ports, params and version (the single source of --describe, --schema
+// and the README's node table), and the compute function that turns inputs and params into outputs.
+//
+//   static NodeSpec spec() { ... }   // declaration
+//   compute(ComputeContext&)         // a thin adapter that calls a pure, unit-tested function
+//   TEXGRAPH_REGISTER_NODE(spec(), compute);
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "texgraph/value.h"
+
+namespace texgraph {
+
+using json = nlohmann::json;
+
+enum class ParamType {
+  Bool,
+  Int,
+  Float,
+  String,
+  Enum,        // string, one of `choices`
+  InputPath,   // a file the node reads; relative to the graph file; "builtin:NAME" allowed; its content is in the key
+  OutputPath,  // a file the node writes; relative to --out; must stay inside it unless allowed
+  IntPair,     // [a, b], e.g. resolution or frame range
+  FloatList,   // [x, y, ...] of any length (or `size` if > 0)
+  StringList,  // a string or a list of strings (object names, globs)
+  Json,        // anything; validated by the node itself
+};
+
+const char* param_type_name(ParamType t);
+
+struct ParamSpec {
+  std::string name;
+  ParamType type = ParamType::Float;
+  json default_value;  // null means required
+  std::string doc;
+  std::optional<double> min, max;     // inclusive bounds for numbers and each element of pairs/lists
+  std::vector<std::string> choices;   // Enum
+  size_t size = 0;                    // FloatList: required length (0 = any)
+};
+
+struct PortSpec {
+  std::string name;
+  std::string type;  // value type name: "image", "contacts", "scene", "samples", "uvlayout", "number", "any"
+  std::string doc;
+  bool required = true;
+  bool multi = false;  // accepts a list of sources
+};
+
+enum class CachePolicy {
+  Disk,    // memory and disk (default)
+  Memory,  // cheap or not serializable: in-process only
+  None,    // never cached (always recomputed when needed)
+};
+
+class ComputeContext;
+using ComputeFn = std::function<void(ComputeContext&)>;
+class ParamView;
+// Extra key material a node folds into its cache key (e.g. the content of files it reads that are not
+// plain InputPath params, such as an OBJ sequence's frames). Default: none.
+using HashExtraFn = std::function<std::string(const ParamView&)>;
+
+struct NodeSpec {
+  std::string type;  // "filter.box"
+  int version = 1;   // bump when compute() changes its results: invalidates cached values
+  std::string doc;   // one paragraph
+  std::vector<PortSpec> inputs, outputs;
+  std::vector<ParamSpec> params;
+  CachePolicy cache = CachePolicy::Disk;
+  bool writes_files = false;  // its outputs are files: re-run if a written file is missing or changed
+  HashExtraFn hash_extra;
+};
+
+// Read-only access to a node's resolved params (defaults filled in, paths resolved).
+class ParamView {
+ public:
+  ParamView(const json& params, const NodeSpec& spec, std::string node_id)
+      : params_(params), spec_(spec), node_id_(std::move(node_id)) {}
+  const json& raw(const std::string& name) const;
+  bool has(const std::string& name) const { return params_.contains(name) && !params_[name].is_null(); }
+  bool get_bool(const std::string& name) const { return raw(name).get<bool>(); }
+  int64_t get_int(const std::string& name) const { return raw(name).get<int64_t>(); }
+  double get_float(const std::string& name) const { return raw(name).get<double>(); }
+  std::string get_string(const std::string& name) const { return raw(name).get<std::string>(); }
+  std::pair<int64_t, int64_t> get_int_pair(const std::string& name) const;
+  std::vector<double> get_floats(const std::string& name) const;
+  std::vector<std::string> get_strings(const std::string& name) const;  // a single string becomes a list of one
+  // Resolved path for InputPath/OutputPath params ("builtin:..." is returned unchanged).
+  std::string get_path(const std::string& name) const { return get_string(name); }
+  const std::string& node_id() const { return node_id_; }
+  const NodeSpec& spec() const { return spec_; }
+  const json& all() const { return params_; }
+
+ private:
+  const json& params_;
+  const NodeSpec& spec_;
+  std::string node_id_;
+};
+
+// Thrown by a node's compute for a failure caused by its inputs or params; graphrun exits 3 and
+// prints "<file>: node '<id>'[ param '<p>']: <message>".
+class NodeError : public std::runtime_error {
+ public:
+  NodeError(std::string param, const std::string& message)
+      : std::runtime_error(message), param_(std::move(param)) {}
+  explicit NodeError(const std::string& message) : std::runtime_error(message) {}
+  const std::string& param() const { return param_; }
+
+ private:
+  std::string param_;
+};
+
+// Thrown from check_cancelled(); never catch it in a node.
+class Cancelled : public std::exception {
+ public:
+  const char* what() const noexcept override { return "cancelled"; }
+};
+
+class ComputeContext {
+ public:
+  virtual ~ComputeContext() = default;
+  virtual const ParamView& params() const = 0;
+  // The value on an input port (nullptr if an optional port is unconnected).
+  virtual ValuePtr input(const std::string& port) const = 0;
+  // All sources of a multi port, in the order the graph lists them.
+  virtual std::vector<ValuePtr> inputs(const std::string& port) const = 0;
+  virtual void set_output(const std::string& port, ValuePtr value) = 0;
+  // Progress of this node in [0, 1]; cheap, call it as often as you like.
+  virtual void progress(double fraction) = 0;
+  virtual bool cancelled() const = 0;
+  void check_cancelled() const {
+    if (cancelled()) throw Cancelled();
+  }
+  // Ceiling on pixels per image, checked by nodes before they allocate (throws NodeError naming the size).
+  virtual void check_image_size(const std::string& param, int64_t width, int64_t height, int64_t channels) const = 0;
+  // Where relative OutputPath params were resolved against (the --out folder).
+  virtual const std::filesystem::path& out_dir() const = 0;
+  const std::string& node_id() const { return params().node_id(); }
+
+  template <class T>
+  std::shared_ptr<const T> input_as(const std::string& port) const {
+    return std::dynamic_pointer_cast<const T>(input(port));
+  }
+};
+
+// A plain number flowing along an edge (utility and test nodes).
+class Number final : public Value {
+ public:
+  double value = 0;
+  explicit Number(double v = 0) : value(v) {}
+  std::string type_name() const override { return "number"; }
+  size_t byte_size() const override { return sizeof(double); }
+  bool serialize(std::ostream& out) const override;
+  std::string summary() const override;
+  static ValuePtr read(std::istream& in);
+};
+
+// The value of a file-writing node: which file it wrote and the file's fingerprint at that time.
+class WrittenFiles final : public Value {
+ public:
+  struct File {
+    std::string path;
+    uint64_t size = 0;
+    int64_t mtime_ns = 0;
+  };
+  std::vector<File> files;
+  std::string type_name() const override { return "files"; }
+  size_t byte_size() const override { return 64 * files.size(); }
+  bool serialize(std::ostream& out) const override;
+  std::string summary() const override;
+  static ValuePtr read(std::istream& in);
+  // True if every file still exists with the recorded size and mtime.
+  bool still_on_disk() const;
+};
+
+// Size and modification time of a file as it is now (size 0, mtime 0 if it does not exist).
+WrittenFiles::File fingerprint_file(const std::string& path);
+
+void register_node_type(NodeSpec spec, ComputeFn fn);
+
+struct NodeTypeRegistrar {
+  NodeTypeRegistrar(NodeSpec spec, ComputeFn fn) { register_node_type(std::move(spec), std::move(fn)); }
+};
+#define TEXGRAPH_REGISTER_NODE(spec_expr, fn) \
+  static ::texgraph::NodeTypeRegistrar TEXGRAPH_CONCAT(texgraph_node_reg_, __LINE__)(spec_expr, fn)
+
+}  // namespace texgraph

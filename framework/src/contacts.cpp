@@ -1,0 +1,101 @@
+#include "texgraph/contacts.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+namespace texgraph {
+
+int udim_of(glm::vec2 uv) {
+  int u = int(std::floor(uv.x)), v = int(std::floor(uv.y));
+  return 1001 + u + 10 * v;
+}
+
+void Contacts::reserve(size_t n) {
+  uv.reserve(n), position.reserve(n), triangle.reserve(n), distance.reserve(n), time.reserve(n);
+  point_id.reserve(n), pair.reserve(n), depth.reserve(n), wear.reserve(n), direction.reserve(n);
+  previous.reserve(n);
+}
+
+void Contacts::resize(size_t n) {
+  uv.resize(n), position.resize(n), triangle.resize(n), distance.resize(n), time.resize(n);
+  point_id.resize(n), pair.resize(n), depth.resize(n), wear.resize(n), direction.resize(n);
+  previous.resize(n, -1);
+}
+
+void Contacts::append(const Contacts& o) {
+  const int32_t base = int32_t(size());
+  auto cat = [](auto& a, const auto& b) { a.insert(a.end(), b.begin(), b.end()); };
+  cat(uv, o.uv), cat(position, o.position), cat(triangle, o.triangle), cat(distance, o.distance);
+  cat(time, o.time), cat(point_id, o.point_id), cat(pair, o.pair), cat(depth, o.depth), cat(wear, o.wear);
+  cat(direction, o.direction);
+  previous.reserve(previous.size() + o.previous.size());
+  for (int32_t p : o.previous) previous.push_back(p < 0 ? -1 : p + base);
+}
+
+size_t Contacts::byte_size() const {
+  return size() * (sizeof(glm::vec2) * 2 + sizeof(glm::vec3) + 4 * 8) + sizeof(Contacts);
+}
+
+bool Contacts::serialize(std::ostream& out) const {
+  io::write_f64(out, threshold);
+  io::write_pod_vector(out, uv), io::write_pod_vector(out, position), io::write_pod_vector(out, triangle);
+  io::write_pod_vector(out, distance), io::write_pod_vector(out, time), io::write_pod_vector(out, point_id);
+  io::write_pod_vector(out, pair), io::write_pod_vector(out, depth), io::write_pod_vector(out, wear);
+  io::write_pod_vector(out, direction), io::write_pod_vector(out, previous);
+  return true;
+}
+
+ValuePtr Contacts::read(std::istream& in) {
+  auto c = std::make_shared<Contacts>();
+  c->threshold = float(io::read_f64(in));
+  c->uv = io::read_pod_vector<glm::vec2>(in);
+  c->position = io::read_pod_vector<glm::vec3>(in);
+  c->triangle = io::read_pod_vector<uint32_t>(in);
+  c->distance = io::read_pod_vector<float>(in);
+  c->time = io::read_pod_vector<float>(in);
+  c->point_id = io::read_pod_vector<uint32_t>(in);
+  c->pair = io::read_pod_vector<uint32_t>(in);
+  c->depth = io::read_pod_vector<float>(in);
+  c->wear = io::read_pod_vector<float>(in);
+  c->direction = io::read_pod_vector<glm::vec2>(in);
+  c->previous = io::read_pod_vector<int32_t>(in);
+  size_t n = c->uv.size();
+  for (size_t m : {c->position.size(), c->triangle.size(), c->distance.size(), c->time.size(), c->point_id.size(),
+                   c->pair.size(), c->depth.size(), c->wear.size(), c->direction.size(), c->previous.size()})
+    if (m != n) throw std::runtime_error("contacts arrays differ in length");
+  return c;
+}
+
+std::string Contacts::summary() const { return fmt::format("{} contacts", size()); }
+
+size_t UvLayout::byte_size() const {
+  return uv.size() * sizeof(glm::vec2) + triangles.size() * (sizeof(glm::uvec3) + 4) + sizeof(UvLayout);
+}
+
+bool UvLayout::serialize(std::ostream& out) const {
+  io::write_pod_vector(out, uv), io::write_pod_vector(out, triangles), io::write_pod_vector(out, island);
+  return true;
+}
+
+ValuePtr UvLayout::read(std::istream& in) {
+  auto l = std::make_shared<UvLayout>();
+  l->uv = io::read_pod_vector<glm::vec2>(in);
+  l->triangles = io::read_pod_vector<glm::uvec3>(in);
+  l->island = io::read_pod_vector<uint32_t>(in);
+  if (l->island.size() != l->triangles.size()) throw std::runtime_error("uv layout islands do not match triangles");
+  for (auto& t : l->triangles)
+    if (t.x >= l->uv.size() || t.y >= l->uv.size() || t.z >= l->uv.size())
+      throw std::runtime_error("uv layout index out of range");
+  return l;
+}
+
+std::string UvLayout::summary() const { return fmt::format("uv layout, {} triangles", triangles.size()); }
+
+TEXGRAPH_REGISTER_VALUE("contacts", &Contacts::read);
+TEXGRAPH_REGISTER_VALUE("uvlayout", &UvLayout::read);
+
+}  // namespace texgraph

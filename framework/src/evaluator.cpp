@@ -1,0 +1,376 @@
+// The scheduler: Merkle cache keys, a plan from the requested outputs back to the first cache hits,
+// then a dependency-counted task graph on oneTBB. Kernels may use TBB inside their node: they run in
+// the same arena, so --threads bounds everything and nothing oversubscribes.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <tbb/task_group.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "texgraph/cache.h"
+#include "texgraph/evaluate.h"
+#include "texgraph/hash.h"
+#include "texgraph/registry.h"
+
+namespace texgraph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+enum class Status { Skipped, Memory, Disk, Compute };
+
+struct NodeState {
+  const ResolvedNode* node = nullptr;
+  Hash128 key;
+  std::vector<Hash128> port_keys;  // per output port, spec order
+  Status status = Status::Skipped;
+  std::map<std::string, ValuePtr> values;
+  std::vector<size_t> consumers;  // indices of needed nodes that read this one
+  std::vector<size_t> deps;       // indices of needed nodes this one reads
+  std::atomic<int> pending{0};
+  double seconds = 0;
+  bool computed = false;
+  std::string source;
+};
+
+class Context final : public ComputeContext {
+ public:
+  Context(NodeState& self, const std::vector<std::unique_ptr<NodeState>>& all,
+          const std::map<std::string, size_t>& index, const EvalOptions& opt, const ResolvedGraph& g,
+          const std::atomic<bool>& abort)
+      : self_(self),
+        all_(all),
+        index_(index),
+        opt_(opt),
+        graph_(g),
+        abort_(abort),
+        view_(self.node->params, self.node->type->spec, self.node->id) {}
+
+  const ParamView& params() const override { return view_; }
+  ValuePtr input(const std::string& port) const override {
+    auto v = inputs(port);
+    return v.empty() ? nullptr : v.front();
+  }
+  std::vector<ValuePtr> inputs(const std::string& port) const override {
+    std::vector<ValuePtr> out;
+    for (auto& [p, srcs] : self_.node->inputs) {
+      if (p != port) continue;
+      for (auto& s : srcs) {
+        auto& src = *all_[index_.at(s.node)];
+        auto it = src.values.find(s.port);
+        out.push_back(it == src.values.end() ? nullptr : it->second);
+      }
+    }
+    return out;
+  }
+  void set_output(const std::string& port, ValuePtr value) override {
+    bool known = false;
+    for (auto& o : self_.node->type->spec.outputs) known |= o.name == port;
+    if (!known) throw std::logic_error("node type " + self_.node->type->spec.type + " has no output " + port);
+    outputs_[port] = std::move(value);
+  }
+  void progress(double f) override {
+    if (opt_.progress) opt_.progress(self_.node->id, f);
+  }
+  bool cancelled() const override {
+    return abort_.load(std::memory_order_relaxed) || (opt_.cancel && opt_.cancel->cancelled());
+  }
+  void check_image_size(const std::string& param, int64_t w, int64_t h, int64_t c) const override {
+    if (w <= 0 || h <= 0) throw NodeError(param, fmt::format("image size {}x{} must be positive", w, h));
+    if (w > opt_.max_image_pixels / h)
+      throw NodeError(param, fmt::format("{}x{} = {} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
+                                         "at {} channels); raise it with --max-pixels",
+                                         w, h, w * h, opt_.max_image_pixels, double(w) * h * c * 4 / (1 << 30), c));
+  }
+  const std::filesystem::path& out_dir() const override { return graph_.out_dir; }
+
+  std::map<std::string, ValuePtr> outputs_;
+
+ private:
+  NodeState& self_;
+  const std::vector<std::unique_ptr<NodeState>>& all_;
+  const std::map<std::string, size_t>& index_;
+  const EvalOptions& opt_;
+  const ResolvedGraph& graph_;
+  const std::atomic<bool>& abort_;
+  ParamView view_;
+};
+
+std::string format_node_error(const ResolvedGraph& g, const std::string& node, const std::string& param,
+                              const std::string& msg) {
+  return Diagnostic{g.file, "", node, param, msg}.format();
+}
+
+}  // namespace
+
+size_t EvalResult::computed_count() const {
+  size_t n = 0;
+  for (auto& s : nodes) n += s.computed;
+  return n;
+}
+
+ValuePtr EvalResult::value(const std::string& node, const std::string& port) const {
+  auto it = values.find(node);
+  if (it == values.end() || it->second.empty()) return nullptr;
+  if (port.empty()) return it->second.begin()->second;
+  auto p = it->second.find(port);
+  return p == it->second.end() ? nullptr : p->second;
+}
+
+Evaluator::Evaluator(CacheOptions cache) : cache_(std::make_unique<Cache>(std::move(cache))) {}
+Evaluator::~Evaluator() = default;
+Cache& Evaluator::cache() { return *cache_; }
+
+std::filesystem::path Evaluator::default_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "texgraph";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "texgraph";
+  return std::filesystem::temp_directory_path() / "texgraph-cache";
+}
+
+EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
+  auto t0 = Clock::now();
+  Cache& cache = *cache_;
+
+  // 1. The nodes the outputs need, in topological order.
+  std::set<std::string> needed_set;
+  {
+    std::vector<std::string> stack(g.outputs.begin(), g.outputs.end());
+    while (!stack.empty()) {
+      std::string id = stack.back();
+      stack.pop_back();
+      if (!needed_set.insert(id).second) continue;
+      for (auto& [_, srcs] : g.nodes.at(id).inputs)
+        for (auto& s : srcs) stack.push_back(s.node);
+    }
+  }
+  std::vector<std::unique_ptr<NodeState>> nodes;
+  std::map<std::string, size_t> index;
+  for (auto& id : g.topo_order) {
+    if (!needed_set.count(id)) continue;
+    index[id] = nodes.size();
+    auto st = std::make_unique<NodeState>();
+    st->node = &g.nodes.at(id);
+    nodes.push_back(std::move(st));
+  }
+  std::set<std::string> outputs(g.outputs.begin(), g.outputs.end());
+
+  // 2. Keys: hash(local part, input keys, fingerprints of files read). A Merkle chain.
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    NodeState& n = *nodes[i];
+    Hasher h;
+    h.u64(n.node->local_hash_lo).u64(n.node->local_hash_hi);
+    for (auto& [port, srcs] : n.node->inputs) {
+      h.str(port).u64(srcs.size());
+      for (auto& s : srcs) {
+        size_t j = index.at(s.node);
+        h.hash(nodes[j]->key).str(s.port);
+        if (std::find(n.deps.begin(), n.deps.end(), j) == n.deps.end()) {
+          n.deps.push_back(j);
+          nodes[j]->consumers.push_back(i);
+        }
+      }
+    }
+    for (auto& f : n.node->input_files) {
+      auto fp = fingerprint_file(f);
+      h.str(f).u64(fp.size).u64(uint64_t(fp.mtime_ns));
+    }
+    n.key = h.finish();
+    for (auto& o : n.node->type->spec.outputs) n.port_keys.push_back(Hasher().hash(n.key).str(o.name).finish());
+  }
+
+  EvalResult result;
+  std::atomic<bool> abort{false};
+  std::mutex error_mutex;
+  std::exception_ptr first_error;
+  bool was_cancelled = false;
+
+  for (int attempt = 0;; ++attempt) {
+    // 3. Plan, outputs first: a node is loaded or computed only if an output or a computed consumer needs it.
+    for (size_t r = nodes.size(); r-- > 0;) {
+      NodeState& n = *nodes[r];
+      if (n.computed) continue;  // computed in an earlier attempt: values are in hand
+      const NodeSpec& spec = n.node->type->spec;
+      bool want = outputs.count(n.node->id) > 0;
+      for (size_t c : n.consumers) want |= nodes[c]->status == Status::Compute;
+      n.values.clear();
+      if (!want) {
+        n.status = Status::Skipped;
+        continue;
+      }
+      if (spec.cache == CachePolicy::None) {
+        n.status = Status::Compute;
+        continue;
+      }
+      bool in_memory = true;
+      for (size_t p = 0; p < spec.outputs.size(); ++p) {
+        ValuePtr v = cache.memory_get(n.port_keys[p]);
+        if (!v) {
+          in_memory = false;
+          break;
+        }
+        n.values[spec.outputs[p].name] = v;
+      }
+      bool on_disk = false;
+      if (!in_memory) {
+        n.values.clear();
+        on_disk = spec.cache == CachePolicy::Disk;
+        for (size_t p = 0; p < spec.outputs.size() && on_disk; ++p) on_disk = cache.disk_contains(n.port_keys[p]);
+      }
+      if (spec.writes_files && (in_memory || on_disk)) {
+        // A file-writing node is a hit only while the files it wrote are still there, unchanged.
+        ValuePtr v = in_memory ? n.values.begin()->second : cache.disk_load(n.port_keys[0]);
+        auto files = std::dynamic_pointer_cast<const WrittenFiles>(v);
+        if (files && files->still_on_disk()) {
+          n.values[spec.outputs[0].name] = v;
+          cache.memory_put(n.port_keys[0], v);
+          n.status = Status::Memory;
+          n.source = in_memory ? "memory" : "disk";
+        } else {
+          n.values.clear();
+          n.status = Status::Compute;
+        }
+        continue;
+      }
+      n.status = in_memory ? Status::Memory : on_disk ? Status::Disk : Status::Compute;
+      if (in_memory) n.source = "memory";
+    }
+    if (opt.dry_run) break;
+
+    // 4. Load disk hits in parallel; a corrupt entry is deleted and the plan is made again.
+    std::vector<size_t> loads;
+    for (size_t i = 0; i < nodes.size(); ++i)
+      if (nodes[i]->status == Status::Disk) loads.push_back(i);
+    std::atomic<bool> replan{false};
+    tbb::task_arena arena(opt.threads > 0 ? opt.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+      tbb::parallel_for(size_t(0), loads.size(), [&](size_t k) {
+        NodeState& n = *nodes[loads[k]];
+        auto t = Clock::now();
+        auto& outs = n.node->type->spec.outputs;
+        for (size_t p = 0; p < outs.size(); ++p) {
+          std::string problem;
+          ValuePtr v = cache.disk_load(n.port_keys[p], &problem);
+          if (!v) {
+            if (!problem.empty()) spdlog::warn("cache entry for node '{}' recomputed ({})", n.node->id, problem);
+            replan = true;
+            return;
+          }
+          n.values[outs[p].name] = v;
+          cache.memory_put(n.port_keys[p], v);
+        }
+        n.seconds = seconds_since(t);
+        n.source = "disk";
+      });
+    });
+    if (replan && attempt < 4) {
+      for (auto& n : nodes)
+        if (n->status == Status::Disk && n->source == "disk") n->status = Status::Memory;
+      continue;  // entries that loaded are now in memory
+    }
+
+    // 5. Compute what is left, as a task graph.
+    std::vector<size_t> roots;
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      NodeState& n = *nodes[i];
+      if (n.status != Status::Compute) continue;
+      int deps = 0;
+      for (size_t d : n.deps) deps += nodes[d]->status == Status::Compute;
+      n.pending = deps;
+      if (deps == 0) roots.push_back(i);
+    }
+    tbb::task_group tg;
+    std::function<void(size_t)> run = [&](size_t i) {
+      NodeState& n = *nodes[i];
+      if (abort || (opt.cancel && opt.cancel->cancelled())) return;
+      const NodeType& type = *n.node->type;
+      const NodeSpec& spec = type.spec;
+      auto t = Clock::now();
+      try {
+        if (spec.writes_files) {
+          std::filesystem::create_directories(g.out_dir);
+          for (auto& p : spec.params)
+            if (p.type == ParamType::OutputPath && n.node->params.contains(p.name))
+              std::filesystem::create_directories(
+                  std::filesystem::path(n.node->params[p.name].get<std::string>()).parent_path());
+        }
+        Context ctx(n, nodes, index, opt, g, abort);
+        type.compute(ctx);
+        for (auto& o : spec.outputs)
+          if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
+            throw std::logic_error(fmt::format("{} produced no value on output '{}'", spec.type, o.name));
+        n.values = std::move(ctx.outputs_);
+        n.seconds = seconds_since(t);
+        n.computed = true;
+        n.source = "computed";
+        if (spec.cache != CachePolicy::None) {
+          for (size_t p = 0; p < spec.outputs.size(); ++p) {
+            const ValuePtr& v = n.values[spec.outputs[p].name];
+            cache.memory_put(n.port_keys[p], v);
+            if (spec.cache == CachePolicy::Disk) cache.disk_store(n.port_keys[p], *v);
+          }
+        }
+      } catch (const Cancelled&) {
+        abort = true;
+        return;
+      } catch (const NodeError& e) {
+        std::lock_guard lock(error_mutex);
+        if (!first_error)
+          first_error = std::make_exception_ptr(
+              ComputeError(n.node->id, e.param(), format_node_error(g, n.node->id, e.param(), e.what())));
+        abort = true;
+        return;
+      } catch (const std::exception& e) {
+        std::lock_guard lock(error_mutex);
+        if (!first_error)
+          first_error = std::make_exception_ptr(
+              ComputeError(n.node->id, "", format_node_error(g, n.node->id, "", fmt::format("{} failed: {}", spec.type, e.what()))));
+        abort = true;
+        return;
+      }
+      for (size_t c : n.consumers) {
+        NodeState& cn = *nodes[c];
+        if (cn.status == Status::Compute && --cn.pending == 0) tg.run([&run, c] { run(c); });
+      }
+    };
+    arena.execute([&] {
+      for (size_t r : roots) tg.run([&run, r] { run(r); });
+      tg.wait();
+    });
+    if (first_error) std::rethrow_exception(first_error);
+    for (auto& n : nodes) was_cancelled |= n->status == Status::Compute && !n->computed;
+    break;
+  }
+  if (was_cancelled) throw CancelledError();
+
+  for (auto& n : nodes) {
+    NodeStats s;
+    s.id = n->node->id;
+    s.type = n->node->type->spec.type;
+    s.seconds = n->seconds;
+    s.computed = opt.dry_run ? n->status == Status::Compute : n->computed;
+    s.source = opt.dry_run ? (n->status == Status::Compute  ? "would compute"
+                              : n->status == Status::Disk   ? "disk"
+                              : n->status == Status::Memory ? "memory"
+                                                            : "skipped")
+                           : (n->source.empty() ? "skipped" : n->source);
+    for (auto& [_, v] : n->values) {
+      s.bytes += v->byte_size();
+      if (s.summary.empty()) s.summary = v->summary();
+    }
+    result.nodes.push_back(std::move(s));
+    if (outputs.count(n->node->id) && !opt.dry_run) result.values[n->node->id] = n->values;
+  }
+  if (!opt.dry_run && cache.disk_enabled() && result.computed_count() > 0) cache.disk_evict();
+  result.total_seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace texgraph

@@ -1,0 +1,217 @@
+#include "texgraph/registry.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+
+namespace texgraph {
+namespace {
+struct NodeRegistry {
+  std::mutex mutex;
+  std::map<std::string, std::unique_ptr<NodeType>> types;
+};
+NodeRegistry& node_registry() {
+  static NodeRegistry r;
+  return r;
+}
+
+std::string format_default(const ParamSpec& p) {
+  if (p.default_value.is_null()) return "required";
+  return p.default_value.dump();
+}
+
+json param_schema(const ParamSpec& p) {
+  json s;
+  auto bounds = [&](json& t) {
+    if (p.min) t["minimum"] = *p.min;
+    if (p.max) t["maximum"] = *p.max;
+  };
+  switch (p.type) {
+    case ParamType::Bool: s["type"] = "boolean"; break;
+    case ParamType::Int: s["type"] = "integer"; bounds(s); break;
+    case ParamType::Float: s["type"] = "number"; bounds(s); break;
+    case ParamType::String:
+    case ParamType::InputPath:
+    case ParamType::OutputPath: s["type"] = "string"; break;
+    case ParamType::Enum: s["enum"] = p.choices; break;
+    case ParamType::IntPair: {
+      json item = {{"type", "integer"}};
+      bounds(item);
+      s = {{"type", "array"}, {"items", item}, {"minItems", 2}, {"maxItems", 2}};
+      break;
+    }
+    case ParamType::FloatList: {
+      json item = {{"type", "number"}};
+      bounds(item);
+      s = {{"type", "array"}, {"items", item}};
+      if (p.size) s["minItems"] = s["maxItems"] = p.size;
+      break;
+    }
+    case ParamType::StringList:
+      s["anyOf"] = json::array({{{"type", "string"}}, {{"type", "array"}, {"items", {{"type", "string"}}}}});
+      break;
+    case ParamType::Json: break;
+  }
+  s["description"] = p.doc;
+  if (!p.default_value.is_null()) s["default"] = p.default_value;
+  return s;
+}
+}  // namespace
+
+void register_node_type(NodeSpec spec, ComputeFn fn) {
+  auto& r = node_registry();
+  std::lock_guard lock(r.mutex);
+  if (spec.outputs.empty()) throw std::logic_error("node type " + spec.type + " declares no output");
+  std::string name = spec.type;
+  r.types[name] = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
+}
+
+const NodeType* find_node_type(const std::string& type) {
+  auto& r = node_registry();
+  std::lock_guard lock(r.mutex);
+  auto it = r.types.find(type);
+  return it == r.types.end() ? nullptr : it->second.get();
+}
+
+std::vector<const NodeType*> all_node_types() {
+  auto& r = node_registry();
+  std::lock_guard lock(r.mutex);
+  std::vector<const NodeType*> out;
+  for (auto& [_, t] : r.types) out.push_back(t.get());
+  return out;
+}
+
+std::string describe_node_type(const NodeType& t) {
+  const NodeSpec& s = t.spec;
+  std::string out = fmt::format("{} (version {})\n  {}\n", s.type, s.version, s.doc);
+  auto ports = [&](const char* title, const std::vector<PortSpec>& ps, bool in) {
+    if (ps.empty()) return;
+    out += fmt::format("{}:\n", title);
+    for (auto& p : ps)
+      out += fmt::format("  {:<14} {:<10}{} {}\n", p.name, p.type + (p.multi ? "[]" : ""),
+                         in ? (p.required ? "" : " (optional)") : "", p.doc);
+  };
+  ports("inputs", s.inputs, true);
+  ports("outputs", s.outputs, false);
+  if (!s.params.empty()) {
+    out += "params:\n";
+    for (auto& p : s.params) {
+      std::string range;
+      if (p.min || p.max)
+        range = fmt::format(" range [{}, {}]", p.min ? fmt::format("{}", *p.min) : "-inf",
+                            p.max ? fmt::format("{}", *p.max) : "inf");
+      if (!p.choices.empty()) range = fmt::format(" one of {}", fmt::join(p.choices, "|"));
+      out += fmt::format("  {:<16} {:<24} default {}{}\n      {}\n", p.name, param_type_name(p.type), format_default(p),
+                         range, p.doc);
+    }
+  }
+  return out;
+}
+
+json graph_json_schema() {
+  json node_variants = json::array();
+  for (const NodeType* t : all_node_types()) {
+    const NodeSpec& s = t->spec;
+    json props = json::object();
+    json required = json::array();
+    for (auto& p : s.params) {
+      props[p.name] = param_schema(p);
+      if (p.default_value.is_null()) required.push_back(p.name);
+    }
+    json inputs = json::object();
+    for (auto& p : s.inputs) {
+      json src = {{"type", "string"}, {"pattern", "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)?$"}};
+      inputs[p.name] = p.multi ? json{{"type", "array"}, {"items", src}} : src;
+      inputs[p.name]["description"] = p.doc;
+    }
+    json params = {{"type", "object"}, {"properties", props}, {"additionalProperties", false},
+                   {"patternProperties", {{"^_", json::object()}}}};
+    if (!required.empty()) params["required"] = required;
+    node_variants.push_back({{"if", {{"properties", {{"type", {{"const", s.type}}}}}}},
+                             {"then",
+                              {{"properties",
+                                {{"params", params},
+                                 {"inputs", {{"type", "object"}, {"properties", inputs}, {"additionalProperties", false}}}}}}},
+                             {"description", s.doc}});
+  }
+  std::vector<std::string> names;
+  for (const NodeType* t : all_node_types()) names.push_back(t->spec.type);
+  json node = {{"type", "object"},
+               {"required", {"type"}},
+               {"properties",
+                {{"type", {{"enum", names}}},
+                 {"params", {{"type", "object"}}},
+                 {"inputs", {{"type", "object"}}},
+                 {"doc", {{"type", "string"}}}}},
+               {"patternProperties", {{"^_", json::object()}}},
+               {"additionalProperties", false},
+               {"allOf", node_variants}};
+  json parameter = {{"type", "object"},
+                    {"required", {"default"}},
+                    {"properties",
+                     {{"default", json::object()},
+                      {"bind", {{"type", "array"}, {"items", {{"type", "string"}}}}},
+                      {"doc", {{"type", "string"}}},
+                      {"min", {{"type", "number"}}},
+                      {"max", {{"type", "number"}}},
+                      {"enum", {{"type", "array"}}}}},
+                    {"patternProperties", {{"^_", json::object()}}},
+                    {"additionalProperties", false}};
+  return {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+          {"title", "texgraph graph file (format 1)"},
+          {"type", "object"},
+          {"required", {"texgraph", "nodes"}},
+          {"properties",
+           {{"texgraph", {{"const", 1}}},
+            {"description", {{"type", "string"}}},
+            {"parameters", {{"type", "object"}, {"additionalProperties", parameter}}},
+            {"nodes",
+             {{"type", "object"},
+              {"propertyNames", {{"pattern", "^[A-Za-z_][A-Za-z0-9_]*$"}}},
+              {"additionalProperties", node}}},
+            {"outputs", {{"type", "array"}, {"items", {{"type", "string"}}}}}}},
+          {"patternProperties", {{"^_", json::object()}}},
+          {"additionalProperties", false}};
+}
+
+std::string node_types_markdown_table() {
+  std::string out = "| type | inputs | outputs | params | what it does |\n|---|---|---|---|---|\n";
+  for (const NodeType* t : all_node_types()) {
+    const NodeSpec& s = t->spec;
+    std::vector<std::string> in, outp, params;
+    for (auto& p : s.inputs) in.push_back(fmt::format("`{}`{}", p.name, p.required ? "" : "?"));
+    for (auto& p : s.outputs) outp.push_back(fmt::format("`{}`", p.name));
+    for (auto& p : s.params) params.push_back(fmt::format("`{}`", p.name));
+    std::string doc = s.doc.substr(0, s.doc.find(". ") == std::string::npos ? s.doc.size() : s.doc.find(". ") + 1);
+    out += fmt::format("| `{}` | {} | {} | {} | {} |\n", s.type, fmt::join(in, ", "), fmt::join(outp, ", "),
+                       fmt::join(params, ", "), doc);
+  }
+  return out;
+}
+
+static size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
+  for (auto& c : candidates) {
+    size_t d = edit_distance(word, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
+}  // namespace texgraph

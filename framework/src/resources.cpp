@@ -1,0 +1,36 @@
+// Finding the graphs and resources shipped with the runtime: next to the installed library
+// (<prefix>/lib/libtexgraph.so -> <prefix>/share/texgraph/graphs, so an install is relocatable),
+// then $TEXGRAPH_GRAPHS_DIR, then the source tree this library was built from.
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+#include "texgraph/graph.h"
+
+namespace texgraph {
+
+static std::filesystem::path this_library_path() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&this_library_path), &info) && info.dli_fname)
+    return std::filesystem::weakly_canonical(info.dli_fname);
+  return {};
+}
+
+std::vector<std::filesystem::path> shipped_graph_dirs() {
+  std::vector<std::filesystem::path> dirs;
+  if (const char* env = std::getenv("TEXGRAPH_GRAPHS_DIR"); env && *env) dirs.emplace_back(env);
+  auto lib = this_library_path();
+  if (!lib.empty()) {
+    auto prefix = lib.parent_path().parent_path();
+    for (auto d : {prefix / "share" / "texgraph" / "graphs", lib.parent_path() / ".." / "share" / "texgraph" / "graphs"})
+      if (std::filesystem::is_directory(d)) dirs.push_back(d.lexically_normal());
+  }
+#ifdef TEXGRAPH_SOURCE_GRAPHS_DIR
+  if (std::filesystem::is_directory(TEXGRAPH_SOURCE_GRAPHS_DIR)) dirs.emplace_back(TEXGRAPH_SOURCE_GRAPHS_DIR);
+#endif
+  return dirs;
+}
+
+}  // namespace texgraph

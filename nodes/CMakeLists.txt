@@ -1,0 +1,23 @@
+# Node types, one family per folder. A family's CMakeLists.txt calls texgraph_node_family() with its
+# sources; adding a node type is one new .cpp there plus its line in that list.
+function(texgraph_node_family name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(texgraph_nodes_${name} OBJECT ${F_SOURCES})
+  target_link_libraries(texgraph_nodes_${name} PUBLIC texgraph_framework ${F_LIBS})
+  target_include_directories(texgraph_nodes_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/nodes>)
+  target_compile_options(texgraph_nodes_${name} PRIVATE ${TEXGRAPH_WARNINGS})
+  set_property(GLOBAL APPEND PROPERTY TEXGRAPH_NODE_FAMILIES texgraph_nodes_${name})
+endfunction()
+
+foreach(family util scene proximity image)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
+    add_subdirectory(${family})
+  endif()
+endforeach()
+
+# The runtime library: framework plus every node family.
+get_property(families GLOBAL PROPERTY TEXGRAPH_NODE_FAMILIES)
+add_library(texgraph SHARED)
+add_library(texgraph::texgraph ALIAS texgraph)
+target_link_libraries(texgraph PUBLIC texgraph_framework ${families})
+set_target_properties(texgraph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})

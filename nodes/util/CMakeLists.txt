@@ -1,0 +1,6 @@
+texgraph_node_family(util SOURCES
+  node_const_number.cpp
+  node_math_add.cpp
+  node_util_sleep.cpp
+  node_util_fail.cpp
+)

@@ -1,0 +1,224 @@
+// graphrun: runs a texgraph graph file from the command line (contract section 3).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "progress.h"
+#include "texgraph/atomic_file.h"
+#include "texgraph/texgraph.h"
+#include "wedge.h"
+
+namespace {
+
+texgraph::CancelToken g_cancel;
+std::atomic<int> g_signals{0};  // lock-free, so safe in a signal handler
+
+extern "C" void on_signal(int) {
+  if (++g_signals > 1) _exit(130);  // a second Ctrl-C: leave now (atomic writes keep outputs intact)
+  g_cancel.cancel();
+}
+
+constexpr int kExitInvalid = 2, kExitNodeFailed = 3, kExitInterrupted = 130;
+
+void print_graph_error(const texgraph::GraphError& e) {
+  for (auto& d : e.diagnostics()) std::fprintf(stderr, "graphrun: error: %s\n", d.format().c_str());
+}
+
+std::string dot_of(const texgraph::Graph& g) {
+  std::string out = "digraph texgraph {\n  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n";
+  std::set<std::string> outputs(g.outputs().begin(), g.outputs().end());
+  for (auto& [id, n] : g.nodes())
+    out += fmt::format("  \"{}\" [label=\"{}\\n{}\"{}];\n", id, id, n.type,
+                       outputs.count(id) ? ", penwidth=2" : "");
+  for (auto& [id, n] : g.nodes())
+    for (auto& [port, srcs] : n.inputs)
+      for (auto& s : srcs)
+        out += fmt::format("  \"{}\" -> \"{}\" [label=\"{}\", fontsize=10];\n", s.node, id,
+                           s.port.empty() ? port : s.port + " → " + port);
+  return out + "}\n";
+}
+
+void write_stats_json(const std::string& path, const texgraph::EvalResult& r) {
+  texgraph::json j;
+  j["nodes"] = texgraph::json::array();
+  for (auto& n : r.nodes)
+    j["nodes"].push_back({{"id", n.id},
+                          {"type", n.type},
+                          {"seconds", n.seconds},
+                          {"cache", n.computed ? "computed" : "hit"},
+                          {"source", n.source},
+                          {"bytes", n.bytes},
+                          {"summary", n.summary}});
+  j["total_seconds"] = r.total_seconds;
+  texgraph::write_file_atomically(path, j.dump(2) + "\n");
+}
+
+void print_stats(const texgraph::EvalResult& r) {
+  std::fprintf(stderr, "%-18s %-26s %9s  %-9s %-7s %s\n", "node", "type", "seconds", "cache", "from", "value");
+  for (auto& n : r.nodes)
+    std::fprintf(stderr, "%-18s %-26s %9.4f  %-9s %-7s %s\n", n.id.c_str(), n.type.c_str(), n.seconds,
+                 n.computed ? "computed" : "hit", n.source.c_str(), n.summary.c_str());
+  std::fprintf(stderr, "total %.3f s, %zu of %zu nodes computed\n", r.total_seconds, r.computed_count(), r.nodes.size());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"graphrun: evaluate a texgraph graph file (contract section 3)", "graphrun"};
+  std::string graph_arg, out_dir, cache_dir, stats_json, describe;
+  std::vector<std::string> sets, wedges, only;
+  int threads = 0;
+  bool no_cache = false, stats = false, dry_run = false, dot = false, allow_outside = false, quiet = false,
+       verbose = false, list_nodes = false, schema = false, version = false, node_table = false;
+  int64_t max_pixels = int64_t(1) << 28;
+  double cache_gib = 20;
+  std::string wedge_image = "heatmap.png";
+  app.add_option("graph", graph_arg, "graph file, or a bare name of a shipped graph (scratch_default.json)");
+  app.add_option("--set", sets, "NAME=VALUE for a graph parameter, or node.param=VALUE (VALUE is JSON or a bare string)");
+  app.add_option("--out", out_dir, "folder for written files (default ./out/<graph stem>/)");
+  app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  auto* cache_opt = app.add_option("--cache", cache_dir, "persistent cache folder (default $XDG_CACHE_HOME/texgraph)");
+  app.add_flag("--no-cache", no_cache, "do not read or write the persistent cache")->excludes(cache_opt);
+  app.add_option("--cache-size", cache_gib, "persistent cache budget in GiB (least recently used entries go first)");
+  app.add_flag("--stats", stats, "print a table of nodes: time, cache hit or computed, value");
+  app.add_option("--stats-json", stats_json, "write the stats as JSON to FILE");
+  app.add_flag("--dry-run", dry_run, "validate and print the plan (what would be a cache hit); compute nothing");
+  app.add_flag("--dot", dot, "print the graph in Graphviz dot and exit");
+  app.add_flag("--allow-outside-out", allow_outside, "let the graph write outside --out");
+  app.add_option("--max-pixels", max_pixels, "ceiling on pixels per image, checked before allocation");
+  app.add_option("--only", only, "evaluate these nodes instead of the graph's outputs");
+  app.add_option("--wedge", wedges, "NAME=V1,V2,... run the graph for every combination (repeatable)");
+  app.add_option("--wedge-image", wedge_image, "file of each wedge variant to tile into the contact sheet");
+  auto* q = app.add_flag("-q,--quiet", quiet, "only errors");
+  app.add_flag("-v,--verbose", verbose, "more detail")->excludes(q);
+  app.add_flag("--list-nodes", list_nodes, "list node types");
+  app.add_option("--describe", describe, "document one node type");
+  app.add_flag("--schema", schema, "print a JSON Schema of graph files");
+  app.add_flag("--node-table", node_table, "print the node types as a Markdown table");
+  app.add_flag("--version", version, "print the version");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitInvalid;
+  }
+  spdlog::set_pattern("graphrun: %l: %v");
+  spdlog::set_level(quiet ? spdlog::level::err : verbose ? spdlog::level::debug : spdlog::level::info);
+
+  if (version) return std::printf("graphrun (texgraph) %s\n", texgraph::version()), 0;
+  if (list_nodes) {
+    for (auto* t : texgraph::all_node_types()) {
+      std::string doc = t->spec.doc.substr(0, t->spec.doc.find(". ") == std::string::npos ? t->spec.doc.size()
+                                                                                          : t->spec.doc.find(". ") + 1);
+      std::printf("%-26s %s\n", t->spec.type.c_str(), doc.c_str());
+    }
+    return 0;
+  }
+  if (!describe.empty()) {
+    auto* t = texgraph::find_node_type(describe);
+    if (!t) {
+      std::vector<std::string> names;
+      for (auto* n : texgraph::all_node_types()) names.push_back(n->spec.type);
+      std::string hint = texgraph::did_you_mean(describe, names);
+      std::fprintf(stderr, "graphrun: error: unknown node type '%s'%s\n", describe.c_str(),
+                   hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint).c_str());
+      return kExitInvalid;
+    }
+    return std::printf("%s", texgraph::describe_node_type(*t).c_str()), 0;
+  }
+  if (schema) return std::printf("%s\n", texgraph::graph_json_schema().dump(2).c_str()), 0;
+  if (node_table) return std::printf("%s", texgraph::node_types_markdown_table().c_str()), 0;
+  if (graph_arg.empty()) {
+    std::fprintf(stderr, "%s", app.help().c_str());
+    return kExitInvalid;
+  }
+
+  try {
+    auto path = texgraph::find_graph_file(graph_arg);
+    texgraph::Graph graph = texgraph::Graph::load_file(path);
+    std::vector<texgraph::Diagnostic> problems;
+    for (auto& s : sets) {
+      try {
+        graph.set_assignment(s);
+      } catch (const texgraph::GraphError& e) {
+        problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+      }
+    }
+    if (!only.empty()) {
+      try {
+        graph.set_outputs(only);
+      } catch (const texgraph::GraphError& e) {
+        problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+      }
+    }
+    if (out_dir.empty()) out_dir = (std::filesystem::path("out") / path.stem()).string();
+    texgraph::ResolvedGraph resolved;
+    try {
+      resolved = graph.resolve(out_dir, allow_outside);
+    } catch (const texgraph::GraphError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+    if (!problems.empty()) throw texgraph::GraphError(problems);
+    if (dot) return std::printf("%s", dot_of(graph).c_str()), 0;
+
+    texgraph::CacheOptions cache;
+    cache.use_disk = !no_cache;
+    cache.disk_dir = cache_dir;
+    cache.disk_budget_bytes = uint64_t(cache_gib * double(1ull << 30));
+    texgraph::Evaluator evaluator(cache);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    graphrun::ProgressReporter progress(isatty(STDERR_FILENO) != 0, quiet);
+    texgraph::EvalOptions opt;
+    opt.threads = threads;
+    opt.cancel = &g_cancel;
+    opt.max_image_pixels = max_pixels;
+    opt.dry_run = dry_run;
+    opt.progress = [&](const std::string& node, double f) { progress.update(node, f); };
+
+    if (!wedges.empty())
+      return graphrun::run_wedges(graph, wedges, out_dir, allow_outside, evaluator, opt, wedge_image, quiet);
+
+    auto result = evaluator.evaluate(resolved, opt);
+    progress.finish();
+    if (dry_run) {
+      std::printf("plan for %s (nothing computed):\n", path.string().c_str());
+      for (auto& n : result.nodes)
+        std::printf("  %-18s %-26s %s\n", n.id.c_str(), n.type.c_str(), n.source.c_str());
+      return 0;
+    }
+    if (stats) print_stats(result);
+    if (!stats_json.empty()) write_stats_json(stats_json, result);
+    if (!quiet) {
+      std::vector<std::string> written;
+      for (auto& [id, ports] : result.values)
+        for (auto& [_, v] : ports)
+          if (auto f = std::dynamic_pointer_cast<const texgraph::WrittenFiles>(v))
+            for (auto& file : f->files) written.push_back(file.path);
+      std::fprintf(stderr, "graphrun: %zu of %zu nodes computed in %.2f s; outputs in %s\n", result.computed_count(),
+                   result.nodes.size(), result.total_seconds, resolved.out_dir.string().c_str());
+      if (verbose)
+        for (auto& w : written) std::fprintf(stderr, "  %s\n", w.c_str());
+    }
+    return 0;
+  } catch (const texgraph::GraphError& e) {
+    print_graph_error(e);
+    return kExitInvalid;
+  } catch (const texgraph::ComputeError& e) {
+    std::fprintf(stderr, "graphrun: error: %s\n", e.what());
+    return kExitNodeFailed;
+  } catch (const texgraph::CancelledError&) {
+    std::fprintf(stderr, "graphrun: interrupted; earlier outputs and the cache are intact\n");
+    return kExitInterrupted;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "graphrun: error: %s\n", e.what());
+    return kExitNodeFailed;
+  }
+}

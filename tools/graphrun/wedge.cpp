@@ -1,0 +1,136 @@
+#include "wedge.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "texgraph/atomic_file.h"
+
+namespace graphrun {
+
+std::vector<std::string> split_wedge_values(const std::string& list) {
+  std::vector<std::string> out;
+  std::string cur;
+  int depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < list.size(); ++i) {
+    char c = list[i];
+    if (in_string) {
+      if (c == '\\' && i + 1 < list.size()) cur += c, c = list[++i];
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      out.push_back(cur);
+      cur.clear();
+      continue;
+    }
+    cur += c;
+  }
+  out.push_back(cur);
+  return out;
+}
+
+namespace {
+struct Axis {
+  std::string name;
+  std::vector<std::string> values;
+};
+
+std::string safe_label(std::string s) {
+  for (char& c : s)
+    if (!isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
+  return s;
+}
+}  // namespace
+
+int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wedges, const std::string& out_dir,
+               bool allow_outside, texgraph::Evaluator& evaluator, const texgraph::EvalOptions& options,
+               const std::string& sheet_image, bool quiet) {
+  std::vector<Axis> axes;
+  std::vector<texgraph::Diagnostic> problems;
+  for (auto& w : wedges) {
+    auto eq = w.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      problems.push_back({"--wedge", "", "", "", fmt::format("'{}' is not NAME=V1,V2,...", w)});
+      continue;
+    }
+    axes.push_back({w.substr(0, eq), split_wedge_values(w.substr(eq + 1))});
+  }
+  // Validate every variant before computing any of them.
+  size_t count = 1;
+  for (auto& a : axes) count *= a.values.size();
+  std::vector<std::pair<std::string, texgraph::ResolvedGraph>> variants;
+  for (size_t k = 0; k < count && problems.empty(); ++k) {
+    texgraph::Graph g = graph;
+    std::string label, dir;
+    size_t rest = k;
+    for (auto& a : axes) {
+      const std::string& v = a.values[rest % a.values.size()];
+      rest /= a.values.size();
+      label += (label.empty() ? "" : " ") + a.name + "=" + v;
+      dir += (dir.empty() ? "" : "__") + safe_label(a.name + "=" + v);
+      try {
+        g.set(a.name, texgraph::Graph::parse_set_value(v));
+      } catch (const texgraph::GraphError& e) {
+        problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+      }
+    }
+    if (!problems.empty()) break;
+    try {
+      variants.emplace_back(label, g.resolve(std::filesystem::path(out_dir) / dir, allow_outside));
+    } catch (const texgraph::GraphError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!problems.empty()) throw texgraph::GraphError(problems);
+
+  // Variants share the evaluator, so everything upstream of the wedged params is computed once.
+  const int cell = 256, label_h = 20;
+  const int cols = int(axes[0].values.size()), rows = int(count) / cols;
+  OIIO::ImageBuf sheet(OIIO::ImageSpec(cols * cell, rows * (cell + label_h), 3, OIIO::TypeDesc::UINT8));
+  OIIO::ImageBufAlgo::fill(sheet, {0.12f, 0.12f, 0.12f});
+  for (size_t k = 0; k < variants.size(); ++k) {
+    auto& [label, resolved] = variants[k];
+    auto r = evaluator.evaluate(resolved, options);
+    if (!quiet)
+      std::fprintf(stderr, "graphrun: wedge %zu/%zu %s: %zu nodes computed in %.2f s\n", k + 1, variants.size(),
+                   label.c_str(), r.computed_count(), r.total_seconds);
+    int x = int(k % size_t(cols)) * cell, y = int(k / size_t(cols)) * (cell + label_h);
+    OIIO::ImageBuf img((resolved.out_dir / sheet_image).string());
+    if (img.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+      OIIO::ImageBuf rgb = img;
+      if (img.nchannels() == 4) {
+        // Show transparent texels over the sheet's grey instead of black.
+        OIIO::ImageBuf bg(img.spec());
+        OIIO::ImageBufAlgo::fill(bg, {0.12f, 0.12f, 0.12f, 1.f});
+        rgb = OIIO::ImageBufAlgo::over(img, bg);
+      }
+      int ch[3] = {0, 1, 2};
+      if (rgb.nchannels() < 3) ch[1] = ch[2] = 0;
+      rgb = OIIO::ImageBufAlgo::channels(rgb, 3, ch);
+      OIIO::ImageBuf small = OIIO::ImageBufAlgo::resize(rgb, "", 0, OIIO::ROI(0, cell, 0, cell, 0, 1, 0, 3));
+      OIIO::ImageBufAlgo::paste(sheet, x, y + label_h, 0, 0, small);
+    }
+    OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, label, 13, "", {0.9f, 0.9f, 0.9f});
+  }
+  auto sheet_path = std::filesystem::path(out_dir) / "contact_sheet.png";
+  std::filesystem::create_directories(sheet_path.parent_path());
+  texgraph::AtomicFile file(sheet_path);
+  if (!sheet.write(file.temp_path())) {
+    std::fprintf(stderr, "graphrun: error: cannot write %s: %s\n", sheet_path.string().c_str(), sheet.geterror().c_str());
+    return 3;
+  }
+  file.commit();
+  if (!quiet) std::fprintf(stderr, "graphrun: contact sheet %s\n", sheet_path.string().c_str());
+  return 0;
+}
+
+}  // namespace graphrun
