@@ -23,6 +23,14 @@ set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missin
 add_subdirectory(framework)
 add_subdirectory(nodes)
 add_subdirectory(tools)
+if(TEXGRAPH_BUILD_PYTHON AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/python/CMakeLists.txt)
+  add_subdirectory(tools/python)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/examples/CMakeLists.txt)
+  add_subdirectory(tools/examples)
+endif()
+# Install rules, CMake package and pkg-config file (find_package(texgraph CONFIG) -> texgraph::texgraph).
+include(TexgraphInstall OPTIONAL)
 
 if(TEXGRAPH_BUILD_TESTS)
   enable_testing()

@@ -246,11 +246,12 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     auto [line, col] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
+    // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: <what>".
     std::string what = e.what();
-    auto pos = what.find("parse error");
+    auto pos = what.find(": ", what.find("parse error"));
     diags.push_back({name, "", "", "",
                      fmt::format("malformed JSON at line {}, column {}: {}", line, col,
-                                 pos == std::string::npos ? what : what.substr(pos))});
+                                 pos == std::string::npos ? what : what.substr(pos + 2))});
     throw GraphError(diags);
   }
   GraphLoader loader(g, diags);
@@ -286,7 +287,7 @@ void Graph::set(const std::string& name, const json& value) {
       std::vector<std::string> names;
       for (auto& [k, _] : parameters_) names.push_back(k);
       std::string hint = did_you_mean(name, names);
-      throw GraphError({{"--set", "", name, "",
+      throw GraphError({{"--set", "", "", name,
                          fmt::format("'{}' is not a parameter of {}{}; parameters: {}; use node.param for node params",
                                      name, file_, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                                      names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")))}});

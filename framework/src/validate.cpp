@@ -350,7 +350,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
   }
 
   rg.outputs = outputs_;
-  if (rg.outputs.empty() && !nodes_.empty()) err(file_, "/outputs", "", "", "the graph has no outputs to evaluate");
+  if (rg.outputs.empty() && !nodes_.empty() && diags.empty()) err(file_, "/outputs", "", "", "the graph has no outputs to evaluate");
   if (!diags.empty()) throw GraphError(diags);
 
   // 4. Local part of each cache key: type, version, resolved params, node-specific extras.
