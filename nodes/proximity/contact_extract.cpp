@@ -1,0 +1,127 @@
+#include "proximity/contact_extract.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "proximity/scratchee_model.h"
+#include "proximity/uv_islands.h"
+#include "texgraph/node.h"
+
+namespace texgraph::proximity {
+
+float effective_penetration(const ProximitySettings& s) {
+  return s.penetration < 0.f ? 0.5f * s.threshold : s.penetration;
+}
+
+void validate(const ProximitySettings& s) {
+  if (!std::isfinite(s.threshold)) throw NodeError("threshold", "must be a finite number");
+  if (s.threshold < 0.f) throw NodeError("threshold", "must be >= 0");
+  if (!std::isfinite(s.penetration)) throw NodeError("penetration", "must be a finite number");
+}
+
+namespace {
+
+struct FilterJob {
+  const Samples& samples;
+  const ProximitySettings& cfg;
+  const PairScratchees& scratchees;
+  const std::vector<uint32_t>& island;
+  float penetration;
+  float radius;
+
+  ChunkContacts run(size_t t0, size_t t1) const {
+    ChunkContacts out;
+    Contacts& c = out.contacts;
+    std::vector<ScratcheeCursor> cursors;
+    cursors.reserve(scratchees.models.size());
+    for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
+    std::vector<glm::vec3> pos, vel;
+    const auto& times = samples.times();
+    const size_t pairs = samples.pair_count();
+    for (size_t t = t0; t < t1; ++t) {
+      out.run_begin.push_back(c.size());
+      for (ScratcheeCursor& cur : cursors) cur.seek(t);
+      const float time = float(times[t]);
+      const float dt = float(sample_interval(times, t));
+      for (size_t p = 0; p < pairs; ++p) {
+        const ScratcheeCursor& cur = cursors[scratchees.model_of_pair[p]];
+        const std::vector<glm::vec2>& uvs = cur.model().uv();
+        const auto& tris = cur.model().mesh().triangles;
+        samples.scratcher_points(p, t, pos, vel);
+        if (vel.size() != pos.size())
+          throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
+                                         "': " + std::to_string(pos.size()) + " points but " +
+                                         std::to_string(vel.size()) + " velocities");
+        for (size_t i = 0; i < pos.size(); ++i) {
+          SurfaceHit hit;
+          if (!cur.closest(pos[i], radius, hit)) continue;
+          const glm::vec3 gn = cur.geometric_normal(hit.triangle);
+          float d = hit.distance;
+          if (cfg.side == Side::Outer) {
+            const glm::vec3 n =
+                cfg.normal == NormalSource::Shading ? cur.shading_normal(hit.triangle, hit.b1, hit.b2) : gn;
+            d = signed_distance(d, pos[i] - hit.point, n);
+          }
+          if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
+
+          const glm::uvec3 tri = tris[hit.triangle];
+          const float b0 = 1.f - hit.b1 - hit.b2;
+          const glm::vec2 uv = b0 * uvs[tri.x] + hit.b1 * uvs[tri.y] + hit.b2 * uvs[tri.z];
+          const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
+          const glm::vec3 v_tan = tangential(v_rel, gn);
+          glm::vec3 a, b, cc;
+          cur.triangle(hit.triangle, a, b, cc);
+          const float depth = cfg.threshold - d;
+          c.uv.push_back(uv);
+          c.position.push_back(hit.point);
+          c.triangle.push_back(hit.triangle);
+          c.distance.push_back(d);
+          c.time.push_back(time);
+          c.point_id.push_back(uint32_t(i));
+          c.pair.push_back(uint32_t(p));
+          c.depth.push_back(depth);
+          c.wear.push_back(depth * glm::length(v_tan) * dt);
+          c.direction.push_back(uv_direction(a, b, cc, uvs[tri.x], uvs[tri.y], uvs[tri.z], v_rel, v_tan));
+          c.previous.push_back(-1);
+        }
+      }
+      if (t > t0) {
+        const size_t k = t - t0;
+        link_runs(c, out.run_begin[k - 1], out.run_begin[k], out.run_begin[k], c.size(), island);
+      }
+    }
+    out.run_begin.push_back(c.size());
+    return out;
+  }
+};
+
+}  // namespace
+
+ProximityResult filter_contacts(const Samples& samples, const ProximitySettings& cfg,
+                                const ProgressFn& progress) {
+  validate(cfg);
+  ProximityResult result;
+  result.contacts = std::make_shared<Contacts>();
+  result.contacts->threshold = cfg.threshold;
+  if (samples.pair_count() == 0) {
+    result.layout = std::make_shared<UvLayout>();
+    return result;
+  }
+  const PairScratchees scratchees = make_pair_scratchees(samples);
+  const ScratcheeModel& first = *scratchees.models[0];
+  result.layout = make_uv_layout(first.mesh(), samples.scratchee_uv_set(first.pair()));
+
+  const float penetration = effective_penetration(cfg);
+  const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
+  FilterJob job{samples, cfg, scratchees, result.layout->island, penetration, radius};
+  ChunkMerger merge(*result.contacts, &result.layout->island);
+  stream_time_chunks(
+      samples.times().size(), cfg.chunk_times, cfg.chunks_per_wave,
+      [&](size_t t0, size_t t1) { return job.run(t0, t1); }, [&](ChunkContacts&& c) { merge(std::move(c)); },
+      progress);
+  return result;
+}
+
+}  // namespace texgraph::proximity

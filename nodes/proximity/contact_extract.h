@@ -1,0 +1,56 @@
+#pragma once
+// proximity.filter's computation (thesis section 3.2, figure 3.1): for every sampled scratcher point
+// at every sampled time, the closest point on the scratchee's surface; kept if within the threshold,
+// with its UV on the scratchee's chosen UV set.
+//
+// Side (the thesis' far-side problem, section 4.2):
+//   Both  : the thesis. distance = unsigned distance to the closest point; kept iff distance <= threshold.
+//   Outer : distance is signed by the normal of the closest triangle at the closest point (geometric
+//           by winding, or the interpolated shading normal): negative when the point is behind the
+//           surface (penetrating). Kept iff -penetration <= distance <= threshold, both inclusive.
+//           A point that has gone more than half-way through a thin part is closer to the far face
+//           and, seen from there, is just inside it: without history it counts on the far face when
+//           penetration tolerance allows. Points on the near side never reach the far face.
+// Bounds are inclusive: a point at exactly the threshold is a contact.
+//
+// Weights, direction and strokes: see contact_math.h. previous[i] links a contact to the same
+// scratcher point's contact at the previous sampled time when that one is on the same UV island
+// (same pair), so strokes can be drawn as segments.
+//
+// Contacts are ordered by time, then pair, then scratcher point id: deterministic for any thread count.
+#include <cstddef>
+#include <memory>
+
+#include "proximity/contact_math.h"
+#include "proximity/time_chunks.h"
+#include "scene/samples.h"
+#include "texgraph/contacts.h"
+
+namespace texgraph::proximity {
+
+struct ProximitySettings {
+  float threshold = 1.5f;
+  Side side = Side::Outer;
+  NormalSource normal = NormalSource::Geometric;
+  float penetration = -1.f;     // scene units; < 0 means half the threshold
+  size_t chunk_times = 8;       // sampled times per parallel task
+  size_t chunks_per_wave = 32;  // tasks in flight before their contacts are merged
+};
+
+// The penetration tolerance in use (resolves the "half the threshold" default).
+float effective_penetration(const ProximitySettings& s);
+// Throws NodeError naming the param for a threshold or penetration that is NaN or infinite, or a negative
+// threshold.
+void validate(const ProximitySettings& s);
+
+struct ProximityResult {
+  std::shared_ptr<Contacts> contacts;
+  std::shared_ptr<UvLayout> layout;
+};
+
+// Every pair must have the same scratchee (NodeError("samples") otherwise): contacts of several
+// scratchers land in one UV layout.
+ProximityResult filter_contacts(const Samples& samples, const ProximitySettings& settings,
+                                const ProgressFn& progress = {});
+
+}  // namespace texgraph::proximity

@@ -1,0 +1,130 @@
+#pragma once
+// The scratchee of one pair as the proximity queries see it over the sampled times.
+//
+// A rigid scratchee's BVH is built once, on its vertices placed at time index 0 ("reference
+// space"). At time t its motion relative to that placement is A_t = M_t * inverse(M_0). When A_t is
+// a similarity (rotation, translation, uniform scale: true for every rigid motion, and for a
+// constant non-uniform scale too, because it cancels in A_t), query points are moved into
+// reference space with inverse(A_t) and distances scale by the similarity factor, so closest
+// points are exact in world space. If A_t is not a similarity (scale that changes non-uniformly
+// over time, shear) the vertices are placed in world space for that time and a dynamic BVH is
+// refitted instead: distances are always measured in world space.
+// A deforming scratchee is refitted on its world vertex positions at every time.
+#include <cstddef>
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+#include <vector>
+
+#include "proximity/triangle_bvh.h"
+#include "scene/samples.h"
+
+namespace texgraph::proximity {
+
+struct SurfaceHit {
+  uint32_t triangle = 0;
+  float b1 = 0.f, b2 = 0.f;  // barycentric weights of the 2nd and 3rd vertex
+  glm::vec3 point{0.f};      // closest point, world space
+  float distance = 0.f;      // world space, unsigned
+};
+
+// Area-weighted vertex normals (unnormalized sums are normalized; isolated vertices get (0,0,0)).
+std::vector<glm::vec3> area_weighted_normals(const std::vector<glm::vec3>& positions,
+                                             const std::vector<glm::uvec3>& triangles);
+
+// Shared, read-only after construction.
+class ScratcheeModel {
+ public:
+  // Validates the mesh (indices, UV set) and, for a rigid scratchee, builds the reference BVH.
+  // Throws NodeError("samples", ...) for a malformed scratchee.
+  ScratcheeModel(const Samples& samples, size_t pair);
+
+  const Samples& samples() const { return *samples_; }
+  size_t pair() const { return pair_; }
+  const TriMesh& mesh() const { return *mesh_; }
+  const std::vector<glm::vec2>& uv() const { return *uv_; }
+  bool rigid() const { return rigid_; }
+  const TriangleBvh& reference_bvh() const { return ref_bvh_; }
+  const std::vector<glm::vec3>& reference_positions() const { return ref_positions_; }
+  // Shading normals in reference space (mesh normals, or area-weighted ones if it has none).
+  const std::vector<glm::vec3>& reference_normals() const { return ref_normals_; }
+  const glm::dmat4& reference_inverse() const { return ref_inv_; }
+  bool reference_mirrored() const { return ref_mirrored_; }
+
+ private:
+  const Samples* samples_;
+  size_t pair_;
+  const TriMesh* mesh_;
+  const std::vector<glm::vec2>* uv_;
+  bool rigid_;
+  glm::dmat4 ref_inv_{1.0};
+  bool ref_mirrored_ = false;
+  std::vector<glm::vec3> ref_positions_;
+  std::vector<glm::vec3> ref_normals_;
+  TriangleBvh ref_bvh_;
+};
+
+// Per worker: steps through times (seek) and answers queries in world space. Not thread-safe.
+class ScratcheeCursor {
+ public:
+  ScratcheeCursor(const ScratcheeModel& model, bool need_shading_normals);
+
+  void seek(size_t t);
+  size_t time() const { return t_; }
+
+  bool closest(const glm::vec3& world_point, float radius, SurfaceHit& hit) const;
+  // World-space triangle corners at the current time.
+  void triangle(uint32_t tri, glm::vec3& a, glm::vec3& b, glm::vec3& c) const;
+  // Unit geometric normal in world space: by winding, flipped when the transform mirrors.
+  glm::vec3 geometric_normal(uint32_t tri) const;
+  // Unit interpolated shading normal in world space (area-weighted from the current vertices
+  // when the mesh has none, and always for deforming scratchees).
+  glm::vec3 shading_normal(uint32_t tri, float b1, float b2) const;
+  // World velocity of the surface point (tri, b1, b2): transforms (rigid) or vertex positions
+  // (deforming) at the neighbouring times, central differences, one-sided at the ends.
+  glm::vec3 velocity(uint32_t tri, float b1, float b2, const glm::vec3& world_point) const;
+  bool segment_blocked(const glm::vec3& world_a, const glm::vec3& world_b) const;
+
+  // The space the BVH lives in at the current time: reference space (rigid, similarity motion) or
+  // world space. to_space maps world points into it; distances there are world distances / scale.
+  const glm::vec3* space_vertices() const;
+  const glm::mat4& to_space() const { return to_space_; }
+  const glm::mat4& from_space() const { return from_space_; }
+  float space_scale() const { return scale_; }
+  bool in_reference_space() const { return use_ref_; }
+  const ScratcheeModel& model() const { return *model_; }
+
+ private:
+  const ScratcheeModel* model_;
+  bool shading_;
+  size_t t_ = SIZE_MAX;
+  // rigid state
+  bool use_ref_ = false, identity_ = false, mirror_ = false;
+  glm::mat4 to_space_{1.f}, from_space_{1.f};
+  glm::mat3 normal_map_{1.f};  // reference shading normals to world
+  float scale_ = 1.f;
+  glm::mat4 velocity_map_{0.f};
+  // world-space state (deforming, or rigid with a non-similar motion)
+  TriangleBvh world_bvh_;
+  bool world_built_ = false;
+  std::vector<glm::vec3> world_;        // positions at t
+  std::vector<glm::vec3> prev_, next_;  // deforming: positions at t-1 and t+1 (or t at the ends)
+  size_t prev_t_ = SIZE_MAX, next_t_ = SIZE_MAX;
+  float dt_span_ = 0.f;
+  std::vector<glm::vec3> world_normals_;
+
+  void place_world(const std::vector<glm::vec3>& positions);
+  void fetch(size_t t, std::vector<glm::vec3>& out) const;
+};
+
+// The scratchee model of every pair; pairs sharing a scratchee mesh object share one model (one BVH).
+// All pairs must name the same scratchee: NodeError("samples") otherwise.
+struct PairScratchees {
+  std::vector<std::unique_ptr<ScratcheeModel>> models;
+  std::vector<size_t> model_of_pair;
+};
+PairScratchees make_pair_scratchees(const Samples& samples);
+
+}  // namespace texgraph::proximity

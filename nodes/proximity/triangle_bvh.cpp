@@ -1,0 +1,176 @@
+#include "proximity/triangle_bvh.h"
+
+#include <embree3/rtcore.h>
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "proximity/closest_point.h"
+
+namespace texgraph::proximity {
+namespace {
+
+// One device per process: creating a device costs milliseconds and Embree shares TBB's threads anyway.
+RTCDevice device() {
+  static RTCDevice dev = [] {
+    RTCDevice d = rtcNewDevice(nullptr);
+    if (!d)
+      throw std::runtime_error("Embree: cannot create a device (error " +
+                               std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    return d;
+  }();
+  return dev;
+}
+
+void check_device(const char* what) {
+  RTCError e = rtcGetDeviceError(device());
+  if (e != RTC_ERROR_NONE)
+    throw std::runtime_error(std::string("Embree: ") + what + " failed (error " + std::to_string(int(e)) +
+                             ")");
+}
+
+// Pads the traversal radius so triangles at exactly the current best distance are still visited
+// (ties then resolve by index, not by traversal order) and boxes at the bound are never lost to
+// rounding in Embree's box-distance test.
+inline float padded(float r) { return r * (1.f + 1e-5f) + 1e-30f; }
+
+struct QueryState {
+  const glm::vec3* v;
+  const glm::uvec3* t;
+  glm::vec3 q;
+  float limit2;  // squared padded radius: farther triangles are not candidates
+  ClosestHit best;
+};
+
+bool point_query(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<QueryState*>(args->userPtr);
+  const uint32_t prim = args->primID;
+  const glm::uvec3 tri = s->t[prim];
+  const TrianglePoint cp = closest_on_triangle(s->q, s->v[tri.x], s->v[tri.y], s->v[tri.z]);
+  const glm::vec3 d = cp.point - s->q;
+  const float d2 = glm::dot(d, d);
+  if (!(d2 <= s->limit2)) return false;
+  if (d2 < s->best.distance2 || (d2 == s->best.distance2 && prim < s->best.triangle)) {
+    s->best = {prim, cp.b1, cp.b2, cp.point, d2};
+  }
+  const float r = padded(std::sqrt(d2));
+  if (r < args->query->radius) {
+    args->query->radius = r;
+    s->limit2 = r * r;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+struct TriangleBvh::Impl {
+  RTCScene scene = nullptr;
+  RTCGeometry geom = nullptr;
+  Usage usage = Usage::Static;
+  std::vector<glm::vec3> vertices;  // one extra element: Embree reads 16 bytes at the last vertex
+  std::vector<glm::uvec3> triangles;
+  size_t nv = 0, nt = 0;
+
+  ~Impl() { release(); }
+  void release() {
+    if (scene) rtcReleaseScene(scene);
+    scene = nullptr;
+    geom = nullptr;
+  }
+};
+
+TriangleBvh::TriangleBvh() : impl_(std::make_unique<Impl>()) {}
+TriangleBvh::~TriangleBvh() = default;
+TriangleBvh::TriangleBvh(TriangleBvh&&) noexcept = default;
+TriangleBvh& TriangleBvh::operator=(TriangleBvh&&) noexcept = default;
+
+void TriangleBvh::build(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles,
+                        Usage usage) {
+  Impl& m = *impl_;
+  m.release();
+  const size_t nv = positions.size();
+  for (const glm::uvec3& t : triangles)
+    if (t.x >= nv || t.y >= nv || t.z >= nv)
+      throw std::invalid_argument("triangle index out of range of " + std::to_string(nv) + " vertices");
+  m.usage = usage;
+  m.nv = nv;
+  m.nt = triangles.size();
+  m.vertices.assign(positions.begin(), positions.end());
+  m.vertices.push_back(glm::vec3(0.f));
+  m.triangles.assign(triangles.begin(), triangles.end());
+  m.triangles.push_back(glm::uvec3(0));
+
+  m.scene = rtcNewScene(device());
+  check_device("rtcNewScene");
+  if (usage == Usage::Dynamic) {
+    rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_DYNAMIC);
+    rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
+  }
+  if (m.nt > 0) {
+    m.geom = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(m.geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, m.vertices.data(), 0,
+                               sizeof(glm::vec3), nv);
+    rtcSetSharedGeometryBuffer(m.geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.triangles.data(), 0,
+                               sizeof(glm::uvec3), m.nt);
+    if (usage == Usage::Dynamic) rtcSetGeometryBuildQuality(m.geom, RTC_BUILD_QUALITY_REFIT);
+    rtcCommitGeometry(m.geom);
+    rtcAttachGeometry(m.scene, m.geom);
+    rtcReleaseGeometry(m.geom);  // the scene holds it
+  }
+  rtcCommitScene(m.scene);
+  check_device("BVH build");
+}
+
+void TriangleBvh::update(std::span<const glm::vec3> positions) {
+  Impl& m = *impl_;
+  if (positions.size() != m.nv)
+    throw std::invalid_argument("BVH update with " + std::to_string(positions.size()) +
+                                " vertices, built with " + std::to_string(m.nv));
+  if (!m.geom) return;
+  std::memcpy(m.vertices.data(), positions.data(), m.nv * sizeof(glm::vec3));
+  rtcUpdateGeometryBuffer(m.geom, RTC_BUFFER_TYPE_VERTEX, 0);
+  rtcCommitGeometry(m.geom);
+  rtcCommitScene(m.scene);
+  check_device("BVH refit");
+}
+
+bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) const {
+  const Impl& m = *impl_;
+  hit = ClosestHit{};
+  if (!m.geom || !(radius >= 0.f)) return false;
+  const float r = padded(radius);
+  QueryState s{m.vertices.data(), m.triangles.data(), q, r * r, ClosestHit{}};
+  RTCPointQuery query;
+  query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(m.scene, &query, &ctx, point_query, &s);
+  hit = s.best;
+  return hit.found();
+}
+
+bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b) const {
+  const Impl& m = *impl_;
+  if (!m.geom) return false;
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRay ray;
+  ray.org_x = a.x, ray.org_y = a.y, ray.org_z = a.z;
+  ray.dir_x = b.x - a.x, ray.dir_y = b.y - a.y, ray.dir_z = b.z - a.z;
+  ray.tnear = 1e-4f, ray.tfar = 1.f - 1e-4f;
+  ray.time = 0.f, ray.mask = 0xFFFFFFFFu, ray.id = 0, ray.flags = 0;
+  rtcOccluded1(m.scene, &ctx, &ray);
+  return ray.tfar < 0.f;  // Embree sets tfar to -inf on a hit
+}
+
+size_t TriangleBvh::vertex_count() const { return impl_->nv; }
+size_t TriangleBvh::triangle_count() const { return impl_->nt; }
+const glm::vec3* TriangleBvh::vertices() const { return impl_->vertices.data(); }
+const glm::uvec3* TriangleBvh::triangles() const { return impl_->triangles.data(); }
+
+}  // namespace texgraph::proximity

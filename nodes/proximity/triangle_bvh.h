@@ -1,0 +1,59 @@
+#pragma once
+// A triangle mesh in an Embree BVH, for closest-point queries bounded by a radius (rtcPointQuery:
+// traversal skips every node farther than the radius, which shrinks as closer triangles are found)
+// and for segment occlusion. Embree types stay inside triangle_bvh.cpp.
+//
+// Static meshes are built once (rigid scratchee in its own space); dynamic meshes are refitted
+// (RTC_BUILD_QUALITY_REFIT) when their vertices move, which keeps the topology of the tree.
+// Queries on a committed BVH are thread-safe; build() and refit() are not.
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <limits>
+#include <memory>
+#include <span>
+
+namespace texgraph::proximity {
+
+struct ClosestHit {
+  uint32_t triangle = std::numeric_limits<uint32_t>::max();
+  float b1 = 0.f, b2 = 0.f;  // barycentric weights of the triangle's 2nd and 3rd vertex
+  glm::vec3 point{0.f};
+  float distance2 = std::numeric_limits<float>::infinity();
+  bool found() const { return triangle != std::numeric_limits<uint32_t>::max(); }
+};
+
+class TriangleBvh {
+ public:
+  enum class Usage { Static, Dynamic };
+
+  TriangleBvh();
+  ~TriangleBvh();
+  TriangleBvh(TriangleBvh&&) noexcept;
+  TriangleBvh& operator=(TriangleBvh&&) noexcept;
+  TriangleBvh(const TriangleBvh&) = delete;
+  TriangleBvh& operator=(const TriangleBvh&) = delete;
+
+  // Indices must be < positions.size() (checked: std::invalid_argument). Triangles with non-finite
+  // vertices are left out by Embree and never found.
+  void build(std::span<const glm::vec3> positions, std::span<const glm::uvec3> triangles, Usage usage);
+  // New vertex positions, same count and topology: refit for Dynamic, full rebuild for Static.
+  void update(std::span<const glm::vec3> positions);
+
+  // Closest point on the mesh among triangles within `radius` of q (radius may be +inf). Ties in
+  // distance go to the lowest triangle index, so the answer does not depend on the tree's shape.
+  // Triangles up to radius * (1 + 1e-5) may be reported: callers apply their exact bound.
+  bool closest(const glm::vec3& q, float radius, ClosestHit& hit) const;
+  // True if the open segment (a, b) crosses a triangle (ends trimmed by 1e-4 of its length).
+  bool segment_blocked(const glm::vec3& a, const glm::vec3& b) const;
+
+  size_t vertex_count() const;
+  size_t triangle_count() const;
+  const glm::vec3* vertices() const;  // the vertex positions the tree was built or refitted on
+  const glm::uvec3* triangles() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace texgraph::proximity

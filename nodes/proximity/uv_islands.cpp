@@ -1,0 +1,104 @@
+#include "proximity/uv_islands.h"
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <stdexcept>
+
+namespace texgraph::proximity {
+namespace {
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the root is the lowest triangle
+  }
+};
+
+// Vertices are welded on (position, uv) bits, so an edge is a pair of weld ids.
+std::vector<uint32_t> weld_ids(const std::vector<glm::vec3>& pos, const std::vector<glm::vec2>& uv) {
+  struct Key {
+    uint32_t w[5];
+    uint32_t vertex;
+  };
+  std::vector<Key> keys(pos.size());
+  for (size_t i = 0; i < pos.size(); ++i) {
+    float f[5] = {pos[i].x, pos[i].y, pos[i].z, uv[i].x, uv[i].y};
+    for (float& x : f)
+      if (x == 0.f) x = 0.f;  // -0 and +0 weld
+    std::memcpy(keys[i].w, f, sizeof f);
+    keys[i].vertex = uint32_t(i);
+  }
+  auto less = [](const Key& a, const Key& b) {
+    return std::lexicographical_compare(a.w, a.w + 5, b.w, b.w + 5);
+  };
+  std::sort(keys.begin(), keys.end(),
+            [&](const Key& a, const Key& b) { return less(a, b) || (!less(b, a) && a.vertex < b.vertex); });
+  std::vector<uint32_t> id(pos.size());
+  uint32_t next = 0;
+  for (size_t i = 0; i < keys.size(); ++i) {
+    if (i > 0 && less(keys[i - 1], keys[i])) ++next;
+    id[keys[i].vertex] = next;
+  }
+  return id;
+}
+
+}  // namespace
+
+std::vector<uint32_t> uv_islands(const TriMesh& mesh, int uv_set) {
+  if (uv_set < 0 || size_t(uv_set) >= mesh.uv_sets.size())
+    throw std::invalid_argument("uv set " + std::to_string(uv_set) + " does not exist");
+  const auto& uv = mesh.uv_sets[size_t(uv_set)];
+  if (uv.size() != mesh.positions.size())
+    throw std::invalid_argument("uv set size differs from vertex count");
+  const std::vector<uint32_t> weld = weld_ids(mesh.positions, uv);
+
+  // Every triangle edge as (lower weld id, higher weld id, triangle); equal edges are adjacent after sorting.
+  struct Edge {
+    uint32_t a, b, tri;
+  };
+  const size_t nt = mesh.triangles.size();
+  std::vector<Edge> edges;
+  edges.reserve(nt * 3);
+  for (size_t t = 0; t < nt; ++t) {
+    const glm::uvec3 tri = mesh.triangles[t];
+    const uint32_t w[3] = {weld[tri.x], weld[tri.y], weld[tri.z]};
+    for (int k = 0; k < 3; ++k) {
+      uint32_t a = w[k], b = w[(k + 1) % 3];
+      if (a == b) continue;  // collapsed edge: connects nothing
+      edges.push_back({std::min(a, b), std::max(a, b), uint32_t(t)});
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.tri < y.tri;
+  });
+  UnionFind uf(nt);
+  for (size_t i = 1; i < edges.size(); ++i)
+    if (edges[i].a == edges[i - 1].a && edges[i].b == edges[i - 1].b)
+      uf.unite(edges[i].tri, edges[i - 1].tri);
+
+  std::vector<uint32_t> island(nt), root_id(nt, UINT32_MAX);
+  uint32_t next = 0;
+  for (size_t t = 0; t < nt; ++t) {
+    const uint32_t r = uf.find(uint32_t(t));
+    if (root_id[r] == UINT32_MAX) root_id[r] = next++;
+    island[t] = root_id[r];
+  }
+  return island;
+}
+
+std::shared_ptr<UvLayout> make_uv_layout(const TriMesh& mesh, int uv_set) {
+  auto layout = std::make_shared<UvLayout>();
+  layout->island = uv_islands(mesh, uv_set);
+  layout->uv = mesh.uv_sets[size_t(uv_set)];
+  layout->triangles = mesh.triangles;
+  return layout;
+}
+
+}  // namespace texgraph::proximity
