@@ -313,7 +313,12 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
   {
     std::map<std::string, int> state;  // 0 new, 1 on stack, 2 done
     bool cycle_reported = false;
-    for (auto& [start, _] : nodes_) {
+    // Start from the outputs in the order the graph lists them, so the order (and --stats) follows the file.
+    std::vector<std::string> starts;
+    for (auto& o : outputs_)
+      if (nodes_.count(o)) starts.push_back(o);
+    for (auto& [id, _] : nodes_) starts.push_back(id);
+    for (auto& start : starts) {
       if (state[start]) continue;
       std::vector<std::pair<std::string, size_t>> stack{{start, 0}};
       state[start] = 1;
