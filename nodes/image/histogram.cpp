@@ -1,0 +1,309 @@
+#include "image/histogram.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "image/parallel.h"
+
+namespace texgraph::imaging {
+
+namespace {
+
+constexpr size_t kChunk = size_t(1) << 16;  // contacts per counting chunk
+constexpr int kBandRows = 64;               // rows per accumulation band
+constexpr int kMaxTiles = 1000;             // u in [0,10) x v in [0,100)
+
+bool tile_of(double u, double v, int& tu, int& tv) {
+  if (!(u >= 0.0 && u < 10.0 && v >= 0.0 && v < 100.0)) return false;
+  tu = int(std::floor(u));
+  tv = int(std::floor(v));
+  return true;
+}
+
+// Where one contact lands, in tile-local texel space: px = u_local * W to the right, qy = v_local * H upwards
+// (texel column floor(px), "v-row" floor(qy), image row H - 1 - floor(qy)).
+struct Footprint {
+  int slot = -1;          // tile slot, -1 if dropped
+  int row_lo = 0, row_hi = 0;  // image rows touched (inclusive)
+};
+
+class Binner {
+ public:
+  Binner(const Contacts& c, const HistogramParams& p, const std::array<int, kMaxTiles>& slot_of)
+      : c_(c), p_(p), slot_of_(slot_of), W_(p.width), H_(p.height) {
+    if (p.weight == HistWeight::Depth) weights_ = c.depth.data();
+    if (p.weight == HistWeight::Wear) weights_ = c.wear.data();
+    use_dir_ = p.direction && c.direction.size() == c.size();
+    use_prev_ = p.splat == Splat::Segment && c.previous.size() == c.size();
+  }
+
+  // Local coordinates of contact i; false if dropped.
+  bool local(size_t i, int& slot, int& tu, int& tv, double& px, double& qy) const {
+    const double u = c_.uv[i].x, v = c_.uv[i].y;
+    if (!tile_of(u, v, tu, tv)) return false;
+    slot = slot_of_[size_t(tu + 10 * tv)];
+    px = (u - tu) * W_;
+    qy = (v - tv) * H_;
+    return true;
+  }
+
+  int col(double px) const { return std::clamp(int(std::floor(px)), 0, W_ - 1); }
+  int row(double qy) const { return H_ - 1 - std::clamp(int(std::floor(qy)), 0, H_ - 1); }
+
+  // Segment start for contact i (in i's tile), or false if i has no usable predecessor.
+  bool segment_start(size_t i, int tu, int tv, double& px0, double& qy0) const {
+    if (!use_prev_) return false;
+    const int32_t j = c_.previous[i];
+    if (j < 0 || size_t(j) >= c_.size() || size_t(j) == i) return false;
+    const double u = c_.uv[size_t(j)].x, v = c_.uv[size_t(j)].y;
+    int ju, jv;
+    if (!tile_of(u, v, ju, jv) || ju != tu || jv != tv) return false;
+    px0 = (u - tu) * W_;
+    qy0 = (v - tv) * H_;
+    return true;
+  }
+
+  Footprint footprint(size_t i) const {
+    Footprint f;
+    int tu, tv;
+    double px, qy;
+    if (!local(i, f.slot, tu, tv, px, qy)) {
+      f.slot = -1;
+      return f;
+    }
+    switch (p_.splat) {
+      case Splat::Nearest:
+        f.row_lo = f.row_hi = row(qy);
+        break;
+      case Splat::Bilinear: {
+        const double fy = (H_ - qy) - 0.5;  // row-space coordinate of texel centres
+        const int y0 = int(std::floor(fy));
+        f.row_lo = std::clamp(y0, 0, H_ - 1);
+        f.row_hi = std::clamp(y0 + 1, 0, H_ - 1);
+        break;
+      }
+      case Splat::Segment: {
+        double px0, qy0;
+        if (segment_start(i, tu, tv, px0, qy0)) {
+          f.row_lo = std::min(row(qy), row(qy0));
+          f.row_hi = std::max(row(qy), row(qy0));
+        } else {
+          f.row_lo = f.row_hi = row(qy);
+        }
+        break;
+      }
+    }
+    return f;
+  }
+
+  // Adds contact i's contributions to the rows [y0, y1) of tile images img (1 ch) and dir (2 ch, or null).
+  void splat(size_t i, float* img, float* dir, int y0, int y1) const {
+    double w = weights_ ? double(weights_[i]) : 1.0;
+    if (!std::isfinite(w) || w == 0.0) return;
+    float c2 = 0.f, s2 = 0.f;
+    if (use_dir_) {
+      const double dx = c_.direction[i].x, dy = c_.direction[i].y;
+      const double len2 = dx * dx + dy * dy;
+      if (len2 > 0.0 && std::isfinite(len2)) {
+        c2 = float((dx * dx - dy * dy) / len2);
+        s2 = float(2.0 * dx * dy / len2);
+      }
+    }
+    auto add = [&](int x, int y, double wt) {
+      if (y < y0 || y >= y1 || wt == 0.0) return;
+      const size_t k = size_t(y) * size_t(W_) + size_t(x);
+      const float fw = float(wt);
+      img[k] += fw;
+      if (dir) {
+        dir[2 * k] += fw * c2;
+        dir[2 * k + 1] += fw * s2;
+      }
+    };
+    int slot, tu, tv;
+    double px, qy;
+    if (!local(i, slot, tu, tv, px, qy)) return;
+    if (p_.splat == Splat::Bilinear) {
+      const double fx = px - 0.5, fy = (H_ - qy) - 0.5;
+      const double x0 = std::floor(fx), yy0 = std::floor(fy);
+      const double ax = fx - x0, ay = fy - yy0;
+      const int xa = std::clamp(int(x0), 0, W_ - 1), xb = std::clamp(int(x0) + 1, 0, W_ - 1);
+      const int ya = std::clamp(int(yy0), 0, H_ - 1), yb = std::clamp(int(yy0) + 1, 0, H_ - 1);
+      add(xa, ya, w * (1 - ax) * (1 - ay));
+      add(xb, ya, w * ax * (1 - ay));
+      add(xa, yb, w * (1 - ax) * ay);
+      add(xb, yb, w * ax * ay);
+      return;
+    }
+    double px0, qy0;
+    if (p_.splat == Splat::Segment && segment_start(i, tu, tv, px0, qy0)) {
+      const double dx = px - px0, dy = qy - qy0;
+      if (std::abs(dx) + std::abs(dy) > 1e-9) {
+        trace(px0, qy0, dx, dy, [&](int x, int vrow, double frac) { add(x, H_ - 1 - vrow, w * frac); });
+        return;
+      }
+    }
+    add(col(px), row(qy), w);
+  }
+
+ private:
+  // Walks the texels the segment (px0,qy0) + t (dx,dy), t in [0,1], passes through (Amanatides & Woo),
+  // calling f(column, v-row, fraction of the segment's length inside that texel).
+  template <class F>
+  void trace(double px0, double qy0, double dx, double dy, F&& f) const {
+    int x = int(std::floor(px0)), j = int(std::floor(qy0));
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    const double tdx = dx != 0 ? 1.0 / std::abs(dx) : inf, tdy = dy != 0 ? 1.0 / std::abs(dy) : inf;
+    double tx = dx > 0 ? (std::floor(px0) + 1 - px0) * tdx : dx < 0 ? (px0 - std::floor(px0)) * tdx : inf;
+    double ty = dy > 0 ? (std::floor(qy0) + 1 - qy0) * tdy : dy < 0 ? (qy0 - std::floor(qy0)) * tdy : inf;
+    double t = 0;
+    const int max_steps = int(std::abs(dx) + std::abs(dy)) + 4;
+    for (int step = 0; step < max_steps; ++step) {
+      const double tn = std::min({tx, ty, 1.0});
+      if (tn > t) f(std::clamp(x, 0, W_ - 1), std::clamp(j, 0, H_ - 1), tn - t);
+      if (tn >= 1.0) return;
+      if (tx < ty) {
+        x += sx;
+        tx += tdx;
+      } else {
+        j += sy;
+        ty += tdy;
+      }
+      t = tn;
+    }
+    if (t < 1.0) f(std::clamp(x, 0, W_ - 1), std::clamp(j, 0, H_ - 1), 1.0 - t);
+  }
+
+  const Contacts& c_;
+  const HistogramParams& p_;
+  const std::array<int, kMaxTiles>& slot_of_;
+  int W_, H_;
+  const float* weights_ = nullptr;
+  bool use_dir_ = false, use_prev_ = false;
+};
+
+}  // namespace
+
+bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y) {
+  int tu, tv;
+  if (!tile_of(u, v, tu, tv)) return false;
+  const double lu = double(u) - tu, lv = double(v) - tv;
+  udim = 1001 + tu + 10 * tv;
+  x = std::clamp(int(std::floor(lu * width)), 0, width - 1);
+  y = height - 1 - std::clamp(int(std::floor(lv * height)), 0, height - 1);
+  return true;
+}
+
+HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threads) {
+  const int W = p.width, H = p.height;
+  if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
+  const size_t n = c.size();
+  if (n >= size_t(std::numeric_limits<uint32_t>::max()))
+    throw std::invalid_argument("too many contacts for one histogram (" + std::to_string(n) + ")");
+  if (p.weight != HistWeight::Count) {
+    const auto& w = p.weight == HistWeight::Depth ? c.depth : c.wear;
+    if (w.size() != n)
+      throw std::invalid_argument(std::string("contacts carry no ") +
+                                  (p.weight == HistWeight::Depth ? "depth" : "wear") + " values");
+  }
+
+  // Pass 1: which tiles are present, and how many contacts are dropped.
+  const size_t nchunks = chunk_count(n, kChunk);
+  std::vector<std::array<uint8_t, kMaxTiles>> seen(nchunks);
+  std::vector<size_t> dropped(nchunks, 0);
+  parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+    auto& s = seen[ci];
+    s.fill(0);
+    for (size_t i = lo; i < hi; ++i) {
+      int tu, tv;
+      if (tile_of(c.uv[i].x, c.uv[i].y, tu, tv)) s[size_t(tu + 10 * tv)] = 1;
+      else ++dropped[ci];
+    }
+  });
+  HistogramResult res;
+  std::array<int, kMaxTiles> slot_of;
+  slot_of.fill(-1);
+  {
+    std::array<uint8_t, kMaxTiles> any{};
+    any[0] = 1;
+    for (size_t ci = 0; ci < nchunks; ++ci) {
+      for (size_t t = 0; t < size_t(kMaxTiles); ++t) any[t] |= seen[ci][t];
+      res.dropped += dropped[ci];
+    }
+    std::vector<int> udims;
+    for (int t = 0; t < kMaxTiles; ++t)
+      if (any[size_t(t)]) {
+        slot_of[size_t(t)] = int(udims.size());
+        udims.push_back(1001 + t);
+      }
+    for (int u : udims) {
+      res.image.push_back({u, ImageBuffer(W, H, 1, 0.f)});
+      if (p.direction) res.direction.push_back({u, ImageBuffer(W, H, 2, 0.f)});
+    }
+  }
+  seen.clear();
+
+  // Pass 2: a stable counting sort of contact indices into (tile, row band) buckets, so each band is
+  // accumulated by one task in contact order.
+  const Binner binner(c, p, slot_of);
+  const int bands_per_tile = (H + kBandRows - 1) / kBandRows;
+  const size_t nbands = res.image.size() * size_t(bands_per_tile);
+  std::vector<uint32_t> counts(nchunks * nbands, 0);  // [chunk][band]
+  parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+    uint32_t* cnt = counts.data() + ci * nbands;
+    for (size_t i = lo; i < hi; ++i) {
+      const Footprint f = binner.footprint(i);
+      if (f.slot < 0) continue;
+      const size_t base = size_t(f.slot) * size_t(bands_per_tile);
+      for (int b = f.row_lo / kBandRows; b <= f.row_hi / kBandRows; ++b) ++cnt[base + size_t(b)];
+    }
+  });
+  // offsets[chunk][band]: band-major, then chunk order, so each band's list is in contact order.
+  std::vector<size_t> band_begin(nbands + 1, 0);
+  std::vector<size_t> offsets(nchunks * nbands, 0);
+  {
+    size_t total = 0;
+    for (size_t b = 0; b < nbands; ++b) {
+      band_begin[b] = total;
+      for (size_t ci = 0; ci < nchunks; ++ci) {
+        offsets[ci * nbands + b] = total;
+        total += counts[ci * nbands + b];
+      }
+    }
+    band_begin[nbands] = total;
+  }
+  std::vector<uint32_t> entries(band_begin[nbands]);
+  parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+    size_t* off = offsets.data() + ci * nbands;
+    for (size_t i = lo; i < hi; ++i) {
+      const Footprint f = binner.footprint(i);
+      if (f.slot < 0) continue;
+      const size_t base = size_t(f.slot) * size_t(bands_per_tile);
+      for (int b = f.row_lo / kBandRows; b <= f.row_hi / kBandRows; ++b)
+        entries[off[base + size_t(b)]++] = uint32_t(i);
+    }
+  });
+  counts.clear();
+  offsets.clear();
+
+  // Pass 3: accumulate band by band.
+  parallel_ranges(0, int64_t(nbands), threads, 1, [&](int64_t b0, int64_t b1) {
+    for (int64_t b = b0; b < b1; ++b) {
+      const size_t slot = size_t(b) / size_t(bands_per_tile);
+      const int band = int(size_t(b) % size_t(bands_per_tile));
+      const int y0 = band * kBandRows, y1 = std::min(H, y0 + kBandRows);
+      float* img = res.image[slot].buffer.pixels.data();
+      float* dir = p.direction ? res.direction[slot].buffer.pixels.data() : nullptr;
+      for (size_t e = band_begin[size_t(b)]; e < band_begin[size_t(b) + 1]; ++e)
+        binner.splat(entries[e], img, dir, y0, y1);
+    }
+  });
+  return res;
+}
+
+}  // namespace texgraph::imaging
