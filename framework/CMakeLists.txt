@@ -14,6 +14,7 @@ add_library(texgraph_framework OBJECT
   src/resources.cpp
   src/session.cpp
   src/version.cpp
+  src/json_value.cpp
 )
 target_include_directories(texgraph_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

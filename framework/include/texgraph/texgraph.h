@@ -14,6 +14,7 @@
 #include "texgraph/evaluate.h"
 #include "texgraph/graph.h"
 #include "texgraph/image.h"
+#include "texgraph/json_value.h"
 #include "texgraph/log.h"
 #include "texgraph/node.h"
 #include "texgraph/registry.h"

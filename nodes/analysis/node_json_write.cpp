@@ -1,0 +1,34 @@
+// json.write: writes a JSON value to a file, atomically.
+#include "texgraph/atomic_file.h"
+#include "texgraph/json_value.h"
+#include "texgraph/node.h"
+
+namespace texgraph {
+namespace {
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "json.write";
+  s.doc = "Writes a JSON value (a report) to a file under --out, atomically (temporary file, then rename).";
+  s.inputs = {{"value", "json", "the document"}};
+  s.outputs = {{"files", "files", "the file written"}};
+  s.params = {{"path", ParamType::OutputPath, nullptr, "file to write, relative to --out"},
+              {"indent", ParamType::Int, 2, "spaces of indentation (-1 = one line)", -1.0, 8.0}};
+  s.writes_files = true;
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  auto v = ctx.input_as<JsonValue>("value");
+  std::string path = ctx.params().get_path("path");
+  try {
+    write_file_atomically(path, v->doc.dump(int(ctx.params().get_int("indent"))) + "\n");
+  } catch (const std::exception& e) {
+    throw NodeError("path", e.what());
+  }
+  auto files = std::make_shared<WrittenFiles>();
+  files->files.push_back(fingerprint_file(path));
+  ctx.set_output("files", files);
+}
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph

@@ -1,0 +1,1 @@
+texgraph_add_test(test_analysis SOURCES hotspots_test.cpp LIBS texgraph_nodes_analysis)
