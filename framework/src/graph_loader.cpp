@@ -46,6 +46,8 @@ class GraphLoader {
       return;
     }
     check_keys(doc, {"texgraph", "description", "parameters", "nodes", "outputs"}, "", "", "top-level");
+    for (auto& [k, v] : doc.items())
+      if (!k.empty() && k[0] == '_') g_.tool_keys_[k] = v;
     if (!doc.contains("texgraph")) {
       error("/texgraph", "", "", "missing \"texgraph\": 1 (the format version)");
     } else if (!doc["texgraph"].is_number_integer()) {

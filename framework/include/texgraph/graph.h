@@ -72,6 +72,8 @@ class Graph {
   const std::map<std::string, GraphParameter>& parameters() const { return parameters_; }
   const std::map<std::string, NodeInstance>& nodes() const { return nodes_; }
   const std::vector<std::string>& outputs() const { return outputs_; }
+  // Top-level keys starting with '_' (free for comments and tools, e.g. graphrun's "_wedge").
+  const json& tool_keys() const { return tool_keys_; }
 
   // Sets a graph parameter (NAME) or any node param (node.param). Throws GraphError if the name is unknown
   // (with a did-you-mean). Value types and ranges are checked by resolve().
@@ -93,6 +95,7 @@ class Graph {
   std::map<std::string, NodeInstance> nodes_;
   std::vector<std::string> outputs_;
   bool outputs_explicit_ = false;
+  json tool_keys_ = json::object();
   json set_node_params_ = json::object();  // node.param overrides: {"node": {"param": value}}
   std::vector<Diagnostic> pending_;        // problems found by set() that resolve() reports too
   friend class GraphLoader;
