@@ -1,0 +1,457 @@
+#include "scene/lazy_samples.h"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <unordered_map>
+
+#include "scene/animation_eval.h"
+#include "scene/name_match.h"
+#include "texgraph/hash.h"
+#include "texgraph/node.h"
+
+namespace texgraph::scene {
+
+struct LazySamples::Object {
+  uint32_t node = 0;
+  std::string name;
+  std::vector<MeshInstance> parts;
+  bool rigid = true;
+  // As a scratcher.
+  bool has_points = false;
+  std::vector<SurfacePoint> points;
+  std::vector<glm::dvec3> local_points;       // rigid: node-space position of each point
+  std::vector<std::vector<uint32_t>> needed;  // deforming: per part, the vertices the points use
+  std::vector<glm::uvec3> point_slots;  // deforming: per point, indices into the concatenated needed lists
+  std::vector<size_t> needed_offset;    // start of each part in the concatenated needed lists
+  // As a scratchee.
+  bool has_mesh = false;
+  TriMesh mesh;
+  int uv_index = 0;
+  std::vector<uint32_t> vertex_offset;  // start of each part's vertices in mesh
+};
+
+namespace {
+
+bool all_finite(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r])) return false;
+  return true;
+}
+
+std::string frame_text(double f) {
+  std::ostringstream s;
+  s << f;
+  return s.str();
+}
+
+// The object's vertices as distinct surface points: vertices split at UV or normal seams (and
+// glTF/FBX vertices duplicated per face) count once, like the DCC's own vertices in the thesis.
+std::vector<SurfacePoint> distinct_vertices(const Scene& scene, const std::vector<MeshInstance>& parts) {
+  std::vector<SurfacePoint> out;
+  struct KeyHash {
+    size_t operator()(const Hash128& h) const { return size_t(h.lo ^ (h.hi * 0x9E3779B97F4A7C15ull)); }
+  };
+  std::unordered_map<Hash128, uint32_t, KeyHash> seen;
+  for (uint32_t part = 0; part < parts.size(); ++part) {
+    const SceneMesh& m = scene.meshes[parts[part].mesh()];
+    const auto& rest = parts[part].rest_positions();
+    for (uint32_t v = 0; v < m.positions.size(); ++v) {
+      Hasher h;
+      if (!m.point_ids.empty()) {
+        h.u64(1).u64(parts[part].mesh()).u64(m.point_ids[v]);
+      } else {
+        h.u64(2).bytes(&rest[v], sizeof(rest[v]));
+        if (m.skinned()) {
+          for (uint32_t i = m.influence_offsets[v]; i < m.influence_offsets[v + 1]; ++i) {
+            const BoneRef& b = m.bones[m.influence_bones[i]];
+            h.u64(b.node).bytes(&b.offset, sizeof(b.offset)).bytes(&m.influence_weights[i], sizeof(float));
+          }
+        }
+        for (const auto& d : m.morph_deltas) h.bytes(&d[v], sizeof(d[v]));
+        for (const auto& f : m.sequence_positions) h.bytes(&f[v], sizeof(f[v]));
+      }
+      if (seen.emplace(h.finish(), uint32_t(out.size())).second)
+        out.push_back({part, glm::uvec3(v), {1, 0, 0}});
+    }
+  }
+  return out;
+}
+
+int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::string& want) {
+  if (mesh.uv_sets.empty())
+    throw NodeError("uv_set",
+                    "scratchee '" + object + "' has no UVs, so contacts cannot be mapped to texture space");
+  std::string have;
+  for (size_t i = 0; i < mesh.uv_sets.size(); ++i)
+    have += (i ? ", " : "") + std::to_string(i) +
+            (mesh.uv_set_names[i].empty() ? "" : " '" + mesh.uv_set_names[i] + "'");
+  const bool numeric =
+      !want.empty() && std::all_of(want.begin(), want.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (numeric) {
+    const size_t idx = want.size() > 6 ? size_t(-1) : size_t(std::stoul(want));
+    if (idx < mesh.uv_sets.size()) return int(idx);
+  } else {
+    for (size_t i = 0; i < mesh.uv_set_names.size(); ++i)
+      if (mesh.uv_set_names[i] == want) return int(i);
+  }
+  throw NodeError("uv_set",
+                  "scratchee '" + object + "' has no UV set '" + want + "'; its UV sets are: " + have);
+}
+
+}  // namespace
+
+std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const SampleSettings& s) {
+  if (!scene_ptr) throw NodeError("scene", "no scene");
+  const Scene& scene = *scene_ptr;
+  if (s.first_frame > s.last_frame)
+    throw NodeError("frames", "reversed frame range [" + std::to_string(s.first_frame) + ", " +
+                                  std::to_string(s.last_frame) +
+                                  "]: the first frame must not be after the last");
+  if (s.substeps < 1) throw NodeError("substeps", "must be at least 1");
+  if (!std::isfinite(s.fps) || s.fps < 0) throw NodeError("fps", "must be >= 0 (0 = the scene's frame rate)");
+  const double span = double(s.last_frame) - double(s.first_frame) + 1.0;
+  if (span * double(s.substeps) > double(kMaxSampleTimes))
+    throw NodeError("frames", "frames x substeps = " + frame_text(span * double(s.substeps)) +
+                                  " sampled times (limit " + std::to_string(kMaxSampleTimes) + ")");
+  if (s.sampling == SamplingMode::Surface && (!std::isfinite(s.density) || !(s.density > 0)))
+    throw NodeError("density", "must be a positive number of points per square unit");
+
+  std::shared_ptr<LazySamples> out(new LazySamples());
+  out->scene_ = scene_ptr;
+  out->settings_ = s;
+  out->fps_ = s.fps > 0 ? s.fps : scene.fps;
+  if (!(out->fps_ > 0)) throw NodeError("fps", "the scene has no usable frame rate; set fps");
+  const size_t n_times = size_t(span) * size_t(s.substeps);
+  out->times_.resize(n_times);
+  out->frames_.resize(n_times);
+  for (size_t i = 0; i < n_times; ++i) {
+    const double f = double(s.first_frame) + double(i / size_t(s.substeps)) +
+                     double(i % size_t(s.substeps)) / double(s.substeps);
+    out->frames_[i] = f;
+    out->times_[i] = f / out->fps_;
+  }
+
+  // Pairs of node indices.
+  std::vector<std::pair<uint32_t, uint32_t>> node_pairs;
+  auto add_product = [&](const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+    for (uint32_t x : a)
+      for (uint32_t y : b)
+        if (x != y &&
+            std::find(node_pairs.begin(), node_pairs.end(), std::make_pair(x, y)) == node_pairs.end())
+          node_pairs.emplace_back(x, y);
+  };
+  if (!s.pairs.empty()) {
+    for (const auto& p : s.pairs) {
+      const size_t gt = p.find('>');
+      if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
+        throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
+      add_product(match_objects(scene, {p.substr(0, gt)}, "pairs"),
+                  match_objects(scene, {p.substr(gt + 1)}, "pairs"));
+    }
+  } else {
+    add_product(match_objects(scene, s.scratcher, "scratcher"),
+                match_objects(scene, s.scratchee, "scratchee"));
+  }
+  if (node_pairs.empty())
+    throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
+
+  std::map<uint32_t, size_t> object_of;
+  auto object = [&](uint32_t node) -> Object& {
+    auto it = object_of.find(node);
+    if (it != object_of.end()) return *out->objects_[it->second];
+    auto o = std::make_shared<Object>();
+    o->node = node;
+    o->name = scene.nodes[node].name;
+    for (uint32_t m : scene.nodes[node].meshes) {
+      o->parts.emplace_back(scene, node, m);
+      o->rigid = o->rigid && o->parts.back().rigid();
+    }
+    object_of[node] = out->objects_.size();
+    out->objects_.push_back(o);
+    return *o;
+  };
+  for (auto [a, b] : node_pairs) {
+    object(a);
+    object(b);
+    out->pairs_.push_back({object_of[a], object_of[b]});
+  }
+
+  // Transforms must be finite at every sampled time for every node the pairs depend on.
+  std::vector<uint32_t> watched;
+  for (const auto& o : out->objects_) {
+    watched.push_back(o->node);
+    for (const auto& part : o->parts)
+      for (const auto& b : scene.meshes[part.mesh()].bones) watched.push_back(b.node);
+  }
+  std::sort(watched.begin(), watched.end());
+  watched.erase(std::unique(watched.begin(), watched.end()), watched.end());
+  bool any_animated = false;
+  for (uint32_t n : watched) any_animated = any_animated || transform_animated(scene, n);
+  {
+    std::vector<glm::dmat4> world;
+    for (size_t i = 0; i < (any_animated ? n_times : std::min<size_t>(n_times, 1)); ++i) {
+      world_transforms(scene, out->times_[i], world);
+      for (uint32_t n : watched)
+        if (!all_finite(world[n]))
+          throw NodeError("frames", "node '" + scene.nodes[n].name +
+                                        "' has a non-finite (NaN or infinite) transform at frame " +
+                                        frame_text(out->frames_[i]));
+    }
+  }
+
+  for (const auto& pr : out->pairs_) {
+    Object& scratcher = *out->objects_[pr.scratcher];
+    Object& scratchee = *out->objects_[pr.scratchee];
+    if (!scratcher.has_points) {
+      scratcher.has_points = true;
+      if (s.sampling == SamplingMode::Vertices) {
+        scratcher.points = distinct_vertices(scene, scratcher.parts);
+      } else {
+        // Areas in world space at the first sampled time, so the density is per square scene unit.
+        PoseRate pose;
+        evaluate_pose(scene, out->times_[0], out->fps_, pose);
+        std::vector<AreaTriangle> tris;
+        double area = 0;
+        for (uint32_t part = 0; part < scratcher.parts.size(); ++part) {
+          const SceneMesh& m = scene.meshes[scratcher.parts[part].mesh()];
+          std::vector<glm::dvec3> world(m.positions.size());
+          scratcher.parts[part].evaluate(pose, nullptr, 0, world.data(), nullptr);
+          for (const auto& t : m.triangles) {
+            const double a = 0.5 * glm::length(glm::cross(world[t.y] - world[t.x], world[t.z] - world[t.x]));
+            tris.push_back({part, t, a});
+            area += a;
+          }
+        }
+        const size_t count = surface_point_count(area, s.density);
+        if (count == 0)
+          throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no surface area to sample");
+        if (count > kMaxSurfacePoints)
+          throw NodeError("density", "density " + frame_text(s.density) + " over " + frame_text(area) +
+                                         " square units gives " + std::to_string(count) + " points (limit " +
+                                         std::to_string(kMaxSurfacePoints) + ")");
+        scratcher.points = sample_surface(tris, count, s.seed);
+      }
+      if (scratcher.points.empty())
+        throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no vertices to sample");
+      for (const auto& part : scratcher.parts)
+        for (const auto& p : part.rest_positions())
+          if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            throw NodeError("scratcher",
+                            "scratcher '" + scratcher.name + "' has non-finite vertex positions");
+      if (scratcher.rigid) {
+        scratcher.local_points.reserve(scratcher.points.size());
+        for (const auto& p : scratcher.points) {
+          const auto& rest = scratcher.parts[p.part].rest_positions();
+          scratcher.local_points.push_back(p.bary.x * rest[p.v.x] + p.bary.y * rest[p.v.y] +
+                                           p.bary.z * rest[p.v.z]);
+        }
+      } else {
+        scratcher.needed.resize(scratcher.parts.size());
+        for (const auto& p : scratcher.points)
+          for (int k = 0; k < 3; ++k) scratcher.needed[p.part].push_back(p.v[k]);
+        size_t offset = 0;
+        std::vector<std::unordered_map<uint32_t, uint32_t>> slot(scratcher.parts.size());
+        for (size_t part = 0; part < scratcher.parts.size(); ++part) {
+          auto& nd = scratcher.needed[part];
+          std::sort(nd.begin(), nd.end());
+          nd.erase(std::unique(nd.begin(), nd.end()), nd.end());
+          scratcher.needed_offset.push_back(offset);
+          for (size_t i = 0; i < nd.size(); ++i) slot[part][nd[i]] = uint32_t(offset + i);
+          offset += nd.size();
+        }
+        for (const auto& p : scratcher.points)
+          scratcher.point_slots.emplace_back(slot[p.part][p.v.x], slot[p.part][p.v.y], slot[p.part][p.v.z]);
+      }
+    }
+    if (!scratchee.has_mesh) {
+      scratchee.has_mesh = true;
+      TriMesh& tm = scratchee.mesh;
+      size_t n_uv = size_t(-1);
+      for (const auto& part : scratchee.parts)
+        n_uv = std::min(n_uv, scene.meshes[part.mesh()].uv_sets.size());
+      tm.uv_sets.resize(n_uv);
+      tm.uv_set_names =
+          std::vector<std::string>(scene.meshes[scratchee.parts[0].mesh()].uv_set_names.begin(),
+                                   scene.meshes[scratchee.parts[0].mesh()].uv_set_names.begin() + long(n_uv));
+      for (const auto& part : scratchee.parts) {
+        const SceneMesh& m = scene.meshes[part.mesh()];
+        const uint32_t base = uint32_t(tm.positions.size());
+        scratchee.vertex_offset.push_back(base);
+        for (const auto& p : part.rest_positions()) {
+          if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            throw NodeError("scratchee",
+                            "scratchee '" + scratchee.name + "' has non-finite vertex positions");
+          tm.positions.emplace_back(p);
+        }
+        if (m.normals.size() == m.positions.size())
+          tm.normals.insert(tm.normals.end(), m.normals.begin(), m.normals.end());
+        for (size_t k = 0; k < n_uv; ++k)
+          tm.uv_sets[k].insert(tm.uv_sets[k].end(), m.uv_sets[k].begin(), m.uv_sets[k].end());
+        for (const auto& t : m.triangles) tm.triangles.push_back(t + glm::uvec3(base));
+      }
+      if (tm.normals.size() != tm.positions.size())
+        tm.normals.clear();  // some part had none: use geometric ones
+      if (tm.triangles.empty())
+        throw NodeError("scratchee", "scratchee '" + scratchee.name + "' has no triangles");
+      scratchee.uv_index = pick_uv_set(tm, scratchee.name, s.uv_set);
+    }
+  }
+  return out;
+}
+
+Samples::Pair LazySamples::pair(size_t p) const {
+  return {objects_[pairs_.at(p).scratcher]->name, objects_[pairs_.at(p).scratchee]->name};
+}
+
+size_t LazySamples::point_count(size_t p) const { return objects_[pairs_.at(p).scratcher]->points.size(); }
+
+const std::vector<SurfacePoint>& LazySamples::sample_definitions(size_t p) const {
+  return objects_[pairs_.at(p).scratcher]->points;
+}
+
+void LazySamples::scratcher_points(size_t p, size_t t, std::vector<glm::vec3>& positions,
+                                   std::vector<glm::vec3>& velocities) const {
+  const Object& o = *objects_[pairs_.at(p).scratcher];
+  const double time = times_.at(t);
+  const size_t n = o.points.size();
+  positions.resize(n);
+  velocities.resize(n);
+  if (o.rigid) {
+    const glm::dmat4 M = world_transform(*scene_, o.node, time);
+    const glm::dmat4 M_rate = (world_transform(*scene_, o.node, time + kVelocityStep) -
+                               world_transform(*scene_, o.node, time - kVelocityStep)) /
+                              (2 * kVelocityStep);
+    for (size_t i = 0; i < n; ++i) {
+      const glm::dvec4 q(o.local_points[i], 1.0);
+      positions[i] = glm::vec3(M * q);
+      velocities[i] = glm::vec3(M_rate * q);
+    }
+    return;
+  }
+  PoseRate pose;
+  evaluate_pose(*scene_, time, fps_, pose);
+  const size_t total = o.needed_offset.empty() ? 0 : o.needed_offset.back() + o.needed.back().size();
+  std::vector<glm::dvec3> pos(total), vel(total);
+  for (size_t part = 0; part < o.parts.size(); ++part)
+    if (!o.needed[part].empty())
+      o.parts[part].evaluate(pose, o.needed[part].data(), o.needed[part].size(),
+                             pos.data() + o.needed_offset[part], vel.data() + o.needed_offset[part]);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec3& b = o.points[i].bary;
+    const glm::uvec3& s = o.point_slots[i];
+    positions[i] = glm::vec3(b.x * pos[s.x] + b.y * pos[s.y] + b.z * pos[s.z]);
+    velocities[i] = glm::vec3(b.x * vel[s.x] + b.y * vel[s.y] + b.z * vel[s.z]);
+  }
+}
+
+const TriMesh& LazySamples::scratchee_mesh(size_t p) const { return objects_[pairs_.at(p).scratchee]->mesh; }
+int LazySamples::scratchee_uv_set(size_t p) const { return objects_[pairs_.at(p).scratchee]->uv_index; }
+bool LazySamples::scratchee_rigid(size_t p) const { return objects_[pairs_.at(p).scratchee]->rigid; }
+
+glm::dmat4 LazySamples::scratchee_transform(size_t p, size_t t) const {
+  return world_transform(*scene_, objects_[pairs_.at(p).scratchee]->node, times_.at(t));
+}
+
+void LazySamples::scratchee_world_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const {
+  const Object& o = *objects_[pairs_.at(p).scratchee];
+  positions.resize(o.mesh.positions.size());
+  if (o.rigid) {
+    const glm::dmat4 M = scratchee_transform(p, t);
+    for (size_t i = 0; i < positions.size(); ++i)
+      positions[i] = glm::vec3(M * glm::dvec4(glm::dvec3(o.mesh.positions[i]), 1.0));
+    return;
+  }
+  PoseRate pose;
+  evaluate_pose(*scene_, times_.at(t), fps_, pose);
+  std::vector<glm::dvec3> world;
+  for (size_t part = 0; part < o.parts.size(); ++part) {
+    world.resize(o.parts[part].vertex_count());
+    o.parts[part].evaluate(pose, nullptr, 0, world.data(), nullptr);
+    for (size_t v = 0; v < world.size(); ++v) positions[o.vertex_offset[part] + v] = glm::vec3(world[v]);
+  }
+}
+
+size_t LazySamples::byte_size() const {
+  size_t n = sizeof(*this) + times_.size() * 16 + scene_->byte_size();
+  for (const auto& o : objects_) {
+    n += o->points.size() * sizeof(SurfacePoint) + o->local_points.size() * sizeof(glm::dvec3) +
+         o->point_slots.size() * sizeof(glm::uvec3);
+    n += o->mesh.positions.size() * (24 + 8 * o->mesh.uv_sets.size()) + o->mesh.triangles.size() * 12;
+    for (const auto& part : o->parts) n += part.rest_positions().size() * sizeof(glm::dvec3);
+  }
+  return n;
+}
+
+std::string LazySamples::summary() const {
+  std::ostringstream s;
+  s << pairs_.size() << (pairs_.size() == 1 ? " pair, " : " pairs, ") << times_.size() << " times";
+  if (!pairs_.empty())
+    s << ", " << point_count(0) << " points (" << pair(0).scratcher << " on " << pair(0).scratchee << ")";
+  return s.str();
+}
+
+// ---- serialization: the settings, then the scene ----------------------------------------------
+
+namespace {
+constexpr uint64_t kSamplesMagic = 0x31534d5353475854ull;  // "TXGSSMS1"
+void write_list(std::ostream& o, const std::vector<std::string>& v) {
+  io::write_u64(o, v.size());
+  for (const auto& s : v) io::write_string(o, s);
+}
+std::vector<std::string> read_list(std::istream& i) {
+  const uint64_t n = io::read_u64(i);
+  if (n > 100000) throw std::runtime_error("samples: corrupt list");
+  std::vector<std::string> v(n);
+  for (auto& s : v) s = io::read_string(i);
+  return v;
+}
+}  // namespace
+
+bool LazySamples::serialize(std::ostream& o) const {
+  io::write_u64(o, kSamplesMagic);
+  write_list(o, settings_.scratcher);
+  write_list(o, settings_.scratchee);
+  write_list(o, settings_.pairs);
+  io::write_u64(o, uint64_t(settings_.first_frame));
+  io::write_u64(o, uint64_t(settings_.last_frame));
+  io::write_u64(o, uint64_t(settings_.substeps));
+  io::write_f64(o, settings_.fps);
+  io::write_u64(o, uint64_t(settings_.sampling));
+  io::write_f64(o, settings_.density);
+  io::write_u64(o, settings_.seed);
+  io::write_string(o, settings_.uv_set);
+  return scene_->serialize(o);
+}
+
+ValuePtr LazySamples::read(std::istream& i) {
+  if (io::read_u64(i) != kSamplesMagic) throw std::runtime_error("samples: bad magic or version");
+  SampleSettings s;
+  s.scratcher = read_list(i);
+  s.scratchee = read_list(i);
+  s.pairs = read_list(i);
+  s.first_frame = int64_t(io::read_u64(i));
+  s.last_frame = int64_t(io::read_u64(i));
+  s.substeps = int64_t(io::read_u64(i));
+  s.fps = io::read_f64(i);
+  const uint64_t mode = io::read_u64(i);
+  if (mode > 1) throw std::runtime_error("samples: corrupt sampling mode");
+  s.sampling = SamplingMode(mode);
+  s.density = io::read_f64(i);
+  s.seed = io::read_u64(i);
+  s.uv_set = io::read_string(i);
+  auto scene = std::static_pointer_cast<const Scene>(Scene::read(i));
+  try {
+    return create(scene, s);
+  } catch (const NodeError& e) {
+    throw std::runtime_error(std::string("samples: ") + e.what());
+  }
+}
+
+TEXGRAPH_REGISTER_VALUE("samples", LazySamples::read);
+
+}  // namespace texgraph::scene

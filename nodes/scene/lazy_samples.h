@@ -1,0 +1,89 @@
+#pragma once
+// animation.sample's value: a lazy Samples (nodes/scene/samples.h). It holds the scene and the
+// settings plus small per-object tables (which vertices or surface points to sample, the
+// scratchee's mesh), and computes each time's points on demand: 100k points x 10k frames never
+// exist at once, and the proximity stage can stream time chunks from many threads (every const
+// method is thread-safe: no caches, no mutable state).
+//
+// Caching: the value serializes as its settings plus the scene, and the reader rebuilds the tables,
+// so it can live in any cache. animation.sample is nevertheless declared CachePolicy::Memory: the
+// tables take milliseconds to rebuild from scene.load's (disk-cached) scene, cheaper than reading
+// a second copy of the scene back from disk.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/samples.h"
+#include "scene/scene_model.h"
+#include "scene/skinning.h"
+#include "scene/surface_sampling.h"
+
+namespace texgraph::scene {
+
+enum class SamplingMode { Vertices, Surface };
+
+struct SampleSettings {
+  std::vector<std::string> scratcher{"arm"};
+  std::vector<std::string> scratchee{"plate"};
+  // Explicit pairs "SCRATCHER>SCRATCHEE" (each side a name or glob); when non-empty they replace
+  // the scratcher x scratchee product.
+  std::vector<std::string> pairs;
+  int64_t first_frame = 1, last_frame = 256;  // inclusive, the scene's frame numbers
+  int64_t substeps = 1;                       // samples per frame: frame + k / substeps, k < substeps
+  double fps = 0;                             // 0: the scene's
+  SamplingMode sampling = SamplingMode::Vertices;
+  double density = 16.0;  // surface points per square scene unit (world area at the first sample)
+  uint64_t seed = 0;
+  std::string uv_set = "0";  // index or name of the scratchee UV set
+};
+
+// Caps that keep a typo from exhausting memory.
+constexpr int64_t kMaxSampleTimes = 100'000'000;
+constexpr size_t kMaxSurfacePoints = 50'000'000;
+
+class LazySamples final : public Samples {
+ public:
+  // Resolves names, validates everything, builds the tables. Throws NodeError naming the param.
+  static std::shared_ptr<const LazySamples> create(ScenePtr scene, const SampleSettings& settings);
+
+  size_t pair_count() const override { return pairs_.size(); }
+  Pair pair(size_t p) const override;
+  const std::vector<double>& times() const override { return times_; }
+  const std::vector<double>& frames() const override { return frames_; }
+  size_t point_count(size_t p) const override;
+  void scratcher_points(size_t p, size_t t, std::vector<glm::vec3>& positions,
+                        std::vector<glm::vec3>& velocities) const override;
+  const TriMesh& scratchee_mesh(size_t p) const override;
+  int scratchee_uv_set(size_t p) const override;
+  bool scratchee_rigid(size_t p) const override;
+  glm::dmat4 scratchee_transform(size_t p, size_t t) const override;
+  void scratchee_world_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const override;
+
+  size_t byte_size() const override;
+  bool serialize(std::ostream& out) const override;
+  std::string summary() const override;
+  static ValuePtr read(std::istream& in);
+
+  const Scene& scene() const { return *scene_; }
+  const SampleSettings& settings() const { return settings_; }
+  double fps() const { return fps_; }
+  // Scratcher sample points of pair p as (mesh part, vertices, barycentric weights), for tests.
+  const std::vector<SurfacePoint>& sample_definitions(size_t p) const;
+
+  struct Object;  // one scene node's geometry (defined in lazy_samples.cpp)
+
+ private:
+  LazySamples() = default;
+  ScenePtr scene_;
+  SampleSettings settings_;
+  double fps_ = 24;
+  std::vector<double> times_, frames_;
+  std::vector<std::shared_ptr<Object>> objects_;
+  struct PairRef {
+    size_t scratcher, scratchee;
+  };
+  std::vector<PairRef> pairs_;
+  int uv_index_ = 0;
+};
+
+}  // namespace texgraph::scene

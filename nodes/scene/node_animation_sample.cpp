@@ -1,0 +1,77 @@
+// animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
+// over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
+#include "scene/lazy_samples.h"
+#include "texgraph/node.h"
+
+namespace texgraph {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "animation.sample";
+  s.version = 1;
+  s.doc =
+      "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
+      "time, and "
+      "the scratchee's surface at that time. Objects are picked by name or glob, Maya namespaces ignored; "
+      "every "
+      "scratcher is paired with every scratchee unless 'pairs' lists them. Times are frame / fps for frames "
+      "first..last "
+      "(inclusive) with 'substeps' samples per frame. Points are the scratcher's distinct vertices (the "
+      "thesis) or "
+      "points spread uniformly over its surface ('surface', 'density' per square unit, deterministic for "
+      "'seed'). "
+      "Velocities are central differences over 1 ms carried through the transform/skin/morph chain.";
+  s.inputs = {{"scene", "scene", "the scene"}};
+  s.outputs = {{"samples", "samples", "lazy samples: points per pair and time, computed on demand"}};
+  ParamSpec scratcher{"scratcher", ParamType::StringList, "arm", "scratcher object name(s) or glob(s)"};
+  ParamSpec scratchee{"scratchee", ParamType::StringList, "plate", "scratchee object name(s) or glob(s)"};
+  ParamSpec pairs{"pairs", ParamType::StringList, json::array(),
+                  "explicit pairs 'SCRATCHER>SCRATCHEE' (names or globs); when given, scratcher and "
+                  "scratchee are ignored"};
+  ParamSpec frames{"frames", ParamType::IntPair, json::array({1, 256}),
+                   "[first, last] frame, inclusive, in the scene's frame numbering"};
+  ParamSpec substeps{"substeps", ParamType::Int, 1, "samples per frame"};
+  substeps.min = 1;
+  substeps.max = 100000;
+  ParamSpec fps{"fps", ParamType::Float, 0.0, "frames per second for time = frame / fps; 0 = the scene's"};
+  fps.min = 0;
+  ParamSpec sampling{
+      "sampling", ParamType::Enum, "vertices",
+      "where on the scratcher: 'vertices' (every distinct vertex, the thesis) or 'surface' (uniform)"};
+  sampling.choices = {"vertices", "surface"};
+  ParamSpec density{"density", ParamType::Float, 16.0,
+                    "surface sampling: points per square scene unit (world area at the first sampled frame)"};
+  density.min = 0;
+  ParamSpec seed{"seed", ParamType::Int, 0, "surface sampling: seed of the point layout"};
+  seed.min = 0;
+  ParamSpec uv{"uv_set", ParamType::String, "0", "scratchee UV set: index (\"0\" = first) or name"};
+  s.params = {scratcher, scratchee, pairs, frames, substeps, fps, sampling, density, seed, uv};
+  // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
+  // duplicate the scene. The value still serializes, should the policy change.
+  s.cache = CachePolicy::Memory;
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  auto scene = ctx.input_as<scene::Scene>("scene");
+  if (!scene) throw NodeError("the 'scene' input is not a scene value");
+  scene::SampleSettings s;
+  s.scratcher = p.get_strings("scratcher");
+  s.scratchee = p.get_strings("scratchee");
+  s.pairs = p.get_strings("pairs");
+  std::tie(s.first_frame, s.last_frame) = p.get_int_pair("frames");
+  s.substeps = p.get_int("substeps");
+  s.fps = p.get_float("fps");
+  s.sampling =
+      p.get_string("sampling") == "surface" ? scene::SamplingMode::Surface : scene::SamplingMode::Vertices;
+  s.density = p.get_float("density");
+  s.seed = uint64_t(p.get_int("seed"));
+  s.uv_set = p.get_string("uv_set");
+  ctx.set_output("samples", scene::LazySamples::create(scene, s));
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph

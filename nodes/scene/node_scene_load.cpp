@@ -1,0 +1,65 @@
+// scene.load: a scene from a file or a built-in demo (thin adapter over scene_load.h).
+#include "scene/scene_load.h"
+#include "texgraph/node.h"
+
+namespace texgraph {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "scene.load";
+  s.version = 1;
+  s.doc =
+      "A scene: a file (.gltf, .glb, .fbx, .dae, .obj, or an OBJ sequence such as arm.####.obj with one file "
+      "per "
+      "frame) read through Assimp, with meshes, UV sets, normals, node hierarchy, keyframed node animation "
+      "(glTF "
+      "STEP/LINEAR/CUBICSPLINE as in the file), skinning and morph targets; or a built-in demo: "
+      "builtin:pendulum "
+      "(the thesis' test set-up: a prism 'arm' swinging over a 'plate', with noise making its end skip). "
+      "subdivisions, frame_count, noise_amplitude and seed shape the built-ins and are ignored for files.";
+  s.outputs = {{"scene", "scene", "the scene (nodes, meshes, animation)"}};
+  ParamSpec source{"source", ParamType::InputPath, "builtin:pendulum",
+                   "scene file, OBJ sequence pattern ('#' = one digit of the frame number) or builtin:NAME"};
+  ParamSpec subdivisions{
+      "subdivisions", ParamType::Int, 0,
+      "built-in arm tessellation: 0 = the thesis' 8-vertex prism; s >= 1 = 8 s + 10 vertices "
+      "(27 gives the thesis' 226)"};
+  subdivisions.min = 0;
+  subdivisions.max = 6'000'000;
+  ParamSpec frames{"frame_count", ParamType::Int, 256, "built-ins: length of the animation in frames"};
+  frames.min = 1;
+  frames.max = 10'000'000;
+  ParamSpec noise{
+      "noise_amplitude", ParamType::Float, 30.0,
+      "built-ins: peak lift of the noise on the arm's tilt, degrees (0 = a clean arc with no gaps)"};
+  noise.min = 0;
+  noise.max = 90;
+  ParamSpec seed{"seed", ParamType::Int, 0, "built-ins: noise seed"};
+  seed.min = 0;
+  ParamSpec fps{"fps", ParamType::Float, 0.0,
+                "frames per second; 0 = the file's (FBX states one; glTF, Collada, OBJ: 24), built-ins 24"};
+  fps.min = 0;
+  s.params = {source, subdivisions, frames, noise, seed, fps};
+  s.cache = CachePolicy::Disk;
+  // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.
+  s.hash_extra = [](const ParamView& p) { return scene::source_fingerprint(p.get_path("source")); };
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  scene::LoadOptions o;
+  o.subdivisions = int(p.get_int("subdivisions"));
+  o.frame_count = int(p.get_int("frame_count"));
+  o.noise_amplitude_deg = p.get_float("noise_amplitude");
+  o.seed = uint64_t(p.get_int("seed"));
+  o.fps = p.get_float("fps");
+  ctx.progress(0.0);
+  ctx.set_output("scene", scene::load_scene(p.get_path("source"), o));
+  ctx.progress(1.0);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph

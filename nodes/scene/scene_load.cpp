@@ -1,0 +1,83 @@
+#include "scene/scene_load.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include "scene/assimp_import.h"
+#include "scene/gltf_animation.h"
+#include "scene/obj_sequence.h"
+#include "texgraph/node.h"
+
+namespace texgraph::scene {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& builtin_scene_names() {
+  static const std::vector<std::string> names = {"pendulum"};
+  return names;
+}
+
+std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& o) {
+  if (source.empty()) throw NodeError("source", "no scene given");
+  if (!(o.fps >= 0) || !std::isfinite(o.fps))
+    throw NodeError("fps", "must be >= 0 (0 = the file's frame rate)");
+  if (source.rfind("builtin:", 0) == 0) {
+    const std::string name = source.substr(8);
+    if (name == "pendulum") {
+      PendulumParams p;
+      p.subdivisions = o.subdivisions;
+      p.frame_count = o.frame_count;
+      p.noise_amplitude_deg = o.noise_amplitude_deg;
+      p.seed = o.seed;
+      p.fps = o.fps > 0 ? o.fps : 24.0;
+      return make_pendulum_scene(p);
+    }
+    std::string list;
+    for (const auto& n : builtin_scene_names()) list += (list.empty() ? "" : ", ") + ("builtin:" + n);
+    throw NodeError("source", "unknown built-in scene '" + source + "' (available: " + list + ")");
+  }
+  ImportOptions io;
+  io.fps = o.fps;
+  if (is_sequence_pattern(source)) {
+    const std::string ext = fs::path(source).extension().string();
+    if (ext != ".obj" && ext != ".OBJ")
+      throw NodeError("source", "sequence patterns are supported for .obj files only, not '" + ext + "'");
+    return import_obj_sequence(source, io);
+  }
+  return import_scene_file(source, io);
+}
+
+namespace {
+void fingerprint_line(std::string& out, const fs::path& p) {
+  std::error_code ec;
+  const auto size = fs::file_size(p, ec);
+  const auto mtime = fs::last_write_time(p, ec);
+  out +=
+      p.string() + "\t" + std::to_string(ec ? 0 : size) + "\t" +
+      std::to_string(
+          ec ? 0 : std::chrono::duration_cast<std::chrono::nanoseconds>(mtime.time_since_epoch()).count()) +
+      "\n";
+}
+}  // namespace
+
+std::string source_fingerprint(const std::string& source) {
+  std::string out;
+  if (source.rfind("builtin:", 0) == 0) return out;
+  try {
+    if (is_sequence_pattern(source)) {
+      for (const auto& f : find_sequence_files(source)) fingerprint_line(out, f.path);
+      return out;
+    }
+    std::string ext = fs::path(source).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".gltf")
+      for (const auto& f : gltf_external_files(source)) fingerprint_line(out, f);
+  } catch (const NodeError&) {
+    // A missing sequence is reported by compute(); the key then just has no extra material.
+  }
+  return out;
+}
+
+}  // namespace texgraph::scene
