@@ -15,9 +15,8 @@ namespace texgraph {
 
 struct TriMesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  // per vertex (may be empty: use geometric normals)
-  std::vector<std::vector<glm::vec2>>
-      uv_sets;  // per vertex, V up (OpenGL convention; glTF V is flipped at import)
+  std::vector<glm::vec3> normals;                 // per vertex (may be empty: use geometric normals)
+  std::vector<std::vector<glm::vec2>> uv_sets;    // per vertex, V up (OpenGL convention; glTF V is flipped at import)
   std::vector<std::string> uv_set_names;
   std::vector<glm::uvec3> triangles;
 };
