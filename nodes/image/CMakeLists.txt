@@ -7,6 +7,13 @@ set(IMAGE_KERNELS
   island_map.cpp
   box_filter.cpp
   gaussian_filter.cpp
+  colormaps_data.cpp
+  colormap.cpp
+  over.cpp
+  luminance_contrast.cpp
+  normal_map.cpp
+  material_maps.cpp
+  dilate.cpp
 )
 set(IMAGE_NODES
 )

@@ -1,0 +1,39 @@
+#pragma once
+// Scalar image -> RGBA heat map (thesis figure 3.7) and the normalization that maps values to [0, 1].
+//
+// The ramps are display values: the thesis' red = value/max, green = 1 - red, blue = 0 is what the written
+// 8-bit PNG must show. Colour images are linear light inside texgraph, so the display colour is decoded
+// with the sRGB curve (srgb_to_linear); image.write encodes it back, and the PNG shows round(255 * v/max)
+// in red exactly. Texels whose value is <= 0 (or NaN) are (0, 0, 0, 0): no colour, transparent; every
+// other texel has alpha 1.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "texgraph/image.h"
+
+namespace texgraph::imaging {
+
+enum class ColormapName { Thesis, Viridis, Inferno, Magma, Turbo };
+enum class Normalize {
+  Max,         // the largest value (the thesis)
+  Percentile,  // nearest-rank percentile of the positive texels: one hot texel cannot wash out the rest
+  Fixed,       // a given value
+};
+
+bool parse_colormap(const std::string& s, ColormapName& out);
+bool parse_normalize(const std::string& s, Normalize& out);
+
+// Display-referred colour of t (clamped to [0, 1]).
+std::array<float, 3> colormap_display(ColormapName map, float t);
+
+// The value that maps to t = 1, over channel 0 of all tiles. Max: the largest value; Percentile: the value
+// of rank ceil(p/100 * n) among the n positive texels (p in [0, 100]); Fixed: `fixed`. 0 if no texel is
+// positive (Max/Percentile).
+double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode, double percentile,
+                     double fixed, int threads = 0);
+
+// RGBA linear-light heat map of channel 0 of `src` with t = clamp(value / norm, 0, 1).
+ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int threads = 0);
+
+}  // namespace texgraph::imaging

@@ -1,0 +1,157 @@
+#include "image/dilate.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "image/parallel.h"
+
+namespace texgraph::imaging {
+
+namespace {
+
+constexpr int kNone = -1;
+
+// Felzenszwalb & Huttenlocher's 1-D squared distance transform on a row with sample costs f (INF = none),
+// returning per x the argmin x' of (x - x')^2 + f(x'). Ties go to the smaller x'.
+void row_transform(const int64_t* f, int n, int64_t* arg, std::vector<int>& v, std::vector<double>& z) {
+  const int64_t inf = std::numeric_limits<int64_t>::max();
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] == inf) continue;
+    while (k >= 0) {
+      const int p = v[size_t(k)];
+      const double s = (double(f[q] + int64_t(q) * q) - double(f[p] + int64_t(p) * p)) / (2.0 * (q - p));
+      if (s <= z[size_t(k)]) --k;
+      else {
+        ++k;
+        v[size_t(k)] = q;
+        z[size_t(k)] = s;
+        break;
+      }
+    }
+    if (k < 0) {
+      k = 0;
+      v[0] = q;
+      z[0] = -std::numeric_limits<double>::infinity();
+    }
+  }
+  if (k < 0) {
+    std::fill(arg, arg + n, int64_t(kNone));
+    return;
+  }
+  int j = 0;
+  for (int x = 0; x < n; ++x) {
+    while (j < k && z[size_t(j) + 1] < double(x)) ++j;
+    // At an exact boundary both parabolas are equal: keep the left one (smaller x').
+    arg[x] = v[size_t(j)];
+  }
+}
+
+}  // namespace
+
+NearestMap nearest_inside(const std::vector<uint8_t>& inside, int W, int H, int threads) {
+  if (inside.size() != size_t(W) * size_t(H)) throw std::invalid_argument("inside mask size does not match");
+  // Pass 1, per column: the nearest inside row above or below (ties: above).
+  std::vector<int32_t> near_row(size_t(W) * size_t(H), kNone);
+  const int block = 256;
+  parallel_ranges(0, (W + block - 1) / block, threads, 1, [&](int64_t b0, int64_t b1) {
+    for (int64_t b = b0; b < b1; ++b) {
+      const int x0 = int(b) * block, x1 = std::min(W, x0 + block);
+      std::vector<int32_t> last(size_t(x1 - x0), kNone);
+      for (int y = 0; y < H; ++y)
+        for (int x = x0; x < x1; ++x) {
+          const size_t i = size_t(y) * size_t(W) + size_t(x);
+          if (inside[i]) last[size_t(x - x0)] = y;
+          near_row[i] = last[size_t(x - x0)];
+        }
+      std::fill(last.begin(), last.end(), kNone);
+      for (int y = H - 1; y >= 0; --y)
+        for (int x = x0; x < x1; ++x) {
+          const size_t i = size_t(y) * size_t(W) + size_t(x);
+          if (inside[i]) last[size_t(x - x0)] = y;
+          const int32_t below = last[size_t(x - x0)];
+          if (below == kNone) continue;
+          const int32_t above = near_row[i];
+          if (above == kNone || (below - y) < (y - above)) near_row[i] = below;
+        }
+    }
+  });
+  // Pass 2, per row: lower envelope of parabolas over the column distances.
+  NearestMap m;
+  m.index.assign(size_t(W) * size_t(H), kNone);
+  m.dist2.assign(size_t(W) * size_t(H), kNone);
+  parallel_rows(0, H, threads, [&](int y0, int y1) {
+    std::vector<int64_t> f(static_cast<size_t>(W)), arg(static_cast<size_t>(W));
+    std::vector<int> v(static_cast<size_t>(W));
+    std::vector<double> z(size_t(W) + 1);
+    for (int y = y0; y < y1; ++y) {
+      const int32_t* nr = near_row.data() + size_t(y) * size_t(W);
+      for (int x = 0; x < W; ++x) {
+        const int64_t d = nr[x] == kNone ? -1 : int64_t(nr[x]) - y;
+        f[size_t(x)] = nr[x] == kNone ? std::numeric_limits<int64_t>::max() : d * d;
+      }
+      row_transform(f.data(), W, arg.data(), v, z);
+      for (int x = 0; x < W; ++x) {
+        const int64_t xs = arg[size_t(x)];
+        if (xs == kNone) continue;
+        const size_t o = size_t(y) * size_t(W) + size_t(x);
+        const int64_t ys = nr[xs];
+        m.index[o] = ys * W + xs;
+        m.dist2[o] = (x - xs) * (x - xs) + f[size_t(xs)];
+      }
+    }
+  }, 16);
+  return m;
+}
+
+ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, int pixels, int threads) {
+  const int W = src.width, H = src.height, C = src.channels;
+  if (inside.size() != size_t(W) * size_t(H))
+    throw std::invalid_argument("island mask is not the image's size");
+  if (pixels < 0) throw std::invalid_argument("pixels must be >= 0");
+  if (std::find_if(inside.begin(), inside.end(), [](uint8_t v) { return v != 0; }) == inside.end()) return src;
+  ImageBuffer dst = src;
+  if (pixels > 0) {
+    const NearestMap m = nearest_inside(inside, W, H, threads);
+    const int64_t limit = int64_t(pixels) * pixels;
+    parallel_rows(0, H, threads, [&](int y0, int y1) {
+      for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
+        if (inside[i] || m.index[i] < 0 || m.dist2[i] > limit) continue;
+        const float* s = src.pixels.data() + size_t(m.index[i]) * size_t(C);
+        std::copy(s, s + C, dst.pixels.data() + i * size_t(C));
+      }
+    }, 32);
+    return dst;
+  }
+  // Push-pull: OIIO wants an alpha channel marking the known texels, with colour premultiplied (0 in holes).
+  using namespace OIIO;
+  ImageSpec spec(W, H, C + 1, TypeDesc::FLOAT);
+  spec.alpha_channel = C;
+  ImageBuf in(spec);
+  float* p = static_cast<float*>(in.localpixels());
+  parallel_rows(0, H, threads, [&](int y0, int y1) {
+    for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
+      const bool k = inside[i] != 0;
+      for (int c = 0; c < C; ++c) p[i * size_t(C + 1) + size_t(c)] = k ? src.pixels[i * size_t(C) + size_t(c)] : 0.f;
+      p[i * size_t(C + 1) + size_t(C)] = k ? 1.f : 0.f;
+    }
+  }, 64);
+  ImageBuf out = ImageBufAlgo::fillholes_pushpull(in, {}, threads);
+  if (out.has_error()) throw std::runtime_error("fillholes_pushpull: " + out.geterror());
+  std::vector<float> filled(size_t(W) * size_t(H) * size_t(C + 1));
+  out.get_pixels(ROI(0, W, 0, H, 0, 1, 0, C + 1), TypeDesc::FLOAT, filled.data());
+  parallel_rows(0, H, threads, [&](int y0, int y1) {
+    for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
+      if (inside[i]) continue;  // island texels stay bit-exact
+      for (int c = 0; c < C; ++c) dst.pixels[i * size_t(C) + size_t(c)] = filled[i * size_t(C + 1) + size_t(c)];
+    }
+  }, 64);
+  return dst;
+}
+
+}  // namespace texgraph::imaging
