@@ -1,0 +1,152 @@
+// What the thesis reports about its pendulum test (section 4), checked on our default graph: the map is
+// an arc of the radius the geometry gives; noise leaves voids; more threshold or more frames never
+// means fewer contacts; an 8-vertex prism sampled at its vertices marks only thin lines where its
+// edges pass, while surface sampling covers the full width.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "e2e_support.h"
+#include "scene/builtin_pendulum.h"
+
+namespace texgraph::e2e {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Circle {
+  double cx, cy, r, rms;
+};
+
+// Kasa's algebraic least-squares circle: minimise sum (x^2 + y^2 + D x + E y + F)^2, a 3x3 linear system.
+Circle fit_circle(const std::vector<glm::dvec2>& p) {
+  double s[3][4] = {};
+  for (auto& q : p) {
+    double row[3] = {q.x, q.y, 1.0}, rhs = -(q.x * q.x + q.y * q.y);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) s[i][j] += row[i] * row[j];
+      s[i][3] += row[i] * rhs;
+    }
+  }
+  for (int c = 0; c < 3; ++c) {  // Gauss-Jordan with partial pivoting
+    int piv = c;
+    for (int r = c + 1; r < 3; ++r)
+      if (std::fabs(s[r][c]) > std::fabs(s[piv][c])) piv = r;
+    for (int k = 0; k < 4; ++k) std::swap(s[c][k], s[piv][k]);
+    for (int r = 0; r < 3; ++r) {
+      if (r == c) continue;
+      double f = s[r][c] / s[c][c];
+      for (int k = 0; k < 4; ++k) s[r][k] -= f * s[c][k];
+    }
+  }
+  double D = s[0][3] / s[0][0], E = s[1][3] / s[1][1], F = s[2][3] / s[2][2];
+  Circle c{-D / 2, -E / 2, std::sqrt(D * D / 4 + E * E / 4 - F), 0};
+  double sq = 0;
+  for (auto& q : p) {
+    double d = std::hypot(q.x - c.cx, q.y - c.cy) - c.r;
+    sq += d * d;
+  }
+  c.rms = std::sqrt(sq / double(p.size()));
+  return c;
+}
+
+std::vector<glm::dvec2> uvs(const Contacts& c) {
+  std::vector<glm::dvec2> out;
+  for (auto& u : c.uv) out.emplace_back(u.x, u.y);
+  return out;
+}
+
+// Fraction of empty bins between the first and last occupied one.
+double empty_fraction(const std::vector<double>& values, double bin) {
+  if (values.empty()) return 1;
+  double lo = *std::min_element(values.begin(), values.end()), hi = *std::max_element(values.begin(), values.end());
+  size_t n = size_t((hi - lo) / bin) + 1;
+  std::vector<int> count(n, 0);
+  for (double v : values) count[std::min(n - 1, size_t((v - lo) / bin))]++;
+  return double(std::count(count.begin(), count.end(), 0)) / double(n);
+}
+
+const scene::PendulumGeometry kGeom;
+
+TEST(PendulumMap, IsAnArcOfTheGeometrysRadius) {
+  Evaluator ev(memory_only());
+  auto c = contacts_of(ev, {{"scene.noise_amplitude", 0.0}, {"sampling", "surface"}});
+  ASSERT_TRUE(c);
+  ASSERT_GT(c->size(), 1000u);
+  Circle fit = fit_circle(uvs(*c));
+  // Centre: the pivot's UV, hand-derived from the set-up: u = 0.5 + x / 20, v = 0.5 - z / 20 -> (0.5, 0.3).
+  EXPECT_NEAR(fit.cx, 0.5, 0.01);
+  EXPECT_NEAR(fit.cy, 0.3, 0.01);
+  // Radius: contacts lie across the arm's lower end, between the inner lower edge and the end's outer edge.
+  double inner = kGeom.contact_radius() / kGeom.plate_size;
+  double outer = (kGeom.end_radius() + kGeom.arm_width) / kGeom.plate_size;
+  EXPECT_GT(fit.r, inner - 0.01);
+  EXPECT_LT(fit.r, outer);
+  // An arc, not a blob: contacts hug the circle within the arm's width.
+  EXPECT_LT(fit.rms, kGeom.arm_width / kGeom.plate_size);
+}
+
+std::vector<double> angles_around_pivot(const Contacts& c) {
+  std::vector<double> a;
+  for (auto& u : c.uv) a.push_back(std::atan2(u.y - 0.3, u.x - 0.5) * 180 / kPi);
+  return a;
+}
+
+TEST(PendulumMap, NoiseLeavesVoidsAlongTheArc) {
+  Evaluator ev(memory_only());
+  auto calm = contacts_of(ev, {{"scene.noise_amplitude", 0.0}});
+  auto noisy = contacts_of(ev, {{"scene.noise_amplitude", 45.0}});
+  ASSERT_TRUE(calm && noisy);
+  double calm_gaps = empty_fraction(angles_around_pivot(*calm), 1.0);
+  double noisy_gaps = empty_fraction(angles_around_pivot(*noisy), 1.0);
+  EXPECT_EQ(calm_gaps, 0.0) << "without noise the end grazes the plate along the whole arc";
+  EXPECT_GT(noisy_gaps, 0.05) << "noise lifts the end off the plate: the arc must have gaps";
+  EXPECT_LT(noisy->size(), calm->size());
+}
+
+TEST(PendulumMap, ContactsNeverFallAsThresholdOrFramesGrow) {
+  Evaluator ev(memory_only());
+  size_t last = 0;
+  for (double t : {0.5, 1.0, 1.5, 2.0}) {
+    size_t n = contacts_of(ev, {{"threshold", t}})->size();
+    EXPECT_GE(n, last) << "threshold " << t;
+    last = n;
+  }
+  EXPECT_GT(last, 0u);
+  last = 0;
+  for (int f : {64, 128, 192, 256}) {
+    size_t n = contacts_of(ev, {{"frames", json::array({1, f})}})->size();
+    EXPECT_GE(n, last) << "frames 1.." << f;
+    last = n;
+  }
+}
+
+std::vector<double> radii_around_pivot(const Contacts& c) {
+  std::vector<double> r;
+  for (auto& u : c.uv) r.push_back(std::hypot(u.x - 0.5, u.y - 0.3));
+  return r;
+}
+
+TEST(PendulumMap, VertexSamplingMarksEdgesSurfaceSamplingCoversTheWidth) {
+  Evaluator ev(memory_only());
+  Settings base = {{"scene.noise_amplitude", 0.0}, {"scene.subdivisions", 0}};
+  auto with = [&](const char* sampling) {
+    Settings s = base;
+    s.push_back({"sampling", sampling});
+    return contacts_of(ev, s);
+  };
+  auto vertices = with("vertices"), surface = with("surface");
+  ASSERT_TRUE(vertices && surface);
+  ASSERT_GT(vertices->size(), 0u);
+  // Radial profile across the arc in bins of a tenth of the arm's width: an 8-vertex prism's lower end has
+  // vertices only at its edges, so most bins between them are empty; surface points fill them.
+  double bin = kGeom.arm_width / kGeom.plate_size / 10;
+  double v_empty = empty_fraction(radii_around_pivot(*vertices), bin);
+  double s_empty = empty_fraction(radii_around_pivot(*surface), bin);
+  EXPECT_GT(v_empty, 0.5) << "vertex sampling should leave the width between edges empty";
+  EXPECT_LT(s_empty, 0.1) << "surface sampling should cover the full width";
+}
+
+}  // namespace
+}  // namespace texgraph::e2e
