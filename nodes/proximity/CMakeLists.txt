@@ -1,2 +1,8 @@
-texgraph_node_family(proximity SOURCES triangle_bvh.cpp uv_islands.cpp scratchee_model.cpp time_chunks
-                         .cpp contact_extract.cpp LIBS embree TBB::tbb)
+texgraph_node_family(proximity
+  SOURCES
+    triangle_bvh.cpp
+    uv_islands.cpp
+    scratchee_model.cpp
+    time_chunks.cpp
+    contact_extract.cpp
+  LIBS embree TBB::tbb)

@@ -1,0 +1,8 @@
+texgraph_add_test(proximity_tests
+  SOURCES
+    closest_point_test.cpp
+    triangle_bvh_test.cpp
+    uv_islands_test.cpp
+    filter_exactness_test.cpp
+    filter_behaviour_test.cpp
+  LIBS texgraph_nodes_proximity embree)
