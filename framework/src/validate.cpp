@@ -222,8 +222,10 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
       std::string s = resolved[p.name];
       const Origin& o = origin[id].count(p.name) ? origin[id][p.name] : Origin{file_, ""};
       if (p.type == ParamType::InputPath && !is_builtin(s)) {
+        // Paths written in the graph are relative to the graph's folder; paths given with --set (or
+        // Graph::set) are relative to the working folder, where the user typed them.
         std::filesystem::path fp(s);
-        if (fp.is_relative()) fp = base_dir_ / fp;
+        if (fp.is_relative()) fp = (o.file == "--set" ? std::filesystem::current_path() : base_dir_) / fp;
         fp = fp.lexically_normal();
         resolved[p.name] = fp.string();
         if (s.find('#') == std::string::npos) {

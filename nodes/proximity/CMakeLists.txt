@@ -5,4 +5,5 @@ texgraph_node_family(proximity
     scratchee_model.cpp
     time_chunks.cpp
     contact_extract.cpp
+    node_proximity_filter.cpp
   LIBS embree TBB::tbb)
