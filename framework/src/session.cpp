@@ -28,8 +28,10 @@ class CallbackSink final : public spdlog::sinks::base_sink<std::mutex> {
 }  // namespace
 
 void set_log_callback(LogCallback callback) {
+  // The logger in place before any callback (stderr), restored by nullptr.
+  static const std::shared_ptr<spdlog::logger> original = spdlog::default_logger();
   auto logger = callback ? std::make_shared<spdlog::logger>("texgraph", std::make_shared<CallbackSink>(std::move(callback)))
-                         : spdlog::default_logger();
+                         : original;
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::debug);
 }
