@@ -1,0 +1,44 @@
+// util.gradient: an image whose texels hold their own UVs. For embedding and binding tests (pixel
+// layout checks against a formula) without the image-processing families.
+#include "gradient.h"
+
+#include <memory>
+
+#include "texgraph/node.h"
+
+namespace texgraph {
+
+ImageBuffer uv_gradient(int width, int height, int channels) {
+  ImageBuffer b(width, height, channels);
+  const double texels = double(width) * double(height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float values[4] = {float((x + 0.5) / width), float(1.0 - (y + 0.5) / height),
+                               float((double(y) * width + x) / texels), 1.f};
+      for (int c = 0; c < channels; ++c) b.at(x, y, c) = values[c];
+    }
+  return b;
+}
+
+namespace {
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "util.gradient";
+  s.doc = "An image whose texels hold their own texture coordinates: u, v (V up), a texel index ramp and 1. "
+          "Utility node for tests of pixel layout and of embedding.";
+  s.outputs = {{"image", "image", "the gradient"}};
+  s.params = {{"resolution", ParamType::IntPair, json::array({8, 8}), "[width, height]", 1.0, 65536.0},
+              {"channels", ParamType::Int, 3, "channels: u, v, index ramp, 1", 1.0, 4.0},
+              {"role", ParamType::Enum, "data", "data or color (linear light)", {}, {}, {"data", "color"}}};
+  return s;
+}
+void compute(ComputeContext& ctx) {
+  auto [w, h] = ctx.params().get_int_pair("resolution");
+  const int64_t c = ctx.params().get_int("channels");
+  ctx.check_image_size("resolution", w, h, c);
+  auto role = ctx.params().get_string("role") == "color" ? ImageRole::Color : ImageRole::Data;
+  ctx.set_output("image", std::make_shared<Image>(uv_gradient(int(w), int(h), int(c)), role));
+}
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph
