@@ -6,5 +6,6 @@ texgraph_node_family(util SOURCES
   node_util_image.cpp
   node_util_read_number.cpp
   node_util_write_number.cpp
+  node_util_gradient.cpp
   LIBS fmt::fmt
 )

@@ -1,9 +1,8 @@
 // util.gradient: an image whose texels hold their own UVs. For embedding and binding tests (pixel
 // layout checks against a formula) without the image-processing families.
-#include "gradient.h"
-
 #include <memory>
 
+#include "gradient.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -24,8 +23,9 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "util.gradient";
-  s.doc = "An image whose texels hold their own texture coordinates: u, v (V up), a texel index ramp and 1. "
-          "Utility node for tests of pixel layout and of embedding.";
+  s.doc =
+      "An image whose texels hold their own texture coordinates: u, v (V up), a texel index ramp and 1. "
+      "Utility node for tests of pixel layout and of embedding.";
   s.outputs = {{"image", "image", "the gradient"}};
   s.params = {{"resolution", ParamType::IntPair, json::array({8, 8}), "[width, height]", 1.0, 65536.0},
               {"channels", ParamType::Int, 3, "channels: u, v, index ramp, 1", 1.0, 4.0},
