@@ -5,5 +5,8 @@ texgraph_node_family(proximity
     scratchee_model.cpp
     time_chunks.cpp
     contact_extract.cpp
+    texel_raster.cpp
+    texel_bake.cpp
     node_proximity_filter.cpp
+    node_proximity_texels.cpp
   LIBS embree TBB::tbb)

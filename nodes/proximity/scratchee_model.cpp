@@ -280,13 +280,13 @@ glm::vec3 ScratcheeCursor::velocity(uint32_t tri, float b1, float b2, const glm:
   return d / dt_span_;
 }
 
-bool ScratcheeCursor::segment_blocked(const glm::vec3& a, const glm::vec3& b) const {
+bool ScratcheeCursor::segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim) const {
   if (use_ref_) {
-    if (identity_) return model_->reference_bvh().segment_blocked(a, b);
+    if (identity_) return model_->reference_bvh().segment_blocked(a, b, trim);
     return model_->reference_bvh().segment_blocked(transform_point(to_space_, a),
-                                                   transform_point(to_space_, b));
+                                                   transform_point(to_space_, b), trim);
   }
-  return world_bvh_.segment_blocked(a, b);
+  return world_bvh_.segment_blocked(a, b, trim);
 }
 
 }  // namespace texgraph::proximity

@@ -85,7 +85,7 @@ class ScratcheeCursor {
   // World velocity of the surface point (tri, b1, b2): transforms (rigid) or vertex positions
   // (deforming) at the neighbouring times, central differences, one-sided at the ends.
   glm::vec3 velocity(uint32_t tri, float b1, float b2, const glm::vec3& world_point) const;
-  bool segment_blocked(const glm::vec3& world_a, const glm::vec3& world_b) const;
+  bool segment_blocked(const glm::vec3& world_a, const glm::vec3& world_b, float trim = 1e-4f) const;
 
   // The space the BVH lives in at the current time: reference space (rigid, similarity motion) or
   // world space. to_space maps world points into it; distances there are world distances / scale.

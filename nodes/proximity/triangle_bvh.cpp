@@ -154,7 +154,7 @@ bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) con
   return hit.found();
 }
 
-bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b) const {
+bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim) const {
   const Impl& m = *impl_;
   if (!m.geom) return false;
   RTCIntersectContext ctx;
@@ -162,7 +162,8 @@ bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b) const 
   RTCRay ray;
   ray.org_x = a.x, ray.org_y = a.y, ray.org_z = a.z;
   ray.dir_x = b.x - a.x, ray.dir_y = b.y - a.y, ray.dir_z = b.z - a.z;
-  ray.tnear = 1e-4f, ray.tfar = 1.f - 1e-4f;
+  ray.tnear = trim, ray.tfar = 1.f - trim;
+  if (!(ray.tnear < ray.tfar)) return false;
   ray.time = 0.f, ray.mask = 0xFFFFFFFFu, ray.id = 0, ray.flags = 0;
   rtcOccluded1(m.scene, &ctx, &ray);
   return ray.tfar < 0.f;  // Embree sets tfar to -inf on a hit

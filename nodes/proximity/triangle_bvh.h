@@ -43,8 +43,9 @@ class TriangleBvh {
   // distance go to the lowest triangle index, so the answer does not depend on the tree's shape.
   // Triangles up to radius * (1 + 1e-5) may be reported: callers apply their exact bound.
   bool closest(const glm::vec3& q, float radius, ClosestHit& hit) const;
-  // True if the open segment (a, b) crosses a triangle (ends trimmed by 1e-4 of its length).
-  bool segment_blocked(const glm::vec3& a, const glm::vec3& b) const;
+  // True if the segment (a, b) crosses a triangle, ignoring the fraction `trim` of its length at
+  // each end (so a segment starting on the surface does not hit its own triangle).
+  bool segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim = 1e-4f) const;
 
   size_t vertex_count() const;
   size_t triangle_count() const;

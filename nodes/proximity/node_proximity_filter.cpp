@@ -1,0 +1,64 @@
+// proximity.filter: closest points on the scratchee within the threshold, as contacts in its UV
+// space (thin adapter over contact_extract.h, where side, weights and strokes are documented).
+#include "proximity/contact_extract.h"
+#include "texgraph/node.h"
+
+namespace texgraph {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "proximity.filter";
+  s.version = 1;
+  s.doc =
+      "For every sampled scratcher point at every sampled time, the closest point on the scratchee's surface "
+      "(Embree BVH, queries bounded by the threshold); kept when its distance is within the threshold "
+      "(inclusive), with its UV on the scratchee's UV set, 3D point, triangle, signed distance, depth "
+      "(threshold - distance), Archard-style wear (depth x tangential sliding distance since the previous "
+      "sample), sliding direction in UV space and the link to the same point's previous contact on the same "
+      "UV "
+      "island. side 'outer' ignores points on the far side of the surface they are closest to (beyond the "
+      "penetration tolerance); 'both' is the thesis' behaviour. Also outputs the scratchee's UV layout.";
+  s.inputs = {{"samples", "samples", "animation.sample's scratcher points and scratchee surface"}};
+  s.outputs = {{"contacts", "contacts", "kept contacts, ordered by time, pair, scratcher point"},
+               {"layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids"}};
+  ParamSpec threshold{"threshold", ParamType::Float, 1.5, "max scratcher-to-surface distance, scene units"};
+  threshold.min = 0;
+  ParamSpec side{
+      "side", ParamType::Enum, "outer",
+      "'outer': only points on the outer side of the surface they are closest to, or inside it by at "
+      "most 'penetration' (distance is then negative); 'both': either side (the thesis)"};
+  side.choices = {"outer", "both"};
+  ParamSpec normal{"normal", ParamType::Enum, "geometric",
+                   "which normal decides the side: the triangle's ('geometric', by winding) or the "
+                   "interpolated vertex normal ('shading')"};
+  normal.choices = {"geometric", "shading"};
+  ParamSpec penetration{
+      "penetration", ParamType::Float, -1.0,
+      "side 'outer': how far inside the surface a point may be and still count, scene units; "
+      "negative means half the threshold"};
+  s.params = {threshold, side, normal, penetration};
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  auto samples = ctx.input_as<Samples>("samples");
+  if (!samples) throw NodeError("the 'samples' input is not a samples value");
+  proximity::ProximitySettings cfg;
+  cfg.threshold = float(p.get_float("threshold"));
+  cfg.side = p.get_string("side") == "both" ? proximity::Side::Both : proximity::Side::Outer;
+  cfg.normal = p.get_string("normal") == "shading" ? proximity::NormalSource::Shading
+                                                   : proximity::NormalSource::Geometric;
+  cfg.penetration = float(p.get_float("penetration"));
+  auto result = proximity::filter_contacts(*samples, cfg, [&](double f) {
+    ctx.check_cancelled();
+    ctx.progress(f);
+  });
+  ctx.set_output("contacts", result.contacts);
+  ctx.set_output("layout", result.layout);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph

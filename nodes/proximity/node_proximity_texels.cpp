@@ -1,0 +1,73 @@
+// proximity.texels: every texel of the scratchee's UV layout tested against the scratcher's surface
+// at every sampled time (thin adapter over texel_bake.h, which documents culling, side and fields).
+#include "proximity/texel_bake.h"
+#include "texgraph/node.h"
+
+namespace texgraph {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "proximity.texels";
+  s.version = 1;
+  s.doc =
+      "Texel-space proximity (how Blender's Dynamic Paint bakes): each texel of the scratchee's UV layout "
+      "whose "
+      "3D point is within the threshold of the scratcher's surface at a sampled time becomes a contact at "
+      "the "
+      "texel centre's UV, with the same fields as proximity.filter (point_id = texel index, previous = -1). "
+      "Only texels near the scratcher are queried. side 'outer' drops texels facing away from the scratcher "
+      "unless it is inside the surface by at most 'penetration' without the scratchee in between; 'both' "
+      "keeps "
+      "either side. Needs a samples value that provides the scratcher's triangles.";
+  s.inputs = {{"samples", "samples", "animation.sample's scratcher and scratchee"}};
+  s.outputs = {{"contacts", "contacts", "one contact per texel and sampled time within the threshold"},
+               {"layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids"}};
+  ParamSpec threshold{"threshold", ParamType::Float, 1.5, "max texel-to-scratcher distance, scene units"};
+  threshold.min = 0;
+  ParamSpec resolution{"resolution", ParamType::IntPair, json::array({1024, 1024}),
+                       "[width, height] of the texel grid per UDIM tile"};
+  resolution.min = 1;
+  resolution.max = 65535;
+  ParamSpec side{"side", ParamType::Enum, "outer",
+                 "'outer': only texels whose surface faces the scratcher (or that it penetrates by at most "
+                 "'penetration'); 'both': either side"};
+  side.choices = {"outer", "both"};
+  ParamSpec normal{"normal", ParamType::Enum, "geometric",
+                   "the texel's normal for 'outer': the triangle's ('geometric') or the interpolated vertex "
+                   "normal ('shading')"};
+  normal.choices = {"geometric", "shading"};
+  ParamSpec penetration{
+      "penetration", ParamType::Float, -1.0,
+      "side 'outer': how far inside the surface the scratcher may be and still count, scene "
+      "units; negative means half the threshold"};
+  s.params = {threshold, resolution, side, normal, penetration};
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  auto samples = ctx.input_as<Samples>("samples");
+  if (!samples) throw NodeError("the 'samples' input is not a samples value");
+  proximity::TexelSettings cfg;
+  cfg.threshold = float(p.get_float("threshold"));
+  const auto [w, h] = p.get_int_pair("resolution");
+  if (w < 1 || h < 1 || w > 65535 || h > 65535)
+    throw NodeError("resolution", "must be between 1 and 65535 texels on each side");
+  ctx.check_image_size("resolution", w, h, 1);
+  cfg.width = int(w), cfg.height = int(h);
+  cfg.side = p.get_string("side") == "both" ? proximity::Side::Both : proximity::Side::Outer;
+  cfg.normal = p.get_string("normal") == "shading" ? proximity::NormalSource::Shading
+                                                   : proximity::NormalSource::Geometric;
+  cfg.penetration = float(p.get_float("penetration"));
+  auto result = proximity::bake_texel_contacts(*samples, cfg, [&](double f) {
+    ctx.check_cancelled();
+    ctx.progress(f);
+  });
+  ctx.set_output("contacts", result.contacts);
+  ctx.set_output("layout", result.layout);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph

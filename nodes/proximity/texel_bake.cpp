@@ -1,0 +1,282 @@
+#include "proximity/texel_bake.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "proximity/scratchee_model.h"
+#include "proximity/scratcher_surface.h"
+#include "proximity/texel_raster.h"
+#include "proximity/triangle_bvh.h"
+#include "proximity/uv_islands.h"
+#include "texgraph/node.h"
+
+namespace texgraph::proximity {
+namespace {
+
+struct Box {
+  glm::vec3 lo{std::numeric_limits<float>::infinity()}, hi{-std::numeric_limits<float>::infinity()};
+  void add(const glm::vec3& p) { lo = glm::min(lo, p), hi = glm::max(hi, p); }
+  bool overlaps(const Box& o) const {
+    return lo.x <= o.hi.x && o.lo.x <= hi.x && lo.y <= o.hi.y && o.lo.y <= hi.y && lo.z <= o.hi.z &&
+           o.lo.z <= hi.z;
+  }
+};
+
+glm::vec3 at(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float b1, float b2) {
+  return a + b1 * (b - a) + b2 * (c - a);
+}
+
+// Conservative boxes of the texel groups for vertex positions `v`: a group's barycentrics lie in a
+// rectangle whose image under the triangle's affine map is a parallelogram; its box holds them.
+void group_boxes(const TexelSet& set, const std::vector<glm::uvec3>& tris, const glm::vec3* v,
+                 std::vector<Box>& out) {
+  out.resize(set.groups.size());
+  for (size_t g = 0; g < set.groups.size(); ++g) {
+    const TexelGroup& gr = set.groups[g];
+    const glm::uvec3 t = tris[gr.triangle];
+    const glm::vec3 a = v[t.x], b = v[t.y], c = v[t.z];
+    Box box;
+    box.add(at(a, b, c, gr.b1_min, gr.b2_min)), box.add(at(a, b, c, gr.b1_max, gr.b2_min));
+    box.add(at(a, b, c, gr.b1_min, gr.b2_max)), box.add(at(a, b, c, gr.b1_max, gr.b2_max));
+    const glm::vec3 pad = 1e-6f * (glm::abs(box.lo) + glm::abs(box.hi)) + 1e-30f;  // float rounding
+    box.lo -= pad, box.hi += pad;
+    out[g] = box;
+  }
+}
+
+// The scratcher's surface of one pair over time, as a BVH in the scratchee's query space.
+class ScratcherCursor {
+ public:
+  ScratcherCursor(const Samples& s, const ScratcherSurface& surf, size_t pair)
+      : s_(s), surf_(surf), pair_(pair), tris_(surf.scratcher_triangles(pair)) {}
+
+  void seek(size_t t, const glm::mat4& to_space, bool identity) {
+    const auto& times = s_.times();
+    const size_t last = times.size() - 1;
+    const size_t tp = t > 0 ? t - 1 : t, tn = t < last ? t + 1 : t;
+    if (t_ != SIZE_MAX && t == t_ + 1) {
+      std::swap(prev_, world_);
+      std::swap(world_, next_);
+    } else {
+      fetch(t, world_);
+      if (tp != t) fetch(tp, prev_);
+    }
+    if (tp == t) prev_ = world_;
+    if (tn != t)
+      fetch(tn, next_);
+    else
+      next_ = world_;
+    dt_span_ = float(times[tn] - times[tp]);
+    t_ = t;
+    space_.resize(world_.size());
+    for (size_t i = 0; i < world_.size(); ++i)
+      space_[i] = identity ? world_[i] : glm::vec3(to_space * glm::vec4(world_[i], 1.f));
+    box_ = Box{};
+    for (const glm::vec3& p : space_) box_.add(p);
+    if (!built_) {
+      for (const glm::uvec3& tri : tris_)
+        if (tri.x >= space_.size() || tri.y >= space_.size() || tri.z >= space_.size())
+          throw NodeError("samples",
+                          "scratcher '" + s_.pair(pair_).scratcher + "' has a triangle index out of range");
+      bvh_.build(space_, tris_, TriangleBvh::Usage::Dynamic);
+      built_ = true;
+      vertex_count_ = space_.size();
+    } else {
+      bvh_.update(space_);
+    }
+  }
+
+  bool empty() const { return tris_.empty(); }
+  const TriangleBvh& bvh() const { return bvh_; }
+  const Box& box() const { return box_; }
+  glm::vec3 world_point(const ClosestHit& h) const {
+    const glm::uvec3 t = tris_[h.triangle];
+    return at(world_[t.x], world_[t.y], world_[t.z], h.b1, h.b2);
+  }
+  glm::vec3 velocity(const ClosestHit& h) const {
+    if (!(dt_span_ > 0.f)) return glm::vec3(0.f);
+    const glm::uvec3 t = tris_[h.triangle];
+    const glm::vec3 d =
+        at(next_[t.x] - prev_[t.x], next_[t.y] - prev_[t.y], next_[t.z] - prev_[t.z], h.b1, h.b2);
+    return d / dt_span_;
+  }
+
+ private:
+  void fetch(size_t t, std::vector<glm::vec3>& out) const {
+    surf_.scratcher_surface_positions(pair_, t, out);
+    if (built_ && out.size() != vertex_count_)
+      throw NodeError("samples",
+                      "scratcher '" + s_.pair(pair_).scratcher + "' changes its vertex count over time");
+  }
+
+  const Samples& s_;
+  const ScratcherSurface& surf_;
+  size_t pair_;
+  const std::vector<glm::uvec3>& tris_;
+  size_t t_ = SIZE_MAX, vertex_count_ = 0;
+  std::vector<glm::vec3> world_, prev_, next_, space_;
+  float dt_span_ = 0.f;
+  TriangleBvh bvh_;
+  bool built_ = false;
+  Box box_;
+};
+
+struct TexelJob {
+  const Samples& samples;
+  const ScratcherSurface& surface;
+  const TexelSettings& cfg;
+  const PairScratchees& scratchees;
+  const TexelSet& texels;
+  const std::vector<std::vector<Box>>& reference_boxes;  // per model (rigid), else empty
+  float penetration, radius;
+
+  ChunkContacts run(size_t t0, size_t t1) const {
+    ChunkContacts out;
+    Contacts& c = out.contacts;
+    std::vector<ScratcheeCursor> cursors;
+    cursors.reserve(scratchees.models.size());
+    for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
+    std::vector<ScratcherCursor> scratchers;
+    const size_t pairs = samples.pair_count();
+    scratchers.reserve(pairs);
+    for (size_t p = 0; p < pairs; ++p) scratchers.emplace_back(samples, surface, p);
+    std::vector<Box> world_boxes;
+    const auto& times = samples.times();
+    for (size_t t = t0; t < t1; ++t) {
+      out.run_begin.push_back(c.size());
+      for (ScratcheeCursor& cur : cursors) cur.seek(t);
+      const float time = float(times[t]);
+      const float dt = float(sample_interval(times, t));
+      for (size_t p = 0; p < pairs; ++p) {
+        const size_t mi = scratchees.model_of_pair[p];
+        const ScratcheeCursor& cur = cursors[mi];
+        ScratcherCursor& sc = scratchers[p];
+        if (sc.empty()) continue;
+        const bool identity = cur.in_reference_space() && cur.to_space() == glm::mat4(1.f);
+        sc.seek(t, cur.to_space(), identity);
+        const std::vector<Box>* boxes = &reference_boxes[mi];
+        if (!cur.in_reference_space()) {
+          group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
+          boxes = &world_boxes;
+        }
+        run_pair(cur, sc, *boxes, p, time, dt, identity, c);
+      }
+    }
+    out.run_begin.push_back(c.size());
+    return out;
+  }
+
+  void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
+                size_t p, float time, float dt, bool identity, Contacts& c) const {
+    const float scale = cur.space_scale();
+    const float r_space = radius / scale;
+    Box reach = sc.box();
+    reach.lo -= glm::vec3(r_space), reach.hi += glm::vec3(r_space);
+    const auto& tris = cur.model().mesh().triangles;
+    const auto& uvs = cur.model().uv();
+    const glm::vec3* v = cur.space_vertices();
+    ClosestHit h;
+    for (size_t g = 0; g < texels.groups.size(); ++g) {
+      if (!boxes[g].overlaps(reach)) continue;
+      const Box& b = boxes[g];
+      const glm::vec3 centre = 0.5f * (b.lo + b.hi);
+      if (!sc.bvh().closest(centre, r_space + 0.5f * glm::length(b.hi - b.lo), h)) continue;
+      const TexelGroup& gr = texels.groups[g];
+      const glm::uvec3 tri = tris[gr.triangle];
+      const glm::vec3 a = v[tri.x], bb = v[tri.y], cc = v[tri.z];
+      glm::vec3 wa, wb, wc;
+      bool have_world_triangle = false;
+      for (uint32_t k = gr.begin; k < gr.end; ++k) {
+        const Texel& tx = texels.texels[k];
+        const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
+        if (!sc.bvh().closest(x_space, r_space, h)) continue;
+        const float dist = std::sqrt(h.distance2) * scale;
+        if (!(dist <= radius)) continue;
+        const glm::vec3 x_world = identity ? x_space : glm::vec3(cur.from_space() * glm::vec4(x_space, 1.f));
+        const glm::vec3 s_world = sc.world_point(h);
+        const glm::vec3 gn = cur.geometric_normal(gr.triangle);
+        float d = dist;
+        if (cfg.side == Side::Outer) {
+          const glm::vec3 n =
+              cfg.normal == NormalSource::Shading ? cur.shading_normal(gr.triangle, tx.b1, tx.b2) : gn;
+          d = signed_distance(dist, s_world - x_world, n);
+        }
+        if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
+        if (cfg.side == Side::Outer && d < 0.f && blocked(cur, x_world, s_world, dist)) continue;
+        if (!have_world_triangle) cur.triangle(gr.triangle, wa, wb, wc), have_world_triangle = true;
+        const glm::vec3 v_rel = sc.velocity(h) - cur.velocity(gr.triangle, tx.b1, tx.b2, x_world);
+        const glm::vec3 v_tan = tangential(v_rel, gn);
+        const float depth = cfg.threshold - d;
+        c.uv.push_back(tx.uv);
+        c.position.push_back(x_world);
+        c.triangle.push_back(gr.triangle);
+        c.distance.push_back(d);
+        c.time.push_back(time);
+        c.point_id.push_back(k);
+        c.pair.push_back(uint32_t(p));
+        c.depth.push_back(depth);
+        c.wear.push_back(depth * glm::length(v_tan) * dt);
+        c.direction.push_back(uv_direction(wa, wb, wc, uvs[tri.x], uvs[tri.y], uvs[tri.z], v_rel, v_tan));
+        c.previous.push_back(-1);
+      }
+    }
+  }
+
+  // Does the line from the texel to a scratcher point behind it pass through the scratchee? The ends
+  // are trimmed by the float resolution at the texel so the texel's own triangle is not a hit.
+  static bool blocked(const ScratcheeCursor& cur, const glm::vec3& x, const glm::vec3& s, float len) {
+    const float mag = std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z), 1.f});
+    const float skip = 1e-5f * mag;
+    if (!(len > 4.f * skip)) return false;  // too close to tell: inside the tolerance anyway
+    return cur.segment_blocked(x, s, skip / len);
+  }
+};
+
+}  // namespace
+
+ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& cfg,
+                                    const ProgressFn& progress) {
+  ProximitySettings base;
+  base.threshold = cfg.threshold, base.penetration = cfg.penetration;
+  validate(base);
+  if (cfg.width < 1 || cfg.height < 1 || cfg.width > 65535 || cfg.height > 65535)
+    throw NodeError("resolution", "must be between 1 and 65535 texels on each side");
+  ProximityResult result;
+  result.contacts = std::make_shared<Contacts>();
+  result.contacts->threshold = cfg.threshold;
+  if (samples.pair_count() == 0) {
+    result.layout = std::make_shared<UvLayout>();
+    return result;
+  }
+  const auto* surface = dynamic_cast<const ScratcherSurface*>(&samples);
+  if (!surface)
+    throw NodeError(
+        "samples",
+        "proximity.texels needs the scratcher's surface (triangles), which this samples value does not "
+        "provide (see nodes/proximity/scratcher_surface.h)");
+  const PairScratchees scratchees = make_pair_scratchees(samples);
+  const ScratcheeModel& first = *scratchees.models[0];
+  result.layout = make_uv_layout(first.mesh(), samples.scratchee_uv_set(first.pair()));
+  const TexelSet texels =
+      rasterize_texels(result.layout->uv, result.layout->triangles, cfg.width, cfg.height);
+
+  std::vector<std::vector<Box>> ref_boxes(scratchees.models.size());
+  for (size_t m = 0; m < scratchees.models.size(); ++m)
+    if (scratchees.models[m]->rigid() && !scratchees.models[m]->reference_positions().empty())
+      group_boxes(texels, scratchees.models[m]->mesh().triangles,
+                  scratchees.models[m]->reference_positions().data(), ref_boxes[m]);
+
+  const float penetration = effective_penetration(base);
+  const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
+  TexelJob job{samples, *surface, cfg, scratchees, texels, ref_boxes, penetration, radius};
+  ChunkMerger merge(*result.contacts, nullptr);
+  stream_time_chunks(
+      samples.times().size(), cfg.chunk_times, cfg.chunks_per_wave,
+      [&](size_t t0, size_t t1) { return job.run(t0, t1); }, [&](ChunkContacts&& c) { merge(std::move(c)); },
+      progress);
+  return result;
+}
+
+}  // namespace texgraph::proximity

@@ -1,0 +1,43 @@
+#pragma once
+// proximity.texels' computation (beyond the thesis; how Blender's Dynamic Paint bakes): for every
+// texel of the scratchee's UV layout (texel_raster.h), its 3D point at each sampled time is tested
+// against the scratcher's *surface*; texels within the threshold become contacts at the texel
+// centre's UV. Only texels near the scratcher are queried: texels are grouped in 8x8 blocks of one
+// triangle, a block's 3D box must overlap the scratcher's box grown by the threshold, and one
+// bounded query from the block's centre must find the scratcher within threshold + half the
+// block's diagonal, before its texels are queried one by one against a BVH of the scratcher.
+//
+// Side (side "outer"): the texel's normal must face the scratcher's closest point, or the scratcher
+// is inside the surface by at most `penetration` and the straight line from the texel to it does
+// not pass through the scratchee elsewhere. That line test is what keeps the far side of a thin
+// part clean here: a scratcher just above a 0.1 plate is within the threshold of the bottom face's
+// texels, but only through the plate.
+//
+// Contacts: uv = texel centre, position = the texel's 3D point (world), triangle = the scratchee
+// triangle it lies on, distance = texel to scratcher surface (signed as in proximity.filter),
+// point_id = index of the texel in rasterize_texels' order, depth/wear/direction as contact_math.h
+// (velocity of the scratcher's surface relative to the scratchee's, at the texel), previous = -1
+// (a texel does not move in UV, there is no stroke to draw). Ordered by time, pair, texel.
+//
+// The scratcher's surface comes from proximity::ScratcherSurface (scratcher_surface.h), which the
+// Samples value must also implement; NodeError("samples") otherwise.
+#include <cstddef>
+
+#include "proximity/contact_extract.h"
+
+namespace texgraph::proximity {
+
+struct TexelSettings {
+  float threshold = 1.5f;
+  int width = 1024, height = 1024;
+  Side side = Side::Outer;
+  NormalSource normal = NormalSource::Geometric;
+  float penetration = -1.f;  // < 0: half the threshold
+  size_t chunk_times = 8;
+  size_t chunks_per_wave = 32;
+};
+
+ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& settings,
+                                    const ProgressFn& progress = {});
+
+}  // namespace texgraph::proximity
