@@ -5,4 +5,6 @@ texgraph_add_test(proximity_tests
     uv_islands_test.cpp
     filter_exactness_test.cpp
     filter_behaviour_test.cpp
+    texel_test.cpp
+    node_test.cpp
   LIBS texgraph_nodes_proximity embree)

@@ -1,0 +1,124 @@
+// The proximity node types through the registry: declared ports and params, outputs, param errors.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "test_meshes.h"
+#include "test_samples.h"
+#include "texgraph/contacts.h"
+#include "texgraph/registry.h"
+
+using namespace texgraph;
+
+namespace {
+
+// Runs one node type's compute with the spec's defaults overridden by `params`.
+class FakeContext final : public ComputeContext {
+ public:
+  FakeContext(const NodeType& type, json params, ValuePtr samples)
+      : params_json_(std::move(params)), samples_(std::move(samples)) {
+    for (const auto& p : type.spec.params)
+      if (!params_json_.contains(p.name)) params_json_[p.name] = p.default_value;
+    view_ = std::make_unique<ParamView>(params_json_, type.spec, "n");
+  }
+  const ParamView& params() const override { return *view_; }
+  ValuePtr input(const std::string& port) const override { return port == "samples" ? samples_ : nullptr; }
+  std::vector<ValuePtr> inputs(const std::string& port) const override { return {input(port)}; }
+  void set_output(const std::string& port, ValuePtr v) override { outputs[port] = std::move(v); }
+  void progress(double f) override { last_progress = f; }
+  bool cancelled() const override { return false; }
+  void check_image_size(const std::string& param, int64_t w, int64_t h, int64_t) const override {
+    if (w * h > (int64_t(1) << 26)) throw NodeError(param, "too big");
+  }
+  const std::filesystem::path& out_dir() const override { return dir_; }
+
+  std::map<std::string, ValuePtr> outputs;
+  double last_progress = -1;
+
+ private:
+  json params_json_;
+  ValuePtr samples_;
+  std::unique_ptr<ParamView> view_;
+  std::filesystem::path dir_;
+};
+
+std::shared_ptr<test::TestSamples> plate_samples() {
+  auto s = std::make_shared<test::TestSamples>();
+  s->scratchee = test::grid_plate(2, 2, 2.f, 2.f);
+  s->set_times(3);
+  for (int t = 0; t < 3; ++t)
+    s->points.push_back({{0.5f, 0.5f, 0.5f}, {1.5f, 1.5f, 2.5f}, {1.f, 1.2f, 0.9f}, {1.1f, 1.f, 1.1f}});
+  s->scratcher_tris = {{0, 1, 2}, {0, 2, 3}};
+  return s;
+}
+
+std::string param_error(const NodeType& type, const json& params) {
+  FakeContext ctx(type, params, plate_samples());
+  try {
+    type.compute(ctx);
+  } catch (const NodeError& e) {
+    return e.param();
+  }
+  return "(none)";
+}
+
+}  // namespace
+
+TEST(ProximityNodes, DeclaredInterface) {
+  for (const char* name : {"proximity.filter", "proximity.texels"}) {
+    const NodeType* t = find_node_type(name);
+    ASSERT_NE(t, nullptr) << name;
+    ASSERT_EQ(t->spec.inputs.size(), 1u);
+    EXPECT_EQ(t->spec.inputs[0].name, "samples");
+    EXPECT_EQ(t->spec.inputs[0].type, "samples");
+    ASSERT_EQ(t->spec.outputs.size(), 2u);
+    EXPECT_EQ(t->spec.outputs[0].name, "contacts");
+    EXPECT_EQ(t->spec.outputs[1].name, "layout");
+    EXPECT_EQ(t->spec.outputs[1].type, "uvlayout");
+    std::map<std::string, const ParamSpec*> params;
+    for (const auto& p : t->spec.params) params[p.name] = &p;
+    ASSERT_TRUE(params.count("threshold"));
+    EXPECT_EQ(params["threshold"]->default_value, 1.5);
+    EXPECT_EQ(params["side"]->default_value, "outer");
+  }
+  const NodeType* tex = find_node_type("proximity.texels");
+  EXPECT_EQ(tex->spec.params[1].name, "resolution");
+  EXPECT_EQ(tex->spec.params[1].default_value, json::array({1024, 1024}));
+}
+
+TEST(ProximityNodes, FilterComputesContactsAndLayout) {
+  const NodeType* t = find_node_type("proximity.filter");
+  FakeContext ctx(*t, {{"threshold", 1.0}}, plate_samples());
+  t->compute(ctx);
+  auto c = std::dynamic_pointer_cast<const Contacts>(ctx.outputs["contacts"]);
+  auto l = std::dynamic_pointer_cast<const UvLayout>(ctx.outputs["layout"]);
+  ASSERT_TRUE(c && l);
+  EXPECT_EQ(c->size(), 3u * 2u);  // points 0 and 2 at every time (distances 0.5, 0.9)
+  EXPECT_EQ(c->threshold, 1.f);
+  EXPECT_EQ(l->triangles.size(), 8u);
+  EXPECT_EQ(ctx.last_progress, 1.0);
+}
+
+TEST(ProximityNodes, TexelsComputesContactsAndLayout) {
+  const NodeType* t = find_node_type("proximity.texels");
+  FakeContext ctx(*t, {{"threshold", 1.0}, {"resolution", {16, 16}}}, plate_samples());
+  t->compute(ctx);
+  auto c = std::dynamic_pointer_cast<const Contacts>(ctx.outputs["contacts"]);
+  ASSERT_TRUE(c && ctx.outputs["layout"]);
+  EXPECT_GT(c->size(), 0u);
+}
+
+TEST(ProximityNodes, BadParamsAreNodeErrorsNamingTheParam) {
+  const NodeType* f = find_node_type("proximity.filter");
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(param_error(*f, {{"threshold", nan}}), "threshold");
+  EXPECT_EQ(param_error(*f, {{"threshold", inf}}), "threshold");
+  EXPECT_EQ(param_error(*f, {{"threshold", 1e300}}), "threshold");  // beyond float
+  EXPECT_EQ(param_error(*f, {{"threshold", -2.0}}), "threshold");
+  EXPECT_EQ(param_error(*f, {{"penetration", nan}}), "penetration");
+  const NodeType* t = find_node_type("proximity.texels");
+  EXPECT_EQ(param_error(*t, {{"resolution", {0, 16}}}), "resolution");
+  EXPECT_EQ(param_error(*t, {{"resolution", {100000, 100000}}}), "resolution");
+  EXPECT_EQ(param_error(*t, {{"threshold", nan}}), "threshold");
+  EXPECT_EQ(param_error(*t, {{"resolution", {8, 8}}}), "(none)");
+}
