@@ -16,11 +16,12 @@ double rad(double deg) { return deg * kPi / 180.0; }
 
 // Noise timing: base frequency in noise-lattice cells per second, and the slow modulations of the
 // frequency and of the amplitude (the thesis animated the noise node's frequency and implode).
-constexpr double kNoiseFrequency = 0.9;          // cells per second
+constexpr double kNoiseFrequency = 0.5;          // cells per second
 constexpr double kFrequencyPeriod = 256 / 24.0;  // seconds
 constexpr double kFrequencyDepth = 0.5;          // frequency varies by +-50 %
 constexpr double kAmplitudePeriod = 192 / 24.0;
-constexpr double kAmplitudeDepth = 0.35;
+constexpr double kAmplitudeDepth = 0.25;
+constexpr double kNoiseGain = 2.5;
 }  // namespace
 
 double PendulumGeometry::pivot_y() const {
@@ -35,7 +36,7 @@ double PendulumGeometry::contact_radius() const {
 }
 
 double PendulumGeometry::swing_angle(double frame) const {
-  return rad(swing_amplitude_deg) * std::sin(2 * kPi * frame / swing_period_frames);
+  return -rad(swing_amplitude_deg) * std::cos(2 * kPi * frame / swing_period_frames);
 }
 
 int64_t pendulum_arm_vertices(int s) { return s <= 0 ? 8 : 8 * int64_t(s) + 10; }
@@ -50,10 +51,14 @@ void pendulum_lift(const PendulumParams& p, double t, double& lift, double& rate
   const double amp = rad(p.noise_amplitude_deg);
   const double a = amp * (1 - kAmplitudeDepth + kAmplitudeDepth * std::sin(wa * t + 1.3));
   const double a_rate = amp * kAmplitudeDepth * wa * std::cos(wa * t + 1.3);
-  const NoiseSample n = gradient_noise_1d(phase + 0.37, p.seed);
-  const double m = n.value > 0 ? n.value : 0.0;  // lift only: the end never digs in deeper
-  lift = a * m * m;
-  rate = a_rate * m * m + a * 2 * m * n.slope * phase_rate;
+  // Gradient noise peaks well below its bound; scaled so typical lobes reach 0.5..1, clamped to 1.
+  const NoiseSample raw = gradient_noise_1d(phase + 0.37, p.seed);
+  const double v = kNoiseGain * raw.value, dv = kNoiseGain * raw.slope;
+  // Lift only (the end never digs in deeper than the graze): the positive lobes of the noise.
+  const double m = v <= 0 ? 0.0 : std::min(v, 1.0);
+  const double dm = (v > 0 && v < 1) ? dv : 0.0;
+  lift = a * m;
+  rate = a_rate * m + a * dm * phase_rate;
 }
 
 std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& p, const PendulumGeometry& g) {
@@ -102,8 +107,8 @@ std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& p, const Pendul
   const double swing_amp = rad(g.swing_amplitude_deg), w_swing = 2 * kPi / g.swing_period_frames;
   for (int f = 0; f <= last; ++f) {
     const double t = f / p.fps;
-    const double theta = swing_amp * std::sin(w_swing * f);
-    const double theta_rate = swing_amp * w_swing * std::cos(w_swing * f) * p.fps;
+    const double theta = -swing_amp * std::cos(w_swing * f);
+    const double theta_rate = swing_amp * w_swing * std::sin(w_swing * f) * p.fps;
     // q = (0, sin(theta/2), 0, cos(theta/2)); dq/dt = theta'/2 (0, cos, 0, -sin). In, value, out.
     const double sy = std::sin(theta / 2), cy = std::cos(theta / 2);
     const double dsy = 0.5 * theta_rate * cy, dcy = -0.5 * theta_rate * sy;

@@ -6,13 +6,14 @@
 // hung from a pivot above the plate: node "pivot" (fixed position, animated rotation about +Y) has
 // the child "arm" (animated rotation about its local +X). The arm hangs tilted `tilt_deg` from
 // vertical, so its lower end is `end_radius()` from the pivot's vertical axis, and it swings about
-// that axis like a pendulum, angle(frame) = swing_amplitude * sin(2 pi frame / swing_period_frames):
+// that axis like a pendulum, angle(frame) = -swing_amplitude * cos(2 pi frame / swing_period_frames):
 // the lower end sweeps a circular arc over the plate, centred on pivot_uv() with radius
-// end_radius_uv() in UV. The lowest vertices sink `penetration` into the plate (a graze) all along
+// end_radius_uv() in UV. The default 256 frames are half a period, one sweep from -60 to +60
+// degrees, so each part of the arc is passed once (a gap left by a skip is not painted over). The lowest vertices sink `penetration` into the plate (a graze) all along
 // the arc, so with noise 0 there is no gap.
 //
 // Noise (the thesis' Maya noise node on a joint axis, with animated frequency and implode) adds a
-// lift angle >= 0 to the tilt: lift(t) = a(t) * max(0, n(phase(t)))^2, n = seeded gradient noise,
+// lift angle >= 0 to the tilt: lift(t) = a(t) * max(0, n(phase(t))), n = seeded gradient noise,
 // a(t) and the frequency (d phase / dt) both vary slowly over time. Lifting swings the end up and
 // outwards, off the plate: the contact arc gets gaps where the end skips.
 //
@@ -32,12 +33,12 @@ struct PendulumGeometry {
   double plate_size = 20.0;             // square side; the plate spans [-10, 10] in x and z
   int plate_segments = 8;               // quads per side
   double arm_length = 12.0;             // pivot to the lower end, along the arm
-  double arm_width = 1.5;               // square cross-section side
+  double arm_width = 1.0;               // square cross-section side
   double tilt_deg = 30.0;               // arm axis from vertical (toward -Z at swing angle 0)
   double pivot_x = 0.0, pivot_z = 4.0;  // above the plate point (0, 4): UV (0.5, 0.3)
   double penetration = 0.1;             // depth of the lowest vertices below the plate (noise 0)
   double swing_amplitude_deg = 60.0;
-  double swing_period_frames = 128.0;
+  double swing_period_frames = 512.0;
   double fps = 24.0;  // default frame rate
 
   // Pivot height: the lowest vertices (inner lower edge) end `penetration` below y = 0.

@@ -215,9 +215,10 @@ class AccessorReader {
     }
   }
   const json& view(int i) {
-    const json& views = doc_.gltf.value("bufferViews", json::array());
-    if (i < 0 || size_t(i) >= views.size()) fail(file_, "bufferView " + std::to_string(i) + " missing");
-    return views[size_t(i)];
+    // A reference into the document itself (value() would return a temporary copy).
+    if (!doc_.gltf.contains("bufferViews") || i < 0 || size_t(i) >= doc_.gltf["bufferViews"].size())
+      fail(file_, "bufferView " + std::to_string(i) + " missing");
+    return doc_.gltf["bufferViews"][size_t(i)];
   }
   const std::string& buffer(int i) {
     auto it = buffers_.find(i);

@@ -1,0 +1,9 @@
+texgraph_add_test(scene_tests
+  SOURCES
+    test_gltf_conformance.cpp
+  LIBS texgraph_nodes_scene assimp::assimp)
+
+# Developer tool: top-down PNG of the built-in pendulum's contacts (brute force), for eyeballing.
+add_executable(scene_preview scene_preview.cpp)
+target_link_libraries(scene_preview PRIVATE texgraph_framework texgraph_nodes_scene OpenImageIO::OpenImageIO TBB::tbb)
+target_compile_options(scene_preview PRIVATE ${TEXGRAPH_WARNINGS})
