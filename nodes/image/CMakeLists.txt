@@ -14,8 +14,25 @@ set(IMAGE_KERNELS
   normal_map.cpp
   material_maps.cpp
   dilate.cpp
+  resample.cpp
+  scratch_pattern.cpp
+  builtin_textures.cpp
+  image_io.cpp
 )
 set(IMAGE_NODES
+  node_histogram.cpp
+  node_filter_box.cpp
+  node_filter_gaussian.cpp
+  node_colormap.cpp
+  node_composite_over.cpp
+  node_bump.cpp
+  node_normal.cpp
+  node_roughness.cpp
+  node_dilate.cpp
+  node_uv_mask.cpp
+  node_pattern_scratches.cpp
+  node_image_read.cpp
+  node_image_write.cpp
 )
 texgraph_node_family(image SOURCES ${IMAGE_KERNELS} ${IMAGE_NODES}
   LIBS OpenImageIO::OpenImageIO TBB::tbb)

@@ -1,0 +1,296 @@
+#include "image/image_io.h"
+
+#include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <stdexcept>
+
+#include "image/parallel.h"
+#include "image/srgb.h"
+#include "texgraph/atomic_file.h"
+
+namespace texgraph::imaging {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_ext(const std::string& path) {
+  std::string e = fs::path(path).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+bool is_exr(const std::string& e) { return e == ".exr" || e == ".sxr" || e == ".mxr"; }
+bool is_jpeg(const std::string& e) { return e == ".jpg" || e == ".jpeg" || e == ".jpe"; }
+bool is_png(const std::string& e) { return e == ".png"; }
+bool is_tiff(const std::string& e) { return e == ".tif" || e == ".tiff"; }
+bool is_float_format(const std::string& e) { return is_exr(e) || e == ".hdr" || e == ".pfm"; }
+
+bool says_linear(const std::string& cs) {
+  std::string l = cs;
+  std::transform(l.begin(), l.end(), l.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return l == "linear" || l == "scene_linear" || l == "lin_srgb" || l == "lin_rec709" || l == "raw";
+}
+
+// One file -> one buffer.
+ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int threads, ImageRole& role_out) {
+  using namespace OIIO;
+  auto in = ImageInput::open(path);
+  if (!in) {
+    std::string err = OIIO::geterror();
+    throw std::runtime_error("cannot read '" + path + "': " + (err.empty() ? "unknown format" : err));
+  }
+  const ImageSpec spec = in->spec();
+  const int W = spec.width, H = spec.height, NC = spec.nchannels;
+  if (W <= 0 || H <= 0 || NC <= 0) throw std::runtime_error("'" + path + "' has no pixels");
+  // Channel selection.
+  std::vector<int> sel;
+  if (opt.channels.empty()) {
+    for (int c = 0; c < NC; ++c) sel.push_back(c);
+  } else {
+    for (const std::string& name : opt.channels) {
+      int idx = -1;
+      for (int c = 0; c < NC; ++c)
+        if (spec.channel_name(c) == name) idx = c;
+      if (idx < 0 && !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit)) idx = std::stoi(name);
+      if (idx < 0 || idx >= NC) {
+        std::string have;
+        for (int c = 0; c < NC; ++c) {
+          if (c) have += ",";
+          have += spec.channel_name(c);
+        }
+        throw std::invalid_argument("'" + path + "' has no channel '" + name + "' (channels: " + have + ")");
+      }
+      sel.push_back(idx);
+    }
+  }
+  const int C = int(sel.size());
+  const TypeDesc::BASETYPE bt = TypeDesc::BASETYPE(spec.format.basetype);
+  const bool u8 = bt == TypeDesc::UINT8, u16 = bt == TypeDesc::UINT16;
+  const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+  const std::string ext = lower_ext(path);
+
+  ImageRole role;
+  if (opt.role == RoleChoice::Color) role = ImageRole::Color;
+  else if (opt.role == RoleChoice::Data) role = ImageRole::Data;
+  else role = C >= 3 ? ImageRole::Color : ImageRole::Data;
+  role_out = role;
+  const bool integer = u8 || u16;
+  const bool decode = role == ImageRole::Color && (integer ? !says_linear(cs) : cs == "sRGB");
+  const int alpha = spec.alpha_channel;
+  std::vector<bool> is_alpha(static_cast<size_t>(C));
+  for (int k = 0; k < C; ++k) is_alpha[size_t(k)] = sel[size_t(k)] == alpha;
+
+  ImageBuffer b(W, H, C);
+  const size_t n = size_t(W) * size_t(H);
+  const TypeDesc rt = u8 ? TypeDesc::UINT8 : u16 ? TypeDesc::UINT16 : TypeDesc::FLOAT;
+  const size_t bytes = rt.size();
+  std::vector<unsigned char> raw(n * size_t(NC) * bytes);
+  if (!in->read_image(0, 0, 0, NC, rt, raw.data()))
+    throw std::runtime_error("cannot read '" + path + "': " + in->geterror());
+  in->close();
+  const float* lut8 = srgb8_decode_table();
+  const float* lut16 = u16 ? srgb16_decode_table() : nullptr;
+  parallel_ranges(0, int64_t(n), threads, 1 << 16, [&](int64_t a, int64_t e) {
+    for (size_t i = size_t(a); i < size_t(e); ++i)
+      for (int k = 0; k < C; ++k) {
+        const size_t src = i * size_t(NC) + size_t(sel[size_t(k)]);
+        const bool dec = decode && !is_alpha[size_t(k)];
+        float v;
+        if (u8) {
+          const uint8_t q = raw[src];
+          v = dec ? lut8[q] : float(q) * (1.f / 255.f);
+        } else if (u16) {
+          const uint16_t q = reinterpret_cast<const uint16_t*>(raw.data())[src];
+          v = dec ? lut16[q] : float(q) * (1.f / 65535.f);
+        } else {
+          v = reinterpret_cast<const float*>(raw.data())[src];
+          if (dec) v = srgb_to_linear(v);
+        }
+        b.pixels[i * size_t(C) + size_t(k)] = v;
+      }
+  });
+  // EXR colour with alpha: premultiplied on disk -> straight inside.
+  int alpha_k = -1;
+  for (int k = 0; k < C; ++k)
+    if (is_alpha[size_t(k)]) alpha_k = k;
+  if (is_exr(ext) && role == ImageRole::Color && alpha_k >= 0) {
+    parallel_ranges(0, int64_t(n), threads, 1 << 16, [&](int64_t a, int64_t e) {
+      for (size_t i = size_t(a); i < size_t(e); ++i) {
+        const float al = b.pixels[i * size_t(C) + size_t(alpha_k)];
+        if (al > 0.f && al != 1.f)
+          for (int k = 0; k < C; ++k)
+            if (k != alpha_k) b.pixels[i * size_t(C) + size_t(k)] /= al;
+      }
+    });
+  }
+  return b;
+}
+
+std::vector<std::pair<int, std::string>> udim_files(const std::string& pattern) {
+  const size_t at = pattern.find("<UDIM>");
+  const fs::path full(pattern);
+  const fs::path dir = full.parent_path().empty() ? fs::path(".") : full.parent_path();
+  const std::string name = full.filename().string();
+  const size_t nat = name.find("<UDIM>");
+  if (at == std::string::npos || nat == std::string::npos)
+    throw std::invalid_argument("<UDIM> must be in the file name, not a folder: " + pattern);
+  const std::string pre = name.substr(0, nat), post = name.substr(nat + 6);
+  std::vector<std::pair<int, std::string>> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string f = e.path().filename().string();
+    if (f.size() != pre.size() + 4 + post.size() || f.compare(0, pre.size(), pre) != 0 ||
+        f.compare(pre.size() + 4, post.size(), post) != 0)
+      continue;
+    const std::string num = f.substr(pre.size(), 4);
+    if (!std::all_of(num.begin(), num.end(), ::isdigit)) continue;
+    const int u = std::stoi(num);
+    if (u >= 1001 && u <= 1999) out.emplace_back(u, e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// stat()'s nanosecond mtime, the clock WrittenFiles::still_on_disk() compares against (libstdc++'s
+// filesystem::file_time_type counts from a different epoch).
+int64_t mtime_ns(const fs::path& p) {
+  struct stat st {};
+  if (::stat(p.c_str(), &st) != 0) return 0;
+  return int64_t(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+}
+
+}  // namespace
+
+Image read_image_file(const std::string& path, const ReadOptions& opt, int threads) {
+  Image img;
+  if (path.find("<UDIM>") == std::string::npos) {
+    ImageRole role;
+    ImageBuffer b = read_one(path, opt, threads, role);
+    img.role = role;
+    img.tiles.push_back({1001, std::move(b)});
+    return img;
+  }
+  const auto files = udim_files(path);
+  if (files.empty()) throw std::runtime_error("no files match '" + path + "'");
+  for (const auto& [udim, file] : files) {
+    ImageRole role;
+    ImageBuffer b = read_one(file, opt, threads, role);
+    if (!img.tiles.empty() && role != img.role) throw std::runtime_error("UDIM tiles of '" + path + "' disagree on role");
+    img.role = role;
+    img.tiles.push_back({udim, std::move(b)});
+  }
+  return img;
+}
+
+Bits auto_bits(const std::string& path, ImageRole role, int channels) {
+  const std::string e = lower_ext(path);
+  if (is_float_format(e)) return role == ImageRole::Data ? Bits::Float : Bits::Half;
+  if (is_jpeg(e)) return Bits::U8;
+  if (role == ImageRole::Data && channels == 1) return Bits::U16;  // heights: 8 bits would band
+  return Bits::U8;
+}
+
+WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::string& path, const WriteOptions& opt,
+                         int threads) {
+  using namespace OIIO;
+  const std::string ext = lower_ext(path);
+  if (src.width <= 0 || src.height <= 0 || src.channels <= 0) throw std::invalid_argument("image is empty");
+  Bits bits = opt.bits == Bits::Auto ? auto_bits(path, role, src.channels) : opt.bits;
+  auto name = [](Bits b) {
+    switch (b) {
+      case Bits::U8: return "8";
+      case Bits::U16: return "16";
+      case Bits::Half: return "half";
+      case Bits::Float: return "float";
+      case Bits::Auto: break;
+    }
+    return "auto";
+  };
+  if (is_jpeg(ext) && bits != Bits::U8)
+    throw std::invalid_argument(std::string("JPEG files are 8-bit; bits=") + name(bits) + " is not possible");
+  if (is_png(ext) && (bits == Bits::Half || bits == Bits::Float))
+    throw std::invalid_argument(std::string("PNG files are 8 or 16-bit; bits=") + name(bits) + " needs .exr or .tif");
+  if (is_exr(ext) && (bits == Bits::U8 || bits == Bits::U16))
+    throw std::invalid_argument(std::string("EXR files are half or float; bits=") + name(bits) + " needs .png or .tif");
+  auto out = ImageOutput::create(path);
+  if (!out) throw std::invalid_argument("no image writer for '" + path + "' (use .png, .jpg, .tif or .exr)");
+
+  // JPEG has no alpha: drop it.
+  int C = src.channels;
+  const bool has_alpha = C == 2 || C == 4;
+  int OC = C;
+  if (is_jpeg(ext) && has_alpha) OC = C - 1;
+  if (OC > 4 && is_png(ext)) throw std::invalid_argument("PNG files hold at most 4 channels, image has " + std::to_string(C));
+  const int alpha = has_alpha && OC == C ? C - 1 : -1;
+
+  TypeDesc fmt = bits == Bits::U8 ? TypeDesc::UINT8 : bits == Bits::U16 ? TypeDesc::UINT16
+                 : bits == Bits::Half ? TypeDesc::HALF : TypeDesc::FLOAT;
+  ImageSpec spec(src.width, src.height, OC, fmt);
+  spec.channelnames.clear();
+  static const char* names[4][4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+  for (int c = 0; c < OC; ++c) spec.channelnames.push_back(OC <= 4 ? names[OC - 1][c] : "channel" + std::to_string(c));
+  spec.alpha_channel = alpha;
+  const bool integer = bits == Bits::U8 || bits == Bits::U16;
+  const bool encode = role == ImageRole::Color && integer;
+  if (role == ImageRole::Color) spec.attribute("oiio:ColorSpace", integer ? "sRGB" : "Linear");
+  if (alpha >= 0 && !is_exr(ext)) spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight
+  if (is_png(ext)) spec.attribute("png:compressionLevel", opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel);
+  if ((is_exr(ext) || is_tiff(ext)) && opt.compression >= 0)
+    spec.attribute("compression", opt.compression == 0 ? std::string("none") : "zip:" + std::to_string(std::min(opt.compression, 9)));
+  if (is_jpeg(ext)) spec.attribute("CompressionQuality", std::clamp(opt.quality, 1, 100));
+
+  // Convert to the file's representation.
+  const size_t n = size_t(src.width) * size_t(src.height);
+  const bool premultiply = is_exr(ext) && role == ImageRole::Color && alpha >= 0;
+  std::vector<unsigned char> buf(n * size_t(OC) * (integer ? fmt.size() : sizeof(float)));
+  parallel_ranges(0, int64_t(n), threads, 1 << 15, [&](int64_t a, int64_t e) {
+    for (size_t i = size_t(a); i < size_t(e); ++i) {
+      const float* p = src.pixels.data() + i * size_t(C);
+      for (int c = 0; c < OC; ++c) {
+        const bool colour = encode && c != alpha;
+        const size_t o = i * size_t(OC) + size_t(c);
+        if (bits == Bits::U8) buf[o] = colour ? linear_to_srgb8(p[c]) : quantize8(p[c]);
+        else if (bits == Bits::U16)
+          reinterpret_cast<uint16_t*>(buf.data())[o] = colour ? linear_to_srgb16(p[c]) : quantize16(p[c]);
+        else
+          reinterpret_cast<float*>(buf.data())[o] = premultiply && c != alpha ? p[c] * p[alpha] : p[c];
+      }
+    }
+  });
+
+  const fs::path dest(path);
+  if (!dest.parent_path().empty()) fs::create_directories(dest.parent_path());
+  AtomicFile file(dest);
+  if (!out->open(file.temp_path(), spec)) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  const TypeDesc bt = integer ? fmt : TypeDesc(TypeDesc::FLOAT);
+  if (!out->write_image(bt, buf.data())) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  if (!out->close()) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  file.commit();
+  return {dest.string(), uint64_t(fs::file_size(dest)), mtime_ns(dest)};
+}
+
+std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path, const WriteOptions& opt,
+                                          int threads) {
+  if (image.tiles.empty()) throw std::invalid_argument("image has no tiles");
+  std::vector<WrittenFile> files;
+  const size_t at = path.find("<UDIM>");
+  if (at == std::string::npos) {
+    files.push_back(write_buffer(image.tiles.front().buffer, image.role, path, opt, threads));
+    return files;
+  }
+  for (const ImageTile& t : image.tiles) {
+    std::string p = path;
+    p.replace(at, 6, std::to_string(t.udim));
+    files.push_back(write_buffer(t.buffer, image.role, p, opt, threads));
+  }
+  return files;
+}
+
+}  // namespace texgraph::imaging

@@ -1,0 +1,65 @@
+#pragma once
+// Image files through OpenImageIO, with texgraph's colour rules:
+//  - inside, colour images are linear light with straight (unassociated) alpha; data images are numbers;
+//  - 8/16-bit colour files (PNG, JPEG, TIFF) hold sRGB-encoded values: decoded on read, encoded on write
+//    (exact quantizers, alpha is never encoded); float/half files (EXR) hold linear values;
+//  - EXR colour images with alpha are premultiplied on disk (the OpenEXR convention): multiplied on
+//    write, divided on read;
+//  - data images are written as they are (8/16-bit: round(levels * clamp(v, 0, 1))).
+// Writes are atomic (temporary file in the same folder, then rename).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "texgraph/image.h"
+
+namespace texgraph::imaging {
+
+enum class RoleChoice {
+  Auto,   // 3+ channels (after selection) = colour, 1-2 = data; metadata saying linear skips decoding
+  Color,  // colour: integer files are sRGB-decoded unless their metadata says linear
+  Data,   // numbers as stored (integers scaled to [0, 1])
+};
+
+struct ReadOptions {
+  RoleChoice role = RoleChoice::Auto;
+  std::vector<std::string> channels;  // names ("R", "A") or indices ("0"); empty = all
+};
+
+// Reads `path`; if it contains "<UDIM>", every existing file matching it with a 4-digit tile number
+// becomes a tile. Throws std::runtime_error with a readable message.
+Image read_image_file(const std::string& path, const ReadOptions& options = {}, int threads = 0);
+
+enum class Bits { Auto, U8, U16, Half, Float };
+
+struct WriteOptions {
+  Bits bits = Bits::Auto;  // auto: PNG/TIFF 8 (16 for 1-channel data), JPEG 8, EXR half (colour) / float (data)
+  int compression = -1;    // zlib level 0..9 for PNG, EXR (zip) and TIFF (zip); -1 = kDefaultPngLevel / format default
+  int quality = 90;        // JPEG
+};
+
+// PNG deflate level used when compression = -1. Chosen from bench_image's PNG sweep (see
+// tests/bench/image_chain.cpp): level 1 encodes a 4K heat map several times faster than libpng's
+// default 6 for a file only slightly larger.
+inline constexpr int kDefaultPngLevel = 1;
+
+struct WrittenFile {
+  std::string path;
+  uint64_t size = 0;
+  int64_t mtime_ns = 0;
+};
+
+// Writes every tile (path with "<UDIM>": one file per tile, the tile number substituted; otherwise the
+// first tile only). Throws std::invalid_argument for unsupported format/bits combinations and
+// std::runtime_error for I/O failures.
+std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path, const WriteOptions& options = {},
+                                          int threads = 0);
+
+// One buffer to one file (atomic). Returns its fingerprint.
+WrittenFile write_buffer(const ImageBuffer& buffer, ImageRole role, const std::string& path,
+                         const WriteOptions& options = {}, int threads = 0);
+
+// The bit depth auto would choose (exposed for tests and --describe docs).
+Bits auto_bits(const std::string& path, ImageRole role, int channels);
+
+}  // namespace texgraph::imaging

@@ -1,0 +1,84 @@
+// composite.over: the thesis' scratch blend (figure 3.8) with a mask, or a general alpha-over without.
+#include <memory>
+
+#include "image/node_common.h"
+#include "image/over.h"
+#include "image/resample.h"
+
+namespace texgraph::imaging::nodes {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "composite.over";
+  s.version = 1;
+  s.doc = "Alpha-over of 'fg' onto 'bg' in linear light. With a 'mask' (the heat map) it is the thesis' scratch "
+          "blend: fg's alpha is min(mask red + padding, 1) (times fg's own alpha, if it has one), 0 where the heat "
+          "map is empty (red and green 0, or alpha 0); red is the heat map's display value (value / max), read from "
+          "a colour mask through the sRGB curve. Then C_o = C_a a_a + C_b a_b (1 - a_a), a_o = a_a + a_b (1 - a_a), "
+          "straight alpha. Without a mask: Porter-Duff over of straight or premultiplied images (e.g. the heat map "
+          "over the base texture, the thesis' preview). The result has bg's size, tiles and role; an opaque bg "
+          "gives an opaque result. fg and mask of another size are resampled (bilinear) unless resize = false.";
+  s.inputs = {{"fg", "image", "the image on top (the scratches, or the heat map for a preview)"},
+              {"bg", "image", "the image below (the base texture)"},
+              {"mask", "image", "heat map whose red drives fg's alpha (the thesis' blend)", false}};
+  s.outputs = {{"image", "image", "the composite"}};
+  s.params = {
+      {"padding", ParamType::Float, 0.2, "added to the mask's red before it becomes alpha: higher = more opaque scratches",
+       0.0, 1.0},
+      {"mode", ParamType::Enum, "straight", "how colours relate to alpha without a mask: straight (PNG) or "
+                                            "premultiplied (EXR); the masked blend is always straight",
+       {}, {}, {"straight", "premultiplied"}},
+      {"resize", ParamType::Bool, true, "resample fg and mask to bg's size when they differ (false: refuse)"},
+  };
+  return s;
+}
+
+// `img`'s tile for `udim`: the same udim, else its only tile; null if it has neither.
+const ImageBuffer* matching_tile(const Image& img, int udim) {
+  if (const ImageBuffer* b = find_tile(img, udim)) return b;
+  return img.tiles.size() == 1 ? &img.tiles[0].buffer : nullptr;
+}
+
+ImageBuffer fit(const ImageBuffer& b, const ImageBuffer& bg, bool allow, const char* what) {
+  if (b.width == bg.width && b.height == bg.height) return b;
+  if (!allow)
+    throw NodeError("resize", std::string(what) + " is " + size_text(b) + " but bg is " + size_text(bg) +
+                                  "; set resize = true to resample it");
+  return resize(b, bg.width, bg.height);
+}
+
+void compute(ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  auto fg = image_input(ctx, "fg"), bg = image_input(ctx, "bg"), mask = image_input(ctx, "mask", false);
+  const float padding = float(p.get_float("padding"));
+  const bool premult = p.get_string("mode") == "premultiplied";
+  const bool allow = p.get_bool("resize");
+  if (mask && premult) throw NodeError("mode", "the masked (thesis) blend works on straight alpha; use mode = straight");
+  auto out = std::make_shared<Image>();
+  out->role = bg->role;
+  for (size_t i = 0; i < bg->tiles.size(); ++i) {
+    const ImageTile& bt = bg->tiles[i];
+    ctx.check_image_size("bg", bt.buffer.width, bt.buffer.height, 4);
+    const ImageBuffer* f = matching_tile(*fg, bt.udim);
+    if (!f) throw NodeError("fg", "has no tile " + std::to_string(bt.udim) + " to put over bg's");
+    const ImageBuffer fgb = fit(*f, bt.buffer, allow, "fg");
+    ImageBuffer o;
+    if (mask) {
+      const ImageBuffer* m = find_tile(*mask, bt.udim);
+      // No heat map for this tile: nothing is scratched there.
+      const ImageBuffer mb = m ? fit(*m, bt.buffer, allow, "mask") : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+      o = blame("fg", [&] { return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding); });
+    } else {
+      o = blame("fg", [&] { return over(fgb, bt.buffer, premult ? AlphaMode::Premultiplied : AlphaMode::Straight); });
+    }
+    out->tiles.push_back({bt.udim, std::move(o)});
+    ctx.check_cancelled();
+    ctx.progress(double(i + 1) / double(bg->tiles.size()));
+  }
+  ctx.set_output("image", out);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph::imaging::nodes

@@ -1,0 +1,55 @@
+// dilate: edge padding beyond the UV islands so mipmapped renders show no seams.
+#include <memory>
+
+#include "image/dilate.h"
+#include "image/island_map.h"
+#include "image/node_common.h"
+#include "texgraph/contacts.h"
+
+namespace texgraph::imaging::nodes {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "dilate";
+  s.version = 1;
+  s.doc = "Fills texels outside the UV islands from the islands (edge padding), so mipmaps and bilinear lookups "
+          "near island borders do not pull in the background. Islands come from 'layout' (conservatively "
+          "rasterized) or, without it, from the image's alpha (> 0). pixels = N: texels within N texels "
+          "(Euclidean) copy their nearest island texel (exact, O(texels)); pixels = 0: everything outside is "
+          "filled by OpenImageIO's push-pull hole filling. Island texels are never changed.";
+  s.inputs = {{"image", "image", "image to pad"},
+              {"layout", "uvlayout", "the UV layout whose islands are kept (else the image's alpha)", false}};
+  s.outputs = {{"image", "image", "padded image, same role and tiles"}};
+  s.params = {{"pixels", ParamType::Int, 16, "padding width in texels; 0 = fill everything (push-pull)", 0.0, 65536.0}};
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  auto in = image_input(ctx, "image");
+  auto layout = ctx.input_as<UvLayout>("layout");
+  const int pixels = int(ctx.params().get_int("pixels"));
+  auto out = std::make_shared<Image>();
+  out->role = in->role;
+  for (const ImageTile& t : in->tiles) {
+    const ImageBuffer& b = t.buffer;
+    std::vector<uint8_t> inside(size_t(b.width) * size_t(b.height));
+    if (layout) {
+      const IslandMap m = blame("layout", [&] { return rasterize_islands(*layout, b.width, b.height, t.udim); });
+      for (size_t i = 0; i < inside.size(); ++i) inside[i] = m.id[i] >= 0;
+    } else {
+      if (b.channels != 2 && b.channels != 4)
+        throw NodeError("layout", "connect a 'layout', or give the image an alpha channel (it has " +
+                                      std::to_string(b.channels) + " channels)");
+      for (size_t i = 0; i < inside.size(); ++i) inside[i] = b.pixels[i * size_t(b.channels) + size_t(b.channels - 1)] > 0.f;
+    }
+    ctx.check_cancelled();
+    out->tiles.push_back({t.udim, blame("pixels", [&] { return dilate(b, inside, pixels); })});
+    ctx.check_cancelled();
+  }
+  ctx.set_output("image", out);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph::imaging::nodes

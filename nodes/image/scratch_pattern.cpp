@@ -1,0 +1,205 @@
+#include "image/scratch_pattern.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "image/box_filter.h"
+#include "image/noise.h"
+#include "image/parallel.h"
+#include "image/srgb.h"
+
+namespace texgraph::imaging {
+
+namespace {
+
+constexpr int kBandRows = 32;
+constexpr uint32_t kNoStroke = std::numeric_limits<uint32_t>::max();
+
+struct Pt {
+  float x, y;  // pixel space (x right, y down), not wrapped
+  float hw;    // half width here, pixels
+};
+
+struct Stroke {
+  float depth, bright;
+  size_t p0, p1;  // points [p0, p1)
+  int ymin, ymax; // rows touched, not wrapped
+};
+
+inline int wrap(int i, int n) {
+  const int m = i % n;
+  return m < 0 ? m + n : m;
+}
+
+// Direction map lookup (smoothed map, UV-space axial vector), in image space; false if no data there.
+bool direction_at(const ImageBuffer& d, double x, double y, int W, int H, float& ox, float& oy) {
+  const int dx = wrap(int(std::floor(x / W * d.width)), d.width);
+  const int dy = wrap(int(std::floor(y / H * d.height)), d.height);
+  const float c = d.at(dx, dy, 0), s = d.at(dx, dy, 1);
+  if (!(c * c + s * s > 1e-12f)) return false;
+  const float phi = 0.5f * std::atan2(s, c);  // UV space, V up
+  ox = std::cos(phi);
+  oy = -std::sin(phi);  // image rows run down
+  return true;
+}
+
+float profile(ScratchProfile p, float r) {  // r = distance / half width
+  if (r >= 1.f) return 0.f;
+  switch (p) {
+    case ScratchProfile::V: return 1.f - r;
+    case ScratchProfile::U: return std::sqrt(1.f - r * r);
+    case ScratchProfile::Flat: return 1.f;
+  }
+  return 0.f;
+}
+
+}  // namespace
+
+ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* direction, int threads) {
+  const int W = p.width, H = p.height;
+  if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
+  if (!(p.density >= 0) || !(p.length > 0) || !(p.width_uv > 0))
+    throw std::invalid_argument("density must be >= 0, length and width > 0");
+  if (direction && direction->channels < 2) throw std::invalid_argument("direction map needs 2 channels");
+  // The raw direction map is per-texel and sparse; strokes follow its local average.
+  ImageBuffer dir;
+  if (direction) {
+    const int r = std::max(1, int(std::lround(0.01 * std::max(direction->width, direction->height))));
+    ImageBuffer two(direction->width, direction->height, 2);
+    for (size_t i = 0; i < size_t(direction->width) * size_t(direction->height); ++i) {
+      two.pixels[2 * i] = direction->pixels[i * size_t(direction->channels)];
+      two.pixels[2 * i + 1] = direction->pixels[i * size_t(direction->channels) + 1];
+    }
+    dir = box_filter(two, r, Edge::Wrap, threads);
+  }
+
+  // Strokes, generated serially from per-stroke seeds.
+  const double scale = 0.5 * (W + H);  // pixels per UV unit
+  const size_t count = size_t(std::llround(p.density));
+  std::vector<Stroke> strokes(count);
+  std::vector<Pt> pts;
+  for (size_t s = 0; s < count; ++s) {
+    noise::Rng r(noise::hash(p.seed, int64_t(s)));
+    double x = r.next() * W, y = r.next() * H;
+    const double len = p.length * r.range(0.4, 1.6) * scale;
+    const double hw = 0.5 * p.width_uv * r.range(0.5, 1.5) * scale;
+    Stroke& st = strokes[s];
+    st.depth = float(p.depth * r.range(0.4, 1.0));
+    st.bright = float(r.range(0.55, 1.0));
+    const double theta = p.angle + p.spread * (r.next() - 0.5);
+    double hx = std::cos(theta), hy = -std::sin(theta);
+    const double turn = p.curvature * (2 * r.next() - 1) / len;  // radians per pixel
+    const int steps = std::max(2, int(std::ceil(len)));
+    const double step = len / steps;
+    st.p0 = pts.size();
+    double ymin = y, ymax = y;
+    for (int i = 0; i <= steps; ++i) {
+      const double t = double(i) / steps;
+      const double taper = std::sqrt(std::max(0.0, std::sin(3.14159265358979 * t)));
+      pts.push_back({float(x), float(y), float(hw * std::max(0.15, taper))});
+      ymin = std::min(ymin, y);
+      ymax = std::max(ymax, y);
+      float dx, dy;
+      if (direction && p.follow > 0 && direction_at(dir, x, y, W, H, dx, dy)) {
+        if (dx * hx + dy * hy < 0) {
+          dx = -dx;
+          dy = -dy;
+        }
+        const double nx = hx + p.follow * (dx - hx), ny = hy + p.follow * (dy - hy);
+        const double n = std::hypot(nx, ny);
+        if (n > 1e-6) {
+          hx = nx / n;
+          hy = ny / n;
+        }
+      }
+      const double c = std::cos(turn * step), sn = std::sin(turn * step);
+      const double rx = hx * c - hy * sn, ry = hx * sn + hy * c;
+      hx = rx;
+      hy = ry;
+      x += hx * step;
+      y += hy * step;
+    }
+    st.p1 = pts.size();
+    st.ymin = int(std::floor(ymin - hw - 2));
+    st.ymax = int(std::ceil(ymax + hw + 2));
+  }
+
+  // Strokes per band of wrapped rows.
+  const int nbands = (H + kBandRows - 1) / kBandRows;
+  std::vector<std::vector<uint32_t>> band_strokes(static_cast<size_t>(nbands));
+  for (size_t s = 0; s < count; ++s) {
+    const Stroke& st = strokes[s];
+    std::vector<uint8_t> hit(static_cast<size_t>(nbands), 0);
+    if (st.ymax - st.ymin + 1 >= H) std::fill(hit.begin(), hit.end(), 1);
+    else
+      for (int y = st.ymin; y <= st.ymax; ++y) hit[size_t(wrap(y, H) / kBandRows)] = 1;
+    for (int b = 0; b < nbands; ++b)
+      if (hit[size_t(b)]) band_strokes[size_t(b)].push_back(uint32_t(s));
+  }
+
+  ScratchImages out{ImageBuffer(W, H, 4), ImageBuffer(W, H, 1)};
+  std::array<float, 3> idle;  // colour under alpha 0, so filtering never pulls in black
+  for (int c = 0; c < 3; ++c) idle[size_t(c)] = srgb_to_linear(p.metal[size_t(c)] * 0.7f);
+  parallel_ranges(0, nbands, threads, 1, [&](int64_t b0, int64_t b1) {
+    for (int64_t b = b0; b < b1; ++b) {
+      const int y0 = int(b) * kBandRows, y1 = std::min(H, y0 + kBandRows);
+      const size_t n = size_t(y1 - y0) * size_t(W);
+      std::vector<float> cov(n, 0.f), prof(n, 0.f), hgt(n, 1.f);
+      std::vector<uint32_t> id(n, kNoStroke);
+      for (uint32_t s : band_strokes[size_t(b)]) {
+        const Stroke& st = strokes[s];
+        for (size_t k = st.p0; k + 1 < st.p1; ++k) {
+          const Pt a = pts[k], e = pts[k + 1];
+          const float hw = 0.5f * (a.hw + e.hw);
+          const float pad = hw + 1.5f;
+          const int ya = int(std::floor(std::min(a.y, e.y) - pad)), yb = int(std::ceil(std::max(a.y, e.y) + pad));
+          const int xa = int(std::floor(std::min(a.x, e.x) - pad)), xb = int(std::ceil(std::max(a.x, e.x) + pad));
+          const float sx = e.x - a.x, sy = e.y - a.y, sl2 = sx * sx + sy * sy;
+          for (int yy = ya; yy <= yb; ++yy) {
+            const int wy = wrap(yy, H);
+            if (wy < y0 || wy >= y1) continue;
+            for (int xx = xa; xx <= xb; ++xx) {
+              const float cx = float(xx) + 0.5f - a.x, cy = float(yy) + 0.5f - a.y;
+              const float t = sl2 > 0 ? std::clamp((cx * sx + cy * sy) / sl2, 0.f, 1.f) : 0.f;
+              const float dx = cx - t * sx, dy = cy - t * sy;
+              const float dist = std::sqrt(dx * dx + dy * dy);
+              const float c = std::clamp(hw + 0.5f - dist, 0.f, 1.f) * std::min(1.f, 2.f * hw);
+              if (c <= 0.f) continue;
+              const size_t i = size_t(wy - y0) * size_t(W) + size_t(wrap(xx, W));
+              const float pr = profile(p.profile, dist / hw);
+              hgt[i] = std::min(hgt[i], 1.f - st.depth * pr * std::min(1.f, 2.f * hw));
+              if (c > cov[i] || (c == cov[i] && s < id[i])) {
+                cov[i] = c;
+                id[i] = s;
+                prof[i] = pr;
+              }
+            }
+          }
+        }
+      }
+      for (int y = y0; y < y1; ++y)
+        for (int x = 0; x < W; ++x) {
+          const size_t i = size_t(y - y0) * size_t(W) + size_t(x);
+          float* o = &out.color.at(x, y, 0);
+          out.height.at(x, y) = hgt[i];
+          if (id[i] == kNoStroke) {
+            o[0] = idle[0];
+            o[1] = idle[1];
+            o[2] = idle[2];
+            o[3] = 0.f;
+            continue;
+          }
+          const float grain = 1.f + 0.08f * (noise::unit(noise::lattice(uint32_t(p.seed), x, y)) - 0.5f);
+          const float k = strokes[id[i]].bright * (0.7f + 0.3f * prof[i]) * grain;
+          for (int c = 0; c < 3; ++c) o[c] = srgb_to_linear(std::min(1.f, p.metal[size_t(c)] * k));
+          o[3] = cov[i];
+        }
+    }
+  });
+  return out;
+}
+
+}  // namespace texgraph::imaging

@@ -1,0 +1,43 @@
+#pragma once
+// Procedural scratch imagery: seeded thin strokes of bare metal, as the colour image the thesis blends
+// over the base texture (RGBA, alpha = stroke coverage, so the base shows between strokes) and a height
+// image for the bump (1 = intact surface, grooves lower).
+//
+// Sizes are in UV units, so the look does not change with the resolution. Strokes wrap around the
+// tile edges (the images tile). With a direction map (the histogram's "direction" output: channels
+// (sum w cos 2t, sum w sin 2t) in UV space), strokes turn to follow the local sliding direction.
+// Each texel keeps the stroke that covers it most (ties: the lower stroke id), so the result does not
+// depend on drawing order or thread count.
+#include <array>
+#include <cstdint>
+
+#include "texgraph/image.h"
+
+namespace texgraph::imaging {
+
+enum class ScratchProfile { V, U, Flat };
+
+struct ScratchParams {
+  int width = 1024, height = 1024;
+  uint64_t seed = 1;
+  double density = 5000;     // strokes per unit UV area
+  double length = 0.05;      // mean stroke length (UV); individual strokes 0.4x .. 1.6x
+  double width_uv = 0.0015;  // mean stroke width (UV); individual strokes 0.5x .. 1.5x
+  double depth = 0.6;        // groove depth (height units); individual strokes 0.4x .. 1x
+  ScratchProfile profile = ScratchProfile::V;
+  double curvature = 0.5;    // largest turn over a stroke, radians
+  double angle = 0.0;        // mean stroke direction, radians from +U towards +V
+  double spread = 3.14159265358979;  // directions are angle +- spread/2 (pi: any direction)
+  double follow = 1.0;       // 0..1: how strongly strokes turn towards the direction map
+  std::array<float, 3> metal = {0.80f, 0.80f, 0.82f};  // display colour of fresh bare metal
+};
+
+struct ScratchImages {
+  ImageBuffer color;   // RGBA, linear light, straight alpha
+  ImageBuffer height;  // 1 channel in [0, 1]
+};
+
+// Throws std::invalid_argument for non-positive sizes or a direction map with < 2 channels.
+ScratchImages scratch_pattern(const ScratchParams& params, const ImageBuffer* direction = nullptr, int threads = 0);
+
+}  // namespace texgraph::imaging
