@@ -241,6 +241,8 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   // No $AssimpFbx$ helper nodes between a node and its parent: one node per FBX model.
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // Collada: node names as the artist sees them (name="rig:arm"), not the XML ids ("rig_arm").
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
   unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_GenSmoothNormals |
                    aiProcess_ValidateDataStructure;
   // glTF is already indexed: keeping its vertex order lets vertex ids match the file. FBX, Collada

@@ -1,6 +1,13 @@
 texgraph_add_test(scene_tests
   SOURCES
+    test_animation_eval.cpp
+    test_name_match.cpp
     test_gltf_conformance.cpp
+    test_import_formats.cpp
+    test_pendulum.cpp
+    test_lazy_samples.cpp
+    test_errors.cpp
+    test_nodes.cpp
   LIBS texgraph_nodes_scene assimp::assimp)
 
 # Developer tool: top-down PNG of the built-in pendulum's contacts (brute force), for eyeballing.

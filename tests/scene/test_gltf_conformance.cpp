@@ -315,3 +315,58 @@ TEST(GltfConformance, SampledPointsAndVelocitiesFollowTheSpec) {
     }
   }
 }
+
+// Velocities of deforming meshes (skinning; morph weights) against the spec positions' central
+// difference, away from keys.
+TEST(GltfConformance, DeformingVelocitiesFollowTheSpec) {
+  REQUIRE_GLTF_SAMPLES();
+  auto velocities = [](const Scene& s, int node, double t) {
+    MeshInstance inst(s, uint32_t(node), s.nodes[size_t(node)].meshes.at(0));
+    PoseRate pose;
+    evaluate_pose(s, t, s.fps, pose);
+    std::vector<glm::dvec3> pos(inst.vertex_count()), vel(inst.vertex_count());
+    inst.evaluate(pose, nullptr, 0, pos.data(), vel.data());
+    return vel;
+  };
+  const double h = 1e-5;
+  {
+    gltf_mini::File f(sample_path("SimpleSkin/SimpleSkin.gltf"));
+    auto scene = load_scene(sample_path("SimpleSkin/SimpleSkin.gltf"), {});
+    for (double t : {0.3, 1.7, 3.3, 5.2}) {  // inside segments where the joint turns
+      const auto vel = velocities(*scene, node_index(*scene, "nodes[0]"), t);
+      const auto a = expected_skinned(f, 0, t + h), b = expected_skinned(f, 0, t - h);
+      double fastest = 0;
+      for (size_t v = 0; v < vel.size(); ++v)
+        for (int c = 0; c < 3; ++c) {
+          const double want = (a[v][size_t(c)] - b[v][size_t(c)]) / (2 * h);
+          EXPECT_NEAR(vel[v][c], want, 2e-3) << "v" << v << " t=" << t;
+          fastest = std::max(fastest, std::abs(want));
+        }
+      EXPECT_GT(fastest, 0.1);  // it does move
+    }
+  }
+  {
+    const std::string file = sample_path("AnimatedMorphCube/AnimatedMorphCube.gltf");
+    gltf_mini::File f(file);
+    auto scene = load_scene(file, {});
+    const auto& prim = f.j["meshes"][0]["primitives"][0];
+    const auto base = f.accessor(prim["attributes"]["POSITION"]);
+    const auto d0 = f.accessor(prim["targets"][0]["POSITION"]), d1 = f.accessor(prim["targets"][1]["POSITION"]);
+    const auto& smp = f.j["animations"][0]["samplers"][0];
+    const auto keys = f.accessor(smp["input"]), outs = f.accessor(smp["output"]);
+    auto world_pos = [&](size_t v, double t) {
+      const auto w = gltf_mini::sample(keys, outs, 2, "LINEAR", t, false);
+      std::array<double, 3> p;
+      for (int c = 0; c < 3; ++c)
+        p[size_t(c)] = base[3 * v + size_t(c)] + w[0] * d0[3 * v + size_t(c)] + w[1] * d1[3 * v + size_t(c)];
+      return gltf_mini::apply(gltf_mini::world(f, 0, t), p);
+    };
+    for (double t : {0.05, 1.55, 3.35}) {
+      const auto vel = velocities(*scene, node_index(*scene, "AnimatedMorphCube"), t);
+      for (size_t v = 0; v < vel.size(); ++v) {
+        const auto a = world_pos(v, t + h), b = world_pos(v, t - h);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(vel[v][c], (a[size_t(c)] - b[size_t(c)]) / (2 * h), 5e-3);
+      }
+    }
+  }
+}

@@ -1,0 +1,220 @@
+// Bad input is a NodeError naming the param, never a crash.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "scene/animation_eval.h"
+#include "scene/lazy_samples.h"
+#include "scene/primitives.h"
+#include "scene/scene_load.h"
+#include "test_util.h"
+
+using namespace texgraph::scene;
+using scene_test::expect_node_error;
+using scene_test::TempDir;
+
+namespace {
+
+std::string b64(const std::string& in) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < in.size(); i += 3) {
+    uint32_t v = uint32_t(static_cast<unsigned char>(in[i])) << 16;
+    if (i + 1 < in.size()) v |= uint32_t(static_cast<unsigned char>(in[i + 1])) << 8;
+    if (i + 2 < in.size()) v |= uint32_t(static_cast<unsigned char>(in[i + 2]));
+    out += abc[(v >> 18) & 63];
+    out += abc[(v >> 12) & 63];
+    out += i + 1 < in.size() ? abc[(v >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? abc[v & 63] : '=';
+  }
+  return out;
+}
+
+// A one-triangle glTF whose node translates to `x1` at 1 s.
+std::string gltf_with_translation_key(float x1) {
+  std::string bin;
+  auto put = [&](std::initializer_list<float> fs) {
+    for (float f : fs) bin.append(reinterpret_cast<const char*>(&f), 4);
+  };
+  put({0, 0, 0, 1, 0, 0, 0, 1, 0});  // positions, 36 bytes
+  put({0, 1});                       // times, 8 bytes
+  put({0, 0, 0, x1, 0, 0});          // translations, 24 bytes
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],
+  "nodes":[{"name":"arm","mesh":0}],
+  "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+  "buffers":[{"byteLength":68,"uri":"data:application/octet-stream;base64,)" +
+         b64(bin) + R"("}],
+  "bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36},{"buffer":0,"byteOffset":36,"byteLength":8},
+                 {"buffer":0,"byteOffset":44,"byteLength":24}],
+  "accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]},
+               {"bufferView":1,"componentType":5126,"count":2,"type":"SCALAR","min":[0],"max":[1]},
+               {"bufferView":2,"componentType":5126,"count":2,"type":"VEC3"}],
+  "animations":[{"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}],
+                 "samplers":[{"input":1,"output":2}]}]})";
+}
+
+}  // namespace
+
+TEST(SceneErrors, MissingFile) {
+  const auto e = expect_node_error([] { load_scene("/nonexistent/dir/scene.gltf", {}); });
+  EXPECT_EQ(e.param(), "source");
+  EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+}
+
+TEST(SceneErrors, UnreadableEmptyOrFolder) {
+  TempDir dir;
+  const std::string empty = dir.write("empty.glb", "");
+  auto e = expect_node_error([&] { load_scene(empty, {}); });
+  EXPECT_EQ(e.param(), "source");
+  std::filesystem::create_directories(dir.path() / "folder.obj");
+  e = expect_node_error([&] { load_scene((dir.path() / "folder.obj").string(), {}); });
+  EXPECT_EQ(e.param(), "source");
+  const std::string garbage = dir.write("garbage.gltf", "{ this is not json");
+  e = expect_node_error([&] { load_scene(garbage, {}); });
+  EXPECT_EQ(e.param(), "source");
+  const std::string bad_fbx = dir.write("bad.fbx", "Kaydara FBX Binary  \x00\x1a\x00 truncated");
+  e = expect_node_error([&] { load_scene(bad_fbx, {}); });
+  EXPECT_EQ(e.param(), "source");
+}
+
+TEST(SceneErrors, UnsupportedExtensionAndBuiltin) {
+  TempDir dir;
+  const std::string f = dir.write("model.xyz", "1 2 3\n");
+  auto e = expect_node_error([&] { load_scene(f, {}); });
+  EXPECT_EQ(e.param(), "source");
+  EXPECT_NE(std::string(e.what()).find(".xyz"), std::string::npos) << e.what();
+  e = expect_node_error([] { load_scene("builtin:teapot", {}); });
+  EXPECT_EQ(e.param(), "source");
+  EXPECT_NE(std::string(e.what()).find("builtin:pendulum"), std::string::npos) << e.what();
+  e = expect_node_error([&] { load_scene((dir.path() / "seq.####.abc").string(), {}); });
+  EXPECT_EQ(e.param(), "source");
+}
+
+TEST(SceneErrors, ObjectNameNotFoundListsTheScenesNames) {
+  SampleSettings s;
+  s.scratcher = {"wheel*"};
+  auto e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.param(), "scratcher");
+  const std::string msg = e.what();
+  EXPECT_NE(msg.find("wheel*"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("arm"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("plate"), std::string::npos) << msg;
+  s.scratcher = {"arm"};
+  s.scratchee = {"pivot"};  // a node, but without geometry
+  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.param(), "scratchee");
+  EXPECT_NE(std::string(e.what()).find("no geometry"), std::string::npos) << e.what();
+  s.scratchee = {};
+  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.param(), "scratchee");
+  s.scratchee = {"plate"};
+  s.pairs = {"arm plate"};
+  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.param(), "pairs");
+}
+
+TEST(SceneErrors, ScratcheeWithoutUvs) {
+  SampleSettings s;
+  s.scratcher = {"plate"};
+  s.scratchee = {"arm"};  // the prism has no UV set
+  auto e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.param(), "uv_set");
+  EXPECT_NE(std::string(e.what()).find("no UVs"), std::string::npos) << e.what();
+  s.scratcher = {"arm"};
+  s.scratchee = {"plate"};
+  s.uv_set = "uvs_that_do_not_exist";
+  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.param(), "uv_set");
+  EXPECT_NE(std::string(e.what()).find("map1"), std::string::npos) << e.what();
+  s.uv_set = "3";
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); }).param(), "uv_set");
+}
+
+TEST(SceneErrors, EmptyOrReversedFrameRangeAndBadNumbers) {
+  auto scene = load_scene("builtin:pendulum", {});
+  SampleSettings s;
+  s.first_frame = 20;
+  s.last_frame = 10;
+  auto e = expect_node_error([&] { LazySamples::create(scene, s); });
+  EXPECT_EQ(e.param(), "frames");
+  EXPECT_NE(std::string(e.what()).find("reversed"), std::string::npos) << e.what();
+  s.first_frame = 0;
+  s.last_frame = int64_t(1) << 40;  // absurdly many samples
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "frames");
+  s.last_frame = 10;
+  s.substeps = 0;
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "substeps");
+  s.substeps = 1;
+  s.fps = -3;
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "fps");
+  s.fps = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "fps");
+  s.fps = 0;
+  s.sampling = SamplingMode::Surface;
+  s.density = 0;
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "density");
+  s.density = 1e12;  // billions of points
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "density");
+  LoadOptions lo;
+  lo.frame_count = 0;
+  EXPECT_EQ(expect_node_error([&] { load_scene("builtin:pendulum", lo); }).param(), "frame_count");
+  lo = {};
+  lo.noise_amplitude_deg = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(expect_node_error([&] { load_scene("builtin:pendulum", lo); }).param(), "noise_amplitude");
+  lo = {};
+  lo.fps = -1;
+  EXPECT_EQ(expect_node_error([&] { load_scene("builtin:pendulum", lo); }).param(), "fps");
+}
+
+TEST(SceneErrors, NanOrInfiniteTransformsInFiles) {
+  TempDir dir;
+  // Sanity: the same file with a finite key loads and animates.
+  const std::string ok = dir.write("ok.gltf", gltf_with_translation_key(2.f));
+  auto scene = load_scene(ok, {});
+  EXPECT_NEAR(world_transform(*scene, uint32_t(scene->find_node("arm")), 0.5)[3][0], 1.0, 1e-6);
+  for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+    const std::string f = dir.write("bad.gltf", gltf_with_translation_key(bad));
+    const auto e = expect_node_error([&] { load_scene(f, {}); });
+    EXPECT_EQ(e.param(), "source");
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("arm"), std::string::npos) << e.what();
+  }
+  // A NaN vertex in an OBJ sequence frame.
+  dir.write("s.1.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  dir.write("s.2.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  const auto e = expect_node_error([&] { load_scene((dir.path() / "s.#.obj").string(), {}); });
+  EXPECT_EQ(e.param(), "source");
+}
+
+TEST(SceneErrors, TransformsThatOverflowAtSampledTimes) {
+  // Every number in the file is finite, but a parent scaled by 1e200 over a child scaled by 1e200
+  // is infinite in the world: caught when sampling, naming the node and frame.
+  auto s = std::make_shared<Scene>();
+  s->meshes.push_back(make_box_grid("box", {0, 0, 0}, {1, 1, 1}, 1, 1, 1));
+  s->meshes.push_back(make_plate("plate", 2, 1));
+  SceneNode big;
+  big.name = "big";
+  big.rest_scale = glm::dvec3(1e200);
+  big.rest = compose_trs(big.rest_translation, big.rest_rotation, big.rest_scale);
+  SceneNode arm = big;
+  arm.name = "arm";
+  arm.parent = 0;
+  arm.meshes = {0};
+  SceneNode plate;
+  plate.name = "plate";
+  plate.meshes = {1};
+  s->nodes = {big, arm, plate};
+  validate_scene(*s, "source");
+  SampleSettings st;
+  st.first_frame = st.last_frame = 1;
+  const auto e = expect_node_error([&] { LazySamples::create(s, st); });
+  EXPECT_EQ(e.param(), "frames");
+  EXPECT_NE(std::string(e.what()).find("'arm'"), std::string::npos) << e.what();
+  // And a NaN placed straight into a scene's channel is refused by validation.
+  s->nodes[1].translation.width = 3;
+  s->nodes[1].translation.times = {0};
+  s->nodes[1].translation.values = {0, std::nan(""), 0};
+  EXPECT_EQ(expect_node_error([&] { validate_scene(*s, "source"); }).param(), "source");
+}

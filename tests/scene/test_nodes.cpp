@@ -1,0 +1,125 @@
+// The two node types as the framework sees them: registered specs (names other engineers build
+// against) and compute() run through a minimal ComputeContext.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "scene/lazy_samples.h"
+#include "scene/scene_load.h"
+#include "scene/scene_model.h"
+#include "test_util.h"
+#include "texgraph/registry.h"
+
+using namespace texgraph;
+
+namespace {
+
+class FakeContext final : public ComputeContext {
+ public:
+  FakeContext(const NodeType& type, json params) : type_(type), params_(std::move(params)) {
+    for (const auto& p : type.spec.params)
+      if (!params_.contains(p.name)) params_[p.name] = p.default_value;
+    view_ = std::make_unique<ParamView>(params_, type_.spec, "n");
+  }
+  const ParamView& params() const override { return *view_; }
+  ValuePtr input(const std::string& port) const override {
+    auto it = in.find(port);
+    return it == in.end() ? nullptr : it->second;
+  }
+  std::vector<ValuePtr> inputs(const std::string& port) const override { return {input(port)}; }
+  void set_output(const std::string& port, ValuePtr v) override { out[port] = std::move(v); }
+  void progress(double) override {}
+  bool cancelled() const override { return false; }
+  void check_image_size(const std::string&, int64_t, int64_t, int64_t) const override {}
+  const std::filesystem::path& out_dir() const override { return dir_; }
+  void run() { type_.compute(*this); }
+
+  std::map<std::string, ValuePtr> in, out;
+
+ private:
+  const NodeType& type_;
+  json params_;
+  std::unique_ptr<ParamView> view_;
+  std::filesystem::path dir_ = "/tmp";
+};
+
+const ParamSpec* param(const NodeSpec& s, const std::string& name) {
+  for (const auto& p : s.params)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(SceneNodes, SpecsMatchTheAgreedInterface) {
+  const NodeType* load = find_node_type("scene.load");
+  ASSERT_NE(load, nullptr);
+  EXPECT_EQ(load->spec.outputs.at(0).name, "scene");
+  EXPECT_EQ(load->spec.outputs.at(0).type, "scene");
+  ASSERT_TRUE(param(load->spec, "source"));
+  EXPECT_EQ(param(load->spec, "source")->type, ParamType::InputPath);
+  EXPECT_EQ(param(load->spec, "source")->default_value, "builtin:pendulum");
+  EXPECT_EQ(param(load->spec, "subdivisions")->default_value, 0);
+  EXPECT_EQ(param(load->spec, "frame_count")->default_value, 256);
+  for (const char* p : {"noise_amplitude", "seed", "fps"}) EXPECT_TRUE(param(load->spec, p)) << p;
+  EXPECT_TRUE(bool(load->spec.hash_extra));
+
+  const NodeType* sample = find_node_type("animation.sample");
+  ASSERT_NE(sample, nullptr);
+  EXPECT_EQ(sample->spec.inputs.at(0).name, "scene");
+  EXPECT_EQ(sample->spec.outputs.at(0).name, "samples");
+  EXPECT_EQ(sample->spec.outputs.at(0).type, "samples");
+  EXPECT_EQ(param(sample->spec, "scratcher")->type, ParamType::StringList);
+  EXPECT_EQ(param(sample->spec, "scratcher")->default_value, "arm");
+  EXPECT_EQ(param(sample->spec, "scratchee")->default_value, "plate");
+  EXPECT_EQ(param(sample->spec, "frames")->type, ParamType::IntPair);
+  EXPECT_EQ(param(sample->spec, "frames")->default_value, json::array({1, 256}));
+  EXPECT_EQ(param(sample->spec, "substeps")->default_value, 1);
+  EXPECT_EQ(param(sample->spec, "substeps")->min, 1.0);
+  EXPECT_EQ(param(sample->spec, "sampling")->choices, (std::vector<std::string>{"vertices", "surface"}));
+  EXPECT_EQ(param(sample->spec, "uv_set")->default_value, "0");
+  for (const char* p : {"fps", "density", "seed"}) EXPECT_TRUE(param(sample->spec, p)) << p;
+  ASSERT_NE(find_value_reader("scene"), nullptr);
+  ASSERT_NE(find_value_reader("samples"), nullptr);
+}
+
+TEST(SceneNodes, DefaultGraphStagesCompute) {
+  FakeContext load(*find_node_type("scene.load"), json::object({{"subdivisions", 27}, {"noise_amplitude", 0.0}}));
+  load.run();
+  auto scene = std::dynamic_pointer_cast<const scene::Scene>(load.out.at("scene"));
+  ASSERT_TRUE(scene);
+  FakeContext sample(*find_node_type("animation.sample"), json::object({{"frames", {1, 32}}, {"substeps", 2}}));
+  sample.in["scene"] = scene;
+  sample.run();
+  auto samples = std::dynamic_pointer_cast<const Samples>(sample.out.at("samples"));
+  ASSERT_TRUE(samples);
+  EXPECT_EQ(samples->times().size(), 64u);
+  EXPECT_EQ(samples->point_count(0), 226u);
+  EXPECT_EQ(samples->type_name(), "samples");
+  // Params reach the pure function: surface sampling at a density.
+  FakeContext surf(*find_node_type("animation.sample"),
+                   json::object({{"sampling", "surface"}, {"density", 2.0}, {"frames", {5, 5}}}));
+  surf.in["scene"] = scene;
+  surf.run();
+  auto s2 = std::dynamic_pointer_cast<const Samples>(surf.out.at("samples"));
+  const scene::PendulumGeometry g;
+  EXPECT_EQ(s2->point_count(0), size_t(std::round(2.0 * (4 * g.arm_width * g.arm_length + 2 * g.arm_width * g.arm_width))));
+}
+
+TEST(SceneNodes, ErrorsNameTheParam) {
+  FakeContext load(*find_node_type("scene.load"), json::object({{"source", "/no/such/file.glb"}}));
+  try {
+    load.run();
+    FAIL() << "expected NodeError";
+  } catch (const NodeError& e) {
+    EXPECT_EQ(e.param(), "source");
+  }
+  FakeContext sample(*find_node_type("animation.sample"), json::object({{"frames", {9, 2}}}));
+  sample.in["scene"] = scene::load_scene("builtin:pendulum", {});
+  try {
+    sample.run();
+    FAIL() << "expected NodeError";
+  } catch (const NodeError& e) {
+    EXPECT_EQ(e.param(), "frames");
+  }
+}
