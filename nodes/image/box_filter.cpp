@@ -95,13 +95,15 @@ void box_chunk(const ImageBuffer& src, const int32_t* ids, const Region& g, int 
         const size_t in = size_t(k + 2 * r) * size_t(C), outk = size_t(k - 1) * size_t(C);
         for (int c = 0; c < C; ++c) {
           anz[size_t(c)] += nz[in + size_t(c)] - nz[outk + size_t(c)];
-          acc[size_t(c)] = anz[size_t(c)] == 0 ? 0.0 : acc[size_t(c)] + (sum[in + size_t(c)] - sum[outk + size_t(c)]);
+          acc[size_t(c)] =
+              anz[size_t(c)] == 0 ? 0.0 : acc[size_t(c)] + (sum[in + size_t(c)] - sum[outk + size_t(c)]);
         }
         if constexpr (Masked) aden += den[size_t(k + 2 * r)] - den[size_t(k - 1)];
       }
       if constexpr (Masked) {
         if (idout[k] != g.island) continue;
-        for (int c = 0; c < C; ++c) out[size_t(k) * size_t(C) + size_t(c)] = float(acc[size_t(c)] / double(aden));
+        for (int c = 0; c < C; ++c)
+          out[size_t(k) * size_t(C) + size_t(c)] = float(acc[size_t(c)] / double(aden));
       } else {
         for (int c = 0; c < C; ++c) out[size_t(k) * size_t(C) + size_t(c)] = float(acc[size_t(c)] / n);
       }
@@ -119,11 +121,21 @@ void run(const ImageBuffer& src, const IslandMap* islands, int r, Edge edge, Ima
   const int32_t* ids = islands ? islands->id.data() : nullptr;
   detail::for_region_chunks(regions, chunk_rows_for(r), threads, [&](const Region& g, int ya, int yb) {
     switch (src.channels) {
-      case 1: box_chunk<Masked, 1>(src, ids, g, ya, yb, r, edge, dst); break;
-      case 2: box_chunk<Masked, 2>(src, ids, g, ya, yb, r, edge, dst); break;
-      case 3: box_chunk<Masked, 3>(src, ids, g, ya, yb, r, edge, dst); break;
-      case 4: box_chunk<Masked, 4>(src, ids, g, ya, yb, r, edge, dst); break;
-      default: box_chunk<Masked, 0>(src, ids, g, ya, yb, r, edge, dst); break;
+      case 1:
+        box_chunk<Masked, 1>(src, ids, g, ya, yb, r, edge, dst);
+        break;
+      case 2:
+        box_chunk<Masked, 2>(src, ids, g, ya, yb, r, edge, dst);
+        break;
+      case 3:
+        box_chunk<Masked, 3>(src, ids, g, ya, yb, r, edge, dst);
+        break;
+      case 4:
+        box_chunk<Masked, 4>(src, ids, g, ya, yb, r, edge, dst);
+        break;
+      default:
+        box_chunk<Masked, 0>(src, ids, g, ya, yb, r, edge, dst);
+        break;
     }
   });
 }
@@ -148,8 +160,8 @@ ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int rad
   check(src, radius);
   if (islands.width != src.width || islands.height != src.height)
     throw std::invalid_argument("island map is " + std::to_string(islands.width) + "x" +
-                                std::to_string(islands.height) + ", image is " + std::to_string(src.width) + "x" +
-                                std::to_string(src.height));
+                                std::to_string(islands.height) + ", image is " + std::to_string(src.width) +
+                                "x" + std::to_string(src.height));
   ImageBuffer dst = src;
   if (radius == 0 || src.pixels.empty()) return dst;
   run<true>(src, &islands, radius, edge, dst, threads);

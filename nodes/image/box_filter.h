@@ -18,6 +18,7 @@ ImageBuffer box_filter(const ImageBuffer& src, int radius, Edge edge, int thread
 // Island-aware: normalized convolution restricted to the centre texel's island. Texel p of island k gets
 // the mean of the window texels that belong to island k; texels outside every island keep their value.
 // `islands` must have the image's size (std::invalid_argument otherwise).
-ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int radius, Edge edge, int threads = 0);
+ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int radius, Edge edge,
+                       int threads = 0);
 
 }  // namespace texgraph::imaging

@@ -16,11 +16,16 @@ namespace {
 
 const colormaps::Poly6* poly_of(ColormapName m) {
   switch (m) {
-    case ColormapName::Viridis: return &colormaps::kViridis;
-    case ColormapName::Inferno: return &colormaps::kInferno;
-    case ColormapName::Magma: return &colormaps::kMagma;
-    case ColormapName::Turbo: return &colormaps::kTurbo;
-    case ColormapName::Thesis: break;
+    case ColormapName::Viridis:
+      return &colormaps::kViridis;
+    case ColormapName::Inferno:
+      return &colormaps::kInferno;
+    case ColormapName::Magma:
+      return &colormaps::kMagma;
+    case ColormapName::Turbo:
+      return &colormaps::kTurbo;
+    case ColormapName::Thesis:
+      break;
   }
   return nullptr;
 }
@@ -96,20 +101,30 @@ double select_rank(const std::vector<const ImageBuffer*>& tiles, double p, int t
 }  // namespace
 
 bool parse_colormap(const std::string& s, ColormapName& out) {
-  if (s == "thesis") out = ColormapName::Thesis;
-  else if (s == "viridis") out = ColormapName::Viridis;
-  else if (s == "inferno") out = ColormapName::Inferno;
-  else if (s == "magma") out = ColormapName::Magma;
-  else if (s == "turbo") out = ColormapName::Turbo;
-  else return false;
+  if (s == "thesis")
+    out = ColormapName::Thesis;
+  else if (s == "viridis")
+    out = ColormapName::Viridis;
+  else if (s == "inferno")
+    out = ColormapName::Inferno;
+  else if (s == "magma")
+    out = ColormapName::Magma;
+  else if (s == "turbo")
+    out = ColormapName::Turbo;
+  else
+    return false;
   return true;
 }
 
 bool parse_normalize(const std::string& s, Normalize& out) {
-  if (s == "max") out = Normalize::Max;
-  else if (s == "percentile") out = Normalize::Percentile;
-  else if (s == "fixed") out = Normalize::Fixed;
-  else return false;
+  if (s == "max")
+    out = Normalize::Max;
+  else if (s == "percentile")
+    out = Normalize::Percentile;
+  else if (s == "fixed")
+    out = Normalize::Fixed;
+  else
+    return false;
   return true;
 }
 
@@ -126,8 +141,8 @@ std::array<float, 3> colormap_display(ColormapName m, float t) {
   return rgb;
 }
 
-double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode, double percentile, double fixed,
-                     int threads) {
+double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode, double percentile,
+                     double fixed, int threads) {
   if (mode == Normalize::Fixed) return fixed;
   if (mode == Normalize::Percentile) return select_rank(tiles, std::clamp(percentile, 0.0, 100.0), threads);
   std::vector<float> part(total_chunks(tiles), 0.f);
@@ -151,25 +166,28 @@ ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int 
   // t = value / norm by division (not a reciprocal product) so value == norm gives exactly 1.
   const float fnorm = norm > 0 ? float(norm) : std::numeric_limits<float>::infinity();
   const bool thesis = map == ColormapName::Thesis;
-  parallel_rows(0, src.height, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const float* in = src.pixels.data() + size_t(y) * W * size_t(C);
-      float* out = dst.pixels.data() + size_t(y) * W * 4;
-      for (size_t x = 0; x < W; ++x) {
-        const float v = in[x * size_t(C)];
-        if (!(v > 0.f)) continue;  // already (0, 0, 0, 0)
-        const float t = std::min(v / fnorm, 1.f);
-        if (thesis) {
-          out[4 * x] = srgb_to_linear(t);
-          out[4 * x + 1] = srgb_to_linear(1.f - t);
-        } else {
-          const auto rgb = colormap_display(map, t);
-          for (int c = 0; c < 3; ++c) out[4 * x + size_t(c)] = srgb_to_linear(rgb[size_t(c)]);
+  parallel_rows(
+      0, src.height, threads,
+      [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const float* in = src.pixels.data() + size_t(y) * W * size_t(C);
+          float* out = dst.pixels.data() + size_t(y) * W * 4;
+          for (size_t x = 0; x < W; ++x) {
+            const float v = in[x * size_t(C)];
+            if (!(v > 0.f)) continue;  // already (0, 0, 0, 0)
+            const float t = std::min(v / fnorm, 1.f);
+            if (thesis) {
+              out[4 * x] = srgb_to_linear(t);
+              out[4 * x + 1] = srgb_to_linear(1.f - t);
+            } else {
+              const auto rgb = colormap_display(map, t);
+              for (int c = 0; c < 3; ++c) out[4 * x + size_t(c)] = srgb_to_linear(rgb[size_t(c)]);
+            }
+            out[4 * x + 3] = 1.f;
+          }
         }
-        out[4 * x + 3] = 1.f;
-      }
-    }
-  }, 32);
+      },
+      32);
   return dst;
 }
 

@@ -26,7 +26,8 @@ void row_transform(const int64_t* f, int n, int64_t* arg, std::vector<int>& v, s
     while (k >= 0) {
       const int p = v[size_t(k)];
       const double s = (double(f[q] + int64_t(q) * q) - double(f[p] + int64_t(p) * p)) / (2.0 * (q - p));
-      if (s <= z[size_t(k)]) --k;
+      if (s <= z[size_t(k)])
+        --k;
       else {
         ++k;
         v[size_t(k)] = q;
@@ -85,27 +86,30 @@ NearestMap nearest_inside(const std::vector<uint8_t>& inside, int W, int H, int 
   NearestMap m;
   m.index.assign(size_t(W) * size_t(H), kNone);
   m.dist2.assign(size_t(W) * size_t(H), kNone);
-  parallel_rows(0, H, threads, [&](int y0, int y1) {
-    std::vector<int64_t> f(static_cast<size_t>(W)), arg(static_cast<size_t>(W));
-    std::vector<int> v(static_cast<size_t>(W));
-    std::vector<double> z(size_t(W) + 1);
-    for (int y = y0; y < y1; ++y) {
-      const int32_t* nr = near_row.data() + size_t(y) * size_t(W);
-      for (int x = 0; x < W; ++x) {
-        const int64_t d = nr[x] == kNone ? -1 : int64_t(nr[x]) - y;
-        f[size_t(x)] = nr[x] == kNone ? std::numeric_limits<int64_t>::max() : d * d;
-      }
-      row_transform(f.data(), W, arg.data(), v, z);
-      for (int x = 0; x < W; ++x) {
-        const int64_t xs = arg[size_t(x)];
-        if (xs == kNone) continue;
-        const size_t o = size_t(y) * size_t(W) + size_t(x);
-        const int64_t ys = nr[xs];
-        m.index[o] = ys * W + xs;
-        m.dist2[o] = (x - xs) * (x - xs) + f[size_t(xs)];
-      }
-    }
-  }, 16);
+  parallel_rows(
+      0, H, threads,
+      [&](int y0, int y1) {
+        std::vector<int64_t> f(static_cast<size_t>(W)), arg(static_cast<size_t>(W));
+        std::vector<int> v(static_cast<size_t>(W));
+        std::vector<double> z(size_t(W) + 1);
+        for (int y = y0; y < y1; ++y) {
+          const int32_t* nr = near_row.data() + size_t(y) * size_t(W);
+          for (int x = 0; x < W; ++x) {
+            const int64_t d = nr[x] == kNone ? -1 : int64_t(nr[x]) - y;
+            f[size_t(x)] = nr[x] == kNone ? std::numeric_limits<int64_t>::max() : d * d;
+          }
+          row_transform(f.data(), W, arg.data(), v, z);
+          for (int x = 0; x < W; ++x) {
+            const int64_t xs = arg[size_t(x)];
+            if (xs == kNone) continue;
+            const size_t o = size_t(y) * size_t(W) + size_t(x);
+            const int64_t ys = nr[xs];
+            m.index[o] = ys * W + xs;
+            m.dist2[o] = (x - xs) * (x - xs) + f[size_t(xs)];
+          }
+        }
+      },
+      16);
   return m;
 }
 
@@ -114,18 +118,22 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
   if (inside.size() != size_t(W) * size_t(H))
     throw std::invalid_argument("island mask is not the image's size");
   if (pixels < 0) throw std::invalid_argument("pixels must be >= 0");
-  if (std::find_if(inside.begin(), inside.end(), [](uint8_t v) { return v != 0; }) == inside.end()) return src;
+  if (std::find_if(inside.begin(), inside.end(), [](uint8_t v) { return v != 0; }) == inside.end())
+    return src;
   ImageBuffer dst = src;
   if (pixels > 0) {
     const NearestMap m = nearest_inside(inside, W, H, threads);
     const int64_t limit = int64_t(pixels) * pixels;
-    parallel_rows(0, H, threads, [&](int y0, int y1) {
-      for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
-        if (inside[i] || m.index[i] < 0 || m.dist2[i] > limit) continue;
-        const float* s = src.pixels.data() + size_t(m.index[i]) * size_t(C);
-        std::copy(s, s + C, dst.pixels.data() + i * size_t(C));
-      }
-    }, 32);
+    parallel_rows(
+        0, H, threads,
+        [&](int y0, int y1) {
+          for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
+            if (inside[i] || m.index[i] < 0 || m.dist2[i] > limit) continue;
+            const float* s = src.pixels.data() + size_t(m.index[i]) * size_t(C);
+            std::copy(s, s + C, dst.pixels.data() + i * size_t(C));
+          }
+        },
+        32);
     return dst;
   }
   // Push-pull: OIIO wants an alpha channel marking the known texels, with colour premultiplied (0 in holes).
@@ -134,23 +142,31 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
   spec.alpha_channel = C;
   ImageBuf in(spec);
   float* p = static_cast<float*>(in.localpixels());
-  parallel_rows(0, H, threads, [&](int y0, int y1) {
-    for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
-      const bool k = inside[i] != 0;
-      for (int c = 0; c < C; ++c) p[i * size_t(C + 1) + size_t(c)] = k ? src.pixels[i * size_t(C) + size_t(c)] : 0.f;
-      p[i * size_t(C + 1) + size_t(C)] = k ? 1.f : 0.f;
-    }
-  }, 64);
+  parallel_rows(
+      0, H, threads,
+      [&](int y0, int y1) {
+        for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
+          const bool k = inside[i] != 0;
+          for (int c = 0; c < C; ++c)
+            p[i * size_t(C + 1) + size_t(c)] = k ? src.pixels[i * size_t(C) + size_t(c)] : 0.f;
+          p[i * size_t(C + 1) + size_t(C)] = k ? 1.f : 0.f;
+        }
+      },
+      64);
   ImageBuf out = ImageBufAlgo::fillholes_pushpull(in, {}, threads);
   if (out.has_error()) throw std::runtime_error("fillholes_pushpull: " + out.geterror());
   std::vector<float> filled(size_t(W) * size_t(H) * size_t(C + 1));
   out.get_pixels(ROI(0, W, 0, H, 0, 1, 0, C + 1), TypeDesc::FLOAT, filled.data());
-  parallel_rows(0, H, threads, [&](int y0, int y1) {
-    for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
-      if (inside[i]) continue;  // island texels stay bit-exact
-      for (int c = 0; c < C; ++c) dst.pixels[i * size_t(C) + size_t(c)] = filled[i * size_t(C + 1) + size_t(c)];
-    }
-  }, 64);
+  parallel_rows(
+      0, H, threads,
+      [&](int y0, int y1) {
+        for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
+          if (inside[i]) continue;  // island texels stay bit-exact
+          for (int c = 0; c < C; ++c)
+            dst.pixels[i * size_t(C) + size_t(c)] = filled[i * size_t(C + 1) + size_t(c)];
+        }
+      },
+      64);
   return dst;
 }
 

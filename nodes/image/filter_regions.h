@@ -19,7 +19,7 @@ struct Region {
 
 // Virtual columns j = 0 .. width + 2r - 1 stand at image column x0 - r + j.
 struct ColumnMap {
-  std::vector<int> src;  // source column, -1 for zero padding
+  std::vector<int> src;            // source column, -1 for zero padding
   int run_begin = 0, run_end = 0;  // virtual columns [run_begin, run_end) map to consecutive source columns
   int run_src = 0;                 // source column of run_begin
   ColumnMap(int x0, int x1, int r, int W, Edge e) {
@@ -40,7 +40,8 @@ inline std::vector<Region> regions_for(const ImageBuffer& src, const IslandMap* 
   if (!islands) {
     regions.push_back({-1, 0, 0, src.width, src.height});
   } else {
-    for (const IslandBox& b : island_boxes(*islands, threads)) regions.push_back({b.island, b.x0, b.y0, b.x1, b.y1});
+    for (const IslandBox& b : island_boxes(*islands, threads))
+      regions.push_back({b.island, b.x0, b.y0, b.x1, b.y1});
   }
   return regions;
 }
@@ -57,7 +58,8 @@ void for_region_chunks(const std::vector<Region>& regions, int chunk_rows, int t
     for (int y = regions[i].y0; y < regions[i].y1; y += chunk_rows)
       tasks.push_back({i, y, std::min(regions[i].y1, y + chunk_rows)});
   parallel_ranges(0, int64_t(tasks.size()), threads, 1, [&](int64_t a, int64_t b) {
-    for (int64_t t = a; t < b; ++t) f(regions[tasks[size_t(t)].region], tasks[size_t(t)].ya, tasks[size_t(t)].yb);
+    for (int64_t t = a; t < b; ++t)
+      f(regions[tasks[size_t(t)].region], tasks[size_t(t)].ya, tasks[size_t(t)].yb);
   });
 }
 

@@ -43,7 +43,8 @@ void gauss_chunk(const ImageBuffer& src, const int32_t* ids, const Region& g, in
           if (idrow[x] != g.island) return;
           cden[size_t(j)] += w;
         }
-        for (int c = 0; c < C; ++c) col[size_t(j) * size_t(C) + size_t(c)] += m * row[size_t(x) * size_t(C) + size_t(c)];
+        for (int c = 0; c < C; ++c)
+          col[size_t(j) * size_t(C) + size_t(c)] += m * row[size_t(x) * size_t(C) + size_t(c)];
       };
       for (int j = 0; j < cm.run_begin; ++j)
         if (cm.src[size_t(j)] >= 0) column(j, cm.src[size_t(j)]);
@@ -87,11 +88,21 @@ void run(const ImageBuffer& src, const IslandMap* islands, const std::vector<flo
   const int32_t* ids = islands ? islands->id.data() : nullptr;
   detail::for_region_chunks(regions, kChunkRows, threads, [&](const Region& g, int ya, int yb) {
     switch (src.channels) {
-      case 1: gauss_chunk<Masked, 1>(src, ids, g, ya, yb, k, edge, dst); break;
-      case 2: gauss_chunk<Masked, 2>(src, ids, g, ya, yb, k, edge, dst); break;
-      case 3: gauss_chunk<Masked, 3>(src, ids, g, ya, yb, k, edge, dst); break;
-      case 4: gauss_chunk<Masked, 4>(src, ids, g, ya, yb, k, edge, dst); break;
-      default: gauss_chunk<Masked, 0>(src, ids, g, ya, yb, k, edge, dst); break;
+      case 1:
+        gauss_chunk<Masked, 1>(src, ids, g, ya, yb, k, edge, dst);
+        break;
+      case 2:
+        gauss_chunk<Masked, 2>(src, ids, g, ya, yb, k, edge, dst);
+        break;
+      case 3:
+        gauss_chunk<Masked, 3>(src, ids, g, ya, yb, k, edge, dst);
+        break;
+      case 4:
+        gauss_chunk<Masked, 4>(src, ids, g, ya, yb, k, edge, dst);
+        break;
+      default:
+        gauss_chunk<Masked, 0>(src, ids, g, ya, yb, k, edge, dst);
+        break;
     }
   });
 }
@@ -127,8 +138,8 @@ ImageBuffer gaussian_filter(const ImageBuffer& src, const IslandMap& islands, do
   check(src);
   if (islands.width != src.width || islands.height != src.height)
     throw std::invalid_argument("island map is " + std::to_string(islands.width) + "x" +
-                                std::to_string(islands.height) + ", image is " + std::to_string(src.width) + "x" +
-                                std::to_string(src.height));
+                                std::to_string(islands.height) + ", image is " + std::to_string(src.width) +
+                                "x" + std::to_string(src.height));
   const std::vector<float> k = gaussian_kernel(sigma);
   ImageBuffer dst = src;
   if (k.size() == 1 || src.pixels.empty()) return dst;

@@ -28,7 +28,7 @@ bool tile_of(double u, double v, int& tu, int& tv) {
 // Where one contact lands, in tile-local texel space: px = u_local * W to the right, qy = v_local * H upwards
 // (texel column floor(px), "v-row" floor(qy), image row H - 1 - floor(qy)).
 struct Footprint {
-  int slot = -1;          // tile slot, -1 if dropped
+  int slot = -1;               // tile slot, -1 if dropped
   int row_lo = 0, row_hi = 0;  // image rows touched (inclusive)
 };
 
@@ -221,8 +221,10 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
     s.fill(0);
     for (size_t i = lo; i < hi; ++i) {
       int tu, tv;
-      if (tile_of(c.uv[i].x, c.uv[i].y, tu, tv)) s[size_t(tu + 10 * tv)] = 1;
-      else ++dropped[ci];
+      if (tile_of(c.uv[i].x, c.uv[i].y, tu, tv))
+        s[size_t(tu + 10 * tv)] = 1;
+      else
+        ++dropped[ci];
     }
   });
   HistogramResult res;

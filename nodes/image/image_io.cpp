@@ -77,9 +77,12 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
   const std::string ext = lower_ext(path);
 
   ImageRole role;
-  if (opt.role == RoleChoice::Color) role = ImageRole::Color;
-  else if (opt.role == RoleChoice::Data) role = ImageRole::Data;
-  else role = C >= 3 ? ImageRole::Color : ImageRole::Data;
+  if (opt.role == RoleChoice::Color)
+    role = ImageRole::Color;
+  else if (opt.role == RoleChoice::Data)
+    role = ImageRole::Data;
+  else
+    role = C >= 3 ? ImageRole::Color : ImageRole::Data;
   role_out = role;
   const bool integer = u8 || u16;
   const bool decode = role == ImageRole::Color && (integer ? !says_linear(cs) : cs == "sRGB");
@@ -182,7 +185,8 @@ Image read_image_file(const std::string& path, const ReadOptions& opt, int threa
   for (const auto& [udim, file] : files) {
     ImageRole role;
     ImageBuffer b = read_one(file, opt, threads, role);
-    if (!img.tiles.empty() && role != img.role) throw std::runtime_error("UDIM tiles of '" + path + "' disagree on role");
+    if (!img.tiles.empty() && role != img.role)
+      throw std::runtime_error("UDIM tiles of '" + path + "' disagree on role");
     img.role = role;
     img.tiles.push_back({udim, std::move(b)});
   }
@@ -197,28 +201,35 @@ Bits auto_bits(const std::string& path, ImageRole role, int channels) {
   return Bits::U8;
 }
 
-WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::string& path, const WriteOptions& opt,
-                         int threads) {
+WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::string& path,
+                         const WriteOptions& opt, int threads) {
   using namespace OIIO;
   const std::string ext = lower_ext(path);
   if (src.width <= 0 || src.height <= 0 || src.channels <= 0) throw std::invalid_argument("image is empty");
   Bits bits = opt.bits == Bits::Auto ? auto_bits(path, role, src.channels) : opt.bits;
   auto name = [](Bits b) {
     switch (b) {
-      case Bits::U8: return "8";
-      case Bits::U16: return "16";
-      case Bits::Half: return "half";
-      case Bits::Float: return "float";
-      case Bits::Auto: break;
+      case Bits::U8:
+        return "8";
+      case Bits::U16:
+        return "16";
+      case Bits::Half:
+        return "half";
+      case Bits::Float:
+        return "float";
+      case Bits::Auto:
+        break;
     }
     return "auto";
   };
   if (is_jpeg(ext) && bits != Bits::U8)
     throw std::invalid_argument(std::string("JPEG files are 8-bit; bits=") + name(bits) + " is not possible");
   if (is_png(ext) && (bits == Bits::Half || bits == Bits::Float))
-    throw std::invalid_argument(std::string("PNG files are 8 or 16-bit; bits=") + name(bits) + " needs .exr or .tif");
+    throw std::invalid_argument(std::string("PNG files are 8 or 16-bit; bits=") + name(bits) +
+                                " needs .exr or .tif");
   if (is_exr(ext) && (bits == Bits::U8 || bits == Bits::U16))
-    throw std::invalid_argument(std::string("EXR files are half or float; bits=") + name(bits) + " needs .png or .tif");
+    throw std::invalid_argument(std::string("EXR files are half or float; bits=") + name(bits) +
+                                " needs .png or .tif");
   auto out = ImageOutput::create(path);
   if (!out) throw std::invalid_argument("no image writer for '" + path + "' (use .png, .jpg, .tif or .exr)");
 
@@ -227,23 +238,31 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   const bool has_alpha = C == 2 || C == 4;
   int OC = C;
   if (is_jpeg(ext) && has_alpha) OC = C - 1;
-  if (OC > 4 && is_png(ext)) throw std::invalid_argument("PNG files hold at most 4 channels, image has " + std::to_string(C));
+  if (OC > 4 && is_png(ext))
+    throw std::invalid_argument("PNG files hold at most 4 channels, image has " + std::to_string(C));
   const int alpha = has_alpha && OC == C ? C - 1 : -1;
 
-  TypeDesc fmt = bits == Bits::U8 ? TypeDesc::UINT8 : bits == Bits::U16 ? TypeDesc::UINT16
-                 : bits == Bits::Half ? TypeDesc::HALF : TypeDesc::FLOAT;
+  TypeDesc fmt = bits == Bits::U8     ? TypeDesc::UINT8
+                 : bits == Bits::U16  ? TypeDesc::UINT16
+                 : bits == Bits::Half ? TypeDesc::HALF
+                                      : TypeDesc::FLOAT;
   ImageSpec spec(src.width, src.height, OC, fmt);
   spec.channelnames.clear();
   static const char* names[4][4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
-  for (int c = 0; c < OC; ++c) spec.channelnames.push_back(OC <= 4 ? names[OC - 1][c] : "channel" + std::to_string(c));
+  for (int c = 0; c < OC; ++c)
+    spec.channelnames.push_back(OC <= 4 ? names[OC - 1][c] : "channel" + std::to_string(c));
   spec.alpha_channel = alpha;
   const bool integer = bits == Bits::U8 || bits == Bits::U16;
   const bool encode = role == ImageRole::Color && integer;
   if (role == ImageRole::Color) spec.attribute("oiio:ColorSpace", integer ? "sRGB" : "Linear");
   if (alpha >= 0 && !is_exr(ext)) spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight
-  if (is_png(ext)) spec.attribute("png:compressionLevel", opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel);
+  if (is_png(ext))
+    spec.attribute("png:compressionLevel",
+                   opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel);
   if ((is_exr(ext) || is_tiff(ext)) && opt.compression >= 0)
-    spec.attribute("compression", opt.compression == 0 ? std::string("none") : "zip:" + std::to_string(std::min(opt.compression, 9)));
+    spec.attribute("compression", opt.compression == 0
+                                      ? std::string("none")
+                                      : "zip:" + std::to_string(std::min(opt.compression, 9)));
   if (is_jpeg(ext)) spec.attribute("CompressionQuality", std::clamp(opt.quality, 1, 100));
 
   // Convert to the file's representation.
@@ -256,7 +275,8 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
       for (int c = 0; c < OC; ++c) {
         const bool colour = encode && c != alpha;
         const size_t o = i * size_t(OC) + size_t(c);
-        if (bits == Bits::U8) buf[o] = colour ? linear_to_srgb8(p[c]) : quantize8(p[c]);
+        if (bits == Bits::U8)
+          buf[o] = colour ? linear_to_srgb8(p[c]) : quantize8(p[c]);
         else if (bits == Bits::U16)
           reinterpret_cast<uint16_t*>(buf.data())[o] = colour ? linear_to_srgb16(p[c]) : quantize16(p[c]);
         else
@@ -268,16 +288,18 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   const fs::path dest(path);
   if (!dest.parent_path().empty()) fs::create_directories(dest.parent_path());
   AtomicFile file(dest);
-  if (!out->open(file.temp_path(), spec)) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  if (!out->open(file.temp_path(), spec))
+    throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
   const TypeDesc bt = integer ? fmt : TypeDesc(TypeDesc::FLOAT);
-  if (!out->write_image(bt, buf.data())) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  if (!out->write_image(bt, buf.data()))
+    throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
   if (!out->close()) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
   file.commit();
   return {dest.string(), uint64_t(fs::file_size(dest)), mtime_ns(dest)};
 }
 
-std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path, const WriteOptions& opt,
-                                          int threads) {
+std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path,
+                                          const WriteOptions& opt, int threads) {
   if (image.tiles.empty()) throw std::invalid_argument("image has no tiles");
   std::vector<WrittenFile> files;
   const size_t at = path.find("<UDIM>");

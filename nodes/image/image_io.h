@@ -33,9 +33,11 @@ Image read_image_file(const std::string& path, const ReadOptions& options = {}, 
 enum class Bits { Auto, U8, U16, Half, Float };
 
 struct WriteOptions {
-  Bits bits = Bits::Auto;  // auto: PNG/TIFF 8 (16 for 1-channel data), JPEG 8, EXR half (colour) / float (data)
-  int compression = -1;    // zlib level 0..9 for PNG, EXR (zip) and TIFF (zip); -1 = kDefaultPngLevel / format default
-  int quality = 90;        // JPEG
+  Bits bits =
+      Bits::Auto;  // auto: PNG/TIFF 8 (16 for 1-channel data), JPEG 8, EXR half (colour) / float (data)
+  int compression =
+      -1;  // zlib level 0..9 for PNG, EXR (zip) and TIFF (zip); -1 = kDefaultPngLevel / format default
+  int quality = 90;  // JPEG
 };
 
 // PNG deflate level used when compression = -1. Chosen from bench_image's PNG sweep (see
@@ -52,8 +54,8 @@ struct WrittenFile {
 // Writes every tile (path with "<UDIM>": one file per tile, the tile number substituted; otherwise the
 // first tile only). Throws std::invalid_argument for unsupported format/bits combinations and
 // std::runtime_error for I/O failures.
-std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path, const WriteOptions& options = {},
-                                          int threads = 0);
+std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path,
+                                          const WriteOptions& options = {}, int threads = 0);
 
 // One buffer to one file (atomic). Returns its fingerprint.
 WrittenFile write_buffer(const ImageBuffer& buffer, ImageRole role, const std::string& path,

@@ -32,7 +32,8 @@ bool overlaps(const Tri& t, double x0, double y0) {
     const double ta = nx * t.x[a] + ny * t.y[a];
     const double to = nx * t.x[o] + ny * t.y[o];
     const double tlo = std::min(ta, to), thi = std::max(ta, to);
-    const double c0 = nx * x0 + ny * y0, c1 = nx * x1 + ny * y0, c2 = nx * x0 + ny * y1, c3 = nx * x1 + ny * y1;
+    const double c0 = nx * x0 + ny * y0, c1 = nx * x1 + ny * y0, c2 = nx * x0 + ny * y1,
+                 c3 = nx * x1 + ny * y1;
     const double blo = std::min({c0, c1, c2, c3}), bhi = std::max({c0, c1, c2, c3});
     if (thi <= blo || tlo >= bhi) return false;
   }
@@ -89,26 +90,30 @@ IslandMap rasterize_islands(const UvLayout& layout, int W, int H, int udim, int 
   m.height = H;
   m.id.assign(size_t(W) * size_t(H), -1);
   // Priority per texel: (does not cover centre) << 32 | island; smallest wins.
-  parallel_rows(0, H, threads, [&](int y0, int y1) {
-    std::vector<uint64_t> prio(size_t(y1 - y0) * size_t(W), std::numeric_limits<uint64_t>::max());
-    for (const Tri& t : tris) {
-      if (t.by1 < y0 || t.by0 >= y1) continue;
-      const int ya = std::max(t.by0, y0), yb = std::min(t.by1, y1 - 1);
-      for (int y = ya; y <= yb; ++y)
-        for (int x = t.bx0; x <= t.bx1; ++x) {
-          if (!overlaps(t, x, y)) continue;
-          const uint64_t p = (uint64_t(covers_point(t, x + 0.5, y + 0.5) ? 0 : 1) << 32) | uint32_t(t.island);
-          uint64_t& q = prio[size_t(y - y0) * size_t(W) + size_t(x)];
-          q = std::min(q, p);
+  parallel_rows(
+      0, H, threads,
+      [&](int y0, int y1) {
+        std::vector<uint64_t> prio(size_t(y1 - y0) * size_t(W), std::numeric_limits<uint64_t>::max());
+        for (const Tri& t : tris) {
+          if (t.by1 < y0 || t.by0 >= y1) continue;
+          const int ya = std::max(t.by0, y0), yb = std::min(t.by1, y1 - 1);
+          for (int y = ya; y <= yb; ++y)
+            for (int x = t.bx0; x <= t.bx1; ++x) {
+              if (!overlaps(t, x, y)) continue;
+              const uint64_t p =
+                  (uint64_t(covers_point(t, x + 0.5, y + 0.5) ? 0 : 1) << 32) | uint32_t(t.island);
+              uint64_t& q = prio[size_t(y - y0) * size_t(W) + size_t(x)];
+              q = std::min(q, p);
+            }
         }
-    }
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < W; ++x) {
-        const uint64_t q = prio[size_t(y - y0) * size_t(W) + size_t(x)];
-        if (q != std::numeric_limits<uint64_t>::max())
-          m.id[size_t(y) * size_t(W) + size_t(x)] = int32_t(uint32_t(q & 0xffffffffu));
-      }
-  }, kBandRows);
+        for (int y = y0; y < y1; ++y)
+          for (int x = 0; x < W; ++x) {
+            const uint64_t q = prio[size_t(y - y0) * size_t(W) + size_t(x)];
+            if (q != std::numeric_limits<uint64_t>::max())
+              m.id[size_t(y) * size_t(W) + size_t(x)] = int32_t(uint32_t(q & 0xffffffffu));
+          }
+      },
+      kBandRows);
   return m;
 }
 

@@ -9,7 +9,7 @@ namespace texgraph::imaging {
 inline constexpr float kLumaR = 0.2126f, kLumaG = 0.7152f, kLumaB = 0.0722f;
 
 enum class LumaSpace {
-  Srgb,    // luminance of the sRGB-encoded (display) values, as an editor desaturating the image does (thesis)
+  Srgb,  // luminance of the sRGB-encoded (display) values, as an editor desaturating the image does (thesis)
   Linear,  // luminance of the linear-light values (physically meaningful relative luminance)
 };
 

@@ -11,21 +11,33 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "colormap";
   s.version = 1;
-  s.doc = "Heat map of channel 0: t = value / norm clamped to [0, 1]. 'thesis' is the thesis' ramp: red = t, "
-          "green = 1 - t, blue = 0; viridis, inferno, magma (Zucker's polynomial fits of matplotlib's maps) and "
-          "turbo (Google's polynomial fit) are perceptual maps. Colours are display values: they are stored "
-          "decoded to linear light, so an 8-bit PNG written by image.write shows exactly red = round(255 t). "
-          "Texels <= 0 are transparent with no colour (0, 0, 0, 0); all others have alpha 1. norm is shared by "
-          "all UDIM tiles.";
+  s.doc =
+      "Heat map of channel 0: t = value / norm clamped to [0, 1]. 'thesis' is the thesis' ramp: red = t, "
+      "green = 1 - t, blue = 0; viridis, inferno, magma (Zucker's polynomial fits of matplotlib's maps) and "
+      "turbo (Google's polynomial fit) are perceptual maps. Colours are display values: they are stored "
+      "decoded to linear light, so an 8-bit PNG written by image.write shows exactly red = round(255 t). "
+      "Texels <= 0 are transparent with no colour (0, 0, 0, 0); all others have alpha 1. norm is shared by "
+      "all UDIM tiles.";
   s.inputs = {{"image", "image", "scalar image (e.g. the filtered histogram)"}};
   s.outputs = {{"image", "image", "RGBA heat map (colour, straight alpha)"}};
   s.params = {
-      {"map", ParamType::Enum, "thesis", "colour ramp", {}, {}, {"thesis", "viridis", "inferno", "magma", "turbo"}},
-      {"normalize", ParamType::Enum, "max", "what maps to t = 1: max (the thesis), percentile (of the non-zero texels, "
-                                            "robust to a few hot texels) or fixed (`value`)",
-       {}, {}, {"max", "percentile", "fixed"}},
-      {"percentile", ParamType::Float, 99.5, "for normalize = percentile: nearest-rank percentile of the positive texels",
-       0.0, 100.0},
+      {"map",
+       ParamType::Enum,
+       "thesis",
+       "colour ramp",
+       {},
+       {},
+       {"thesis", "viridis", "inferno", "magma", "turbo"}},
+      {"normalize",
+       ParamType::Enum,
+       "max",
+       "what maps to t = 1: max (the thesis), percentile (of the non-zero texels, "
+       "robust to a few hot texels) or fixed (`value`)",
+       {},
+       {},
+       {"max", "percentile", "fixed"}},
+      {"percentile", ParamType::Float, 99.5,
+       "for normalize = percentile: nearest-rank percentile of the positive texels", 0.0, 100.0},
       {"value", ParamType::Float, 1.0, "for normalize = fixed: the value shown as t = 1", 0.0, {}},
   };
   return s;
@@ -36,7 +48,8 @@ void compute(ComputeContext& ctx) {
   auto in = image_input(ctx, "image");
   ColormapName map;
   Normalize mode;
-  if (!parse_colormap(p.get_string("map"), map)) throw NodeError("map", "unknown map '" + p.get_string("map") + "'");
+  if (!parse_colormap(p.get_string("map"), map))
+    throw NodeError("map", "unknown map '" + p.get_string("map") + "'");
   if (!parse_normalize(p.get_string("normalize"), mode))
     throw NodeError("normalize", "unknown normalize '" + p.get_string("normalize") + "'");
   if (mode == Normalize::Fixed && !(p.get_float("value") > 0))

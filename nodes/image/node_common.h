@@ -12,7 +12,8 @@
 namespace texgraph::imaging::nodes {
 
 // The image on `port`, or a NodeError naming the port if it is missing (required) or not an image.
-inline std::shared_ptr<const Image> image_input(const ComputeContext& ctx, const std::string& port, bool required = true) {
+inline std::shared_ptr<const Image> image_input(const ComputeContext& ctx, const std::string& port,
+                                                bool required = true) {
   ValuePtr v = ctx.input(port);
   if (!v) {
     if (required) throw NodeError(port, "input '" + port + "' is not connected");
@@ -36,11 +37,13 @@ auto blame(const std::string& param, F&& f) -> decltype(f()) {
 
 inline Edge edge_param(const ParamView& p, const std::string& name = "edge") {
   Edge e;
-  if (!parse_edge(p.get_string(name), e)) throw NodeError(name, "unknown edge mode '" + p.get_string(name) + "'");
+  if (!parse_edge(p.get_string(name), e))
+    throw NodeError(name, "unknown edge mode '" + p.get_string(name) + "'");
   return e;
 }
 
-inline std::pair<int, int> resolution_param(const ComputeContext& ctx, const std::string& name, int64_t channels) {
+inline std::pair<int, int> resolution_param(const ComputeContext& ctx, const std::string& name,
+                                            int64_t channels) {
   const auto [w, h] = ctx.params().get_int_pair(name);
   if (w < 1 || h < 1) throw NodeError(name, "resolution must be at least [1, 1]");
   ctx.check_image_size(name, w, h, channels);
@@ -54,7 +57,9 @@ inline const ImageBuffer* find_tile(const Image& img, int udim) {
   return nullptr;
 }
 
-inline std::string size_text(const ImageBuffer& b) { return std::to_string(b.width) + "x" + std::to_string(b.height); }
+inline std::string size_text(const ImageBuffer& b) {
+  return std::to_string(b.width) + "x" + std::to_string(b.height);
+}
 
 inline const std::vector<std::string>& edge_choices() {
   static const std::vector<std::string> c = {"clamp", "zero", "mirror", "wrap"};

@@ -12,23 +12,33 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "composite.over";
   s.version = 1;
-  s.doc = "Alpha-over of 'fg' onto 'bg' in linear light. With a 'mask' (the heat map) it is the thesis' scratch "
-          "blend: fg's alpha is min(mask red + padding, 1) (times fg's own alpha, if it has one), 0 where the heat "
-          "map is empty (red and green 0, or alpha 0); red is the heat map's display value (value / max), read from "
-          "a colour mask through the sRGB curve. Then C_o = C_a a_a + C_b a_b (1 - a_a), a_o = a_a + a_b (1 - a_a), "
-          "straight alpha. Without a mask: Porter-Duff over of straight or premultiplied images (e.g. the heat map "
-          "over the base texture, the thesis' preview). The result has bg's size, tiles and role; an opaque bg "
-          "gives an opaque result. fg and mask of another size are resampled (bilinear) unless resize = false.";
+  s.doc =
+      "Alpha-over of 'fg' onto 'bg' in linear light. With a 'mask' (the heat map) it is the thesis' scratch "
+      "blend: fg's alpha is min(mask red + padding, 1) (times fg's own alpha, if it has one), 0 where the "
+      "heat "
+      "map is empty (red and green 0, or alpha 0); red is the heat map's display value (value / max), read "
+      "from "
+      "a colour mask through the sRGB curve. Then C_o = C_a a_a + C_b a_b (1 - a_a), a_o = a_a + a_b (1 - "
+      "a_a), "
+      "straight alpha. Without a mask: Porter-Duff over of straight or premultiplied images (e.g. the heat "
+      "map "
+      "over the base texture, the thesis' preview). The result has bg's size, tiles and role; an opaque bg "
+      "gives an opaque result. fg and mask of another size are resampled (bilinear) unless resize = false.";
   s.inputs = {{"fg", "image", "the image on top (the scratches, or the heat map for a preview)"},
               {"bg", "image", "the image below (the base texture)"},
               {"mask", "image", "heat map whose red drives fg's alpha (the thesis' blend)", false}};
   s.outputs = {{"image", "image", "the composite"}};
   s.params = {
-      {"padding", ParamType::Float, 0.2, "added to the mask's red before it becomes alpha: higher = more opaque scratches",
-       0.0, 1.0},
-      {"mode", ParamType::Enum, "straight", "how colours relate to alpha without a mask: straight (PNG) or "
-                                            "premultiplied (EXR); the masked blend is always straight",
-       {}, {}, {"straight", "premultiplied"}},
+      {"padding", ParamType::Float, 0.2,
+       "added to the mask's red before it becomes alpha: higher = more opaque scratches", 0.0, 1.0},
+      {"mode",
+       ParamType::Enum,
+       "straight",
+       "how colours relate to alpha without a mask: straight (PNG) or "
+       "premultiplied (EXR); the masked blend is always straight",
+       {},
+       {},
+       {"straight", "premultiplied"}},
       {"resize", ParamType::Bool, true, "resample fg and mask to bg's size when they differ (false: refuse)"},
   };
   return s;
@@ -54,7 +64,8 @@ void compute(ComputeContext& ctx) {
   const float padding = float(p.get_float("padding"));
   const bool premult = p.get_string("mode") == "premultiplied";
   const bool allow = p.get_bool("resize");
-  if (mask && premult) throw NodeError("mode", "the masked (thesis) blend works on straight alpha; use mode = straight");
+  if (mask && premult)
+    throw NodeError("mode", "the masked (thesis) blend works on straight alpha; use mode = straight");
   auto out = std::make_shared<Image>();
   out->role = bg->role;
   for (size_t i = 0; i < bg->tiles.size(); ++i) {
@@ -67,10 +78,15 @@ void compute(ComputeContext& ctx) {
     if (mask) {
       const ImageBuffer* m = find_tile(*mask, bt.udim);
       // No heat map for this tile: nothing is scratched there.
-      const ImageBuffer mb = m ? fit(*m, bt.buffer, allow, "mask") : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
-      o = blame("fg", [&] { return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding); });
+      const ImageBuffer mb =
+          m ? fit(*m, bt.buffer, allow, "mask") : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+      o = blame("fg", [&] {
+        return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding);
+      });
     } else {
-      o = blame("fg", [&] { return over(fgb, bt.buffer, premult ? AlphaMode::Premultiplied : AlphaMode::Straight); });
+      o = blame("fg", [&] {
+        return over(fgb, bt.buffer, premult ? AlphaMode::Premultiplied : AlphaMode::Straight);
+      });
     }
     out->tiles.push_back({bt.udim, std::move(o)});
     ctx.check_cancelled();

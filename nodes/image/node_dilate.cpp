@@ -13,15 +13,17 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "dilate";
   s.version = 1;
-  s.doc = "Fills texels outside the UV islands from the islands (edge padding), so mipmaps and bilinear lookups "
-          "near island borders do not pull in the background. Islands come from 'layout' (conservatively "
-          "rasterized) or, without it, from the image's alpha (> 0). pixels = N: texels within N texels "
-          "(Euclidean) copy their nearest island texel (exact, O(texels)); pixels = 0: everything outside is "
-          "filled by OpenImageIO's push-pull hole filling. Island texels are never changed.";
+  s.doc =
+      "Fills texels outside the UV islands from the islands (edge padding), so mipmaps and bilinear lookups "
+      "near island borders do not pull in the background. Islands come from 'layout' (conservatively "
+      "rasterized) or, without it, from the image's alpha (> 0). pixels = N: texels within N texels "
+      "(Euclidean) copy their nearest island texel (exact, O(texels)); pixels = 0: everything outside is "
+      "filled by OpenImageIO's push-pull hole filling. Island texels are never changed.";
   s.inputs = {{"image", "image", "image to pad"},
               {"layout", "uvlayout", "the UV layout whose islands are kept (else the image's alpha)", false}};
   s.outputs = {{"image", "image", "padded image, same role and tiles"}};
-  s.params = {{"pixels", ParamType::Int, 16, "padding width in texels; 0 = fill everything (push-pull)", 0.0, 65536.0}};
+  s.params = {{"pixels", ParamType::Int, 16, "padding width in texels; 0 = fill everything (push-pull)", 0.0,
+               65536.0}};
   return s;
 }
 
@@ -35,13 +37,15 @@ void compute(ComputeContext& ctx) {
     const ImageBuffer& b = t.buffer;
     std::vector<uint8_t> inside(size_t(b.width) * size_t(b.height));
     if (layout) {
-      const IslandMap m = blame("layout", [&] { return rasterize_islands(*layout, b.width, b.height, t.udim); });
+      const IslandMap m =
+          blame("layout", [&] { return rasterize_islands(*layout, b.width, b.height, t.udim); });
       for (size_t i = 0; i < inside.size(); ++i) inside[i] = m.id[i] >= 0;
     } else {
       if (b.channels != 2 && b.channels != 4)
         throw NodeError("layout", "connect a 'layout', or give the image an alpha channel (it has " +
                                       std::to_string(b.channels) + " channels)");
-      for (size_t i = 0; i < inside.size(); ++i) inside[i] = b.pixels[i * size_t(b.channels) + size_t(b.channels - 1)] > 0.f;
+      for (size_t i = 0; i < inside.size(); ++i)
+        inside[i] = b.pixels[i * size_t(b.channels) + size_t(b.channels - 1)] > 0.f;
     }
     ctx.check_cancelled();
     out->tiles.push_back({t.udim, blame("pixels", [&] { return dilate(b, inside, pixels); })});

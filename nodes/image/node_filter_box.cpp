@@ -13,18 +13,26 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "filter.box";
   s.version = 1;
-  s.doc = "Mean over a (2 radius + 1) square window (the thesis' box filter). Cost does not depend on the radius "
-          "(running sums); sums are exact to float rounding and empty windows give exactly 0. With island_aware "
-          "and a 'layout', each texel averages only the window texels of its own UV island (normalized "
-          "convolution), so nothing bleeds across islands; texels outside every island are left as they are.";
+  s.doc =
+      "Mean over a (2 radius + 1) square window (the thesis' box filter). Cost does not depend on the radius "
+      "(running sums); sums are exact to float rounding and empty windows give exactly 0. With island_aware "
+      "and a 'layout', each texel averages only the window texels of its own UV island (normalized "
+      "convolution), so nothing bleeds across islands; texels outside every island are left as they are.";
   s.inputs = {{"image", "image", "image to smooth (any channels, every UDIM tile)"},
-              {"layout", "uvlayout", "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware", false}};
+              {"layout", "uvlayout",
+               "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware", false}};
   s.outputs = {{"image", "image", "smoothed image, same role and tiles"}};
   s.params = {
       {"radius", ParamType::Int, 3, "window half-size in texels (0 copies)", 0.0, 4096.0},
-      {"edge", ParamType::Enum, "clamp", "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)",
-       {}, {}, edge_choices()},
-      {"island_aware", ParamType::Bool, false, "restrict each texel's window to its UV island (needs 'layout')"},
+      {"edge",
+       ParamType::Enum,
+       "clamp",
+       "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)",
+       {},
+       {},
+       edge_choices()},
+      {"island_aware", ParamType::Bool, false,
+       "restrict each texel's window to its UV island (needs 'layout')"},
   };
   return s;
 }
@@ -43,7 +51,8 @@ void compute(ComputeContext& ctx) {
     const ImageTile& t = in->tiles[i];
     ImageBuffer b;
     if (islands) {
-      const IslandMap m = blame("layout", [&] { return rasterize_islands(*layout, t.buffer.width, t.buffer.height, t.udim); });
+      const IslandMap m = blame(
+          "layout", [&] { return rasterize_islands(*layout, t.buffer.width, t.buffer.height, t.udim); });
       ctx.check_cancelled();
       b = blame("radius", [&] { return box_filter(t.buffer, m, r, edge); });
     } else {

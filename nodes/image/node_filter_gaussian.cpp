@@ -13,15 +13,23 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "filter.gaussian";
   s.version = 1;
-  s.doc = "Separable Gaussian blur (kernel radius ceil(3 sigma), weights normalized to 1). Same edge modes and "
-          "island_aware option as filter.box.";
+  s.doc =
+      "Separable Gaussian blur (kernel radius ceil(3 sigma), weights normalized to 1). Same edge modes and "
+      "island_aware option as filter.box.";
   s.inputs = {{"image", "image", "image to smooth"},
               {"layout", "uvlayout", "the scratchee's UV layout, for island_aware", false}};
   s.outputs = {{"image", "image", "smoothed image, same role and tiles"}};
   s.params = {
       {"sigma", ParamType::Float, 2.0, "standard deviation in texels (0 copies)", 0.0, 1000.0},
-      {"edge", ParamType::Enum, "clamp", "beyond the border: clamp, zero, mirror, wrap", {}, {}, edge_choices()},
-      {"island_aware", ParamType::Bool, false, "restrict the kernel to the centre texel's UV island (needs 'layout')"},
+      {"edge",
+       ParamType::Enum,
+       "clamp",
+       "beyond the border: clamp, zero, mirror, wrap",
+       {},
+       {},
+       edge_choices()},
+      {"island_aware", ParamType::Bool, false,
+       "restrict the kernel to the centre texel's UV island (needs 'layout')"},
   };
   return s;
 }
@@ -40,7 +48,8 @@ void compute(ComputeContext& ctx) {
     const ImageTile& t = in->tiles[i];
     ImageBuffer b;
     if (islands) {
-      const IslandMap m = blame("layout", [&] { return rasterize_islands(*layout, t.buffer.width, t.buffer.height, t.udim); });
+      const IslandMap m = blame(
+          "layout", [&] { return rasterize_islands(*layout, t.buffer.width, t.buffer.height, t.udim); });
       b = blame("sigma", [&] { return gaussian_filter(t.buffer, m, sigma, edge); });
     } else {
       b = blame("sigma", [&] { return gaussian_filter(t.buffer, sigma, edge); });

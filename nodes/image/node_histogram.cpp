@@ -13,25 +13,38 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram";
   s.version = 1;
-  s.doc = "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum of "
-          "a per-contact weight. Texel (x, y), row 0 at the top, covers u in [x/W, (x+1)/W) and "
-          "v in [1-(y+1)/H, 1-y/H). Contacts outside 0..1 go to their UDIM tile (1001 + u + 10 v); one tile per "
-          "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
-          "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t from +U "
-          "towards +V): the axial mean direction is 0.5*atan2(G, R).";
+  s.doc =
+      "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum of "
+      "a per-contact weight. Texel (x, y), row 0 at the top, covers u in [x/W, (x+1)/W) and "
+      "v in [1-(y+1)/H, 1-y/H). Contacts outside 0..1 go to their UDIM tile (1001 + u + 10 v); one tile per "
+      "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
+      "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t from "
+      "+U "
+      "towards +V): the axial mean direction is 0.5*atan2(G, R).";
   s.inputs = {{"contacts", "contacts", "contacts in the scratchee's UV space"}};
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
                {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
   s.params = {
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0, 65536.0},
-      {"weight", ParamType::Enum, "count", "what a contact adds: count (1, the thesis), depth (threshold - distance) "
-                                           "or wear (depth x sliding distance, Archard-style)",
-       {}, {}, {"count", "depth", "wear"}},
-      {"splat", ParamType::Enum, "nearest", "nearest: the texel containing the contact (the thesis); bilinear: split "
-                                            "between the 4 nearest texel centres (less grain); segment: spread along "
-                                            "the stroke from the same point's previous contact (continuous scratches "
-                                            "under fast motion)",
-       {}, {}, {"nearest", "bilinear", "segment"}},
+      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0,
+       65536.0},
+      {"weight",
+       ParamType::Enum,
+       "count",
+       "what a contact adds: count (1, the thesis), depth (threshold - distance) "
+       "or wear (depth x sliding distance, Archard-style)",
+       {},
+       {},
+       {"count", "depth", "wear"}},
+      {"splat",
+       ParamType::Enum,
+       "nearest",
+       "nearest: the texel containing the contact (the thesis); bilinear: split "
+       "between the 4 nearest texel centres (less grain); segment: spread along "
+       "the stroke from the same point's previous contact (continuous scratches "
+       "under fast motion)",
+       {},
+       {},
+       {"nearest", "bilinear", "segment"}},
   };
   return s;
 }

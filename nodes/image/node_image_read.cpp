@@ -15,19 +15,30 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "image.read";
   s.version = 1;
-  s.doc = "Reads PNG, JPEG, TIFF, EXR (anything OpenImageIO reads). 8/16-bit colour files are sRGB and are decoded "
-          "to linear light (unless their oiio:ColorSpace says linear); float/half files (EXR) are linear; EXR "
-          "colour with alpha is un-premultiplied. role = auto treats 3-4 channel images as colour and 1-2 channel "
-          "images as data. A path containing <UDIM> reads every matching tile file. Builtin textures, at "
-          "`resolution`: builtin:painted_metal (procedural painted metal), builtin:blue (the thesis' plain "
-          "blue), builtin:procedural (pattern.scratches' default strokes, RGBA).";
+  s.doc =
+      "Reads PNG, JPEG, TIFF, EXR (anything OpenImageIO reads). 8/16-bit colour files are sRGB and are "
+      "decoded "
+      "to linear light (unless their oiio:ColorSpace says linear); float/half files (EXR) are linear; EXR "
+      "colour with alpha is un-premultiplied. role = auto treats 3-4 channel images as colour and 1-2 "
+      "channel "
+      "images as data. A path containing <UDIM> reads every matching tile file. Builtin textures, at "
+      "`resolution`: builtin:painted_metal (procedural painted metal), builtin:blue (the thesis' plain "
+      "blue), builtin:procedural (pattern.scratches' default strokes, RGBA).";
   s.outputs = {{"image", "image", "the image"}};
   s.params = {
-      {"path", ParamType::InputPath, "builtin:painted_metal", "file to read, or builtin:painted_metal | builtin:blue | builtin:procedural"},
-      {"role", ParamType::Enum, "auto", "auto, color (linear light) or data (numbers as stored)", {}, {}, {"auto", "color", "data"}},
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of builtin textures (files keep their own)",
-       1.0, 65536.0},
-      {"channels", ParamType::StringList, json::array(), "channels to keep, by name (R, A) or index; empty = all"},
+      {"path", ParamType::InputPath, "builtin:painted_metal",
+       "file to read, or builtin:painted_metal | builtin:blue | builtin:procedural"},
+      {"role",
+       ParamType::Enum,
+       "auto",
+       "auto, color (linear light) or data (numbers as stored)",
+       {},
+       {},
+       {"auto", "color", "data"}},
+      {"resolution", ParamType::IntPair, json::array({1024, 1024}),
+       "[width, height] of builtin textures (files keep their own)", 1.0, 65536.0},
+      {"channels", ParamType::StringList, json::array(),
+       "channels to keep, by name (R, A) or index; empty = all"},
   };
   // <UDIM> paths are not single files: their tiles' sizes and times go into the cache key.
   s.hash_extra = [](const ParamView& p) {
@@ -39,7 +50,8 @@ NodeSpec spec() {
       std::string f = path;
       f.replace(at, 6, std::to_string(u));
       struct stat st {};
-      if (::stat(f.c_str(), &st) == 0) key << u << ':' << st.st_size << ':' << st.st_mtim.tv_sec << '.' << st.st_mtim.tv_nsec << ';';
+      if (::stat(f.c_str(), &st) == 0)
+        key << u << ':' << st.st_size << ':' << st.st_mtim.tv_sec << '.' << st.st_mtim.tv_nsec << ';';
     }
     return key.str();
   };
@@ -66,7 +78,8 @@ void compute(ComputeContext& ctx) {
     } catch (const std::exception& e) {
       throw NodeError("path", e.what());
     }
-    for (const ImageTile& t : img.tiles) ctx.check_image_size("path", t.buffer.width, t.buffer.height, t.buffer.channels);
+    for (const ImageTile& t : img.tiles)
+      ctx.check_image_size("path", t.buffer.width, t.buffer.height, t.buffer.channels);
   }
   ctx.set_output("image", std::make_shared<Image>(std::move(img)));
 }

@@ -11,20 +11,37 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "normal.from_height";
   s.version = 1;
-  s.doc = "Tangent-space normal map of channel 0 of a height map: n = normalize(-strength dh/dx, -strength dh/dy, 1) "
-          "with slopes per texel, x to the right and y up the image (+V). A height ramp of 1/strength per texel "
-          "tilts the normal 45 degrees. convention = opengl has +Y up (green = up, glTF/Blender), directx flips "
-          "green. Output RGB data image n * 0.5 + 0.5.";
+  s.doc =
+      "Tangent-space normal map of channel 0 of a height map: n = normalize(-strength dh/dx, -strength "
+      "dh/dy, 1) "
+      "with slopes per texel, x to the right and y up the image (+V). A height ramp of 1/strength per texel "
+      "tilts the normal 45 degrees. convention = opengl has +Y up (green = up, glTF/Blender), directx flips "
+      "green. Output RGB data image n * 0.5 + 0.5.";
   s.inputs = {{"image", "image", "height map (channel 0 is used)"}};
   s.outputs = {{"image", "image", "normal map, 3 channels (data)"}};
   s.params = {
       {"strength", ParamType::Float, 2.0, "slope multiplier", 0.0, 1000.0},
-      {"method", ParamType::Enum, "sobel", "slope estimate: sobel (3x3, smoother) or central differences",
-       {}, {}, {"sobel", "central"}},
-      {"convention", ParamType::Enum, "opengl", "green channel: opengl (+Y up) or directx (+Y down)",
-       {}, {}, {"opengl", "directx"}},
-      {"edge", ParamType::Enum, "clamp", "beyond the border: clamp, zero, mirror, wrap (tiling textures)",
-       {}, {}, edge_choices()},
+      {"method",
+       ParamType::Enum,
+       "sobel",
+       "slope estimate: sobel (3x3, smoother) or central differences",
+       {},
+       {},
+       {"sobel", "central"}},
+      {"convention",
+       ParamType::Enum,
+       "opengl",
+       "green channel: opengl (+Y up) or directx (+Y down)",
+       {},
+       {},
+       {"opengl", "directx"}},
+      {"edge",
+       ParamType::Enum,
+       "clamp",
+       "beyond the border: clamp, zero, mirror, wrap (tiling textures)",
+       {},
+       {},
+       edge_choices()},
   };
   return s;
 }
@@ -33,14 +50,16 @@ void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto in = image_input(ctx, "image");
   const NormalMethod m = p.get_string("method") == "central" ? NormalMethod::Central : NormalMethod::Sobel;
-  const NormalConvention c = p.get_string("convention") == "directx" ? NormalConvention::DirectX : NormalConvention::OpenGL;
+  const NormalConvention c =
+      p.get_string("convention") == "directx" ? NormalConvention::DirectX : NormalConvention::OpenGL;
   const Edge e = edge_param(p);
   auto out = std::make_shared<Image>();
   out->role = ImageRole::Data;
   for (const ImageTile& t : in->tiles) {
     ctx.check_image_size("image", t.buffer.width, t.buffer.height, 3);
-    out->tiles.push_back(
-        {t.udim, blame("image", [&] { return normal_from_height(t.buffer, float(p.get_float("strength")), m, c, e); })});
+    out->tiles.push_back({t.udim, blame("image", [&] {
+                            return normal_from_height(t.buffer, float(p.get_float("strength")), m, c, e);
+                          })});
     ctx.check_cancelled();
   }
   ctx.set_output("image", out);

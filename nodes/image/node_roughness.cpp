@@ -12,10 +12,12 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "roughness.from_mask";
   s.version = 1;
-  s.doc = "PBR maps that line up with composite.over's scratch blend: the scratch coverage is the alpha that blend "
-          "gives the scratches (min(mask red + padding, 1), 0 where the heat map is empty, times the scratch "
-          "image's own alpha if 'scratches' is connected). roughness = base + (scratched - base) * coverage, and "
-          "likewise metallic: where scratches expose bare metal the surface becomes metallic.";
+  s.doc =
+      "PBR maps that line up with composite.over's scratch blend: the scratch coverage is the alpha that "
+      "blend "
+      "gives the scratches (min(mask red + padding, 1), 0 where the heat map is empty, times the scratch "
+      "image's own alpha if 'scratches' is connected). roughness = base + (scratched - base) * coverage, and "
+      "likewise metallic: where scratches expose bare metal the surface becomes metallic.";
   s.inputs = {{"mask", "image", "the heat map (or any mask; channel 0 is red)"},
               {"scratches", "image", "the scratch image whose alpha shapes the strokes", false}};
   s.outputs = {{"roughness", "image", "1 channel (data)"}, {"metallic", "image", "1 channel (data)"}};
@@ -48,9 +50,10 @@ void compute(ComputeContext& ctx) {
     const ImageBuffer cov = blame("mask", [&] {
       return scratch_coverage(t.buffer, mask->role == ImageRole::Color, float(p.get_float("padding")), fp);
     });
-    rough->tiles.push_back({t.udim, lerp_by_coverage(cov, float(p.get_float("base")), float(p.get_float("scratched")))});
-    metal->tiles.push_back(
-        {t.udim, lerp_by_coverage(cov, float(p.get_float("metallic_base")), float(p.get_float("metallic_scratched")))});
+    rough->tiles.push_back(
+        {t.udim, lerp_by_coverage(cov, float(p.get_float("base")), float(p.get_float("scratched")))});
+    metal->tiles.push_back({t.udim, lerp_by_coverage(cov, float(p.get_float("metallic_base")),
+                                                     float(p.get_float("metallic_scratched")))});
     ctx.check_cancelled();
   }
   ctx.set_output("roughness", rough);

@@ -14,14 +14,22 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "uv.mask";
   s.version = 1;
-  s.doc = "Rasterizes the UV layout's triangles (conservatively: a texel is in if a triangle overlaps it with "
-          "positive area) into a 1-channel data image per UDIM tile the layout touches (always 1001): "
-          "output = mask gives 1 inside an island and 0 outside; output = id gives island id + 1 (0 outside).";
+  s.doc =
+      "Rasterizes the UV layout's triangles (conservatively: a texel is in if a triangle overlaps it with "
+      "positive area) into a 1-channel data image per UDIM tile the layout touches (always 1001): "
+      "output = mask gives 1 inside an island and 0 outside; output = id gives island id + 1 (0 outside).";
   s.inputs = {{"layout", "uvlayout", "the scratchee's UV layout"}};
   s.outputs = {{"image", "image", "mask or island ids (data)"}};
   s.params = {
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0, 65536.0},
-      {"output", ParamType::Enum, "mask", "mask (0/1) or id (island id + 1, 0 outside)", {}, {}, {"mask", "id"}},
+      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0,
+       65536.0},
+      {"output",
+       ParamType::Enum,
+       "mask",
+       "mask (0/1) or id (island id + 1, 0 outside)",
+       {},
+       {},
+       {"mask", "id"}},
   };
   return s;
 }
@@ -42,7 +50,8 @@ void compute(ComputeContext& ctx) {
   for (int u : udims) {
     const IslandMap m = blame("layout", [&] { return rasterize_islands(*layout, W, H, u); });
     ImageBuffer b(W, H, 1);
-    for (size_t i = 0; i < b.pixels.size(); ++i) b.pixels[i] = m.id[i] < 0 ? 0.f : ids ? float(m.id[i]) + 1.f : 1.f;
+    for (size_t i = 0; i < b.pixels.size(); ++i)
+      b.pixels[i] = m.id[i] < 0 ? 0.f : ids ? float(m.id[i]) + 1.f : 1.f;
     out->tiles.push_back({u, std::move(b)});
     ctx.check_cancelled();
   }

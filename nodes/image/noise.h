@@ -13,7 +13,9 @@ inline uint64_t mix(uint64_t z) {  // splitmix64 finalizer
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
 }
-inline uint64_t hash(uint64_t seed, int64_t a, int64_t b = 0) { return mix(seed ^ mix(uint64_t(a) ^ mix(uint64_t(b)))); }
+inline uint64_t hash(uint64_t seed, int64_t a, int64_t b = 0) {
+  return mix(seed ^ mix(uint64_t(a) ^ mix(uint64_t(b))));
+}
 // Uniform in [0, 1).
 inline double uniform(uint64_t h) { return double(h >> 11) * (1.0 / 9007199254740992.0); }
 
@@ -51,8 +53,8 @@ inline int32_t ifloor(float x) {
 // about [-1, 1].
 inline float gradient(uint32_t seed, float x, float y, int px, int py) {
   // 16 unit gradient directions; the y component is the x table shifted a quarter turn.
-  static constexpr float gx[16] = {1.f, 0.9239f, 0.7071f, 0.3827f, 0.f, -0.3827f, -0.7071f, -0.9239f,
-                                   -1.f, -0.9239f, -0.7071f, -0.3827f, 0.f, 0.3827f, 0.7071f, 0.9239f};
+  static constexpr float gx[16] = {1.f,  0.9239f,  0.7071f,  0.3827f,  0.f, -0.3827f, -0.7071f, -0.9239f,
+                                   -1.f, -0.9239f, -0.7071f, -0.3827f, 0.f, 0.3827f,  0.7071f,  0.9239f};
   const int32_t fx = ifloor(x), fy = ifloor(y);
   const int32_t mx = px - 1, my = py - 1;
   const int32_t ix = fx & mx, iy = fy & my, jx = (fx + 1) & mx, jy = (fy + 1) & my;

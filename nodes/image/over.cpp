@@ -18,18 +18,23 @@ struct Layout {
 
 Layout layout_of(const ImageBuffer& b) {
   switch (b.channels) {
-    case 1: return {1, false};
-    case 2: return {1, true};
-    case 3: return {3, false};
-    case 4: return {3, true};
+    case 1:
+      return {1, false};
+    case 2:
+      return {1, true};
+    case 3:
+      return {3, false};
+    case 4:
+      return {3, true};
   }
   throw std::invalid_argument("over: images must have 1 to 4 channels, not " + std::to_string(b.channels));
 }
 
 void same_size(const ImageBuffer& a, const ImageBuffer& b, const char* what) {
   if (a.width != b.width || a.height != b.height)
-    throw std::invalid_argument(std::string(what) + " is " + std::to_string(a.width) + "x" + std::to_string(a.height) +
-                                " but bg is " + std::to_string(b.width) + "x" + std::to_string(b.height));
+    throw std::invalid_argument(std::string(what) + " is " + std::to_string(a.width) + "x" +
+                                std::to_string(a.height) + " but bg is " + std::to_string(b.width) + "x" +
+                                std::to_string(b.height));
 }
 
 // Colour channel c of a texel (grey broadcast).
@@ -37,36 +42,40 @@ inline float colour(const float* p, const Layout& l, int c) { return l.colour ==
 inline float alpha(const float* p, const Layout& l) { return l.alpha ? p[l.colour] : 1.f; }
 
 template <class AlphaFn>
-ImageBuffer blend(const ImageBuffer& fg, const ImageBuffer& bg, bool premultiplied, int threads, AlphaFn&& fg_alpha) {
+ImageBuffer blend(const ImageBuffer& fg, const ImageBuffer& bg, bool premultiplied, int threads,
+                  AlphaFn&& fg_alpha) {
   const Layout lf = layout_of(fg), lb = layout_of(bg);
   const int oc = std::max(lf.colour, lb.colour);
   const bool oa = lb.alpha;
   const int OC = oc + (oa ? 1 : 0);
   ImageBuffer dst(bg.width, bg.height, OC);
   const size_t W = size_t(bg.width);
-  parallel_rows(0, bg.height, threads, [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      const size_t row = size_t(y) * W;
-      for (size_t x = 0; x < W; ++x) {
-        const float* f = fg.pixels.data() + (row + x) * size_t(fg.channels);
-        const float* b = bg.pixels.data() + (row + x) * size_t(bg.channels);
-        float* o = dst.pixels.data() + (row + x) * size_t(OC);
-        const float af = fg_alpha(f, lf, row + x);
-        const float ab = alpha(b, lb);
-        const float k = ab * (1.f - af);
-        const float ao = af + k;
-        if (premultiplied) {
-          for (int c = 0; c < oc; ++c) o[c] = colour(f, lf, c) + colour(b, lb, c) * (1.f - af);
-        } else {
-          for (int c = 0; c < oc; ++c) {
-            const float co = colour(f, lf, c) * af + colour(b, lb, c) * k;
-            o[c] = ao > 0.f ? (ao == 1.f ? co : co / ao) : 0.f;
+  parallel_rows(
+      0, bg.height, threads,
+      [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+          const size_t row = size_t(y) * W;
+          for (size_t x = 0; x < W; ++x) {
+            const float* f = fg.pixels.data() + (row + x) * size_t(fg.channels);
+            const float* b = bg.pixels.data() + (row + x) * size_t(bg.channels);
+            float* o = dst.pixels.data() + (row + x) * size_t(OC);
+            const float af = fg_alpha(f, lf, row + x);
+            const float ab = alpha(b, lb);
+            const float k = ab * (1.f - af);
+            const float ao = af + k;
+            if (premultiplied) {
+              for (int c = 0; c < oc; ++c) o[c] = colour(f, lf, c) + colour(b, lb, c) * (1.f - af);
+            } else {
+              for (int c = 0; c < oc; ++c) {
+                const float co = colour(f, lf, c) * af + colour(b, lb, c) * k;
+                o[c] = ao > 0.f ? (ao == 1.f ? co : co / ao) : 0.f;
+              }
+            }
+            if (oa) o[oc] = ao;
           }
         }
-        if (oa) o[oc] = ao;
-      }
-    }
-  }, 32);
+      },
+      32);
   return dst;
 }
 
@@ -91,8 +100,8 @@ float scratch_alpha(const float* m, int mc, bool mask_is_color, float padding) {
   return std::clamp(red + padding, 0.f, 1.f);
 }
 
-ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const ImageBuffer& mask, bool mask_is_color,
-                        float padding, int threads) {
+ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const ImageBuffer& mask,
+                        bool mask_is_color, float padding, int threads) {
   same_size(fg, bg, "fg");
   same_size(mask, bg, "mask");
   const int mc = mask.channels;

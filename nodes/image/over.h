@@ -27,7 +27,7 @@ float scratch_alpha(const float* mask_texel, int mask_channels, bool mask_is_col
 // The thesis blend, straight alpha: a_a = scratch_alpha(mask) (times fg's own alpha if it has one), then
 // C_o = C_a a_a + C_b a_b (1 - a_a), a_o = a_a + a_b (1 - a_a), stored straight (C_o / a_o).
 // All three images must have the same size.
-ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const ImageBuffer& mask, bool mask_is_color,
-                        float padding, int threads = 0);
+ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const ImageBuffer& mask,
+                        bool mask_is_color, float padding, int threads = 0);
 
 }  // namespace texgraph::imaging

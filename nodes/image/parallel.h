@@ -32,9 +32,9 @@ void parallel_ranges(int64_t begin, int64_t end, int threads, int64_t grain, F&&
     return;
   }
   run_with_threads(threads, [&] {
-    tbb::parallel_for(tbb::blocked_range<int64_t>(begin, end, grain),
-                      [&](const tbb::blocked_range<int64_t>& r) { f(r.begin(), r.end()); },
-                      tbb::simple_partitioner());
+    tbb::parallel_for(
+        tbb::blocked_range<int64_t>(begin, end, grain),
+        [&](const tbb::blocked_range<int64_t>& r) { f(r.begin(), r.end()); }, tbb::simple_partitioner());
   });
 }
 

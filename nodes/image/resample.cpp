@@ -16,7 +16,8 @@ ImageBuffer resize(const ImageBuffer& src, int width, int height, int threads) {
   const ImageBuf in(in_spec, const_cast<float*>(src.pixels.data()));
   ImageBuffer dst(width, height, src.channels);
   ImageBuf out(ImageSpec(width, height, src.channels, TypeDesc::FLOAT), dst.pixels.data());
-  if (!ImageBufAlgo::resize(out, in, "triangle", 0.f, ROI(0, width, 0, height, 0, 1, 0, src.channels), threads))
+  if (!ImageBufAlgo::resize(out, in, "triangle", 0.f, ROI(0, width, 0, height, 0, 1, 0, src.channels),
+                            threads))
     throw std::runtime_error("resize failed: " + out.geterror());
   return dst;
 }

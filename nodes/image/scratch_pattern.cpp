@@ -25,8 +25,8 @@ struct Pt {
 
 struct Stroke {
   float depth, bright;
-  size_t p0, p1;  // points [p0, p1)
-  int ymin, ymax; // rows touched, not wrapped
+  size_t p0, p1;   // points [p0, p1)
+  int ymin, ymax;  // rows touched, not wrapped
 };
 
 inline int wrap(int i, int n) {
@@ -49,9 +49,12 @@ bool direction_at(const ImageBuffer& d, double x, double y, int W, int H, float&
 float profile(ScratchProfile p, float r) {  // r = distance / half width
   if (r >= 1.f) return 0.f;
   switch (p) {
-    case ScratchProfile::V: return 1.f - r;
-    case ScratchProfile::U: return std::sqrt(1.f - r * r);
-    case ScratchProfile::Flat: return 1.f;
+    case ScratchProfile::V:
+      return 1.f - r;
+    case ScratchProfile::U:
+      return std::sqrt(1.f - r * r);
+    case ScratchProfile::Flat:
+      return 1.f;
   }
   return 0.f;
 }
@@ -133,7 +136,8 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
   for (size_t s = 0; s < count; ++s) {
     const Stroke& st = strokes[s];
     std::vector<uint8_t> hit(static_cast<size_t>(nbands), 0);
-    if (st.ymax - st.ymin + 1 >= H) std::fill(hit.begin(), hit.end(), 1);
+    if (st.ymax - st.ymin + 1 >= H)
+      std::fill(hit.begin(), hit.end(), 1);
     else
       for (int y = st.ymin; y <= st.ymax; ++y) hit[size_t(wrap(y, H) / kBandRows)] = 1;
     for (int b = 0; b < nbands; ++b)
@@ -155,8 +159,10 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
           const Pt a = pts[k], e = pts[k + 1];
           const float hw = 0.5f * (a.hw + e.hw);
           const float pad = hw + 1.5f;
-          const int ya = int(std::floor(std::min(a.y, e.y) - pad)), yb = int(std::ceil(std::max(a.y, e.y) + pad));
-          const int xa = int(std::floor(std::min(a.x, e.x) - pad)), xb = int(std::ceil(std::max(a.x, e.x) + pad));
+          const int ya = int(std::floor(std::min(a.y, e.y) - pad)),
+                    yb = int(std::ceil(std::max(a.y, e.y) + pad));
+          const int xa = int(std::floor(std::min(a.x, e.x) - pad)),
+                    xb = int(std::ceil(std::max(a.x, e.x) + pad));
           const float sx = e.x - a.x, sy = e.y - a.y, sl2 = sx * sx + sy * sy;
           for (int yy = ya; yy <= yb; ++yy) {
             const int wy = wrap(yy, H);
@@ -169,7 +175,8 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
               const float c = std::clamp(hw + 0.5f - dist, 0.f, 1.f) * std::min(1.f, 2.f * hw);
               if (c <= 0.f) continue;
               const size_t i = size_t(wy - y0) * size_t(W) + size_t(wrap(xx, W));
-              const float pr = profile(p.profile, dist / hw);
+              // The groove spans the same footprint as the (anti-aliased) coverage.
+              const float pr = profile(p.profile, dist / (hw + 0.5f));
               hgt[i] = std::min(hgt[i], 1.f - st.depth * pr * std::min(1.f, 2.f * hw));
               if (c > cov[i] || (c == cov[i] && s < id[i])) {
                 cov[i] = c;

@@ -25,10 +25,10 @@ struct ScratchParams {
   double width_uv = 0.0015;  // mean stroke width (UV); individual strokes 0.5x .. 1.5x
   double depth = 0.6;        // groove depth (height units); individual strokes 0.4x .. 1x
   ScratchProfile profile = ScratchProfile::V;
-  double curvature = 0.5;    // largest turn over a stroke, radians
-  double angle = 0.0;        // mean stroke direction, radians from +U towards +V
+  double curvature = 0.5;            // largest turn over a stroke, radians
+  double angle = 0.0;                // mean stroke direction, radians from +U towards +V
   double spread = 3.14159265358979;  // directions are angle +- spread/2 (pi: any direction)
-  double follow = 1.0;       // 0..1: how strongly strokes turn towards the direction map
+  double follow = 1.0;               // 0..1: how strongly strokes turn towards the direction map
   std::array<float, 3> metal = {0.80f, 0.80f, 0.82f};  // display colour of fresh bare metal
 };
 
@@ -38,6 +38,7 @@ struct ScratchImages {
 };
 
 // Throws std::invalid_argument for non-positive sizes or a direction map with < 2 channels.
-ScratchImages scratch_pattern(const ScratchParams& params, const ImageBuffer* direction = nullptr, int threads = 0);
+ScratchImages scratch_pattern(const ScratchParams& params, const ImageBuffer* direction = nullptr,
+                              int threads = 0);
 
 }  // namespace texgraph::imaging

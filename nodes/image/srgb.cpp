@@ -68,14 +68,17 @@ struct Quantizer {
     low_bits = std::bit_cast<uint32_t>(std::ldexp(1.0f, -octaves));
     thresholds.resize(size_t(levels));
     for (int k = 0; k < levels; ++k) {
-      // The smallest float x with srgb_encode(x) * levels >= k + 0.5, so the scan reproduces rounding in double.
+      // The smallest float x with srgb_encode(x) * levels >= k + 0.5, so the scan reproduces rounding in
+      // double.
       const double t = srgb_decode((k + 0.5) / levels);
       float f = float(t);
       while (srgb_encode(f) * levels < k + 0.5) f = std::nextafter(f, 2.f);
       while (true) {
         const float p = std::nextafter(f, 0.f);
-        if (srgb_encode(p) * levels >= k + 0.5) f = p;
-        else break;
+        if (srgb_encode(p) * levels >= k + 0.5)
+          f = p;
+        else
+          break;
       }
       thresholds[size_t(k)] = f;
     }

@@ -15,7 +15,9 @@ const Edge kEdges[] = {Edge::Clamp, Edge::Zero, Edge::Mirror, Edge::Wrap};
 TEST(BoxFilter, EdgeIndexMatchesEnumeratedPadding) {
   for (int n : {1, 2, 3, 7})
     for (int m = 0; m < 4; ++m)
-      for (int i = -25; i < 25 + n; ++i) EXPECT_EQ(edge_index(i, n, kEdges[m]), texgraph::testing::ref_index(i, n, m)) << n << " " << m << " " << i;
+      for (int i = -25; i < 25 + n; ++i)
+        EXPECT_EQ(edge_index(i, n, kEdges[m]), texgraph::testing::ref_index(i, n, m))
+            << n << " " << m << " " << i;
 }
 
 TEST(BoxFilter, HandWorkedThreeByThree) {
@@ -41,7 +43,8 @@ TEST(BoxFilter, EqualsNaiveReferenceForRadiiAndEdgeModes) {
         // Integer counts: sums are exact in double, so the result is bit-identical to the reference.
         EXPECT_EQ(box_filter(ints, r, kEdges[m], 1).pixels, naive_box(ints, r, m).pixels)
             << "ints r=" << r << " edge=" << m << " c=" << channels;
-        EXPECT_LE(texgraph::testing::max_rel_diff(box_filter(f, r, kEdges[m], 1), naive_box(f, r, m)), 2.5e-7f)
+        EXPECT_LE(texgraph::testing::max_rel_diff(box_filter(f, r, kEdges[m], 1), naive_box(f, r, m)),
+                  2.5e-7f)
             << "floats r=" << r << " edge=" << m << " c=" << channels;
       }
   }
@@ -115,8 +118,9 @@ TEST(BoxFilter, IslandAwareEqualsNaiveNormalizedConvolution) {
   const ImageBuffer s = random_image(W, H, 2, 99);
   for (int mode = 0; mode < 4; ++mode)
     for (int r : {1, 4, 30}) {
-      EXPECT_LE(texgraph::testing::max_rel_diff(box_filter(s, m, r, kEdges[mode], 2), naive_box(s, r, mode, &m.id)),
-                2.5e-7f)
+      EXPECT_LE(
+          texgraph::testing::max_rel_diff(box_filter(s, m, r, kEdges[mode], 2), naive_box(s, r, mode, &m.id)),
+          2.5e-7f)
           << r << " " << mode;
     }
 }

@@ -11,7 +11,7 @@ using namespace texgraph::imaging;
 
 namespace {
 double enc(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1 / 2.4) - 0.055; }
-}
+}  // namespace
 
 TEST(Bump, LuminanceWeightsAndContrast) {
   // Pure linear red/green/blue = 1 encode to 1, so L is the Rec. 709 weight itself.
@@ -65,7 +65,8 @@ TEST(Normal, KnownSlopes) {
   EXPECT_NEAR(dx.at(4, 3, 1), 0.5497519f, 1e-6);
   EXPECT_NEAR(gl.at(4, 3, 0), 0.5f, 1e-6);
   // Flat: straight up.
-  const ImageBuffer flat = normal_from_height(ImageBuffer(4, 4, 1, 0.3f), 3.f, NormalMethod::Sobel, NormalConvention::OpenGL);
+  const ImageBuffer flat =
+      normal_from_height(ImageBuffer(4, 4, 1, 0.3f), 3.f, NormalMethod::Sobel, NormalConvention::OpenGL);
   for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(flat.at(0, 0, c), c == 2 ? 1.f : 0.5f);
 }
 

@@ -12,7 +12,7 @@ using namespace texgraph::imaging;
 
 namespace {
 double dec(double e) { return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4); }
-}
+}  // namespace
 
 TEST(Colormap, ThesisRampPixelByPixel) {
   // Values 0, 1, 2, 4 with max 4: t = 0 (empty: transparent, no colour), 1/4, 1/2, 1.
@@ -89,7 +89,7 @@ TEST(Colormap, PerceptualMapsMatchPublishedEndpoints) {
     int r, g, b;
   } refs[] = {{ColormapName::Viridis, 0.f, 68, 1, 84},    {ColormapName::Viridis, 0.5f, 33, 145, 140},
               {ColormapName::Viridis, 1.f, 253, 231, 37}, {ColormapName::Inferno, 0.f, 0, 0, 4},
-              {ColormapName::Inferno, 0.5f, 188, 55, 84},  {ColormapName::Inferno, 1.f, 252, 255, 164},
+              {ColormapName::Inferno, 0.5f, 188, 55, 84}, {ColormapName::Inferno, 1.f, 252, 255, 164},
               {ColormapName::Magma, 0.f, 0, 0, 4},        {ColormapName::Magma, 0.5f, 183, 55, 121},
               {ColormapName::Magma, 1.f, 252, 253, 191}};
   for (const Ref& r : refs) {

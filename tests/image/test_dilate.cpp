@@ -67,7 +67,8 @@ TEST(Dilate, IslandTexelsUntouchedIncludingPushPull) {
   const ImageBuffer s = texgraph::testing::random_image(W, H, 3, 8);
   std::vector<uint8_t> in(W * H, 0);
   for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) in[size_t(y * W + x)] = ((x - 20) * (x - 20) + (y - 20) * (y - 20) < 100) || (x > 50 && y > 30);
+    for (int x = 0; x < W; ++x)
+      in[size_t(y * W + x)] = ((x - 20) * (x - 20) + (y - 20) * (y - 20) < 100) || (x > 50 && y > 30);
   for (int px : {0, 1, 4}) {
     const ImageBuffer d = dilate(s, in, px, 2);
     float lo = 1e9f, hi = -1e9f;

@@ -37,8 +37,8 @@ double total(const ImageBuffer& b) {
 }  // namespace
 
 TEST(Histogram, ContactAtKnownUvLandsOnKnownTexel) {
-  // 4x4: texel (x,y) has centre ((x+0.5)/4, 1-(y+0.5)/4). (0.125, 0.875) is the centre of (0,0), the top-left;
-  // (0.625, 0.125) is the centre of (2,3), bottom row.
+  // 4x4: texel (x,y) has centre ((x+0.5)/4, 1-(y+0.5)/4). (0.125, 0.875) is the centre of (0,0), the
+  // top-left; (0.625, 0.125) is the centre of (2,3), bottom row.
   const auto r = histogram(make({{0.125f, 0.875f}, {0.625f, 0.125f}, {0.625f, 0.125f}}), params(4, 4));
   ASSERT_EQ(r.image.size(), 1u);
   const ImageBuffer& b = r.image[0].buffer;
@@ -53,7 +53,8 @@ TEST(Histogram, TexelBoundariesFollowTheConvention) {
   // v = 3/4 = 1 - 1/4 is the bottom edge of row 0 (v in [1-(y+1)/H, 1-y/H)), so it is in row 0;
   // just below 3/4 is row 1.
   const float below_quarter = std::nextafter(0.25f, 0.f), below_3q = std::nextafter(0.75f, 0.f);
-  const auto r = histogram(make({{0.25f, 0.75f}, {below_quarter, 0.75f}, {0.25f, below_3q}, {0.f, 0.f}}), params(4, 4));
+  const auto r =
+      histogram(make({{0.25f, 0.75f}, {below_quarter, 0.75f}, {0.25f, below_3q}, {0.f, 0.f}}), params(4, 4));
   const ImageBuffer& b = r.image[0].buffer;
   EXPECT_EQ(b.at(1, 0), 1.f);
   EXPECT_EQ(b.at(0, 0), 1.f);
@@ -72,7 +73,8 @@ TEST(Histogram, TileBordersAndUdims) {
   EXPECT_EQ(r.image[1].udim, 1002);
   EXPECT_EQ(r.image[2].udim, 1011);
   EXPECT_EQ(r.image[3].udim, 1013);
-  EXPECT_EQ(r.image[0].buffer.at(3, 1), 1.f);  // u just below 1: last column; v = 0.5 -> row 1 (v in [0.5, 0.75))
+  EXPECT_EQ(r.image[0].buffer.at(3, 1),
+            1.f);  // u just below 1: last column; v = 0.5 -> row 1 (v in [0.5, 0.75))
   EXPECT_EQ(r.image[1].buffer.at(0, 1), 1.f);
   EXPECT_EQ(r.image[2].buffer.at(2, 3), 1.f);
   EXPECT_EQ(r.image[3].buffer.at(2, 1), 1.f);
@@ -81,7 +83,8 @@ TEST(Histogram, TileBordersAndUdims) {
 
 TEST(Histogram, AlwaysHasTile1001AndDropsOutOfRange) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const auto r = histogram(make({{1.5f, 0.5f}, {-0.1f, 0.5f}, {0.5f, -0.5f}, {nan, 0.5f}, {10.5f, 0.5f}}), params(2, 2));
+  const auto r =
+      histogram(make({{1.5f, 0.5f}, {-0.1f, 0.5f}, {0.5f, -0.5f}, {nan, 0.5f}, {10.5f, 0.5f}}), params(2, 2));
   ASSERT_EQ(r.image.size(), 2u);
   EXPECT_EQ(r.image[0].udim, 1001);
   EXPECT_EQ(total(r.image[0].buffer), 0.0);

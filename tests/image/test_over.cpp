@@ -40,7 +40,8 @@ TEST(Over, ThesisBlendPixelByPixel) {
   const float base[3] = {0.1f, 0.2f, 0.5f};
   const float alpha[5] = {0.f, 0.7f, 1.f, 0.2f, 0.f};
   for (int x = 0; x < 5; ++x)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(o.at(x, 0, c), 0.8f * alpha[x] + base[c] * (1 - alpha[x]), 2e-6f) << x << c;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(o.at(x, 0, c), 0.8f * alpha[x] + base[c] * (1 - alpha[x]), 2e-6f) << x << c;
   EXPECT_NEAR(scratch_alpha(&mask.at(1, 0, 0), 4, true, 0.2f), 0.7f, 1e-6f);
   // A data mask (1 channel) is used as red directly; <= 0 is empty.
   const float d1 = 0.25f, d0 = 0.f;
@@ -72,7 +73,8 @@ TEST(Over, StraightAndPremultipliedAgree) {
   EXPECT_FLOAT_EQ(p.at(0, 0, 2), 0.25f);
   EXPECT_FLOAT_EQ(p.at(0, 0, 3), 0.75f);
   // Fully transparent over transparent: 0, not NaN.
-  const ImageBuffer z = over(solid(1, 1, {1.f, 1.f, 1.f, 0.f}), solid(1, 1, {1.f, 1.f, 1.f, 0.f}), AlphaMode::Straight);
+  const ImageBuffer z =
+      over(solid(1, 1, {1.f, 1.f, 1.f, 0.f}), solid(1, 1, {1.f, 1.f, 1.f, 0.f}), AlphaMode::Straight);
   EXPECT_EQ(z.at(0, 0, 0), 0.f);
   EXPECT_EQ(z.at(0, 0, 3), 0.f);
 }

@@ -29,7 +29,8 @@ TEST(Srgb, QuantizersRoundExactly) {
   // Around every 8-bit decision point, one float either side.
   for (int k = 0; k < 255; ++k) {
     const float t = float(dec((k + 0.5) / 255.0));
-    for (float x : {std::nextafter(t, 0.f), t, std::nextafter(t, 1.f)}) ASSERT_EQ(linear_to_srgb8(x), ref_q(x, 255)) << k;
+    for (float x : {std::nextafter(t, 0.f), t, std::nextafter(t, 1.f)})
+      ASSERT_EQ(linear_to_srgb8(x), ref_q(x, 255)) << k;
   }
   EXPECT_EQ(linear_to_srgb8(-1.f), 0);
   EXPECT_EQ(linear_to_srgb8(std::nanf("")), 0);

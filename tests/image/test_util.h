@@ -10,7 +10,8 @@
 
 namespace texgraph::testing {
 
-inline ImageBuffer random_image(int w, int h, int c, uint32_t seed, bool integers = false, float zero_fraction = 0.f) {
+inline ImageBuffer random_image(int w, int h, int c, uint32_t seed, bool integers = false,
+                                float zero_fraction = 0.f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.f, 1.f);
   ImageBuffer b(w, h, c);
@@ -41,14 +42,17 @@ inline int ref_index(int i, int n, int mode) {
   int steps = i < 0 ? -i - 1 : i - n;
   while (steps-- > 0) {
     const int next = pos + dir;
-    if (next < 0 || next >= n) dir = -dir;  // repeat the border texel, then turn
-    else pos = next;
+    if (next < 0 || next >= n)
+      dir = -dir;  // repeat the border texel, then turn
+    else
+      pos = next;
   }
   return pos;
 }
 
 // Naive box mean in double (islands: optional id map, mean over texels of the centre's island).
-inline ImageBuffer naive_box(const ImageBuffer& s, int r, int mode, const std::vector<int32_t>* ids = nullptr) {
+inline ImageBuffer naive_box(const ImageBuffer& s, int r, int mode,
+                             const std::vector<int32_t>* ids = nullptr) {
   ImageBuffer d(s.width, s.height, s.channels);
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x) {

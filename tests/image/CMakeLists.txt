@@ -1,0 +1,15 @@
+texgraph_add_test(image_tests
+  SOURCES
+    test_srgb.cpp
+    test_histogram.cpp
+    test_box_filter.cpp
+    test_gaussian.cpp
+    test_island_map.cpp
+    test_colormap.cpp
+    test_over.cpp
+    test_bump_normal.cpp
+    test_dilate.cpp
+    test_scratch_pattern.cpp
+    test_image_io.cpp
+    test_nodes.cpp
+  LIBS texgraph_nodes_image)
