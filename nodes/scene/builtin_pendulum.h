@@ -9,8 +9,8 @@
 // that axis like a pendulum, angle(frame) = -swing_amplitude * cos(2 pi frame / swing_period_frames):
 // the lower end sweeps a circular arc over the plate, centred on pivot_uv() with radius
 // end_radius_uv() in UV. The default 256 frames are half a period, one sweep from -60 to +60
-// degrees, so each part of the arc is passed once (a gap left by a skip is not painted over). The lowest vertices sink `penetration` into the plate (a graze) all along
-// the arc, so with noise 0 there is no gap.
+// degrees, so each part of the arc is passed once (a gap left by a skip is not painted over). The lowest
+// vertices sink `penetration` into the plate (a graze) all along the arc, so with noise 0 there is no gap.
 //
 // Noise (the thesis' Maya noise node on a joint axis, with animated frequency and implode) adds a
 // lift angle >= 0 to the tilt: lift(t) = a(t) * max(0, n(phase(t))), n = seeded gradient noise,

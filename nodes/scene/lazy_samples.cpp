@@ -27,6 +27,7 @@ struct LazySamples::Object {
   std::vector<std::vector<uint32_t>> needed;  // deforming: per part, the vertices the points use
   std::vector<glm::uvec3> point_slots;  // deforming: per point, indices into the concatenated needed lists
   std::vector<size_t> needed_offset;    // start of each part in the concatenated needed lists
+  std::vector<glm::uvec3> surface_triangles;  // all parts' triangles, indices into all parts' vertices
   // As a scratchee.
   bool has_mesh = false;
   TriMesh mesh;
@@ -236,6 +237,11 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
                                          std::to_string(kMaxSurfacePoints) + ")");
         scratcher.points = sample_surface(tris, count, s.seed);
       }
+      for (uint32_t part = 0, base = 0; part < scratcher.parts.size(); ++part) {
+        for (const auto& t : scene.meshes[scratcher.parts[part].mesh()].triangles)
+          scratcher.surface_triangles.push_back(t + glm::uvec3(base));
+        base += uint32_t(scratcher.parts[part].vertex_count());
+      }
       if (scratcher.points.empty())
         throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no vertices to sample");
       for (const auto& part : scratcher.parts)
@@ -373,6 +379,33 @@ void LazySamples::scratchee_world_positions(size_t p, size_t t, std::vector<glm:
     world.resize(o.parts[part].vertex_count());
     o.parts[part].evaluate(pose, nullptr, 0, world.data(), nullptr);
     for (size_t v = 0; v < world.size(); ++v) positions[o.vertex_offset[part] + v] = glm::vec3(world[v]);
+  }
+}
+
+const std::vector<glm::uvec3>& LazySamples::scratcher_triangles(size_t p) const {
+  return objects_[pairs_.at(p).scratcher]->surface_triangles;
+}
+
+void LazySamples::scratcher_surface_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const {
+  const Object& o = *objects_[pairs_.at(p).scratcher];
+  const double time = times_.at(t);
+  size_t total = 0;
+  for (const auto& part : o.parts) total += part.vertex_count();
+  positions.resize(total);
+  size_t base = 0;
+  if (o.rigid) {
+    const glm::dmat4 M = world_transform(*scene_, o.node, time);
+    for (const auto& part : o.parts)
+      for (const auto& q : part.rest_positions()) positions[base++] = glm::vec3(M * glm::dvec4(q, 1.0));
+    return;
+  }
+  PoseRate pose;
+  evaluate_pose(*scene_, time, fps_, pose);
+  std::vector<glm::dvec3> world;
+  for (const auto& part : o.parts) {
+    world.resize(part.vertex_count());
+    part.evaluate(pose, nullptr, 0, world.data(), nullptr);
+    for (const auto& q : world) positions[base++] = glm::vec3(q);
   }
 }
 

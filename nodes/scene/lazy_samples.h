@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "proximity/scratcher_surface.h"
 #include "scene/samples.h"
 #include "scene/scene_model.h"
 #include "scene/skinning.h"
@@ -41,7 +42,9 @@ struct SampleSettings {
 constexpr int64_t kMaxSampleTimes = 100'000'000;
 constexpr size_t kMaxSurfacePoints = 50'000'000;
 
-class LazySamples final : public Samples {
+// Also a proximity::ScratcherSurface (the scratcher's own triangles and vertices over time), which
+// proximity.texels needs and samples.h does not (yet) offer.
+class LazySamples final : public Samples, public proximity::ScratcherSurface {
  public:
   // Resolves names, validates everything, builds the tables. Throws NodeError naming the param.
   static std::shared_ptr<const LazySamples> create(ScenePtr scene, const SampleSettings& settings);
@@ -58,6 +61,10 @@ class LazySamples final : public Samples {
   bool scratchee_rigid(size_t p) const override;
   glm::dmat4 scratchee_transform(size_t p, size_t t) const override;
   void scratchee_world_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const override;
+
+  // proximity::ScratcherSurface: every mesh of the scratcher node, concatenated.
+  const std::vector<glm::uvec3>& scratcher_triangles(size_t p) const override;
+  void scratcher_surface_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const override;
 
   size_t byte_size() const override;
   bool serialize(std::ostream& out) const override;

@@ -255,7 +255,8 @@ std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const Import
   // Objects that never move in the sequence (a static ground, a prop) are stored once and rigid.
   for (auto& m : scene->meshes) {
     bool still = true;
-    for (size_t f = 1; still && f < m.sequence_positions.size(); ++f) still = m.sequence_positions[f] == m.sequence_positions[0];
+    for (size_t f = 1; still && f < m.sequence_positions.size(); ++f)
+      still = m.sequence_positions[f] == m.sequence_positions[0];
     if (still) m.sequence_positions.clear();
   }
   scene->time_begin = scene->sequence_frames.front() / scene->fps;

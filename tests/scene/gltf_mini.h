@@ -108,10 +108,22 @@ inline Mat mul(const Mat& a, const Mat& b) {
 // glTF: M = T * R * S, quaternion (x, y, z, w).
 inline Mat trs(const Vec& t, const Vec& q, const Vec& s) {
   const double x = q[0], y = q[1], z = q[2], w = q[3];
-  Mat m = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),     0,
-           2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),     0,
-           2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y), 0,
-           t[0],                    t[1],                    t[2],                    1};
+  Mat m = {1 - 2 * (y * y + z * z),
+           2 * (x * y + z * w),
+           2 * (x * z - y * w),
+           0,
+           2 * (x * y - z * w),
+           1 - 2 * (x * x + z * z),
+           2 * (y * z + x * w),
+           0,
+           2 * (x * z + y * w),
+           2 * (y * z - x * w),
+           1 - 2 * (x * x + y * y),
+           0,
+           t[0],
+           t[1],
+           t[2],
+           1};
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) m[c * 4 + r] *= s[c];
   return m;
@@ -164,8 +176,8 @@ inline Vec sample(const std::vector<double>& times, const std::vector<double>& o
     return r;
   }
   // p(t) = (2t^3 - 3t^2 + 1) v_k + td (t^3 - 2t^2 + t) b_k + (-2t^3 + 3t^2) v_k+1 + td (t^3 - t^2) a_k+1
-  const double* bk = out.data() + (3 * k + 2) * size_t(width);       // out-tangent of k
-  const double* ak1 = out.data() + (3 * (k + 1)) * size_t(width);    // in-tangent of k+1
+  const double* bk = out.data() + (3 * k + 2) * size_t(width);     // out-tangent of k
+  const double* ak1 = out.data() + (3 * (k + 1)) * size_t(width);  // in-tangent of k+1
   const double t2 = t * t, t3 = t2 * t;
   for (int i = 0; i < width; ++i)
     r[i] = (2 * t3 - 3 * t2 + 1) * a[i] + td * (t3 - 2 * t2 + t) * bk[i] + (-2 * t3 + 3 * t2) * b[i] +

@@ -18,7 +18,9 @@ using namespace texgraph::scene;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: scene_preview OUT.png [subdivisions] [noise_deg] [threshold] [frames] [seed] [substeps]\n");
+    std::fprintf(
+        stderr,
+        "usage: scene_preview OUT.png [subdivisions] [noise_deg] [threshold] [frames] [seed] [substeps]\n");
     return 1;
   }
   LoadOptions lo;
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
   OIIO::ImageSpec spec(W, W, 3, OIIO::TypeDesc::UINT8);
   if (!out || !out->open(argv[1], spec) || !out->write_image(OIIO::TypeDesc::UINT8, img.data())) return 2;
   out->close();
-  std::printf("%zu contacts over %zu times, %zu points\n", contacts, samples->times().size(), samples->point_count(0));
+  std::printf("%zu contacts over %zu times, %zu points\n", contacts, samples->times().size(),
+              samples->point_count(0));
   return 0;
 }

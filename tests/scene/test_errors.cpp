@@ -129,7 +129,8 @@ TEST(SceneErrors, ScratcheeWithoutUvs) {
   EXPECT_EQ(e.param(), "uv_set");
   EXPECT_NE(std::string(e.what()).find("map1"), std::string::npos) << e.what();
   s.uv_set = "3";
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); }).param(), "uv_set");
+  EXPECT_EQ(expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); }).param(),
+            "uv_set");
 }
 
 TEST(SceneErrors, EmptyOrReversedFrameRangeAndBadNumbers) {

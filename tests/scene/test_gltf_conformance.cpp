@@ -1,9 +1,8 @@
 // Conformance on the Khronos glTF samples: our sampled transforms and vertex positions against
 // values computed here from the glTF 2.0 specification's arithmetic and the files' own keyframes
 // (read by gltf_mini.h, an independent reader), plus a few numbers derived by hand.
-#include <gtest/gtest.h>
-
 #include <assimp/scene.h>
+#include <gtest/gtest.h>
 
 #include <assimp/Importer.hpp>
 #include <cmath>
@@ -25,7 +24,8 @@ std::string sample_path(const std::string& rel) { return (scene_test::gltf_dir()
 
 void expect_mat_near(const glm::dmat4& ours, const Mat& want, double tol, const std::string& what) {
   for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) EXPECT_NEAR(ours[c][r], want[size_t(c * 4 + r)], tol) << what << " [" << c << "][" << r << "]";
+    for (int r = 0; r < 4; ++r)
+      EXPECT_NEAR(ours[c][r], want[size_t(c * 4 + r)], tol) << what << " [" << c << "][" << r << "]";
 }
 
 int node_index(const Scene& s, const std::string& name) {
@@ -91,7 +91,8 @@ TEST(GltfConformance, InterpolationTestEveryModeBetweenAndAtKeys) {
     const std::string name = f.j["nodes"][ni]["name"];
     const int ours = node_index(*scene, name);
     const auto keys = f.accessor(anim["samplers"][0]["input"]);
-    const auto positions = f.accessor(f.j["meshes"][f.j["nodes"][ni]["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"]);
+    const auto positions = f.accessor(
+        f.j["meshes"][f.j["nodes"][ni]["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"]);
     for (double t : times_around_keys(keys)) {
       const Mat want = gltf_mini::world(f, ni, t);
       expect_mat_near(world_transform(*scene, uint32_t(ours), t), want, 2e-5,
@@ -100,7 +101,8 @@ TEST(GltfConformance, InterpolationTestEveryModeBetweenAndAtKeys) {
       ASSERT_EQ(verts.size() * 3, positions.size());
       for (size_t v = 0; v < verts.size(); ++v) {
         const auto p = gltf_mini::apply(want, {positions[3 * v], positions[3 * v + 1], positions[3 * v + 2]});
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(verts[v][c], p[size_t(c)], 5e-5) << name << " v" << v << " t=" << t;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(verts[v][c], p[size_t(c)], 5e-5) << name << " v" << v << " t=" << t;
       }
       ++checked;
     }
@@ -165,8 +167,9 @@ TEST(GltfConformance, BoxAnimatedChannelsOfDifferentLengthsAndHierarchy) {
   // Rotation channel on node 2 spans 1.25..2.5 s, translation on node 0 spans 0..3.708 s.
   for (double t : {0.0, 0.5, 1.25, 1.6, 1.875, 2.3, 2.5, 3.0, 3.5, 3.70833, 5.0}) {
     for (int ni : {0, 1, 2, 3})
-      expect_mat_near(world_transform(*scene, uint32_t(node_index(*scene, "nodes[" + std::to_string(ni) + "]")), t),
-                      gltf_mini::world(f, ni, t), 2e-5, "node " + std::to_string(ni) + " t=" + std::to_string(t));
+      expect_mat_near(
+          world_transform(*scene, uint32_t(node_index(*scene, "nodes[" + std::to_string(ni) + "]")), t),
+          gltf_mini::world(f, ni, t), 2e-5, "node " + std::to_string(ni) + " t=" + std::to_string(t));
     const auto positions = f.accessor(2);  // inner_box POSITION
     const auto verts = our_vertices(*scene, node_index(*scene, "nodes[2]"), t);
     const Mat w = gltf_mini::world(f, 2, t);
@@ -193,7 +196,8 @@ TEST(GltfConformance, SimpleSkinLinearBlendSkinning) {
     const auto want = expected_skinned(f, 0, t);
     ASSERT_EQ(verts.size(), want.size());
     for (size_t v = 0; v < verts.size(); ++v)
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(verts[v][c], want[v][size_t(c)], 2e-5) << "v" << v << " t=" << t;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(verts[v][c], want[v][size_t(c)], 2e-5) << "v" << v << " t=" << t;
   }
   // By hand at t = 1 s: joint 2 (at y = 1) is rotated 90 degrees about Z.
   // Vertex 8 (-0.5, 2, 0), all on joint 2: (-0.5, 1) rotated -> (-1, -0.5), + (0, 1) = (-1, 0.5).
@@ -260,7 +264,8 @@ TEST(GltfConformance, CesiumManGlbLoadsWithAllChannels) {
   REQUIRE_GLTF_SAMPLES();
   auto scene = load_scene(sample_path("CesiumMan/CesiumMan.glb"), {});
   size_t tracks = 0, skinned = 0;
-  for (const auto& n : scene->nodes) tracks += !n.translation.empty() + !n.rotation.empty() + !n.scale.empty();
+  for (const auto& n : scene->nodes)
+    tracks += !n.translation.empty() + !n.rotation.empty() + !n.scale.empty();
   for (const auto& m : scene->meshes) skinned += m.skinned();
   EXPECT_EQ(tracks, 57u);  // 19 joints x T/R/S, read from the GLB BIN chunk
   EXPECT_GE(skinned, 1u);
@@ -285,7 +290,8 @@ TEST(GltfConformance, SampledPointsAndVelocitiesFollowTheSpec) {
   for (size_t i = 0; i < f.j["nodes"].size(); ++i)
     if (f.j["nodes"][i].value("name", "") == "Cube.004") ni = int(i);
   ASSERT_GE(ni, 0);
-  const auto pos = f.accessor(f.j["meshes"][f.j["nodes"][ni]["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"]);
+  const auto pos = f.accessor(
+      f.j["meshes"][f.j["nodes"][ni]["mesh"].get<int>()]["primitives"][0]["attributes"]["POSITION"]);
   std::set<std::array<double, 3>> corners;
   for (size_t v = 0; v < pos.size(); v += 3) corners.insert({pos[v], pos[v + 1], pos[v + 2]});
   ASSERT_EQ(samples->point_count(0), corners.size());  // 24 glTF vertices, 8 distinct corners
@@ -310,7 +316,8 @@ TEST(GltfConformance, SampledPointsAndVelocitiesFollowTheSpec) {
       // Velocity away from keys (keys sit on whole frames): the spec curve's derivative.
       if (samples->frames()[t] != std::floor(samples->frames()[t])) {
         const auto a = gltf_mini::apply(ma, best_v), b = gltf_mini::apply(mb, best_v);
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(V[i][c], (a[size_t(c)] - b[size_t(c)]) / (2 * h), 2e-3) << "t=" << tc;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(V[i][c], (a[size_t(c)] - b[size_t(c)]) / (2 * h), 2e-3) << "t=" << tc;
       }
     }
   }
@@ -351,7 +358,8 @@ TEST(GltfConformance, DeformingVelocitiesFollowTheSpec) {
     auto scene = load_scene(file, {});
     const auto& prim = f.j["meshes"][0]["primitives"][0];
     const auto base = f.accessor(prim["attributes"]["POSITION"]);
-    const auto d0 = f.accessor(prim["targets"][0]["POSITION"]), d1 = f.accessor(prim["targets"][1]["POSITION"]);
+    const auto d0 = f.accessor(prim["targets"][0]["POSITION"]),
+               d1 = f.accessor(prim["targets"][1]["POSITION"]);
     const auto& smp = f.j["animations"][0]["samplers"][0];
     const auto keys = f.accessor(smp["input"]), outs = f.accessor(smp["output"]);
     auto world_pos = [&](size_t v, double t) {

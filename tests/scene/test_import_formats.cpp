@@ -1,8 +1,7 @@
 // FBX, Collada, OBJ and OBJ-sequence import on small files the tests write, each with an animated
 // node (or moving vertices) whose positions are known by hand.
-#include <gtest/gtest.h>
-
 #include <assimp/scene.h>
+#include <gtest/gtest.h>
 
 #include <assimp/Exporter.hpp>
 #include <cmath>
@@ -124,7 +123,7 @@ TEST(ImportFbx, AsciiFbxFromAssimpsExporterWithAnimatedNode) {
   m->mFaces[0].mNumIndices = 3;
   m->mFaces[0].mIndices = new unsigned[3]{0, 1, 2};
   s->mNumMaterials = 1;
-  s->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  s->mMaterials = new aiMaterial* [1] { new aiMaterial() };
   arm->mNumMeshes = 1;
   arm->mMeshes = new unsigned[1]{0};
   s->mNumAnimations = 1;
@@ -237,7 +236,8 @@ TEST(ImportObjSequence, PerFramePositionsInterpolationVelocityAndWelding) {
 
 TEST(ImportObjSequence, PatternWithNoFiles) {
   TempDir dir;
-  const auto err = scene_test::expect_node_error([&] { load_scene((dir.path() / "cloth.####.obj").string(), {}); });
+  const auto err =
+      scene_test::expect_node_error([&] { load_scene((dir.path() / "cloth.####.obj").string(), {}); });
   EXPECT_EQ(err.param(), "source");
   EXPECT_NE(std::string(err.what()).find("no files match"), std::string::npos) << err.what();
 }

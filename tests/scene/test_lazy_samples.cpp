@@ -178,7 +178,8 @@ TEST(SurfaceSampling, AreaWeightedAndIndependentOfTessellation) {
     EXPECT_EQ(samples->point_count(0), size_t(std::round(area * density)));
     // Local (arm-space) positions: y in [-L, 0] along the arm, |x|,|z| <= w/2 on the surface.
     const Scene& scene = samples->scene();
-    const glm::dmat4 inv = glm::inverse(world_transform(scene, uint32_t(scene.find_node("arm")), samples->times()[0]));
+    const glm::dmat4 inv =
+        glm::inverse(world_transform(scene, uint32_t(scene.find_node("arm")), samples->times()[0]));
     std::vector<glm::vec3> P, V;
     samples->scratcher_points(0, 0, P, V);
     std::vector<double> h(12, 0);
@@ -201,7 +202,8 @@ TEST(SurfaceSampling, AreaWeightedAndIndependentOfTessellation) {
 
 TEST(SurfaceSampling, DeterministicPerSeed) {
   std::vector<AreaTriangle> tris = {{0, {0, 1, 2}, 1.0}, {0, {0, 2, 3}, 3.0}, {1, {0, 1, 2}, 0.0}};
-  const auto a = sample_surface(tris, 400, 1), b = sample_surface(tris, 400, 1), c = sample_surface(tris, 400, 2);
+  const auto a = sample_surface(tris, 400, 1), b = sample_surface(tris, 400, 1),
+             c = sample_surface(tris, 400, 2);
   ASSERT_EQ(a.size(), 400u);
   size_t first = 0;
   bool same = true, differs = false;
@@ -227,4 +229,24 @@ TEST(LazySamples, UvSetByIndexOrName) {
   EXPECT_EQ(LazySamples::create(scene, s)->scratchee_uv_set(0), 0);
   s.uv_set = "0";
   EXPECT_EQ(LazySamples::create(scene, s)->scratchee_uv_set(0), 0);
+}
+
+TEST(LazySamples, ScratcherSurfaceForTexelMode) {
+  // The prism's own triangles and vertices over time: the 8 corners (here welded already) move
+  // with the arm, and every sampled vertex position is one of the surface's vertices.
+  SampleSettings s;
+  s.first_frame = 1;
+  s.last_frame = 20;
+  auto samples = LazySamples::create(load_scene("builtin:pendulum", {}), s);
+  const auto* surf = dynamic_cast<const texgraph::proximity::ScratcherSurface*>(samples.get());
+  ASSERT_NE(surf, nullptr);
+  EXPECT_EQ(surf->scratcher_triangles(0).size(), 12u);
+  std::vector<glm::vec3> S, P, V;
+  for (size_t t : {0u, 19u}) {
+    surf->scratcher_surface_positions(0, t, S);
+    samples->scratcher_points(0, t, P, V);
+    ASSERT_EQ(S.size(), 8u);
+    for (const auto& p : P) EXPECT_NE(std::find(S.begin(), S.end(), p), S.end());
+    for (const auto& tri : surf->scratcher_triangles(0)) EXPECT_LT(std::max({tri.x, tri.y, tri.z}), 8u);
+  }
 }

@@ -84,11 +84,13 @@ TEST(SceneNodes, SpecsMatchTheAgreedInterface) {
 }
 
 TEST(SceneNodes, DefaultGraphStagesCompute) {
-  FakeContext load(*find_node_type("scene.load"), json::object({{"subdivisions", 27}, {"noise_amplitude", 0.0}}));
+  FakeContext load(*find_node_type("scene.load"),
+                   json::object({{"subdivisions", 27}, {"noise_amplitude", 0.0}}));
   load.run();
   auto scene = std::dynamic_pointer_cast<const scene::Scene>(load.out.at("scene"));
   ASSERT_TRUE(scene);
-  FakeContext sample(*find_node_type("animation.sample"), json::object({{"frames", {1, 32}}, {"substeps", 2}}));
+  FakeContext sample(*find_node_type("animation.sample"),
+                     json::object({{"frames", {1, 32}}, {"substeps", 2}}));
   sample.in["scene"] = scene;
   sample.run();
   auto samples = std::dynamic_pointer_cast<const Samples>(sample.out.at("samples"));
@@ -103,7 +105,8 @@ TEST(SceneNodes, DefaultGraphStagesCompute) {
   surf.run();
   auto s2 = std::dynamic_pointer_cast<const Samples>(surf.out.at("samples"));
   const scene::PendulumGeometry g;
-  EXPECT_EQ(s2->point_count(0), size_t(std::round(2.0 * (4 * g.arm_width * g.arm_length + 2 * g.arm_width * g.arm_width))));
+  EXPECT_EQ(s2->point_count(0),
+            size_t(std::round(2.0 * (4 * g.arm_width * g.arm_length + 2 * g.arm_width * g.arm_width))));
 }
 
 TEST(SceneNodes, ErrorsNameTheParam) {

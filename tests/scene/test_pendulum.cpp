@@ -83,7 +83,8 @@ TEST(Pendulum, PlateHasACleanUnitUvLayout) {
     const double cross = double(b.x - a.x) * (c.y - a.y) - double(b.y - a.y) * (c.x - a.x);
     EXPECT_GT(cross, 0);
     area += cross / 2;
-    const glm::vec3 n = glm::cross(plate.positions[t.y] - plate.positions[t.x], plate.positions[t.z] - plate.positions[t.x]);
+    const glm::vec3 n =
+        glm::cross(plate.positions[t.y] - plate.positions[t.x], plate.positions[t.z] - plate.positions[t.x]);
     EXPECT_GT(n.y, 0);  // faces up
   }
   EXPECT_NEAR(area, 1.0, 1e-6);
@@ -102,7 +103,8 @@ TEST(Pendulum, ArmEndFollowsTheDocumentedArc) {
     // Pivot + R_y(theta) R_x(tilt) (0, -L, 0) = pivot + (-L sin a sin theta, -L cos a, -L sin a cos theta).
     const glm::dvec3 want = g.pivot() + glm::dvec3(-L * std::sin(a) * std::sin(theta), -L * std::cos(a),
                                                    -L * std::sin(a) * std::cos(theta));
-    const glm::dvec3 end = glm::dvec3(world_transform(scene, uint32_t(arm), samples->times()[t]) * glm::dvec4(0, -L, 0, 1));
+    const glm::dvec3 end =
+        glm::dvec3(world_transform(scene, uint32_t(arm), samples->times()[t]) * glm::dvec4(0, -L, 0, 1));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(end[c], want[c], 1e-6) << "frame " << f;
     EXPECT_NEAR(std::hypot(end.x - g.pivot_x, end.z - g.pivot_z), g.end_radius(), 1e-6);
   }

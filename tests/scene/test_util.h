@@ -1,22 +1,24 @@
 #pragma once
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "texgraph/node.h"
 
 namespace scene_test {
 
-inline std::filesystem::path gltf_dir() { return std::filesystem::path(TEXGRAPH_SHARED_DIR) / "data" / "gltf"; }
+inline std::filesystem::path gltf_dir() {
+  return std::filesystem::path(TEXGRAPH_SHARED_DIR) / "data" / "gltf";
+}
 
-#define REQUIRE_GLTF_SAMPLES()                                                                       \
-  do {                                                                                               \
-    if (!std::filesystem::exists(scene_test::gltf_dir()))                                            \
-      GTEST_SKIP() << "Khronos glTF samples not found at " << scene_test::gltf_dir().string()        \
-                   << " (TEXGRAPH_SHARED_DIR/data/gltf); conformance tests need them";               \
+#define REQUIRE_GLTF_SAMPLES()                                                                \
+  do {                                                                                        \
+    if (!std::filesystem::exists(scene_test::gltf_dir()))                                     \
+      GTEST_SKIP() << "Khronos glTF samples not found at " << scene_test::gltf_dir().string() \
+                   << " (TEXGRAPH_SHARED_DIR/data/gltf); conformance tests need them";        \
   } while (0)
 
 // A fresh temporary folder per test, removed afterwards.
@@ -24,9 +26,9 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("texgraph_scene_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
+    path_ =
+        std::filesystem::temp_directory_path() / ("texgraph_scene_" + std::string(info->test_suite_name()) +
+                                                  "_" + info->name() + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
