@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ void validate(const ProximitySettings& s) {
 
 namespace {
 
+constexpr uint32_t kNoHint = std::numeric_limits<uint32_t>::max();
+
 struct FilterJob {
   const Samples& samples;
   const ProximitySettings& cfg;
@@ -31,8 +34,7 @@ struct FilterJob {
   float penetration;
   float radius;
 
-  ChunkContacts run(size_t t0, size_t t1) const {
-    ChunkContacts out;
+  void run(size_t t0, size_t t1, ChunkContacts& out) const {
     Contacts& c = out.contacts;
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
@@ -40,6 +42,8 @@ struct FilterJob {
     std::vector<glm::vec3> pos, vel;
     const auto& times = samples.times();
     const size_t pairs = samples.pair_count();
+    // Per pair and point: the closest triangle at the previous time, a good first guess now.
+    std::vector<std::vector<uint32_t>> hints(pairs);
     for (size_t t = t0; t < t1; ++t) {
       out.run_begin.push_back(c.size());
       for (ScratcheeCursor& cur : cursors) cur.seek(t);
@@ -54,9 +58,15 @@ struct FilterJob {
           throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
                                          "': " + std::to_string(pos.size()) + " points but " +
                                          std::to_string(vel.size()) + " velocities");
+        std::vector<uint32_t>& hint = hints[p];
+        hint.resize(pos.size(), kNoHint);
+        uint32_t last = kNoHint;
         for (size_t i = 0; i < pos.size(); ++i) {
           SurfaceHit hit;
-          if (!cur.closest(pos[i], radius, hit)) continue;
+          const bool found = cur.closest(pos[i], radius, hit, hint[i] != kNoHint ? hint[i] : last);
+          hint[i] = found ? hit.triangle : kNoHint;
+          if (!found) continue;
+          last = hit.triangle;
           const glm::vec3 gn = cur.geometric_normal(hit.triangle);
           float d = hit.distance;
           if (cfg.side == Side::Outer) {
@@ -87,13 +97,13 @@ struct FilterJob {
           c.previous.push_back(-1);
         }
       }
+      reserve_for_chunk(out, t - t0 + 1, t1 - t0);
       if (t > t0) {
         const size_t k = t - t0;
         link_runs(c, out.run_begin[k - 1], out.run_begin[k], out.run_begin[k], c.size(), island);
       }
     }
     out.run_begin.push_back(c.size());
-    return out;
   }
 };
 
@@ -116,11 +126,11 @@ ProximityResult filter_contacts(const Samples& samples, const ProximitySettings&
   const float penetration = effective_penetration(cfg);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
   FilterJob job{samples, cfg, scratchees, result.layout->island, penetration, radius};
-  ChunkMerger merge(*result.contacts, &result.layout->island);
+  ChunkMerger merge(*result.contacts, &result.layout->island, samples.times().size());
   stream_time_chunks(
-      samples.times().size(), cfg.chunk_times, cfg.chunks_per_wave,
-      [&](size_t t0, size_t t1) { return job.run(t0, t1); }, [&](ChunkContacts&& c) { merge(std::move(c)); },
-      progress);
+      samples.times().size(), cfg.chunk_times, cfg.chunks_in_flight,
+      [&](size_t t0, size_t t1, ChunkContacts& c) { job.run(t0, t1, c); },
+      [&](ChunkContacts& c) { merge(c); }, progress);
   return result;
 }
 

@@ -34,7 +34,7 @@ struct ProximitySettings {
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;     // scene units; < 0 means half the threshold
   size_t chunk_times = 8;       // sampled times per parallel task
-  size_t chunks_per_wave = 32;  // tasks in flight before their contacts are merged
+  size_t chunks_in_flight = 0;  // chunks computed ahead of the in-order merge (memory); 0: 2 x threads + 2
 };
 
 // The penetration tolerance in use (resolves the "half the threshold" default).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "proximity/closest_point.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/scratcher_surface.h"
 #include "proximity/texel_raster.h"
@@ -123,6 +124,8 @@ class ScratcherCursor {
   Box box_;
 };
 
+using Candidates = std::vector<std::pair<float, uint32_t>>;  // (distance to group centre, triangle)
+
 struct TexelJob {
   const Samples& samples;
   const ScratcherSurface& surface;
@@ -132,8 +135,7 @@ struct TexelJob {
   const std::vector<std::vector<Box>>& reference_boxes;  // per model (rigid), else empty
   float penetration, radius;
 
-  ChunkContacts run(size_t t0, size_t t1) const {
-    ChunkContacts out;
+  void run(size_t t0, size_t t1, ChunkContacts& out) const {
     Contacts& c = out.contacts;
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
@@ -143,6 +145,7 @@ struct TexelJob {
     scratchers.reserve(pairs);
     for (size_t p = 0; p < pairs; ++p) scratchers.emplace_back(samples, surface, p);
     std::vector<Box> world_boxes;
+    Candidates candidates;
     const auto& times = samples.times();
     for (size_t t = t0; t < t1; ++t) {
       out.run_begin.push_back(c.size());
@@ -161,15 +164,15 @@ struct TexelJob {
           group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
           boxes = &world_boxes;
         }
-        run_pair(cur, sc, *boxes, p, time, dt, identity, c);
+        run_pair(cur, sc, *boxes, p, time, dt, identity, candidates, c);
       }
+      reserve_for_chunk(out, t - t0 + 1, t1 - t0);
     }
     out.run_begin.push_back(c.size());
-    return out;
   }
 
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
-                size_t p, float time, float dt, bool identity, Contacts& c) const {
+                size_t p, float time, float dt, bool identity, Candidates& candidates, Contacts& c) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -178,25 +181,34 @@ struct TexelJob {
     const auto& uvs = cur.model().uv();
     const glm::vec3* v = cur.space_vertices();
     ClosestHit h;
+    const glm::vec3* sv = sc.bvh().vertices();
+    const glm::uvec3* st = sc.bvh().triangles();
     for (size_t g = 0; g < texels.groups.size(); ++g) {
       if (!boxes[g].overlaps(reach)) continue;
       const Box& b = boxes[g];
       const glm::vec3 centre = 0.5f * (b.lo + b.hi);
-      if (!sc.bvh().closest(centre, r_space + 0.5f * glm::length(b.hi - b.lo), h)) continue;
+      const float half = 0.5f * glm::length(b.hi - b.lo);
+      if (!sc.bvh().closest(centre, r_space + half, h)) continue;
+      // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
+      // centre's distance): one collecting query per group, then each texel scans those candidates
+      // nearest first and stops once the centre-based lower bound exceeds its best distance.
+      candidates.clear();
+      sc.bvh().collect(centre, std::sqrt(h.distance2) + 2.f * half, candidates);
+      std::sort(candidates.begin(), candidates.end());
       const TexelGroup& gr = texels.groups[g];
       const glm::uvec3 tri = tris[gr.triangle];
       const glm::vec3 a = v[tri.x], bb = v[tri.y], cc = v[tri.z];
       glm::vec3 wa, wb, wc;
-      bool have_world_triangle = false;
+      cur.triangle(gr.triangle, wa, wb, wc);
+      const glm::vec3 gn = cur.geometric_normal(gr.triangle);
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
         const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
-        if (!sc.bvh().closest(x_space, r_space, h)) continue;
+        if (!closest_among(candidates, x_space, glm::length(x_space - centre), r_space, sv, st, h)) continue;
         const float dist = std::sqrt(h.distance2) * scale;
         if (!(dist <= radius)) continue;
         const glm::vec3 x_world = identity ? x_space : glm::vec3(cur.from_space() * glm::vec4(x_space, 1.f));
         const glm::vec3 s_world = sc.world_point(h);
-        const glm::vec3 gn = cur.geometric_normal(gr.triangle);
         float d = dist;
         if (cfg.side == Side::Outer) {
           const glm::vec3 n =
@@ -205,7 +217,6 @@ struct TexelJob {
         }
         if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
         if (cfg.side == Side::Outer && d < 0.f && blocked(cur, x_world, s_world, dist)) continue;
-        if (!have_world_triangle) cur.triangle(gr.triangle, wa, wb, wc), have_world_triangle = true;
         const glm::vec3 v_rel = sc.velocity(h) - cur.velocity(gr.triangle, tx.b1, tx.b2, x_world);
         const glm::vec3 v_tan = tangential(v_rel, gn);
         const float depth = cfg.threshold - d;
@@ -222,6 +233,30 @@ struct TexelJob {
         c.previous.push_back(-1);
       }
     }
+  }
+
+  // Exact closest triangle for x among the group's candidates (sorted by distance to the centre,
+  // `e` = |x - centre|); ties go to the lower triangle index, as in TriangleBvh::closest.
+  static bool closest_among(const Candidates& candidates, const glm::vec3& x, float e, float radius,
+                            const glm::vec3* v, const glm::uvec3* t, ClosestHit& best) {
+    best = ClosestHit{};
+    // Beyond the radius nothing is wanted: the scan stops there too (ties within rounding kept).
+    const float limit = radius * (1.f + 1e-5f) + 1e-30f;
+    const float limit2 = limit * limit;
+    float bound = limit + 1e-5f * (radius + e);
+    for (const auto& [dc, tri] : candidates) {
+      if (dc - e > bound) break;
+      const glm::uvec3 i = t[tri];
+      const TrianglePoint cp = closest_on_triangle(x, v[i.x], v[i.y], v[i.z]);
+      const glm::vec3 d = cp.point - x;
+      const float d2 = glm::dot(d, d);
+      if (d2 > limit2) continue;
+      if (d2 < best.distance2 || (d2 == best.distance2 && tri < best.triangle)) {
+        best = {tri, cp.b1, cp.b2, cp.point, d2};
+        bound = std::sqrt(d2) * (1.f + 1e-5f) + 1e-5f * (dc + e) + 1e-30f;  // rounding in dc, e
+      }
+    }
+    return best.found();
   }
 
   // Does the line from the texel to a scratcher point behind it pass through the scratchee? The ends
@@ -271,11 +306,11 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
   const float penetration = effective_penetration(base);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
   TexelJob job{samples, *surface, cfg, scratchees, texels, ref_boxes, penetration, radius};
-  ChunkMerger merge(*result.contacts, nullptr);
+  ChunkMerger merge(*result.contacts, nullptr, samples.times().size());
   stream_time_chunks(
-      samples.times().size(), cfg.chunk_times, cfg.chunks_per_wave,
-      [&](size_t t0, size_t t1) { return job.run(t0, t1); }, [&](ChunkContacts&& c) { merge(std::move(c)); },
-      progress);
+      samples.times().size(), cfg.chunk_times, cfg.chunks_in_flight,
+      [&](size_t t0, size_t t1, ChunkContacts& c) { job.run(t0, t1, c); },
+      [&](ChunkContacts& c) { merge(c); }, progress);
   return result;
 }
 

@@ -34,7 +34,7 @@ struct TexelSettings {
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;  // < 0: half the threshold
   size_t chunk_times = 8;
-  size_t chunks_per_wave = 32;
+  size_t chunks_in_flight = 0;  // as ProximitySettings
 };
 
 ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& settings,

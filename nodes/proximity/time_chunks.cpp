@@ -1,31 +1,72 @@
 #include "proximity/time_chunks.h"
 
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <memory>
+#include <mutex>
 
 namespace texgraph::proximity {
 
-void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_per_wave,
-                        const std::function<ChunkContacts(size_t, size_t)>& compute,
-                        const std::function<void(ChunkContacts&&)>& merge, const ProgressFn& progress) {
+void ChunkContacts::clear() {
+  first_time = 0;
+  run_begin.clear();
+  Contacts& c = contacts;
+  c.uv.clear(), c.position.clear(), c.triangle.clear(), c.distance.clear(), c.time.clear();
+  c.point_id.clear(), c.pair.clear(), c.depth.clear(), c.wear.clear(), c.direction.clear(),
+      c.previous.clear();
+}
+
+void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_flight,
+                        const std::function<void(size_t, size_t, ChunkContacts&)>& compute,
+                        const std::function<void(ChunkContacts&)>& merge, const ProgressFn& progress) {
   chunk_times = std::max<size_t>(chunk_times, 1);
-  chunks_per_wave = std::max<size_t>(chunks_per_wave, 1);
   const size_t chunks = (time_count + chunk_times - 1) / chunk_times;
-  for (size_t w0 = 0; w0 < chunks; w0 += chunks_per_wave) {
-    const size_t w1 = std::min(chunks, w0 + chunks_per_wave);
-    std::vector<ChunkContacts> wave(w1 - w0);
-    tbb::parallel_for(size_t(0), w1 - w0, [&](size_t k) {
-      const size_t t0 = (w0 + k) * chunk_times, t1 = std::min(time_count, t0 + chunk_times);
-      wave[k] = compute(t0, t1);
-      wave[k].first_time = t0;
-    });
-    for (ChunkContacts& c : wave) {
-      merge(std::move(c));
-      c = ChunkContacts{};  // free as we go
-    }
-    if (progress) progress(double(w1) / double(chunks));
-  }
+  if (chunks == 0) return;
+  if (chunks_in_flight == 0) chunks_in_flight = 2 * size_t(tbb::this_task_arena::max_concurrency()) + 2;
+  // Buffers go back to the pool after merging, so their pages are reused by later chunks.
+  std::mutex pool_mutex;
+  std::vector<std::unique_ptr<ChunkContacts>> pool;
+  size_t next = 0;
+  tbb::parallel_pipeline(
+      chunks_in_flight,
+      tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order, [&](tbb::flow_control& fc) -> size_t {
+        if (next == chunks) {
+          fc.stop();
+          return 0;
+        }
+        return next++;
+      }) & tbb::make_filter<size_t, ChunkContacts*>(tbb::filter_mode::parallel, [&](size_t c) {
+        std::unique_ptr<ChunkContacts> buf;
+        {
+          std::lock_guard lock(pool_mutex);
+          if (!pool.empty()) buf = std::move(pool.back()), pool.pop_back();
+        }
+        if (!buf) buf = std::make_unique<ChunkContacts>();
+        buf->clear();
+        const size_t t0 = c * chunk_times;
+        const size_t t1 = std::min(time_count, t0 + chunk_times);
+        compute(t0, t1, *buf);
+        buf->first_time = t0;
+        return buf.release();
+      }) & tbb::make_filter<ChunkContacts*, void>(tbb::filter_mode::serial_in_order, [&](ChunkContacts* raw) {
+        std::unique_ptr<ChunkContacts> buf(raw);
+        const size_t done = buf->first_time / chunk_times + 1;
+        merge(*buf);
+        {
+          std::lock_guard lock(pool_mutex);
+          pool.push_back(std::move(buf));
+        }
+        if (progress) progress(double(done) / double(chunks));
+      }));
+}
+
+void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total) {
+  const size_t n = chunk.contacts.size();
+  if (n == 0 || done >= total) return;
+  const size_t projected = n / done * total + n / 4 + 16;
+  if (chunk.contacts.uv.capacity() < projected) chunk.contacts.reserve(projected);
 }
 
 void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin, size_t cur_end,
@@ -40,7 +81,7 @@ void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin
   }
 }
 
-void ChunkMerger::operator()(ChunkContacts&& chunk) {
+void ChunkMerger::operator()(ChunkContacts& chunk) {
   if (chunk.run_begin.size() < 2) return;
   const size_t base = out_.size();
   if (base == 0) {
@@ -48,6 +89,13 @@ void ChunkMerger::operator()(ChunkContacts&& chunk) {
     out_ = std::move(chunk.contacts);
     out_.threshold = threshold;
   } else {
+    const size_t need = base + chunk.contacts.size();
+    if (need > out_.uv.capacity()) {
+      // Grow once to the projected total rather than by doubling: each regrowth copies everything.
+      const size_t times_done = chunk.first_time + chunk.run_begin.size() - 1;
+      const double per_time = double(need) / double(std::max<size_t>(times_done, 1));
+      out_.reserve(std::max(need + need / 8, size_t(per_time * double(time_count_) * 1.05) + 64));
+    }
     out_.append(chunk.contacts);
   }
   const size_t runs = chunk.run_begin.size() - 1;

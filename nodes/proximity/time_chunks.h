@@ -1,8 +1,9 @@
 #pragma once
-// Streams sampled times in fixed chunks: a wave of chunks runs in parallel (tbb::parallel_for), then
-// the wave's results are merged in time order on the calling thread before the next wave starts.
-// Chunk boundaries depend only on the chunk size, never on the thread count, so results are
-// identical for any number of threads; only one wave's results exist beside the output (bounded memory).
+// Streams sampled times in fixed chunks through a TBB pipeline: chunks are computed in parallel and
+// merged in time order by a serial stage, with at most `chunks_in_flight` chunks alive at once
+// (bounded memory) and their buffers recycled (no fresh pages per chunk). Chunk boundaries depend
+// only on the chunk size, never on the thread count, so results are identical for any number of
+// threads.
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -15,14 +16,18 @@ struct ChunkContacts {
   size_t first_time = 0;
   Contacts contacts;
   std::vector<size_t> run_begin;  // contacts of time first_time + k are [run_begin[k], run_begin[k+1])
+  void clear();                   // keeps capacity
 };
 
-using ProgressFn = std::function<void(double)>;  // called on the calling thread between waves; may throw
+// Called from the serial merge stage (one call at a time, any thread); may throw to cancel.
+using ProgressFn = std::function<void(double)>;
 
-// compute(t0, t1) -> contacts of times [t0, t1); merge(chunk) called in time order.
-void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_per_wave,
-                        const std::function<ChunkContacts(size_t, size_t)>& compute,
-                        const std::function<void(ChunkContacts&&)>& merge, const ProgressFn& progress);
+// compute(t0, t1, chunk): fill the (cleared) chunk with the contacts of times [t0, t1).
+// merge(chunk): called in time order; may take the chunk's buffers.
+// chunks_in_flight: 0 means twice the thread count, plus two.
+void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_flight,
+                        const std::function<void(size_t, size_t, ChunkContacts&)>& compute,
+                        const std::function<void(ChunkContacts&)>& merge, const ProgressFn& progress);
 
 // Links each contact of run `cur` to the contact of the same (pair, point_id) in run `prev` when
 // both lie on the same UV island: previous[j] = i. Runs are sorted by (pair, point_id). Indices
@@ -34,13 +39,20 @@ void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin
 // before it (runs inside a chunk are linked by the chunk itself).
 class ChunkMerger {
  public:
-  ChunkMerger(Contacts& out, const std::vector<uint32_t>* island) : out_(out), island_(island) {}
-  void operator()(ChunkContacts&& chunk);
+  // time_count: all sampled times, to reserve the output once from the contacts per time so far.
+  ChunkMerger(Contacts& out, const std::vector<uint32_t>* island, size_t time_count)
+      : out_(out), island_(island), time_count_(time_count) {}
+  void operator()(ChunkContacts& chunk);
 
  private:
   Contacts& out_;
   const std::vector<uint32_t>* island_;  // nullptr: no linking
+  size_t time_count_;
   size_t last_begin_ = 0, last_end_ = 0, last_time_ = SIZE_MAX;
 };
+
+// Reserves a chunk's arrays for its projected size after `done` of its `total` times, so they grow
+// once or twice instead of doubling from empty (capacity only: never changes results).
+void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total);
 
 }  // namespace texgraph::proximity

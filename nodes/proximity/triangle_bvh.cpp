@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -63,6 +64,24 @@ bool point_query(RTCPointQueryFunctionArguments* args) {
     s->limit2 = r * r;
     return true;
   }
+  return false;
+}
+
+struct CollectState {
+  const glm::vec3* v;
+  const glm::uvec3* t;
+  glm::vec3 q;
+  float limit2;
+  std::vector<std::pair<float, uint32_t>>* out;
+};
+
+bool collect_query(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<CollectState*>(args->userPtr);
+  const glm::uvec3 tri = s->t[args->primID];
+  const TrianglePoint cp = closest_on_triangle(s->q, s->v[tri.x], s->v[tri.y], s->v[tri.z]);
+  const glm::vec3 d = cp.point - s->q;
+  const float d2 = glm::dot(d, d);
+  if (d2 <= s->limit2) s->out->push_back({std::sqrt(d2), args->primID});
   return false;
 }
 
@@ -139,12 +158,23 @@ void TriangleBvh::update(std::span<const glm::vec3> positions) {
   check_device("BVH refit");
 }
 
-bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) const {
+bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit, uint32_t hint) const {
   const Impl& m = *impl_;
   hit = ClosestHit{};
   if (!m.geom || !(radius >= 0.f)) return false;
-  const float r = padded(radius);
+  float r = padded(radius);
   QueryState s{m.vertices.data(), m.triangles.data(), q, r * r, ClosestHit{}};
+  if (hint < m.nt) {
+    const glm::uvec3 tri = m.triangles[hint];
+    const TrianglePoint cp = closest_on_triangle(q, m.vertices[tri.x], m.vertices[tri.y], m.vertices[tri.z]);
+    const glm::vec3 d = cp.point - q;
+    const float d2 = glm::dot(d, d);
+    if (d2 <= s.limit2) {
+      s.best = {hint, cp.b1, cp.b2, cp.point, d2};
+      r = std::min(r, padded(std::sqrt(d2)));
+      s.limit2 = r * r;
+    }
+  }
   RTCPointQuery query;
   query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
   RTCPointQueryContext ctx;
@@ -152,6 +182,19 @@ bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) con
   rtcPointQuery(m.scene, &query, &ctx, point_query, &s);
   hit = s.best;
   return hit.found();
+}
+
+void TriangleBvh::collect(const glm::vec3& q, float radius,
+                          std::vector<std::pair<float, uint32_t>>& out) const {
+  const Impl& m = *impl_;
+  if (!m.geom || !(radius >= 0.f)) return;
+  const float r = padded(radius);
+  CollectState s{m.vertices.data(), m.triangles.data(), q, r * r, &out};
+  RTCPointQuery query;
+  query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(m.scene, &query, &ctx, collect_query, &s);
 }
 
 bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim) const {

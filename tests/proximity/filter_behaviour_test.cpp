@@ -225,7 +225,7 @@ TEST(FilterStrokes, PreviousLinksWithinAnIslandAcrossChunks) {
   Contacts ref;
   for (size_t chunk : {1u, 2u, 3u, 100u}) {
     cfg.chunk_times = chunk;
-    cfg.chunks_per_wave = chunk == 2 ? 1 : 4;
+    cfg.chunks_in_flight = chunk == 2 ? 1 : 4;
     const Contacts c = run(s, cfg);
     ASSERT_EQ(c.size(), 4u * 8u - 2u);
     // Layout of indices: time t < 5 has 4 contacts at 4t..4t+3 (pair0 p0, pair0 p1, pair1 p0, pair1 p1);
@@ -284,7 +284,7 @@ TEST(FilterDeterminism, SameBytesForAnyThreadCountAndChunking) {
   }
   ProximitySettings cfg{1.f};
   cfg.chunk_times = 3;
-  cfg.chunks_per_wave = 2;
+  cfg.chunks_in_flight = 2;
   {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
     EXPECT_EQ(bytes(run(s, ProximitySettings{1.f})), one);

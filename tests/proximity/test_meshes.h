@@ -83,6 +83,48 @@ inline TriMesh uv_sphere(int rings, int segments, float r, glm::vec3 centre = {0
   return m;
 }
 
+// The surface of an axis-aligned box [lo, hi] subdivided into nx x ny x nz cells, vertices shared
+// (welded on the lattice): 2 x 2 x 27 gives the thesis' 226-vertex prism. Outward winding.
+inline TriMesh box_lattice(int nx, int ny, int nz, glm::vec3 lo, glm::vec3 hi) {
+  TriMesh m;
+  m.uv_sets.resize(1);
+  const int n[3] = {nx, ny, nz};
+  std::vector<int32_t> index(size_t((nx + 1) * (ny + 1) * (nz + 1)), -1);
+  auto vertex = [&](int i, int j, int k) {
+    int32_t& id = index[size_t((k * (ny + 1) + j) * (nx + 1) + i)];
+    if (id < 0) {
+      id = int32_t(m.positions.size());
+      const glm::vec3 f(float(i) / float(nx), float(j) / float(ny), float(k) / float(nz));
+      m.positions.push_back(lo + f * (hi - lo));
+      m.uv_sets[0].push_back({f.x, f.y});
+    }
+    return uint32_t(id);
+  };
+  // Each face: axis a fixed at 0 or n[a]; the other two axes (u, v) run over the face's grid.
+  for (int a = 0; a < 3; ++a)
+    for (int side = 0; side < 2; ++side) {
+      const int u = (a + 1) % 3, v = (a + 2) % 3;
+      for (int i = 0; i < n[u]; ++i)
+        for (int j = 0; j < n[v]; ++j) {
+          auto at = [&](int di, int dj) {
+            int c[3];
+            c[a] = side ? n[a] : 0, c[u] = i + di, c[v] = j + dj;
+            return vertex(c[0], c[1], c[2]);
+          };
+          const uint32_t p00 = at(0, 0), p10 = at(1, 0), p11 = at(1, 1), p01 = at(0, 1);
+          // (u, v, a) is right-handed, so u x v points along +a: wind (u, v) for the far side.
+          if (side) {
+            m.triangles.push_back({p00, p10, p11});
+            m.triangles.push_back({p00, p11, p01});
+          } else {
+            m.triangles.push_back({p00, p11, p10});
+            m.triangles.push_back({p00, p01, p11});
+          }
+        }
+    }
+  return m;
+}
+
 // n unconnected random triangles in [-s, s]^3 with random UVs.
 inline TriMesh random_soup(int n, float s, uint32_t seed) {
   std::mt19937 rng(seed);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "test_meshes.h"
 
 using namespace texgraph;
@@ -50,4 +52,24 @@ TEST(UvIslands, LayoutCarriesMeshTriangles) {
   EXPECT_EQ(layout->uv, m.uv_sets[0]);
   EXPECT_EQ(layout->island.size(), m.triangles.size());
   EXPECT_THROW(proximity::make_uv_layout(m, 1), std::invalid_argument);
+}
+
+TEST(TestMeshes, BoxLatticeIsTheThesisPrism) {
+  const TriMesh m = test::box_lattice(2, 2, 27, {-0.5f, -0.5f, -4.f}, {0.5f, 0.5f, 0.f});
+  EXPECT_EQ(m.positions.size(), 226u);
+  // Closed: every undirected edge is used by exactly two triangles, once in each direction.
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (auto t : m.triangles)
+    for (int k = 0; k < 3; ++k) directed[{t[k], t[(k + 1) % 3]}]++;
+  for (auto& [e, n] : directed) {
+    EXPECT_EQ(n, 1);
+    EXPECT_EQ(directed.count({e.second, e.first}), 1u);
+  }
+  // Outward: the signed volume is positive (1 x 1 x 4 = 4).
+  double vol = 0;
+  for (auto t : m.triangles)
+    vol += glm::dot(glm::dvec3(m.positions[t.x]),
+                    glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z]))) /
+           6;
+  EXPECT_NEAR(vol, 4.0, 1e-5);
 }
