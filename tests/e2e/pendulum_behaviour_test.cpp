@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numeric>
 
 #include "e2e_support.h"
@@ -19,36 +20,41 @@ struct Circle {
   double cx, cy, r, rms;
 };
 
-// Kasa's algebraic least-squares circle: minimise sum (x^2 + y^2 + D x + E y + F)^2, a 3x3 linear system.
+// Geometric least-squares circle (minimise sum (|p - c| - r)^2) by Gauss-Newton from the centroid. An
+// algebraic (Kasa) fit is biased towards small radii on a thick partial arc, which is what the map is.
 Circle fit_circle(const std::vector<glm::dvec2>& p) {
-  double s[3][4] = {};
-  for (auto& q : p) {
-    double row[3] = {q.x, q.y, 1.0}, rhs = -(q.x * q.x + q.y * q.y);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) s[i][j] += row[i] * row[j];
-      s[i][3] += row[i] * rhs;
+  glm::dvec2 c(0);
+  for (auto& q : p) c += q;
+  c /= double(p.size());
+  c.y -= 0.1;  // start below the arc's centroid, on the concave side
+  double r = 0;
+  for (int iter = 0; iter < 50; ++iter) {
+    r = 0;
+    for (auto& q : p) r += glm::length(q - c);
+    r /= double(p.size());
+    // With r eliminated, the Gauss-Newton step for c solves (J^T J) dc = -J^T e, J_i = -(q_i - c)/|q_i - c| + mean.
+    glm::dvec2 mean_u(0);
+    for (auto& q : p) mean_u += (q - c) / glm::length(q - c);
+    mean_u /= double(p.size());
+    double a = 0, b = 0, d = 0, g0 = 0, g1 = 0;
+    for (auto& q : p) {
+      double len = glm::length(q - c);
+      glm::dvec2 j = -(q - c) / len + mean_u;
+      double e = len - r;
+      a += j.x * j.x, b += j.x * j.y, d += j.y * j.y, g0 += j.x * e, g1 += j.y * e;
     }
+    double det = a * d - b * b;
+    if (std::fabs(det) < 1e-300) break;
+    glm::dvec2 step(-(d * g0 - b * g1) / det, -(a * g1 - b * g0) / det);
+    c += step;
+    if (glm::length(step) < 1e-12) break;
   }
-  for (int c = 0; c < 3; ++c) {  // Gauss-Jordan with partial pivoting
-    int piv = c;
-    for (int r = c + 1; r < 3; ++r)
-      if (std::fabs(s[r][c]) > std::fabs(s[piv][c])) piv = r;
-    for (int k = 0; k < 4; ++k) std::swap(s[c][k], s[piv][k]);
-    for (int r = 0; r < 3; ++r) {
-      if (r == c) continue;
-      double f = s[r][c] / s[c][c];
-      for (int k = 0; k < 4; ++k) s[r][k] -= f * s[c][k];
-    }
-  }
-  double D = s[0][3] / s[0][0], E = s[1][3] / s[1][1], F = s[2][3] / s[2][2];
-  Circle c{-D / 2, -E / 2, std::sqrt(D * D / 4 + E * E / 4 - F), 0};
   double sq = 0;
   for (auto& q : p) {
-    double d = std::hypot(q.x - c.cx, q.y - c.cy) - c.r;
-    sq += d * d;
+    double e = glm::length(q - c) - r;
+    sq += e * e;
   }
-  c.rms = std::sqrt(sq / double(p.size()));
-  return c;
+  return {c.x, c.y, r, std::sqrt(sq / double(p.size()))};
 }
 
 std::vector<glm::dvec2> uvs(const Contacts& c) {
@@ -78,11 +84,21 @@ TEST(PendulumMap, IsAnArcOfTheGeometrysRadius) {
   // Centre: the pivot's UV, hand-derived from the set-up: u = 0.5 + x / 20, v = 0.5 - z / 20 -> (0.5, 0.3).
   EXPECT_NEAR(fit.cx, 0.5, 0.01);
   EXPECT_NEAR(fit.cy, 0.3, 0.01);
-  // Radius: contacts lie across the arm's lower end, between the inner lower edge and the end's outer edge.
-  double inner = kGeom.contact_radius() / kGeom.plate_size;
-  double outer = (kGeom.end_radius() + kGeom.arm_width) / kGeom.plate_size;
-  EXPECT_GT(fit.r, inner - 0.01);
+  // Radius, hand-derived from the set-up: the arm hangs at `tilt` from vertical, so a point of it at height
+  // h above its lowest edge is h tan(tilt) nearer the pivot's axis. That edge is `penetration` below the
+  // plate, so contacts (up to `threshold` above the plate) span from the lowest edge's radius minus
+  // (threshold + penetration) tan(tilt) out to the lower end's outer edge.
+  const double t = 1.5, tilt = kGeom.tilt_deg * kPi / 180;
+  double inner = (kGeom.contact_radius() - (t + kGeom.penetration) * std::tan(tilt)) / kGeom.plate_size;
+  double outer = (kGeom.end_radius() + 0.5 * kGeom.arm_width * std::cos(tilt)) / kGeom.plate_size;
+  EXPECT_GT(fit.r, inner);
   EXPECT_LT(fit.r, outer);
+  // Every contact lies in that annulus around the pivot's UV (0.5, 0.3), within half a texel of 1024.
+  for (auto& u : c->uv) {
+    double d = std::hypot(u.x - 0.5, u.y - 0.3);
+    ASSERT_GT(d, inner - 0.0005) << u.x << "," << u.y;
+    ASSERT_LT(d, outer + 0.0005) << u.x << "," << u.y;
+  }
   // An arc, not a blob: contacts hug the circle within the arm's width.
   EXPECT_LT(fit.rms, kGeom.arm_width / kGeom.plate_size);
 }
