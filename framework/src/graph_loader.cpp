@@ -227,6 +227,39 @@ class GraphLoader {
   std::vector<Diagnostic>& diags_;
 };
 
+// Deeper documents are refused before parsing: copying and printing a json value recurse once per
+// level, so a file (or --set value) of a million '[' would exhaust the stack. Graphs need a handful.
+constexpr size_t kMaxJsonDepth = 256;
+
+// Byte offset where nesting first exceeds kMaxJsonDepth, or npos. Brackets inside strings don't count.
+static size_t excessive_nesting_at(const std::string& text) {
+  size_t depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::string::npos;
+}
+
+// nlohmann reports a number too large for a double ("number overflow parsing '1e999'") as
+// out_of_range, not parse_error; this is the literal it quotes.
+static std::string overflow_literal(const std::string& what) {
+  auto a = what.find('\''), b = what.rfind('\'');
+  return a == std::string::npos || b <= a ? std::string() : what.substr(a + 1, b - a - 1);
+}
+
 static std::pair<size_t, size_t> line_and_column(const std::string& text, size_t byte) {
   size_t line = 1, col = 1;
   for (size_t i = 0; i < byte && i < text.size(); ++i) {
@@ -244,8 +277,21 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
   g.base_dir_ = std::filesystem::absolute(base_dir).lexically_normal();
   std::vector<Diagnostic> diags;
   json doc;
+  if (size_t at = excessive_nesting_at(text); at != std::string::npos) {
+    auto [line, col] = line_and_column(text, at);
+    throw GraphError({{name, "", "", "",
+                       fmt::format("malformed JSON at line {}, column {}: nested more than {} levels", line, col,
+                                   kMaxJsonDepth)}});
+  }
   try {
     doc = json::parse(text);
+  } catch (const json::out_of_range& e) {
+    std::string literal = overflow_literal(e.what());
+    auto [line, col] = line_and_column(text, literal.empty() ? 0 : text.find(literal));
+    throw GraphError({{name, "", "", "",
+                       fmt::format("malformed JSON at line {}, column {}: number {} is out of range (numbers must "
+                                   "be finite)",
+                                   line, col, literal)}});
   } catch (const json::parse_error& e) {
     auto [line, col] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: <what>".
@@ -274,8 +320,13 @@ Graph Graph::load_file(const std::filesystem::path& path) {
 }
 
 json Graph::parse_set_value(const std::string& text) {
+  if (excessive_nesting_at(text) != std::string::npos)
+    throw GraphError({{"--set", "", "", "", fmt::format("value nested more than {} levels", kMaxJsonDepth)}});
   try {
     return json::parse(text);
+  } catch (const json::out_of_range& e) {
+    throw GraphError(
+        {{"--set", "", "", "", fmt::format("number {} is out of range (numbers must be finite)", overflow_literal(e.what()))}});
   } catch (const json::parse_error&) {
     return json(text);  // a bare string: --set scene=robot.glb
   }
@@ -313,7 +364,20 @@ void Graph::set_assignment(const std::string& assignment) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw GraphError({{"--set", "", "", "", fmt::format("'{}' is not NAME=VALUE", assignment)}});
-  set(assignment.substr(0, eq), parse_set_value(assignment.substr(eq + 1)));
+  std::string name = assignment.substr(0, eq);
+  json value;
+  try {
+    value = parse_set_value(assignment.substr(eq + 1));
+  } catch (const GraphError& e) {
+    std::vector<Diagnostic> diags = e.diagnostics();
+    auto dot = name.find('.');
+    for (auto& d : diags) {
+      d.node = dot == std::string::npos ? "" : name.substr(0, dot);
+      d.param = dot == std::string::npos ? name : name.substr(dot + 1);
+    }
+    throw GraphError(diags);
+  }
+  set(name, value);
 }
 
 void Graph::set_outputs(std::vector<std::string> outputs) {

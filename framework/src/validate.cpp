@@ -137,6 +137,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     bool from_set = gp.value != gp.default_value;
     std::string pfile = from_set ? "--set" : file_;
     std::string pptr = from_set ? "" : "/parameters/" + name + "/default";
+    size_t problems_before = diags.size();
     if (gp.min || gp.max) {
       if (gp.value.is_number()) {
         double x = gp.value.get<double>();
@@ -149,6 +150,8 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     if (!gp.choices.empty() && std::find(gp.choices.begin(), gp.choices.end(), gp.value) == gp.choices.end())
       err(pfile, pptr, "", name,
           fmt::format("parameter '{}' must be one of {}, got {}", name, json(gp.choices).dump(), short_dump(gp.value)));
+    // A value refused here is not bound as well: the node params it drives would report it a second time.
+    bool refused = diags.size() > problems_before;
     for (size_t i = 0; i < gp.bind.size(); ++i) {
       const std::string& b = gp.bind[i];
       auto dot = b.find('.');
@@ -158,6 +161,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
             fmt::format("parameter '{}' binds to a missing node '{}'", name, node));
         continue;
       }
+      if (refused) continue;
       params[node][param] = gp.value;
       origin[node][param] = {pfile, from_set ? "" : fmt::format("/parameters/{}", name)};
     }
@@ -320,16 +324,22 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     for (auto& o : outputs_)
       if (nodes_.count(o)) starts.push_back(o);
     for (auto& [id, _] : nodes_) starts.push_back(id);
+    // Each node's dependencies, listed once: rebuilding them at every step is quadratic for a node
+    // with 10,000 inputs.
+    std::map<std::string, std::vector<std::string>> deps_of;
+    for (auto& [id, n] : nodes_) {
+      auto& deps = deps_of[id];
+      for (auto& [__, srcs] : n.inputs)
+        for (auto& s : srcs)
+          if (nodes_.count(s.node)) deps.push_back(s.node);
+    }
     for (auto& start : starts) {
       if (state[start]) continue;
       std::vector<std::pair<std::string, size_t>> stack{{start, 0}};
       state[start] = 1;
       while (!stack.empty()) {
         auto& [id, next] = stack.back();
-        std::vector<std::string> deps;
-        for (auto& [__, srcs] : nodes_.at(id).inputs)
-          for (auto& s : srcs)
-            if (nodes_.count(s.node)) deps.push_back(s.node);
+        const std::vector<std::string>& deps = deps_of.at(id);
         if (next < deps.size()) {
           std::string d = deps[next++];
           if (state[d] == 0) {
@@ -343,6 +353,11 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
             // Printed in data-flow order: each node feeds the next.
             std::reverse(path.begin(), path.end());
             path.insert(path.begin(), d);
+            if (path.size() > 12) {  // a long cycle: its ends name it, the line stays readable
+              size_t hidden = path.size() - 10;
+              path.erase(path.begin() + 5, path.end() - 5);
+              path.insert(path.begin() + 5, fmt::format("({} more)", hidden));
+            }
             err(file_, "/nodes/" + d + "/inputs", d, "",
                 fmt::format("cycle: {} (a node cannot depend on its own output)", fmt::join(path, " -> ")));
             cycle_reported = true;
