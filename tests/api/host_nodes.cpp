@@ -1,0 +1,90 @@
+#include "host_nodes.h"
+
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "texgraph/texgraph.h"
+
+namespace api_test {
+
+using namespace texgraph;
+
+std::atomic<int>& scale_compute_calls() {
+  static std::atomic<int> n{0};
+  return n;
+}
+
+namespace {
+
+NodeSpec scale_spec() {
+  NodeSpec s;
+  s.type = "apitest.scale";
+  s.doc = "Multiplies every sample of an image by `factor`. Defined by the embedding tests.";
+  s.inputs = {{"image", "image", "image to scale"}};
+  s.outputs = {{"image", "image", "scaled image"}};
+  s.params = {{"factor", ParamType::Float, 1.0, "multiplier", 0.0, 1000.0},
+              {"fail", ParamType::Bool, false, "throw a NodeError about `factor` instead"}};
+  s.cache = CachePolicy::Memory;
+  return s;
+}
+
+void scale_compute(ComputeContext& ctx) {
+  ++scale_compute_calls();
+  if (ctx.params().get_bool("fail")) throw NodeError("factor", "asked to fail");
+  auto in = ctx.input_as<Image>("image");
+  auto out = std::make_shared<Image>(*in);
+  const float f = float(ctx.params().get_float("factor"));
+  for (auto& t : out->tiles)
+    for (float& v : t.buffer.pixels) v *= f;
+  ctx.set_output("image", out);
+}
+
+NodeSpec write_spec() {
+  NodeSpec s;
+  s.type = "apitest.write_text";
+  s.doc = "Writes the number on `in` to a text file. Defined by the embedding tests.";
+  s.inputs = {{"in", "number", "number to write"}};
+  s.outputs = {{"files", "files", "the file written"}};
+  s.params = {{"path", ParamType::OutputPath, "value.txt", "file to write, relative to the out folder"}};
+  s.writes_files = true;
+  return s;
+}
+
+void write_compute(ComputeContext& ctx) {
+  const std::string path = ctx.params().get_path("path");
+  std::ofstream(path) << ctx.input_as<Number>("in")->value << "\n";
+  auto files = std::make_shared<WrittenFiles>();
+  files->files.push_back(fingerprint_file(path));
+  ctx.set_output("files", files);
+}
+
+NodeSpec spin_spec() {
+  NodeSpec s;
+  s.type = "apitest.spin";
+  s.doc = "Works until cancelled (checking the token every millisecond). Defined by the embedding tests.";
+  s.outputs = {{"out", "number", "never produced"}};
+  s.cache = CachePolicy::None;
+  return s;
+}
+
+void spin_compute(ComputeContext& ctx) {
+  for (;;) {
+    ctx.check_cancelled();
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+}  // namespace
+
+void register_host_nodes() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    register_node_type(scale_spec(), scale_compute);
+    register_node_type(write_spec(), write_compute);
+    register_node_type(spin_spec(), spin_compute);
+  });
+}
+
+}  // namespace api_test
