@@ -55,6 +55,35 @@ inline glm::vec2 uv_displacement(const glm::vec3& a, const glm::vec3& b, const g
   return glm::vec2(float(x) * (ub - ua) + float(y) * (uc - ua));
 }
 
+// The same map as uv_displacement as a 2x3 matrix, for many displacements on one triangle.
+struct UvJacobian {
+  glm::vec3 du{0.f}, dv{0.f};  // rows: duv = (dot(du, v), dot(dv, v)); zero for a degenerate triangle
+  glm::vec2 operator()(const glm::vec3& v) const { return {glm::dot(du, v), glm::dot(dv, v)}; }
+};
+
+inline UvJacobian uv_jacobian(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec2& ua,
+                              const glm::vec2& ub, const glm::vec2& uc) {
+  const glm::dvec3 e1 = glm::dvec3(b - a), e2 = glm::dvec3(c - a);
+  const double g11 = glm::dot(e1, e1), g12 = glm::dot(e1, e2), g22 = glm::dot(e2, e2);
+  const double det = g11 * g22 - g12 * g12;
+  if (!(det > 1e-12 * g11 * g22)) return {};
+  // (x, y) = Ginv (e1.v, e2.v); duv = x d1 + y d2, so row k of J is sum over i, j of d_i[k] Ginv_ij e_j.
+  const double i11 = g22 / det, i12 = -g12 / det, i22 = g11 / det;
+  const glm::dvec3 r1 = i11 * e1 + i12 * e2, r2 = i12 * e1 + i22 * e2;  // x = r1.v, y = r2.v
+  const glm::dvec2 d1 = glm::dvec2(ub - ua), d2 = glm::dvec2(uc - ua);
+  return {glm::vec3(d1.x * r1 + d2.x * r2), glm::vec3(d1.y * r1 + d2.y * r2)};
+}
+
+// Unit UV direction of the tangential relative velocity through a precomputed Jacobian.
+inline glm::vec2 uv_direction(const UvJacobian& j, const glm::vec3& v_rel, const glm::vec3& v_tan) {
+  const float lt = glm::length(v_tan), lr = glm::length(v_rel);
+  if (!(lt > 1e-6f * lr) || !(lt > 0.f)) return glm::vec2(0.f);
+  const glm::vec2 d = j(v_tan);
+  const float len = glm::length(d);
+  if (!(len > 0.f) || !std::isfinite(len)) return glm::vec2(0.f);
+  return d / len;
+}
+
 // Unit UV direction of the tangential relative velocity, or (0,0) if it is negligible against the
 // whole relative velocity (pressing straight in, or no motion at all).
 inline glm::vec2 uv_direction(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec2& ua,

@@ -201,6 +201,7 @@ struct TexelJob {
       glm::vec3 wa, wb, wc;
       cur.triangle(gr.triangle, wa, wb, wc);
       const glm::vec3 gn = cur.geometric_normal(gr.triangle);
+      const UvJacobian jac = uv_jacobian(wa, wb, wc, uvs[tri.x], uvs[tri.y], uvs[tri.z]);
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
         const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
@@ -229,7 +230,7 @@ struct TexelJob {
         c.pair.push_back(uint32_t(p));
         c.depth.push_back(depth);
         c.wear.push_back(depth * glm::length(v_tan) * dt);
-        c.direction.push_back(uv_direction(wa, wb, wc, uvs[tri.x], uvs[tri.y], uvs[tri.z], v_rel, v_tan));
+        c.direction.push_back(uv_direction(jac, v_rel, v_tan));
         c.previous.push_back(-1);
       }
     }

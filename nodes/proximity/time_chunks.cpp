@@ -4,8 +4,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <mutex>
+
+#include "texgraph/node.h"
 
 namespace texgraph::proximity {
 
@@ -84,6 +87,10 @@ void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin
 void ChunkMerger::operator()(ChunkContacts& chunk) {
   if (chunk.run_begin.size() < 2) return;
   const size_t base = out_.size();
+  if (base + chunk.contacts.size() > size_t(std::numeric_limits<int32_t>::max()))
+    throw NodeError("threshold",
+                    "more than 2^31 contacts (Contacts::previous is 32-bit): lower the threshold or "
+                    "sample fewer points or times");
   if (base == 0) {
     const float threshold = out_.threshold;
     out_ = std::move(chunk.contacts);

@@ -341,3 +341,23 @@ TEST(FilterLayout, LayoutMatchesTheScratchee) {
   EXPECT_EQ(res.layout->island, proximity::uv_islands(s.scratchee, 0));
   EXPECT_EQ(res.contacts->size(), 0u);
 }
+
+TEST(FilterProgress, ReportsInOrderAndCanBeInterrupted) {
+  test::TestSamples s;
+  s.scratchee = test::grid_plate(2, 2, 2.f, 2.f);
+  s.set_times(40);
+  s.points.assign(40, {{1.f, 1.f, 0.5f}});
+  ProximitySettings cfg{1.f};
+  cfg.chunk_times = 4;
+  std::vector<double> seen;
+  proximity::filter_contacts(s, cfg, [&](double f) { seen.push_back(f); });
+  ASSERT_EQ(seen.size(), 10u);
+  for (size_t i = 0; i < seen.size(); ++i) EXPECT_DOUBLE_EQ(seen[i], double(i + 1) / 10.0);
+  struct Stop {};
+  int calls = 0;
+  EXPECT_THROW(proximity::filter_contacts(s, cfg,
+                                          [&](double) {
+                                            if (++calls == 3) throw Stop{};
+                                          }),
+               Stop);
+}
