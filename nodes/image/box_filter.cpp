@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "image/buffer.h"
 #include "image/filter_regions.h"
 
 namespace texgraph::imaging {
@@ -151,7 +152,7 @@ void check(const ImageBuffer& src, int radius) {
 ImageBuffer box_filter(const ImageBuffer& src, int radius, Edge edge, int threads) {
   check(src, radius);
   if (radius == 0 || src.pixels.empty()) return src;
-  ImageBuffer dst(src.width, src.height, src.channels);
+  ImageBuffer dst = make_buffer(src.width, src.height, src.channels);
   run<false>(src, nullptr, radius, edge, dst, threads);
   return dst;
 }
@@ -162,7 +163,7 @@ ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int rad
     throw std::invalid_argument("island map is " + std::to_string(islands.width) + "x" +
                                 std::to_string(islands.height) + ", image is " + std::to_string(src.width) +
                                 "x" + std::to_string(src.height));
-  ImageBuffer dst = src;
+  ImageBuffer dst = copy_buffer(src);
   if (radius == 0 || src.pixels.empty()) return dst;
   run<true>(src, &islands, radius, edge, dst, threads);
   return dst;

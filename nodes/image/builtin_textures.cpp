@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "image/buffer.h"
 #include "image/noise.h"
 #include "image/parallel.h"
 #include "image/scratch_pattern.h"
@@ -30,7 +31,7 @@ Rgb scale(Rgb a, float k) { return {a.r * k, a.g * k, a.b * k}; }
 
 ImageBuffer painted_metal(int W, int H, uint32_t seed, int threads) {
   if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
-  ImageBuffer b(W, H, 3);
+  ImageBuffer b = make_buffer(W, H, 3);
   // Display (sRGB) colours.
   const Rgb paint{0.22f, 0.33f, 0.43f}, paint_alt{0.25f, 0.34f, 0.40f};
   const Rgb primer{0.58f, 0.56f, 0.52f}, steel{0.47f, 0.47f, 0.49f}, rust{0.36f, 0.22f, 0.13f};
@@ -75,7 +76,7 @@ Image builtin_texture(const std::string& name, int W, int H, int threads) {
   if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
   if (name == "painted_metal") return Image(painted_metal(W, H, 7, threads), ImageRole::Color);
   if (name == "blue") {
-    ImageBuffer b(W, H, 3, 0.f);
+    ImageBuffer b = make_buffer(W, H, 3);
     for (size_t i = 0; i < b.pixels.size(); i += 3) b.pixels[i + 2] = 1.f;  // sRGB 255 is linear 1
     return Image(std::move(b), ImageRole::Color);
   }

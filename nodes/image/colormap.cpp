@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "image/buffer.h"
 #include "image/colormaps_data.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
@@ -160,7 +161,7 @@ double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mod
 }
 
 ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int threads) {
-  ImageBuffer dst(src.width, src.height, 4, 0.f);
+  ImageBuffer dst = make_buffer(src.width, src.height, 4);
   const int C = src.channels;
   const size_t W = size_t(src.width);
   // t = value / norm by division (not a reciprocal product) so value == norm gives exactly 1.

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 
 namespace texgraph::imaging {
@@ -53,17 +54,19 @@ void row_transform(const int64_t* f, int n, int64_t* arg, std::vector<int>& v, s
   }
 }
 
-}  // namespace
-
-NearestMap nearest_inside(const std::vector<uint8_t>& inside, int W, int H, int threads) {
-  if (inside.size() != size_t(W) * size_t(H)) throw std::invalid_argument("inside mask size does not match");
-  // Pass 1, per column: the nearest inside row above or below (ties: above).
-  std::vector<int32_t> near_row(size_t(W) * size_t(H), kNone);
+// Calls row_fn(y, xs, rows) for every image row: for each x, the nearest inside texel is
+// (xs[x], rows[xs[x]]) (xs[x] = -1: none). Pass 1 finds per column the nearest inside row, pass 2 the
+// lower envelope of parabolas along each row (Felzenszwalb & Huttenlocher), so the cost is O(W H)
+// whatever the distance.
+template <class RowFn>
+void nearest_rows(const std::vector<uint8_t>& inside, int W, int H, int threads, RowFn&& row_fn) {
+  std::vector<int32_t> near_row;
+  assign_large(near_row, size_t(W) * size_t(H), int32_t(kNone));
   const int block = 256;
   parallel_ranges(0, (W + block - 1) / block, threads, 1, [&](int64_t b0, int64_t b1) {
     for (int64_t b = b0; b < b1; ++b) {
       const int x0 = int(b) * block, x1 = std::min(W, x0 + block);
-      std::vector<int32_t> last(size_t(x1 - x0), kNone);
+      std::vector<int32_t> last(static_cast<size_t>(x1 - x0), kNone);
       for (int y = 0; y < H; ++y)
         for (int x = x0; x < x1; ++x) {
           const size_t i = size_t(y) * size_t(W) + size_t(x);
@@ -82,34 +85,42 @@ NearestMap nearest_inside(const std::vector<uint8_t>& inside, int W, int H, int 
         }
     }
   });
-  // Pass 2, per row: lower envelope of parabolas over the column distances.
-  NearestMap m;
-  m.index.assign(size_t(W) * size_t(H), kNone);
-  m.dist2.assign(size_t(W) * size_t(H), kNone);
   parallel_rows(
       0, H, threads,
       [&](int y0, int y1) {
         std::vector<int64_t> f(static_cast<size_t>(W)), arg(static_cast<size_t>(W));
         std::vector<int> v(static_cast<size_t>(W));
-        std::vector<double> z(size_t(W) + 1);
+        std::vector<double> z(static_cast<size_t>(W) + 1);
         for (int y = y0; y < y1; ++y) {
           const int32_t* nr = near_row.data() + size_t(y) * size_t(W);
           for (int x = 0; x < W; ++x) {
-            const int64_t d = nr[x] == kNone ? -1 : int64_t(nr[x]) - y;
+            const int64_t d = int64_t(nr[x]) - y;
             f[size_t(x)] = nr[x] == kNone ? std::numeric_limits<int64_t>::max() : d * d;
           }
           row_transform(f.data(), W, arg.data(), v, z);
-          for (int x = 0; x < W; ++x) {
-            const int64_t xs = arg[size_t(x)];
-            if (xs == kNone) continue;
-            const size_t o = size_t(y) * size_t(W) + size_t(x);
-            const int64_t ys = nr[xs];
-            m.index[o] = ys * W + xs;
-            m.dist2[o] = (x - xs) * (x - xs) + f[size_t(xs)];
-          }
+          row_fn(y, arg.data(), nr);
         }
       },
       16);
+}
+
+}  // namespace
+
+NearestMap nearest_inside(const std::vector<uint8_t>& inside, int W, int H, int threads) {
+  if (inside.size() != size_t(W) * size_t(H)) throw std::invalid_argument("inside mask size does not match");
+  NearestMap m;
+  m.index.assign(size_t(W) * size_t(H), kNone);
+  m.dist2.assign(size_t(W) * size_t(H), kNone);
+  nearest_rows(inside, W, H, threads, [&](int y, const int64_t* xs, const int32_t* rows) {
+    for (int x = 0; x < W; ++x) {
+      const int64_t sx = xs[x];
+      if (sx == kNone) continue;
+      const size_t o = size_t(y) * size_t(W) + size_t(x);
+      const int64_t sy = rows[sx];
+      m.index[o] = sy * W + sx;
+      m.dist2[o] = (x - sx) * (x - sx) + (sy - y) * (sy - y);
+    }
+  });
   return m;
 }
 
@@ -120,7 +131,7 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
   if (pixels < 0) throw std::invalid_argument("pixels must be >= 0");
   if (std::find_if(inside.begin(), inside.end(), [](uint8_t v) { return v != 0; }) == inside.end())
     return src;
-  ImageBuffer dst = src;
+  ImageBuffer dst = copy_buffer(src);
   if (pixels > 0) {
     const NearestMap m = nearest_inside(inside, W, H, threads);
     const int64_t limit = int64_t(pixels) * pixels;

@@ -11,7 +11,7 @@ namespace texgraph::imaging {
 // inside[i] != 0 marks island texels (size width * height of src).
 // pixels > 0: each outside texel within `pixels` (Euclidean) of an island texel copies its nearest island
 //   texel (exact nearest by a separable distance transform, O(texels) whatever `pixels` is; ties go to
-//   the smaller row, then the smaller column); farther texels keep their value.
+//   the smaller column, then the smaller row); farther texels keep their value.
 // pixels == 0: every outside texel is filled by OpenImageIO's push-pull hole filling
 //   (ImageBufAlgo::fillholes_pushpull), a smooth extrapolation of the islands.
 // An image without any island texel is returned unchanged.

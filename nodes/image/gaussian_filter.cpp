@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "image/buffer.h"
 #include "image/filter_regions.h"
 
 namespace texgraph::imaging {
@@ -128,7 +129,7 @@ ImageBuffer gaussian_filter(const ImageBuffer& src, double sigma, Edge edge, int
   check(src);
   const std::vector<float> k = gaussian_kernel(sigma);
   if (k.size() == 1 || src.pixels.empty()) return src;
-  ImageBuffer dst(src.width, src.height, src.channels);
+  ImageBuffer dst = make_buffer(src.width, src.height, src.channels);
   run<false>(src, nullptr, k, edge, dst, threads);
   return dst;
 }
@@ -141,7 +142,7 @@ ImageBuffer gaussian_filter(const ImageBuffer& src, const IslandMap& islands, do
                                 std::to_string(islands.height) + ", image is " + std::to_string(src.width) +
                                 "x" + std::to_string(src.height));
   const std::vector<float> k = gaussian_kernel(sigma);
-  ImageBuffer dst = src;
+  ImageBuffer dst = copy_buffer(src);
   if (k.size() == 1 || src.pixels.empty()) return dst;
   run<true>(src, &islands, k, edge, dst, threads);
   return dst;

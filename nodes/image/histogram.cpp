@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 
 namespace texgraph::imaging {
@@ -17,11 +18,13 @@ namespace {
 constexpr size_t kChunk = size_t(1) << 16;  // contacts per counting chunk
 constexpr int kBandRows = 64;               // rows per accumulation band
 constexpr int kMaxTiles = 1000;             // u in [0,10) x v in [0,100)
+constexpr uint32_t kDropped = 0xffffffffu;
 
-bool tile_of(double u, double v, int& tu, int& tv) {
+// Coordinates are checked non-negative first, so int() truncation is floor() (without a libm call).
+inline bool tile_of(double u, double v, int& tu, int& tv) {
   if (!(u >= 0.0 && u < 10.0 && v >= 0.0 && v < 100.0)) return false;
-  tu = int(std::floor(u));
-  tv = int(std::floor(v));
+  tu = int(u);
+  tv = int(v);
   return true;
 }
 
@@ -52,8 +55,16 @@ class Binner {
     return true;
   }
 
-  int col(double px) const { return std::clamp(int(std::floor(px)), 0, W_ - 1); }
-  int row(double qy) const { return H_ - 1 - std::clamp(int(std::floor(qy)), 0, H_ - 1); }
+  // px, qy >= 0 here.
+  int col(double px) const { return std::min(int(px), W_ - 1); }
+  int row(double qy) const { return H_ - 1 - std::min(int(qy), H_ - 1); }
+  // Nearest texel as y * W + x, or kDropped.
+  uint32_t nearest_key(size_t i, int& slot) const {
+    int tu, tv;
+    double px, qy;
+    if (!local(i, slot, tu, tv, px, qy)) return kDropped;
+    return uint32_t(row(qy)) * uint32_t(W_) + uint32_t(col(px));
+  }
 
   // Segment start for contact i (in i's tile), or false if i has no usable predecessor.
   bool segment_start(size_t i, int tu, int tv, double& px0, double& qy0) const {
@@ -81,8 +92,8 @@ class Binner {
         f.row_lo = f.row_hi = row(qy);
         break;
       case Splat::Bilinear: {
-        const double fy = (H_ - qy) - 0.5;  // row-space coordinate of texel centres
-        const int y0 = int(std::floor(fy));
+        const double fy = (H_ - qy) - 0.5;  // row-space coordinate of texel centres, > -1
+        const int y0 = int(fy + 1.0) - 1;
         f.row_lo = std::clamp(y0, 0, H_ - 1);
         f.row_hi = std::clamp(y0 + 1, 0, H_ - 1);
         break;
@@ -102,7 +113,8 @@ class Binner {
   }
 
   // Adds contact i's contributions to the rows [y0, y1) of tile images img (1 ch) and dir (2 ch, or null).
-  void splat(size_t i, float* img, float* dir, int y0, int y1) const {
+  // `key`: the nearest texel if already known (kDropped otherwise).
+  void splat(size_t i, uint32_t key, float* img, float* dir, int y0, int y1) const {
     double w = weights_ ? double(weights_[i]) : 1.0;
     if (!std::isfinite(w) || w == 0.0) return;
     float c2 = 0.f, s2 = 0.f;
@@ -124,12 +136,16 @@ class Binner {
         dir[2 * k + 1] += fw * s2;
       }
     };
+    if (key != kDropped) {
+      add(int(key % uint32_t(W_)), int(key / uint32_t(W_)), w);
+      return;
+    }
     int slot, tu, tv;
     double px, qy;
     if (!local(i, slot, tu, tv, px, qy)) return;
     if (p_.splat == Splat::Bilinear) {
-      const double fx = px - 0.5, fy = (H_ - qy) - 0.5;
-      const double x0 = std::floor(fx), yy0 = std::floor(fy);
+      const double fx = px - 0.5, fy = (H_ - qy) - 0.5;  // both > -1
+      const double x0 = double(int(fx + 1.0) - 1), yy0 = double(int(fy + 1.0) - 1);
       const double ax = fx - x0, ay = fy - yy0;
       const int xa = std::clamp(int(x0), 0, W_ - 1), xb = std::clamp(int(x0) + 1, 0, W_ - 1);
       const int ya = std::clamp(int(yy0), 0, H_ - 1), yb = std::clamp(int(yy0) + 1, 0, H_ - 1);
@@ -155,12 +171,12 @@ class Binner {
   // calling f(column, v-row, fraction of the segment's length inside that texel).
   template <class F>
   void trace(double px0, double qy0, double dx, double dy, F&& f) const {
-    int x = int(std::floor(px0)), j = int(std::floor(qy0));
+    int x = int(px0), j = int(qy0);  // px0, qy0 >= 0
     const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
     const double inf = std::numeric_limits<double>::infinity();
     const double tdx = dx != 0 ? 1.0 / std::abs(dx) : inf, tdy = dy != 0 ? 1.0 / std::abs(dy) : inf;
-    double tx = dx > 0 ? (std::floor(px0) + 1 - px0) * tdx : dx < 0 ? (px0 - std::floor(px0)) * tdx : inf;
-    double ty = dy > 0 ? (std::floor(qy0) + 1 - qy0) * tdy : dy < 0 ? (qy0 - std::floor(qy0)) * tdy : inf;
+    double tx = dx > 0 ? (x + 1 - px0) * tdx : dx < 0 ? (px0 - x) * tdx : inf;
+    double ty = dy > 0 ? (j + 1 - qy0) * tdy : dy < 0 ? (qy0 - j) * tdy : inf;
     double t = 0;
     const int max_steps = int(std::abs(dx) + std::abs(dy)) + 4;
     for (int step = 0; step < max_steps; ++step) {
@@ -202,6 +218,7 @@ bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y
 HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threads) {
   const int W = p.width, H = p.height;
   if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
+  if (uint64_t(W) * uint64_t(H) >= uint64_t(kDropped)) throw std::invalid_argument("resolution too large");
   const size_t n = c.size();
   if (n >= size_t(std::numeric_limits<uint32_t>::max()))
     throw std::invalid_argument("too many contacts for one histogram (" + std::to_string(n) + ")");
@@ -211,25 +228,36 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
       throw std::invalid_argument(std::string("contacts carry no ") +
                                   (p.weight == HistWeight::Depth ? "depth" : "wear") + " values");
   }
+  std::array<int, kMaxTiles> slot_of;
+  slot_of.fill(-1);
+  const Binner binner(c, p, slot_of);
+  // Nearest splatting touches one texel: find it once and keep it.
+  const bool keyed = p.splat == Splat::Nearest || (p.splat == Splat::Segment && c.previous.size() != n);
+  std::vector<uint32_t> keys;
+  if (keyed) reserve_large(keys, n), keys.resize(n);
 
-  // Pass 1: which tiles are present, and how many contacts are dropped.
+  // Pass 1: which tiles are present, how many contacts are dropped (and the nearest texels).
   const size_t nchunks = chunk_count(n, kChunk);
   std::vector<std::array<uint8_t, kMaxTiles>> seen(nchunks);
   std::vector<size_t> dropped(nchunks, 0);
   parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
-    auto& s = seen[ci];
-    s.fill(0);
+    auto& sn = seen[ci];
+    sn.fill(0);
     for (size_t i = lo; i < hi; ++i) {
       int tu, tv;
-      if (tile_of(c.uv[i].x, c.uv[i].y, tu, tv))
-        s[size_t(tu + 10 * tv)] = 1;
-      else
+      if (tile_of(c.uv[i].x, c.uv[i].y, tu, tv)) {
+        sn[size_t(tu + 10 * tv)] = 1;
+        if (keyed) {
+          int slot;
+          keys[i] = binner.nearest_key(i, slot);
+        }
+      } else {
         ++dropped[ci];
+        if (keyed) keys[i] = kDropped;
+      }
     }
   });
   HistogramResult res;
-  std::array<int, kMaxTiles> slot_of;
-  slot_of.fill(-1);
   {
     std::array<uint8_t, kMaxTiles> any{};
     any[0] = 1;
@@ -237,33 +265,41 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
       for (size_t t = 0; t < size_t(kMaxTiles); ++t) any[t] |= seen[ci][t];
       res.dropped += dropped[ci];
     }
-    std::vector<int> udims;
+    int slots = 0;
     for (int t = 0; t < kMaxTiles; ++t)
       if (any[size_t(t)]) {
-        slot_of[size_t(t)] = int(udims.size());
-        udims.push_back(1001 + t);
+        slot_of[size_t(t)] = slots++;
+        res.image.push_back({1001 + t, make_buffer(W, H, 1)});
+        if (p.direction) res.direction.push_back({1001 + t, make_buffer(W, H, 2)});
       }
-    for (int u : udims) {
-      res.image.push_back({u, ImageBuffer(W, H, 1, 0.f)});
-      if (p.direction) res.direction.push_back({u, ImageBuffer(W, H, 2, 0.f)});
-    }
   }
   seen.clear();
 
   // Pass 2: a stable counting sort of contact indices into (tile, row band) buckets, so each band is
   // accumulated by one task in contact order.
-  const Binner binner(c, p, slot_of);
   const int bands_per_tile = (H + kBandRows - 1) / kBandRows;
   const size_t nbands = res.image.size() * size_t(bands_per_tile);
+  // Bands [b0, b1] of contact i (global band ids), false if dropped.
+  auto bands_of = [&](size_t i, size_t& b0, size_t& b1) {
+    int tu, tv;
+    if (!tile_of(c.uv[i].x, c.uv[i].y, tu, tv)) return false;
+    const size_t base = size_t(slot_of[size_t(tu + 10 * tv)]) * size_t(bands_per_tile);
+    if (keyed) {
+      b0 = b1 = base + size_t(keys[i] / uint32_t(W)) / kBandRows;
+      return true;
+    }
+    const Footprint f = binner.footprint(i);
+    b0 = base + size_t(f.row_lo / kBandRows);
+    b1 = base + size_t(f.row_hi / kBandRows);
+    return true;
+  };
   std::vector<uint32_t> counts(nchunks * nbands, 0);  // [chunk][band]
   parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
     uint32_t* cnt = counts.data() + ci * nbands;
-    for (size_t i = lo; i < hi; ++i) {
-      const Footprint f = binner.footprint(i);
-      if (f.slot < 0) continue;
-      const size_t base = size_t(f.slot) * size_t(bands_per_tile);
-      for (int b = f.row_lo / kBandRows; b <= f.row_hi / kBandRows; ++b) ++cnt[base + size_t(b)];
-    }
+    size_t b0, b1;
+    for (size_t i = lo; i < hi; ++i)
+      if (bands_of(i, b0, b1))
+        for (size_t b = b0; b <= b1; ++b) ++cnt[b];
   });
   // offsets[chunk][band]: band-major, then chunk order, so each band's list is in contact order.
   std::vector<size_t> band_begin(nbands + 1, 0);
@@ -279,16 +315,15 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
     }
     band_begin[nbands] = total;
   }
-  std::vector<uint32_t> entries(band_begin[nbands]);
+  std::vector<uint32_t> entries;
+  reserve_large(entries, band_begin[nbands]);
+  entries.resize(band_begin[nbands]);
   parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
     size_t* off = offsets.data() + ci * nbands;
-    for (size_t i = lo; i < hi; ++i) {
-      const Footprint f = binner.footprint(i);
-      if (f.slot < 0) continue;
-      const size_t base = size_t(f.slot) * size_t(bands_per_tile);
-      for (int b = f.row_lo / kBandRows; b <= f.row_hi / kBandRows; ++b)
-        entries[off[base + size_t(b)]++] = uint32_t(i);
-    }
+    size_t b0, b1;
+    for (size_t i = lo; i < hi; ++i)
+      if (bands_of(i, b0, b1))
+        for (size_t b = b0; b <= b1; ++b) entries[off[b]++] = uint32_t(i);
   });
   counts.clear();
   offsets.clear();
@@ -301,8 +336,10 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
       const int y0 = band * kBandRows, y1 = std::min(H, y0 + kBandRows);
       float* img = res.image[slot].buffer.pixels.data();
       float* dir = p.direction ? res.direction[slot].buffer.pixels.data() : nullptr;
-      for (size_t e = band_begin[size_t(b)]; e < band_begin[size_t(b) + 1]; ++e)
-        binner.splat(entries[e], img, dir, y0, y1);
+      for (size_t e = band_begin[size_t(b)]; e < band_begin[size_t(b) + 1]; ++e) {
+        const uint32_t i = entries[e];
+        binner.splat(i, keyed ? keys[i] : kDropped, img, dir, y0, y1);
+      }
     }
   });
   return res;

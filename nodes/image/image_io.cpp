@@ -10,6 +10,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
 #include "texgraph/atomic_file.h"
@@ -90,7 +91,7 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
   std::vector<bool> is_alpha(static_cast<size_t>(C));
   for (int k = 0; k < C; ++k) is_alpha[size_t(k)] = sel[size_t(k)] == alpha;
 
-  ImageBuffer b(W, H, C);
+  ImageBuffer b = make_buffer(W, H, C);
   const size_t n = size_t(W) * size_t(H);
   const TypeDesc rt = u8 ? TypeDesc::UINT8 : u16 ? TypeDesc::UINT16 : TypeDesc::FLOAT;
   const size_t bytes = rt.size();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
 
@@ -14,7 +15,7 @@ ImageBuffer desaturate_contrast(const ImageBuffer& src, bool src_is_color, LumaS
   if (C < 1) throw std::invalid_argument("image has no channels");
   const bool rgb = C >= 3;
   const bool encode = src_is_color && space == LumaSpace::Srgb;
-  ImageBuffer dst(src.width, src.height, 1);
+  ImageBuffer dst = make_buffer(src.width, src.height, 1);
   const size_t W = size_t(src.width);
   parallel_rows(
       0, src.height, threads,

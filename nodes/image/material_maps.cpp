@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "image/buffer.h"
 #include "image/over.h"
 #include "image/parallel.h"
 
@@ -16,7 +17,7 @@ ImageBuffer scratch_coverage(const ImageBuffer& mask, bool mask_is_color, float 
                                 std::to_string(fg->height) + " but the mask is " +
                                 std::to_string(mask.width) + "x" + std::to_string(mask.height));
   const bool fg_alpha = fg && (fg->channels == 2 || fg->channels == 4);
-  ImageBuffer out(mask.width, mask.height, 1);
+  ImageBuffer out = make_buffer(mask.width, mask.height, 1);
   const size_t W = size_t(mask.width);
   parallel_rows(
       0, mask.height, threads,
@@ -33,7 +34,7 @@ ImageBuffer scratch_coverage(const ImageBuffer& mask, bool mask_is_color, float 
 }
 
 ImageBuffer lerp_by_coverage(const ImageBuffer& cov, float base, float scratched, int threads) {
-  ImageBuffer out(cov.width, cov.height, 1);
+  ImageBuffer out = make_buffer(cov.width, cov.height, 1);
   const size_t W = size_t(cov.width);
   parallel_rows(
       0, cov.height, threads,

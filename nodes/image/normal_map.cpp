@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 
 namespace texgraph::imaging {
@@ -11,7 +12,7 @@ ImageBuffer normal_from_height(const ImageBuffer& h, float strength, NormalMetho
                                NormalConvention convention, Edge edge, int threads) {
   if (h.channels < 1) throw std::invalid_argument("height image has no channels");
   const int W = h.width, H = h.height, C = h.channels;
-  ImageBuffer dst(W, H, 3);
+  ImageBuffer dst = make_buffer(W, H, 3);
   const float green = convention == NormalConvention::DirectX ? -1.f : 1.f;
   auto sample = [&](int x, int y) -> float {
     const int xx = edge_index(x, W, edge), yy = edge_index(y, H, edge);

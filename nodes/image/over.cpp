@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
 
@@ -48,7 +49,7 @@ ImageBuffer blend(const ImageBuffer& fg, const ImageBuffer& bg, bool premultipli
   const int oc = std::max(lf.colour, lb.colour);
   const bool oa = lb.alpha;
   const int OC = oc + (oa ? 1 : 0);
-  ImageBuffer dst(bg.width, bg.height, OC);
+  ImageBuffer dst = make_buffer(bg.width, bg.height, OC);
   const size_t W = size_t(bg.width);
   parallel_rows(
       0, bg.height, threads,

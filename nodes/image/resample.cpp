@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "image/buffer.h"
+
 namespace texgraph::imaging {
 
 ImageBuffer resize(const ImageBuffer& src, int width, int height, int threads) {
@@ -14,7 +16,7 @@ ImageBuffer resize(const ImageBuffer& src, int width, int height, int threads) {
   const ImageSpec in_spec(src.width, src.height, src.channels, TypeDesc::FLOAT);
   // ImageBuf only reads through this pointer.
   const ImageBuf in(in_spec, const_cast<float*>(src.pixels.data()));
-  ImageBuffer dst(width, height, src.channels);
+  ImageBuffer dst = make_buffer(width, height, src.channels);
   ImageBuf out(ImageSpec(width, height, src.channels, TypeDesc::FLOAT), dst.pixels.data());
   if (!ImageBufAlgo::resize(out, in, "triangle", 0.f, ROI(0, width, 0, height, 0, 1, 0, src.channels),
                             threads))

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "image/box_filter.h"
+#include "image/buffer.h"
 #include "image/noise.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
@@ -144,7 +145,7 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
       if (hit[size_t(b)]) band_strokes[size_t(b)].push_back(uint32_t(s));
   }
 
-  ScratchImages out{ImageBuffer(W, H, 4), ImageBuffer(W, H, 1)};
+  ScratchImages out{make_buffer(W, H, 4), make_buffer(W, H, 1)};
   std::array<float, 3> idle;  // colour under alpha 0, so filtering never pulls in black
   for (int c = 0; c < 3; ++c) idle[size_t(c)] = srgb_to_linear(p.metal[size_t(c)] * 0.7f);
   parallel_ranges(0, nbands, threads, 1, [&](int64_t b0, int64_t b1) {

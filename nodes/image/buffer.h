@@ -1,0 +1,55 @@
+#pragma once
+// Allocation of large image buffers. A 4K RGBA float image is 268 MB; first-touching it 4 KiB page by
+// page costs more than most kernels' arithmetic (measured ~450 ms on the 2-core benchmark VM). The
+// vector's storage is reserved, advised as transparent huge pages (2 MiB), then filled, so the fill
+// faults in ~130 huge pages instead of ~65000 small ones. Purely a performance hint: results are the same.
+#include <sys/mman.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "texgraph/image.h"
+
+namespace texgraph::imaging {
+
+// Empties `v` and reserves storage for n elements, advised as huge pages when large.
+template <class T>
+void reserve_large(std::vector<T>& v, size_t n) {
+  constexpr size_t kHuge = size_t(2) << 20;
+  std::vector<T>().swap(v);
+  v.reserve(n);
+  if (n * sizeof(T) >= 2 * kHuge) {
+    const uintptr_t a = (reinterpret_cast<uintptr_t>(v.data()) + kHuge - 1) & ~uintptr_t(kHuge - 1);
+    const uintptr_t e = (reinterpret_cast<uintptr_t>(v.data()) + n * sizeof(T)) & ~uintptr_t(kHuge - 1);
+    if (e > a) madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
+  }
+}
+
+template <class T>
+void assign_large(std::vector<T>& v, size_t n, T fill = T()) {
+  reserve_large(v, n);
+  v.resize(n, fill);
+}
+
+inline ImageBuffer make_buffer(int w, int h, int c, float fill = 0.f) {
+  ImageBuffer b;
+  b.width = w;
+  b.height = h;
+  b.channels = c;
+  assign_large(b.pixels, size_t(w) * size_t(h) * size_t(c), fill);
+  return b;
+}
+
+// A copy of `src` whose storage is allocated the same way.
+inline ImageBuffer copy_buffer(const ImageBuffer& src) {
+  ImageBuffer b;
+  b.width = src.width;
+  b.height = src.height;
+  b.channels = src.channels;
+  reserve_large(b.pixels, src.pixels.size());
+  b.pixels.assign(src.pixels.begin(), src.pixels.end());
+  return b;
+}
+
+}  // namespace texgraph::imaging

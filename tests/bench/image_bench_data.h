@@ -1,0 +1,22 @@
+#pragma once
+// Synthetic inputs for the image benchmarks: contacts shaped like the thesis' pendulum (arcs of strokes
+// with skips), a UV layout of islands, and the base texture.
+#include <cstddef>
+#include <string>
+
+#include "texgraph/contacts.h"
+#include "texgraph/image.h"
+
+namespace texgraph::bench {
+
+// n contacts in strokes of 2000 samples along noisy arcs; uv, direction and previous filled (the other
+// arrays are left empty to keep 10M contacts at 200 MB).
+Contacts pendulum_contacts(size_t n, uint64_t seed = 1);
+
+// A 6 x 6 grid of rectangular islands with gaps between them (about 70% of the tile covered).
+UvLayout grid_layout();
+
+// Peak resident set size of this process so far, in MiB.
+double peak_rss_mib();
+
+}  // namespace texgraph::bench
