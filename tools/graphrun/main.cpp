@@ -183,13 +183,15 @@ int main(int argc, char** argv) {
     opt.dry_run = dry_run;
     opt.progress = [&](const std::string& node, double f) { progress.update(node, f); };
 
-    // A graph may carry its own wedge: "_wedge": {"threshold": [0.5, 1], "frames": [[1, 64], [1, 128]]}.
-    if (wedges.empty() && graph.tool_keys().contains("_wedge") && graph.tool_keys()["_wedge"].is_object())
-      for (auto& [name, values] : graph.tool_keys()["_wedge"].items()) {
-        std::string list;
-        for (auto& v : values) list += (list.empty() ? "" : ",") + v.dump();
-        wedges.push_back(name + "=" + list);
-      }
+    // A graph may carry its own wedge, axes in order (the first varies along the contact sheet's rows):
+    // "_wedge": [{"threshold": [0.5, 1]}, {"frames": [[1, 64], [1, 128]]}]
+    if (wedges.empty() && graph.tool_keys().contains("_wedge") && graph.tool_keys()["_wedge"].is_array())
+      for (auto& axis : graph.tool_keys()["_wedge"])
+        for (auto& [name, values] : axis.items()) {
+          std::string list;
+          for (auto& v : values) list += (list.empty() ? "" : ",") + v.dump();
+          wedges.push_back(name + "=" + list);
+        }
     if (!wedges.empty())
       return graphrun::run_wedges(graph, wedges, out_dir, allow_outside, evaluator, opt, wedge_image, quiet);
 

@@ -44,6 +44,12 @@ struct Axis {
   std::vector<std::string> values;
 };
 
+// DejaVu (Debian's fonts-dejavu-core, installed by tools/install-deps.sh) if present, else OIIO's default.
+std::string label_font() {
+  const char* path = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  return std::filesystem::exists(path) ? path : "";
+}
+
 std::string safe_label(std::string s) {
   for (char& c : s)
     if (!isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-') c = '_';
@@ -119,7 +125,7 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
       OIIO::ImageBuf small = OIIO::ImageBufAlgo::resize(rgb, "", 0, OIIO::ROI(0, cell, 0, cell, 0, 1, 0, 3));
       OIIO::ImageBufAlgo::paste(sheet, x, y + label_h, 0, 0, small);
     }
-    OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, label, 13, "", {0.9f, 0.9f, 0.9f});
+    OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, label, 13, label_font(), {0.9f, 0.9f, 0.9f});
   }
   auto sheet_path = std::filesystem::path(out_dir) / "contact_sheet.png";
   std::filesystem::create_directories(sheet_path.parent_path());
