@@ -25,6 +25,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+std::string human_bytes(double b) {
+  return b >= double(1ull << 30) ? fmt::format("{:.2f} GiB", b / double(1ull << 30))
+                                 : fmt::format("{:.1f} MiB", b / double(1ull << 20));
+}
+
 enum class Status { Skipped, Memory, Disk, Compute };
 
 struct NodeState {
@@ -45,13 +50,14 @@ class Context final : public ComputeContext {
  public:
   Context(NodeState& self, const std::vector<std::unique_ptr<NodeState>>& all,
           const std::map<std::string, size_t>& index, const EvalOptions& opt, const ResolvedGraph& g,
-          const std::atomic<bool>& abort)
+          const std::atomic<bool>& abort, uint64_t memory_budget)
       : self_(self),
         all_(all),
         index_(index),
         opt_(opt),
         graph_(g),
         abort_(abort),
+        memory_budget_(memory_budget),
         view_(self.node->params, self.node->type->spec, self.node->id) {}
 
   const ParamView& params() const override { return view_; }
@@ -85,10 +91,17 @@ class Context final : public ComputeContext {
   }
   void check_image_size(const std::string& param, int64_t w, int64_t h, int64_t c) const override {
     if (w <= 0 || h <= 0) throw NodeError(param, fmt::format("image size {}x{} must be positive", w, h));
+    // In double: w * h of two huge int64 sizes would overflow before it could be compared.
+    const double pixels = double(w) * double(h), bytes = pixels * double(std::max<int64_t>(c, 1)) * sizeof(float);
+    const double gib = double(1ull << 30);
     if (w > opt_.max_image_pixels / h)
-      throw NodeError(param, fmt::format("{}x{} = {} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
+      throw NodeError(param, fmt::format("{}x{} = {:.0f} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
                                          "at {} channels); raise it with --max-pixels",
-                                         w, h, w * h, opt_.max_image_pixels, double(w) * h * c * 4 / (1 << 30), c));
+                                         w, h, pixels, opt_.max_image_pixels, bytes / gib, c));
+    if (bytes > double(memory_budget_))
+      throw NodeError(param, fmt::format("{}x{}x{} float image needs {}, more than the memory budget for cached "
+                                         "values ({})",
+                                         w, h, c, human_bytes(bytes), human_bytes(double(memory_budget_))));
   }
   const std::filesystem::path& out_dir() const override { return graph_.out_dir; }
 
@@ -101,6 +114,7 @@ class Context final : public ComputeContext {
   const EvalOptions& opt_;
   const ResolvedGraph& graph_;
   const std::atomic<bool>& abort_;
+  uint64_t memory_budget_;  // of the in-memory cache: no single value may be larger
   ParamView view_;
 };
 
@@ -301,7 +315,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               std::filesystem::create_directories(
                   std::filesystem::path(n.node->params[p.name].get<std::string>()).parent_path());
         }
-        Context ctx(n, nodes, index, opt, g, abort);
+        Context ctx(n, nodes, index, opt, g, abort, cache.options().memory_budget_bytes);
         type.compute(ctx);
         for (auto& o : spec.outputs)
           if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
@@ -361,9 +375,11 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
                               : n->status == Status::Memory ? "memory"
                                                             : "skipped")
                            : (n->source.empty() ? "skipped" : n->source);
-    for (auto& [_, v] : n->values) {
-      s.bytes += v->byte_size();
-      if (s.summary.empty()) s.summary = v->summary();
+    for (auto& o : n->node->type->spec.outputs) {  // spec order: the first output is the main one
+      auto it = n->values.find(o.name);
+      if (it == n->values.end()) continue;
+      s.bytes += it->second->byte_size();
+      if (s.summary.empty()) s.summary = it->second->summary();
     }
     result.nodes.push_back(std::move(s));
     if (outputs.count(n->node->id) && !opt.dry_run) result.values[n->node->id] = n->values;
