@@ -7,6 +7,7 @@ texgraph_node_family(scene SOURCES
   noise.cpp
   primitives.cpp
   builtin_pendulum.cpp
+  builtin_robot.cpp
   gltf_animation.cpp
   assimp_import.cpp
   obj_sequence.cpp

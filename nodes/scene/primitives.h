@@ -18,4 +18,13 @@ SceneMesh make_box_grid(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, i
 // Area-weighted vertex normals from the triangles.
 void compute_normals(SceneMesh& mesh);
 
+// Open cylinder around +Y, radius r, from y0 to y1, `around` x `along` quads, normals outward.
+// UV set "map1" fills the unit square: u = angle / 2 pi (angle from +X toward -Z, counter-clockwise
+// seen from above), v = (y - y0) / (y1 - y0). The u = 0/1 seam has duplicated vertices.
+SceneMesh make_cylinder(const std::string& name, double r, double y0, double y1, int around, int along);
+
+// Box [lo, hi] with `along` segments in y, each face its own UV island: a 3 x 2 grid of islands
+// in the unit square (faces -X, +X, -Y / +Y, -Z, +Z), each island inset by a small margin.
+SceneMesh make_uv_box(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, int along);
+
 }  // namespace texgraph::scene

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "scene/assimp_import.h"
+#include "scene/builtin_robot.h"
 #include "scene/gltf_animation.h"
 #include "scene/obj_sequence.h"
 #include "texgraph/node.h"
@@ -14,7 +15,7 @@ namespace texgraph::scene {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& builtin_scene_names() {
-  static const std::vector<std::string> names = {"pendulum"};
+  static const std::vector<std::string> names = {"pendulum", "robot"};
   return names;
 }
 
@@ -32,6 +33,15 @@ std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& 
       p.seed = o.seed;
       p.fps = o.fps > 0 ? o.fps : 24.0;
       return make_pendulum_scene(p);
+    }
+    if (name == "robot") {
+      RobotParams p;
+      p.subdivisions = o.subdivisions;
+      p.frame_count = o.frame_count;
+      p.noise_amplitude_deg = o.noise_amplitude_deg;
+      p.seed = o.seed;
+      p.fps = o.fps > 0 ? o.fps : 24.0;
+      return make_robot_scene(p);
     }
     std::string list;
     for (const auto& n : builtin_scene_names()) list += (list.empty() ? "" : ", ") + ("builtin:" + n);

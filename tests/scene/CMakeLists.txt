@@ -6,6 +6,7 @@ texgraph_add_test(scene_tests
     test_import_formats.cpp
     test_pendulum.cpp
     test_lazy_samples.cpp
+    test_robot.cpp
     test_errors.cpp
     test_nodes.cpp
   LIBS texgraph_nodes_scene assimp::assimp)
