@@ -342,11 +342,22 @@ void LazySamples::scratcher_points(size_t p, size_t t, std::vector<glm::vec3>& p
   PoseRate pose;
   evaluate_pose(*scene_, time, fps_, pose);
   const size_t total = o.needed_offset.empty() ? 0 : o.needed_offset.back() + o.needed.back().size();
-  std::vector<glm::dvec3> pos(total), vel(total);
+  // Per-thread scratch: a 100k-vertex skin would otherwise map and fault in megabytes per call.
+  thread_local std::vector<glm::dvec3> pos, vel;
+  pos.resize(total);
+  vel.resize(total);
   for (size_t part = 0; part < o.parts.size(); ++part)
     if (!o.needed[part].empty())
       o.parts[part].evaluate(pose, o.needed[part].data(), o.needed[part].size(),
                              pos.data() + o.needed_offset[part], vel.data() + o.needed_offset[part]);
+  if (settings_.sampling == SamplingMode::Vertices) {  // one vertex per point: no blending
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t s = o.point_slots[i].x;
+      positions[i] = glm::vec3(pos[s]);
+      velocities[i] = glm::vec3(vel[s]);
+    }
+    return;
+  }
   for (size_t i = 0; i < n; ++i) {
     const glm::dvec3& b = o.points[i].bary;
     const glm::uvec3& s = o.point_slots[i];

@@ -111,7 +111,10 @@ void MeshInstance::evaluate(const PoseRate& pose, const uint32_t* vertices, size
   for (size_t i = 0; i < n; ++i) {
     const uint32_t v = vertices ? vertices[i] : uint32_t(i);
     glm::dvec3 b, b_rate(0.0);
-    base_at(t, pose.fps, w, v, b);
+    if (moving_base)
+      base_at(t, pose.fps, w, v, b);
+    else
+      b = rest_[v];
     if (moving_base && vel) {
       if (m.sequenced()) {
         glm::dvec3 bb, ba;
@@ -131,7 +134,7 @@ void MeshInstance::evaluate(const PoseRate& pose, const uint32_t* vertices, size
         const double wk = weights_[k];
         const uint32_t j = m.influence_bones[k];
         p += wk * glm::dvec3(S[j] * b4);
-        if (vel) dp += wk * glm::dvec3(S_rate[j] * b4 + S[j] * br4);
+        if (vel) dp += wk * glm::dvec3(moving_base ? S_rate[j] * b4 + S[j] * br4 : S_rate[j] * b4);
       }
       pos[i] = p;
       if (vel) vel[i] = dp;
