@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "image/buffer.h"
 #include "image/parallel.h"
 
 namespace texgraph::imaging {
@@ -20,24 +21,54 @@ struct Tri {
   int bx0, by0, bx1, by1;  // texel bbox, inclusive
 };
 
-// Positive-area overlap of a triangle and the square [x0,x0+1] x [y0,y0+1] (separating axis theorem).
-bool overlaps(const Tri& t, double x0, double y0) {
-  const double x1 = x0 + 1, y1 = y0 + 1;
-  const double tminx = std::min({t.x[0], t.x[1], t.x[2]}), tmaxx = std::max({t.x[0], t.x[1], t.x[2]});
-  const double tminy = std::min({t.y[0], t.y[1], t.y[2]}), tmaxy = std::max({t.y[0], t.y[1], t.y[2]});
-  if (tmaxx <= x0 || tminx >= x1 || tmaxy <= y0 || tminy >= y1) return false;
-  for (int e = 0; e < 3; ++e) {
-    const int a = e, b = (e + 1) % 3, o = (e + 2) % 3;
-    const double nx = -(t.y[b] - t.y[a]), ny = t.x[b] - t.x[a];  // edge normal
-    const double ta = nx * t.x[a] + ny * t.y[a];
-    const double to = nx * t.x[o] + ny * t.y[o];
-    const double tlo = std::min(ta, to), thi = std::max(ta, to);
-    const double c0 = nx * x0 + ny * y0, c1 = nx * x1 + ny * y0, c2 = nx * x0 + ny * y1,
-                 c3 = nx * x1 + ny * y1;
-    const double blo = std::min({c0, c1, c2, c3}), bhi = std::max({c0, c1, c2, c3});
-    if (thi <= blo || tlo >= bhi) return false;
+// The texel columns [xa, xb] of image row y that the triangle overlaps with positive area. The triangle
+// is clipped to the row's slab [y, y+1]; if the clipped polygon has positive area, a texel overlaps it
+// with positive area exactly when their open x-ranges intersect (a convex region's vertical cross-section
+// is positive inside its x-range), i.e. floor(min x) <= x <= ceil(max x) - 1.
+bool row_span(const Tri& t, int y, int W, int& xa, int& xb) {
+  double px[8], py[8], qx[8], qy[8];
+  int n = 3;
+  for (int k = 0; k < 3; ++k) {
+    px[k] = t.x[k];
+    py[k] = t.y[k];
   }
-  return true;
+  auto clip = [&](double bound, bool keep_above) {  // keeps y >= bound (keep_above) or y <= bound
+    int m = 0;
+    for (int k = 0; k < n; ++k) {
+      const int l = (k + 1) % n;
+      const double dk = keep_above ? py[k] - bound : bound - py[k];
+      const double dl = keep_above ? py[l] - bound : bound - py[l];
+      if (dk >= 0) {
+        qx[m] = px[k];
+        qy[m++] = py[k];
+      }
+      if ((dk >= 0) != (dl >= 0)) {
+        const double f = dk / (dk - dl);
+        qx[m] = px[k] + f * (px[l] - px[k]);
+        qy[m++] = py[k] + f * (py[l] - py[k]);
+      }
+    }
+    n = m;
+    for (int k = 0; k < n; ++k) {
+      px[k] = qx[k];
+      py[k] = qy[k];
+    }
+  };
+  clip(double(y), true);
+  if (n < 3) return false;
+  clip(double(y) + 1.0, false);
+  if (n < 3) return false;
+  double area = 0, mn = px[0], mx = px[0];
+  for (int k = 0; k < n; ++k) {
+    const int l = (k + 1) % n;
+    area += px[k] * py[l] - px[l] * py[k];
+    mn = std::min(mn, px[k]);
+    mx = std::max(mx, px[k]);
+  }
+  if (!(std::abs(area) > 1e-12)) return false;
+  xa = std::max(0, int(std::floor(mn)));
+  xb = std::min(W - 1, int(std::ceil(mx)) - 1);
+  return xa <= xb;
 }
 
 bool covers_point(const Tri& t, double px, double py) {
@@ -88,7 +119,7 @@ IslandMap rasterize_islands(const UvLayout& layout, int W, int H, int udim, int 
   IslandMap m;
   m.width = W;
   m.height = H;
-  m.id.assign(size_t(W) * size_t(H), -1);
+  assign_large(m.id, size_t(W) * size_t(H), int32_t(-1));
   // Priority per texel: (does not cover centre) << 32 | island; smallest wins.
   parallel_rows(
       0, H, threads,
@@ -97,14 +128,16 @@ IslandMap rasterize_islands(const UvLayout& layout, int W, int H, int udim, int 
         for (const Tri& t : tris) {
           if (t.by1 < y0 || t.by0 >= y1) continue;
           const int ya = std::max(t.by0, y0), yb = std::min(t.by1, y1 - 1);
-          for (int y = ya; y <= yb; ++y)
-            for (int x = t.bx0; x <= t.bx1; ++x) {
-              if (!overlaps(t, x, y)) continue;
+          for (int y = ya; y <= yb; ++y) {
+            int xa, xb;
+            if (!row_span(t, y, W, xa, xb)) continue;
+            uint64_t* q = prio.data() + size_t(y - y0) * size_t(W);
+            for (int x = xa; x <= xb; ++x) {
               const uint64_t p =
                   (uint64_t(covers_point(t, x + 0.5, y + 0.5) ? 0 : 1) << 32) | uint32_t(t.island);
-              uint64_t& q = prio[size_t(y - y0) * size_t(W) + size_t(x)];
-              q = std::min(q, p);
+              q[x] = std::min(q[x], p);
             }
+          }
         }
         for (int y = y0; y < y1; ++y)
           for (int x = 0; x < W; ++x) {

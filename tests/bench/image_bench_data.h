@@ -16,6 +16,10 @@ Contacts pendulum_contacts(size_t n, uint64_t seed = 1);
 // A 6 x 6 grid of rectangular islands with gaps between them (about 70% of the tile covered).
 UvLayout grid_layout();
 
+// User + system CPU seconds of this process so far (all threads).
+double cpu_seconds();
+double sys_seconds();  // the system (kernel) part: page faults, file I/O
+
 // Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();
 

@@ -270,13 +270,14 @@ int prepare(int n, const fs::path& dir) {
 int chain(int n, const fs::path& dir) {
   struct Step {
     const char* name;
-    double s;
+    double s, cpu, sys;
   };
   std::vector<Step> steps;
   auto timed = [&](const char* name, const std::function<void()>& f) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = bench::cpu_seconds(), s0 = bench::sys_seconds();
     f();
-    steps.push_back({name, seconds_since(t0)});
+    steps.push_back({name, seconds_since(t0), bench::cpu_seconds() - c0, bench::sys_seconds() - s0});
   };
   const Contacts contacts = bench::pendulum_contacts(kContacts);
   const UvLayout layout = bench::grid_layout();
@@ -325,7 +326,7 @@ int chain(int n, const fs::path& dir) {
   });
   double total = 0, compute = 0;
   for (const Step& s : steps) {
-    std::printf("step %s %.4f\n", s.name, s.s);
+    std::printf("step %s %.4f cpu %.4f sys %.4f\n", s.name, s.s, s.cpu, s.sys);
     total += s.s;
     const std::string nm = s.name;
     if (nm != "read" && nm != "png_write") compute += s.s;

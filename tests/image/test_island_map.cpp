@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "image/island_map.h"
 
 using namespace texgraph;
@@ -73,4 +75,65 @@ TEST(IslandMap, UdimTileOffsetAndBoxes) {
   bad.triangles.push_back({0, 1, 99});
   bad.island.push_back(0);
   EXPECT_THROW(rasterize_islands(bad, 4, 4), std::invalid_argument);
+}
+
+namespace {
+// Area of triangle (x, y) intersected with the square [x0, x0+1] x [y0, y0+1], by clipping against the
+// square's four sides.
+double overlap_area(const double* tx, const double* ty, double x0, double y0) {
+  std::vector<std::pair<double, double>> poly = {{tx[0], ty[0]}, {tx[1], ty[1]}, {tx[2], ty[2]}};
+  auto clip = [&](auto inside, auto cross) {
+    std::vector<std::pair<double, double>> out;
+    for (size_t k = 0; k < poly.size(); ++k) {
+      const auto a = poly[k], b = poly[(k + 1) % poly.size()];
+      if (inside(a)) out.push_back(a);
+      if (inside(a) != inside(b)) out.push_back(cross(a, b));
+    }
+    poly = out;
+  };
+  auto at_x = [](double X) {
+    return [X](std::pair<double, double> a, std::pair<double, double> b) {
+      const double f = (X - a.first) / (b.first - a.first);
+      return std::make_pair(X, a.second + f * (b.second - a.second));
+    };
+  };
+  auto at_y = [](double Y) {
+    return [Y](std::pair<double, double> a, std::pair<double, double> b) {
+      const double f = (Y - a.second) / (b.second - a.second);
+      return std::make_pair(a.first + f * (b.first - a.first), Y);
+    };
+  };
+  clip([&](auto p) { return p.first >= x0; }, at_x(x0));
+  clip([&](auto p) { return p.first <= x0 + 1; }, at_x(x0 + 1));
+  clip([&](auto p) { return p.second >= y0; }, at_y(y0));
+  clip([&](auto p) { return p.second <= y0 + 1; }, at_y(y0 + 1));
+  double a = 0;
+  for (size_t k = 0; k < poly.size(); ++k) {
+    const auto p = poly[k], q = poly[(k + 1) % poly.size()];
+    a += p.first * q.second - q.first * p.second;
+  }
+  return std::abs(a) / 2;
+}
+}  // namespace
+
+TEST(IslandMap, EqualsPerTexelOverlapAreaReference) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<float> u(-0.1f, 1.1f);
+  const int W = 23, H = 17;
+  for (int trial = 0; trial < 40; ++trial) {
+    UvLayout l;
+    l.uv = {{u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)}};
+    if (trial % 4 == 0) l.uv[2] = l.uv[0] + 0.02f * (l.uv[1] - l.uv[0]) + glm::vec2(0.001f, 0.f);  // slivers
+    l.triangles = {{0, 1, 2}};
+    l.island = {7};
+    const IslandMap m = rasterize_islands(l, W, H);
+    double tx[3], ty[3];
+    for (int k = 0; k < 3; ++k) {
+      tx[k] = double(l.uv[size_t(k)].x) * W;
+      ty[k] = (1.0 - double(l.uv[size_t(k)].y)) * H;
+    }
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x)
+        ASSERT_EQ(m.at(x, y) == 7, overlap_area(tx, ty, x, y) > 1e-9) << trial << " " << x << "," << y;
+  }
 }
