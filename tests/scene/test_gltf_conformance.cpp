@@ -378,3 +378,24 @@ TEST(GltfConformance, DeformingVelocitiesFollowTheSpec) {
     }
   }
 }
+
+// glTF's texture V runs down; texgraph's runs up. Assimp flips it at import: ours = (u, 1 - v).
+TEST(GltfConformance, UvsAreFlippedToVUp) {
+  REQUIRE_GLTF_SAMPLES();
+  const std::string file = sample_path("InterpolationTest/InterpolationTest.gltf");
+  gltf_mini::File f(file);
+  auto scene = load_scene(file, {});
+  int ni = -1;
+  for (size_t i = 0; i < f.j["nodes"].size(); ++i)
+    if (f.j["nodes"][i].value("name", "") == "Plane") ni = int(i);
+  ASSERT_GE(ni, 0);
+  const auto uv = f.accessor(
+      f.j["meshes"][f.j["nodes"][ni]["mesh"].get<int>()]["primitives"][0]["attributes"]["TEXCOORD_0"]);
+  const auto& mesh = scene->meshes[scene->nodes[size_t(scene->find_node("Plane"))].meshes[0]];
+  ASSERT_EQ(mesh.uv_sets.size(), 1u);
+  ASSERT_EQ(mesh.uv_sets[0].size() * 2, uv.size());
+  for (size_t v = 0; v < mesh.uv_sets[0].size(); ++v) {
+    EXPECT_NEAR(mesh.uv_sets[0][v].x, uv[2 * v], 1e-6);
+    EXPECT_NEAR(mesh.uv_sets[0][v].y, 1.0 - uv[2 * v + 1], 1e-6);
+  }
+}

@@ -126,3 +126,12 @@ TEST(SceneNodes, ErrorsNameTheParam) {
     EXPECT_EQ(e.param(), "frames");
   }
 }
+
+TEST(SceneNodes, CacheKeyMaterialCoversExternalGltfBuffers) {
+  REQUIRE_GLTF_SAMPLES();
+  const std::string f = (scene_test::gltf_dir() / "InterpolationTest" / "InterpolationTest.gltf").string();
+  EXPECT_NE(scene::source_fingerprint(f).find("interpolation.bin"), std::string::npos);
+  EXPECT_EQ(scene::source_fingerprint("builtin:pendulum"), "");
+  EXPECT_EQ(scene::source_fingerprint((scene_test::gltf_dir() / "BoxAnimated" / "BoxAnimated.gltf").string()),
+            "");
+}
