@@ -7,3 +7,51 @@ target_compile_options(api_tests PRIVATE ${TEXGRAPH_WARNINGS})
 target_compile_definitions(api_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
 add_dependencies(api_tests graphrun)
 gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS api)
+
+# Sanitizer builds: Python must load the sanitizer runtime first, and the consumer must link it.
+set(_api_preload "")
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _api_preload
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+
+# The installed package: install to a temporary prefix, build tests/api/consumer against it, run the
+# installed graphrun, move the prefix and run again (tests/api/install_test.cmake).
+set(_api_module OFF)
+if(TARGET texgraph_python)
+  set(_api_module ON)
+endif()
+add_test(NAME api_install
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+    -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_MODULE=${_api_module} -DPYTHON_PRELOAD=${_api_preload}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(api_install PROPERTIES TIMEOUT 600 LABELS "api;install")
+
+# Prints an image evaluated through the C++ API, for the Python tests to compare pixels with.
+add_executable(api_dump_image dump_image.cpp)
+target_link_libraries(api_dump_image PRIVATE texgraph)
+target_compile_options(api_dump_image PRIVATE ${TEXGRAPH_WARNINGS})
+
+if(TARGET texgraph_python)
+  set(_api_py_env
+    PYTHONPATH=${TEXGRAPH_PYTHON_MODULE_DIR}
+    TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>
+    TEXGRAPH_DUMP_IMAGE=$<TARGET_FILE:api_dump_image>)
+  if(_api_preload)
+    list(APPEND _api_py_env LD_PRELOAD=${_api_preload} ASAN_OPTIONS=detect_leaks=0)
+  endif()
+  # The module's behaviour from Python (unittest, Debian's /usr/bin/python3 and python3-numpy).
+  add_test(NAME api_python
+    COMMAND ${Python3_EXECUTABLE} -m unittest -v test_texgraph
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(api_python PROPERTIES ENVIRONMENT "${_api_py_env}" TIMEOUT 120 LABELS "api;python")
+  # Inside Blender (Debian's blender runs on the same Python 3.11); skipped if blender is not installed.
+  add_test(NAME api_blender
+    COMMAND ${Python3_EXECUTABLE} blender_smoke.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(api_blender PROPERTIES ENVIRONMENT "${_api_py_env}" TIMEOUT 300 SKIP_RETURN_CODE 77
+    LABELS "api;python")
+endif()

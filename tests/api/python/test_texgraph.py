@@ -1,0 +1,395 @@
+"""The Python module's behaviour, run by ctest (api_python) with /usr/bin/python3.
+
+PYTHONPATH holds the built module; TEXGRAPH_GRAPHRUN and TEXGRAPH_DUMP_IMAGE name graphrun and the
+C++ tool that prints an evaluated image, so pixels and messages are compared with the C++ side.
+"""
+import gc
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import numpy as np
+
+import texgraph
+
+HERE = pathlib.Path(__file__).resolve().parent
+GRADIENT = HERE / "gradient.json"
+GRAPHRUN = os.environ.get("TEXGRAPH_GRAPHRUN", "")
+DUMP_IMAGE = os.environ.get("TEXGRAPH_DUMP_IMAGE", "")
+
+
+def expected_gradient(width, height, channels):
+    """util.gradient's documented content, computed independently in float64 then rounded to float32."""
+    x = np.arange(width, dtype=np.float64)[None, :]
+    y = np.arange(height, dtype=np.float64)[:, None]
+    planes = [
+        np.broadcast_to((x + 0.5) / width, (height, width)),
+        np.broadcast_to(1.0 - (y + 0.5) / height, (height, width)),
+        (y * width + x) / (width * height),
+        np.ones((height, width)),
+    ]
+    return np.stack(planes[:channels], axis=-1).astype(np.float32)
+
+
+def memory_evaluator():
+    return texgraph.Evaluator(use_disk=False)
+
+
+def graph(nodes, **extra):
+    return texgraph.Graph.load_string(json.dumps({"texgraph": 1, "nodes": nodes, **extra}))
+
+
+class Images(unittest.TestCase):
+    def test_pixels_match_the_formula_and_the_cpp_api(self):
+        result = memory_evaluator().evaluate(texgraph.Graph.load_file(GRADIENT))
+        image = result["grad"]
+        self.assertIsInstance(image, texgraph.Image)
+        self.assertEqual((image.width, image.height, image.channels, image.role), (7, 5, 4, "data"))
+        self.assertEqual(image.udims, [1001])
+        pixels = image.pixels
+        self.assertEqual(pixels.dtype, np.float32)
+        self.assertEqual(pixels.shape, (5, 7, 4))
+        np.testing.assert_array_equal(pixels, expected_gradient(7, 5, 4))
+
+        dump = json.loads(subprocess.run([DUMP_IMAGE, str(GRADIENT), "grad"], check=True, capture_output=True,
+                                         text=True).stdout)
+        from_cpp = np.array(dump["pixels"], dtype=np.float32).reshape(dump["height"], dump["width"],
+                                                                         dump["channels"])
+        np.testing.assert_array_equal(pixels, from_cpp)
+
+    def test_arrays_are_read_only_views_that_outlive_the_result(self):
+        evaluator = memory_evaluator()
+        pixels = evaluator.evaluate(texgraph.Graph.load_file(GRADIENT))["grad"].pixels
+        with self.assertRaises(ValueError):
+            pixels[0, 0, 0] = 5.0  # the cache shares these pixels
+        del evaluator
+        gc.collect()
+        np.testing.assert_array_equal(pixels, expected_gradient(7, 5, 4))
+        image = memory_evaluator().evaluate(texgraph.Graph.load_file(GRADIENT))["grad"]
+        np.testing.assert_array_equal(np.asarray(image), image.tile(1001))
+
+    def test_numbers_are_floats(self):
+        r = memory_evaluator().evaluate(graph({"n": {"type": "const.number", "params": {"value": 2.5}}}))
+        self.assertEqual(r["n"], 2.5)
+        self.assertEqual(r.value("n", "value"), 2.5)
+        with self.assertRaises(KeyError):
+            r["missing"]
+
+
+class Parameters(unittest.TestCase):
+    def test_listed_and_set(self):
+        g = texgraph.Graph.load_file(GRADIENT)
+        self.assertEqual(list(g.parameters), ["size"])
+        size = g.parameters["size"]
+        self.assertEqual((size["default"], size["bind"], size["doc"]), ([7, 5], ["grad.resolution"], "[width, height]"))
+        self.assertEqual(g.nodes["grad"]["type"], "util.gradient")
+        g.set("size", (3, 2))
+        g.set("grad.channels", 2)  # any node param
+        pixels = memory_evaluator().evaluate(g)["grad"].pixels
+        np.testing.assert_array_equal(pixels, expected_gradient(3, 2, 2))
+
+    def test_unknown_name_is_a_graph_error_with_a_suggestion(self):
+        g = texgraph.Graph.load_file(GRADIENT)
+        with self.assertRaises(texgraph.GraphError) as cm:
+            g.set("sise", [2, 2])
+        self.assertIn("size", str(cm.exception))
+        self.assertTrue(cm.exception.diagnostics)
+
+    def test_out_of_range_value_names_node_and_param(self):
+        g = texgraph.Graph.load_file(GRADIENT)
+        g.set("grad.channels", 9)
+        with self.assertRaises(texgraph.GraphError) as cm:
+            memory_evaluator().evaluate(g)
+        (d,) = cm.exception.diagnostics
+        self.assertEqual((d["node"], d["param"]), ("grad", "channels"))
+        self.assertIn("node 'grad'", str(cm.exception))
+
+
+CHAIN = {
+    "a": {"type": "const.number", "params": {"value": 1}},
+    "b": {"type": "const.number"},
+    "sum": {"type": "math.add", "inputs": {"values": ["a", "b"]}},
+    "total": {"type": "math.add", "inputs": {"values": ["sum"]}, "params": {"offset": 10}},
+    "other": {"type": "const.number", "params": {"value": 7}},
+}
+
+
+class Incremental(unittest.TestCase):
+    def test_only_what_a_change_reaches_is_recomputed(self):
+        g = graph(CHAIN, parameters={"gain": {"default": 2, "bind": ["b.value"]}}, outputs=["total", "other"])
+        ev = memory_evaluator()
+        first = ev.evaluate(g)
+        self.assertEqual(sorted(first.computed), ["a", "b", "other", "sum", "total"])
+        self.assertEqual(first["total"], 13)
+        self.assertEqual(ev.evaluate(g).computed_count, 0)
+        g.set("gain", 5)
+        changed = ev.evaluate(g)
+        self.assertEqual(sorted(changed.computed), ["b", "sum", "total"])
+        self.assertEqual((changed["total"], changed["other"]), (16, 7))
+        stats = {n["id"]: n for n in changed.nodes}
+        self.assertEqual(stats["a"]["computed"], False)
+        self.assertEqual(stats["total"]["type"], "math.add")
+
+    def test_outputs_argument_leaves_the_graph_unchanged(self):
+        g = graph(CHAIN, outputs=["total", "other"])
+        r = memory_evaluator().evaluate(g, outputs=["sum"])
+        self.assertEqual(list(r.values), ["sum"])
+        self.assertEqual(g.outputs, ["total", "other"])
+
+
+class InMemory(unittest.TestCase):
+    def test_non_writing_outputs_write_nothing(self):
+        if "util.write_number" not in texgraph.node_types():
+            self.skipTest("util.write_number is not built")
+        nodes = {"n": {"type": "const.number", "params": {"value": 4}},
+                 "write": {"type": "util.write_number", "inputs": {"in": "n"}, "params": {"path": "n.txt"}}}
+        with tempfile.TemporaryDirectory() as tmp:
+            out = pathlib.Path(tmp) / "out"
+            r = memory_evaluator().evaluate(graph(nodes), outputs=["n"], out_dir=out)
+            self.assertEqual(r["n"], 4)
+            self.assertFalse(out.exists())
+            r = memory_evaluator().evaluate(graph(nodes), out_dir=out)  # the control: it does write
+            self.assertEqual((out / "n.txt").read_text(), "4\n")
+            self.assertEqual(r["write"], [str(out / "n.txt")])
+
+
+class PythonNodes(unittest.TestCase):
+    calls = 0
+
+    @classmethod
+    def setUpClass(cls):
+        def invert(ctx):
+            PythonNodes.calls += 1
+            if ctx.param("gain") > 100:
+                raise texgraph.NodeError("too bright", param="gain")
+            if ctx.param("gain") < 0:
+                raise ValueError("negative gain")
+            ctx.set_output("image", ctx.param("gain") * (1.0 - ctx.input("image").pixels))
+
+        texgraph.register_node_type(
+            "pytest.invert", invert, inputs=[("image", "image")], outputs=[("image", "image", "1 - image, scaled")],
+            params=[{"name": "gain", "type": "float", "default": 1.0, "doc": "multiplier"}], doc="1 - x, times gain")
+
+        def mean(ctx):
+            ctx.set_output("mean", float(np.mean(ctx.input("image").pixels)))
+
+        texgraph.register_node_type("pytest.mean", mean, inputs=[("image", "image")], outputs=[("mean", "number")])
+
+        def spin(ctx):
+            while True:
+                ctx.check_cancelled()
+                time.sleep(0.001)
+
+        texgraph.register_node_type("pytest.spin", spin, outputs=[("out", "number")], cache="none")
+
+    NODES = {
+        "grad": {"type": "util.gradient", "params": {"resolution": [6, 4], "channels": 3}},
+        "inv": {"type": "pytest.invert", "inputs": {"image": "grad"}},
+        "avg": {"type": "pytest.mean", "inputs": {"image": "inv"}},
+        "plus": {"type": "math.add", "inputs": {"values": ["avg"]}, "params": {"offset": 1}},
+    }
+
+    def test_used_from_json_with_cpp_nodes_on_both_sides(self):
+        self.assertIn("pytest.invert", texgraph.node_types())
+        self.assertIn("gain", texgraph.describe_node_type("pytest.invert"))
+        ev = memory_evaluator()
+        g = graph(self.NODES, outputs=["inv", "plus"])
+        r = ev.evaluate(g)
+        expected = 1.0 - expected_gradient(6, 4, 3)
+        np.testing.assert_allclose(r["inv"].pixels, expected, rtol=0, atol=1e-7)
+        self.assertAlmostEqual(r["plus"], 1.0 + float(np.mean(expected)), places=6)
+
+        before = PythonNodes.calls
+        g.set("inv.gain", 2.0)
+        again = ev.evaluate(g)
+        self.assertEqual(sorted(again.computed), ["avg", "inv", "plus"])  # grad is a cache hit
+        self.assertEqual(PythonNodes.calls - before, 1)
+        np.testing.assert_allclose(again["inv"].pixels, 2.0 * expected, rtol=0, atol=1e-6)
+
+    def test_node_error_names_node_and_param(self):
+        g = graph(self.NODES, outputs=["inv"])
+        g.set("inv.gain", 500)
+        with self.assertRaises(texgraph.ComputeError) as cm:
+            memory_evaluator().evaluate(g)
+        self.assertEqual((cm.exception.node, cm.exception.param), ("inv", "gain"))
+        self.assertEqual(str(cm.exception), "<string>: node 'inv' param 'gain': too bright")
+
+    def test_other_exceptions_become_compute_errors(self):
+        g = graph(self.NODES, outputs=["inv"])
+        g.set("inv.gain", -1)
+        with self.assertRaises(texgraph.ComputeError) as cm:
+            memory_evaluator().evaluate(g)
+        self.assertEqual(cm.exception.node, "inv")
+        self.assertIn("ValueError: negative gain", str(cm.exception))
+
+    def test_python_node_is_cancelled(self):
+        token = texgraph.CancelToken()
+        threading.Timer(0.2, token.cancel).start()
+        t = time.monotonic()
+        with self.assertRaises(texgraph.Cancelled):
+            memory_evaluator().evaluate(graph({"s": {"type": "pytest.spin"}}), cancel=token)
+        self.assertLess(time.monotonic() - t, 1.2)
+
+
+class Cancellation(unittest.TestCase):
+    def test_cancel_from_another_thread_stops_within_a_second(self):
+        token = texgraph.CancelToken()
+        cancelled_at = []
+
+        def cancel():
+            cancelled_at.append(time.monotonic())
+            token.cancel()
+
+        threading.Timer(0.2, cancel).start()
+        g = graph({"wait": {"type": "util.sleep", "params": {"ms": 60000}}})
+        with self.assertRaises(texgraph.Cancelled):
+            memory_evaluator().evaluate(g, cancel=token)
+        self.assertLess(time.monotonic() - cancelled_at[0], 1.0)
+        self.assertTrue(token.cancelled)
+
+    def test_the_gil_is_released_while_evaluating(self):
+        ticks = [0]
+        done = threading.Event()
+
+        def count():
+            while not done.is_set():
+                ticks[0] += 1
+
+        counter = threading.Thread(target=count)
+        counter.start()
+        try:
+            before = ticks[0]
+            memory_evaluator().evaluate(graph({"wait": {"type": "util.sleep", "params": {"ms": 300}}}))
+            during = ticks[0] - before
+        finally:
+            done.set()
+            counter.join()
+        self.assertGreater(during, 1000, "another Python thread could not run while evaluating")
+
+    def test_ctrl_c_cancels_and_raises_keyboard_interrupt(self):
+        script = ("import json, sys, texgraph\n"
+                  "g = texgraph.Graph.load_string(json.dumps({'texgraph': 1, 'nodes': {'wait': "
+                  "{'type': 'util.sleep', 'params': {'ms': 60000}}}}))\n"
+                  "print('evaluating', flush=True)\n"
+                  "try:\n"
+                  "    texgraph.Evaluator(use_disk=False).evaluate(g)\n"
+                  "except KeyboardInterrupt:\n"
+                  "    print('interrupted', flush=True)\n")
+        proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True)
+        self.assertEqual(proc.stdout.readline().strip(), "evaluating")
+        time.sleep(0.3)
+        t = time.monotonic()
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=10)
+        self.assertLess(time.monotonic() - t, 1.0)
+        self.assertEqual(out.strip(), "interrupted")
+        self.assertEqual(proc.returncode, 0)
+
+
+class Progress(unittest.TestCase):
+    def test_reported_on_the_calling_thread(self):
+        calls = []
+        g = graph({"wait": {"type": "util.sleep", "params": {"ms": 150}}})
+        memory_evaluator().evaluate(g, progress=lambda node, f: calls.append((node, f, threading.get_ident())))
+        self.assertGreaterEqual(len(calls), 2)
+        self.assertEqual({c[0] for c in calls}, {"wait"})
+        self.assertEqual({c[2] for c in calls}, {threading.get_ident()})
+        fractions = [c[1] for c in calls]
+        self.assertEqual(fractions, sorted(fractions))
+        self.assertGreater(fractions[-1], 0.5)
+
+    def test_an_exception_in_the_callback_stops_the_evaluation(self):
+        def fail(node, f):
+            raise RuntimeError("stop here")
+
+        t = time.monotonic()
+        with self.assertRaisesRegex(RuntimeError, "stop here"):
+            memory_evaluator().evaluate(graph({"wait": {"type": "util.sleep", "params": {"ms": 60000}}}),
+                                        progress=fail)
+        self.assertLess(time.monotonic() - t, 1.5)
+
+
+class Logging(unittest.TestCase):
+    def test_framework_warnings_reach_the_callback(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            g = graph({"wait": {"type": "util.sleep", "params": {"ms": 0}}})
+            texgraph.Evaluator(cache_dir=tmp).evaluate(g)
+            entries = [p for p in pathlib.Path(tmp).rglob("*") if p.is_file()]
+            self.assertTrue(entries, "nothing was cached on disk")
+            for p in entries:
+                p.write_bytes(b"not a cache entry at all")
+            messages = []
+            texgraph.set_log_callback(lambda level, message: messages.append((level, message)))
+            try:
+                r = texgraph.Evaluator(cache_dir=tmp).evaluate(g)
+            finally:
+                texgraph.set_log_callback(None)
+        self.assertEqual(r.computed, ["wait"])
+        self.assertEqual(len(messages), 1, messages)
+        self.assertEqual(messages[0][0], "warning")
+        self.assertIn("node 'wait'", messages[0][1])
+
+
+class Errors(unittest.TestCase):
+    def graphrun(self, path, tmp):
+        return subprocess.run([GRAPHRUN, "-q", "--no-cache", "--out", str(pathlib.Path(tmp) / "out"), str(path)],
+                              capture_output=True, text=True)
+
+    def test_graph_error_has_graphruns_messages(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = pathlib.Path(tmp) / "bad.json"
+            path.write_text(json.dumps({"texgraph": 1, "nodes": {
+                "nap": {"type": "util.sleep", "params": {"ms": -5}}, "blur": {"type": "filter.bxo"}}}))
+            with self.assertRaises(texgraph.GraphError) as cm:
+                memory_evaluator().evaluate(texgraph.Graph.load_file(path))
+            self.assertIn("node 'blur'", str(cm.exception))
+            run = self.graphrun(path, tmp)
+        self.assertEqual(run.returncode, 2)
+        self.assertEqual(run.stderr.splitlines(), ["graphrun: error: " + l for l in str(cm.exception).splitlines()])
+        self.assertEqual(len(cm.exception.diagnostics), 2)
+
+    def test_compute_error_has_graphruns_message(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = pathlib.Path(tmp) / "fails.json"
+            path.write_text(json.dumps({"texgraph": 1, "nodes": {
+                "oops": {"type": "util.fail", "params": {"message": "no luck today"}}}}))
+            with self.assertRaises(texgraph.ComputeError) as cm:
+                memory_evaluator().evaluate(texgraph.Graph.load_file(path))
+            run = self.graphrun(path, tmp)
+        self.assertEqual(cm.exception.node, "oops")
+        self.assertEqual(run.returncode, 3)
+        self.assertEqual(run.stderr.splitlines(), ["graphrun: error: " + str(cm.exception)])
+
+    def test_interpreter_exits_cleanly_with_python_objects_held_by_texgraph(self):
+        # The registry and the logger outlive the interpreter; they must not touch Python objects then.
+        script = ("import json, texgraph\n"
+                  "texgraph.set_log_callback(lambda level, message: None)\n"
+                  "texgraph.register_node_type('py.three', lambda ctx: ctx.set_output('out', 3.0), "
+                  "outputs=[('out', 'number')])\n"
+                  "g = texgraph.Graph.load_string(json.dumps({'texgraph': 1, 'nodes': {'t': {'type': 'py.three'}, "
+                  "'g': {'type': 'util.gradient'}}}))\n"
+                  "r = texgraph.Evaluator(use_disk=False).evaluate(g)\n"
+                  "pixels = r['g'].pixels\n"
+                  "print(r['t'])\n")
+        run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=30)
+        self.assertEqual((run.returncode, run.stdout.strip(), run.stderr), (0, "3.0", ""))
+
+    def test_classes(self):
+        for cls in (texgraph.GraphError, texgraph.ComputeError, texgraph.Cancelled, texgraph.NodeError):
+            self.assertTrue(issubclass(cls, texgraph.Error))
+        self.assertEqual(texgraph.GraphError.__module__, "texgraph")
+        with self.assertRaises(texgraph.GraphError):
+            texgraph.Graph.load_string('{"texgraph": 1, "nodes": {')
+        with self.assertRaises(TypeError):
+            graph(CHAIN).set("a.value", object())
+
+
+if __name__ == "__main__":
+    unittest.main()
