@@ -55,3 +55,17 @@ if(TARGET texgraph_python)
   set_tests_properties(api_blender PROPERTIES ENVIRONMENT "${_api_py_env}" TIMEOUT 300 SKIP_RETURN_CODE 77
     LABELS "api;python")
 endif()
+
+# The embedding examples run, and a parameter change leaves the scene and its sampling as cache hits.
+if(TARGET texgraph_example_embed)
+  add_test(NAME api_example COMMAND ${CMAKE_COMMAND}
+    "-DEXPECT=after threshold = 0.75: 4 of 6 nodes computed[^\n]*\n  recomputed: contacts hist smooth covered\n  cache hits: scene sample\n"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake -- $<TARGET_FILE:texgraph_example_embed>)
+  set_tests_properties(api_example PROPERTIES TIMEOUT 120 LABELS api)
+endif()
+if(TARGET texgraph_python)
+  add_test(NAME api_example_python COMMAND ${CMAKE_COMMAND}
+    "-DEXPECT=after threshold = 0.75: computed \\['contacts', 'hist', 'smooth', 'covered'\\]"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake -- ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/examples/example.py)
+  set_tests_properties(api_example_python PROPERTIES ENVIRONMENT "${_api_py_env}" TIMEOUT 120 LABELS "api;python")
+endif()

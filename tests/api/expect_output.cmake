@@ -1,0 +1,20 @@
+# cmake -DEXPECT=<regex> -P expect_output.cmake -- <command...>
+# Passes when the command exits 0 and its output matches EXPECT (ctest's PASS_REGULAR_EXPRESSION
+# alone would ignore the exit code).
+set(cmd "")
+set(seen_dashes OFF)
+foreach(i RANGE ${CMAKE_ARGC})
+  if(seen_dashes AND DEFINED CMAKE_ARGV${i})
+    list(APPEND cmd "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(seen_dashes ON)
+  endif()
+endforeach()
+execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "exit code ${rc}")
+endif()
+if(NOT "${out}" MATCHES "${EXPECT}")
+  message(FATAL_ERROR "output does not match: ${EXPECT}")
+endif()
