@@ -18,7 +18,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TexgraphDependencies)
 
 # -Wno-missing-field-initializers: node specs use aggregate initialisation with trailing defaults.
-set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers)
+# -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC bug 105651).
+set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers -Wno-restrict)
 
 add_subdirectory(framework)
 add_subdirectory(nodes)
