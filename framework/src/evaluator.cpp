@@ -12,7 +12,9 @@
 #include <cstdlib>
 #include <mutex>
 #include <set>
+#include <string_view>
 #include <thread>
+#include <unordered_map>
 
 #include "texgraph/cache.h"
 #include "texgraph/evaluate.h"
@@ -40,6 +42,8 @@ struct NodeState {
   std::map<std::string, ValuePtr> values;
   std::vector<size_t> consumers;  // indices of needed nodes that read this one
   std::vector<size_t> deps;       // indices of needed nodes this one reads
+  std::vector<std::vector<size_t>> sources;  // per input port (node->inputs order), index of each source
+  bool is_output = false;
   std::atomic<int> pending{0};
   double seconds = 0;
   bool computed = false;
@@ -48,12 +52,10 @@ struct NodeState {
 
 class Context final : public ComputeContext {
  public:
-  Context(NodeState& self, const std::vector<std::unique_ptr<NodeState>>& all,
-          const std::map<std::string, size_t>& index, const EvalOptions& opt, const ResolvedGraph& g,
-          const std::atomic<bool>& abort, uint64_t memory_budget)
+  Context(NodeState& self, const std::vector<std::unique_ptr<NodeState>>& all, const EvalOptions& opt,
+          const ResolvedGraph& g, const std::atomic<bool>& abort, uint64_t memory_budget)
       : self_(self),
         all_(all),
-        index_(index),
         opt_(opt),
         graph_(g),
         abort_(abort),
@@ -67,10 +69,12 @@ class Context final : public ComputeContext {
   }
   std::vector<ValuePtr> inputs(const std::string& port) const override {
     std::vector<ValuePtr> out;
-    for (auto& [p, srcs] : self_.node->inputs) {
+    for (size_t k = 0; k < self_.node->inputs.size(); ++k) {
+      auto& [p, srcs] = self_.node->inputs[k];
       if (p != port) continue;
-      for (auto& s : srcs) {
-        auto& src = *all_[index_.at(s.node)];
+      for (size_t j = 0; j < srcs.size(); ++j) {
+        const Source& s = srcs[j];
+        auto& src = *all_[self_.sources[k][j]];
         auto it = src.values.find(s.port);
         out.push_back(it == src.values.end() ? nullptr : it->second);
       }
@@ -110,7 +114,6 @@ class Context final : public ComputeContext {
  private:
   NodeState& self_;
   const std::vector<std::unique_ptr<NodeState>>& all_;
-  const std::map<std::string, size_t>& index_;
   const EvalOptions& opt_;
   const ResolvedGraph& graph_;
   const std::atomic<bool>& abort_;
@@ -153,38 +156,54 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   auto t0 = Clock::now();
   Cache& cache = *cache_;
 
-  // 1. The nodes the outputs need, in topological order.
-  std::set<std::string> needed_set;
+  // 1. The nodes the outputs need, in topological order. Ids are looked up once, through a hash
+  // index by position in topo_order: string-keyed trees cost more than the rest of a cached run.
+  const size_t total = g.topo_order.size();
+  std::unordered_map<std::string_view, size_t> topo_pos;
+  topo_pos.reserve(total);
+  for (size_t i = 0; i < total; ++i) topo_pos.emplace(g.topo_order[i], i);
+  std::vector<const ResolvedNode*> by_pos(total, nullptr);
+  for (auto& [id, rn] : g.nodes) by_pos[topo_pos.at(id)] = &rn;
+  std::vector<char> needed(total, 0), is_output(total, 0);
   {
-    std::vector<std::string> stack(g.outputs.begin(), g.outputs.end());
+    std::vector<size_t> stack;
+    for (auto& o : g.outputs) {
+      size_t i = topo_pos.at(o);
+      is_output[i] = 1;
+      stack.push_back(i);
+    }
     while (!stack.empty()) {
-      std::string id = stack.back();
+      size_t i = stack.back();
       stack.pop_back();
-      if (!needed_set.insert(id).second) continue;
-      for (auto& [_, srcs] : g.nodes.at(id).inputs)
-        for (auto& s : srcs) stack.push_back(s.node);
+      if (needed[i]) continue;
+      needed[i] = 1;
+      for (auto& [_, srcs] : by_pos[i]->inputs)
+        for (auto& s : srcs) stack.push_back(topo_pos.at(s.node));
     }
   }
   std::vector<std::unique_ptr<NodeState>> nodes;
-  std::map<std::string, size_t> index;
-  for (auto& id : g.topo_order) {
-    if (!needed_set.count(id)) continue;
-    index[id] = nodes.size();
+  std::vector<size_t> index(total, SIZE_MAX);  // topo position -> position in `nodes`
+  for (size_t i = 0; i < total; ++i) {
+    if (!needed[i]) continue;
+    index[i] = nodes.size();
     auto st = std::make_unique<NodeState>();
-    st->node = &g.nodes.at(id);
+    st->node = by_pos[i];
+    st->is_output = is_output[i] != 0;
     nodes.push_back(std::move(st));
   }
-  std::set<std::string> outputs(g.outputs.begin(), g.outputs.end());
 
   // 2. Keys: hash(local part, input keys, fingerprints of files read). A Merkle chain.
   for (size_t i = 0; i < nodes.size(); ++i) {
     NodeState& n = *nodes[i];
     Hasher h;
     h.u64(n.node->local_hash_lo).u64(n.node->local_hash_hi);
-    for (auto& [port, srcs] : n.node->inputs) {
+    n.sources.resize(n.node->inputs.size());
+    for (size_t k = 0; k < n.node->inputs.size(); ++k) {
+      auto& [port, srcs] = n.node->inputs[k];
       h.str(port).u64(srcs.size());
       for (auto& s : srcs) {
-        size_t j = index.at(s.node);
+        size_t j = index[topo_pos.at(s.node)];
+        n.sources[k].push_back(j);
         h.hash(nodes[j]->key).str(s.port);
         if (std::find(n.deps.begin(), n.deps.end(), j) == n.deps.end()) {
           n.deps.push_back(j);
@@ -212,7 +231,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       NodeState& n = *nodes[r];
       if (n.computed) continue;  // computed in an earlier attempt: values are in hand
       const NodeSpec& spec = n.node->type->spec;
-      bool want = outputs.count(n.node->id) > 0;
+      bool want = n.is_output;
       for (size_t c : n.consumers) want |= nodes[c]->status == Status::Compute;
       n.values.clear();
       if (!want) {
@@ -264,7 +283,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (nodes[i]->status == Status::Disk) loads.push_back(i);
     std::atomic<bool> replan{false};
     tbb::task_arena arena(opt.threads > 0 ? opt.threads : tbb::task_arena::automatic);
-    arena.execute([&] {
+    if (!loads.empty()) arena.execute([&] {
       tbb::parallel_for(size_t(0), loads.size(), [&](size_t k) {
         NodeState& n = *nodes[loads[k]];
         auto t = Clock::now();
@@ -315,7 +334,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               std::filesystem::create_directories(
                   std::filesystem::path(n.node->params[p.name].get<std::string>()).parent_path());
         }
-        Context ctx(n, nodes, index, opt, g, abort, cache.options().memory_budget_bytes);
+        Context ctx(n, nodes, opt, g, abort, cache.options().memory_budget_bytes);
         type.compute(ctx);
         for (auto& o : spec.outputs)
           if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
@@ -354,7 +373,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         if (cn.status == Status::Compute && --cn.pending == 0) tg.run([&run, c] { run(c); });
       }
     };
-    arena.execute([&] {
+    if (!roots.empty()) arena.execute([&] {  // a fully cached run needs no worker at all
       for (size_t r : roots) tg.run([&run, r] { run(r); });
       tg.wait();
     });
@@ -364,6 +383,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   }
   if (was_cancelled) throw CancelledError();
 
+  result.nodes.reserve(nodes.size());
   for (auto& n : nodes) {
     NodeStats s;
     s.id = n->node->id;
@@ -382,7 +402,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (s.summary.empty()) s.summary = it->second->summary();
     }
     result.nodes.push_back(std::move(s));
-    if (outputs.count(n->node->id) && !opt.dry_run) result.values[n->node->id] = n->values;
+    if (n->is_output && !opt.dry_run) result.values[n->node->id] = n->values;
   }
   if (!opt.dry_run && cache.disk_enabled() && result.computed_count() > 0) cache.disk_evict();
   result.total_seconds = seconds_since(t0);
