@@ -12,9 +12,9 @@
 #include <cstdlib>
 #include <mutex>
 #include <set>
+#include <span>
 #include <string_view>
 #include <thread>
-#include <unordered_map>
 
 #include "texgraph/cache.h"
 #include "texgraph/evaluate.h"
@@ -34,15 +34,51 @@ std::string human_bytes(double b) {
 
 enum class Status { Skipped, Memory, Disk, Compute };
 
+// Node id -> position in a list of ids, by open addressing over views of the list's own strings.
+class IdIndex {
+ public:
+  explicit IdIndex(const std::vector<std::string>& ids) : ids_(ids) {
+    size_t capacity = 16;
+    while (capacity < 2 * ids.size()) capacity <<= 1;
+    mask_ = capacity - 1;
+    slots_.assign(capacity, kEmpty);
+    for (size_t i = 0; i < ids.size(); ++i) {
+      size_t h = hash(ids[i]) & mask_;
+      while (slots_[h] != kEmpty) h = (h + 1) & mask_;
+      slots_[h] = i;
+    }
+  }
+  size_t at(std::string_view id) const {
+    for (size_t h = hash(id) & mask_;; h = (h + 1) & mask_) {
+      size_t i = slots_[h];
+      if (i == kEmpty) throw std::out_of_range("no node '" + std::string(id) + "' in the resolved graph");
+      if (ids_[i] == id) return i;
+    }
+  }
+
+ private:
+  static constexpr size_t kEmpty = SIZE_MAX;
+  static size_t hash(std::string_view s) {  // FNV-1a: ids are short
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+    return size_t(h ^ (h >> 29));
+  }
+  const std::vector<std::string>& ids_;
+  std::vector<size_t> slots_;
+  size_t mask_ = 0;
+};
+
+// Per-node lists point into flat arrays owned by evaluate(): a 1,000-node run makes a handful of
+// allocations, not several per node (they dominated the time of a fully cached run).
 struct NodeState {
   const ResolvedNode* node = nullptr;
   Hash128 key;
-  std::vector<Hash128> port_keys;  // per output port, spec order
+  const Hash128* port_keys = nullptr;  // per output port, spec order
   Status status = Status::Skipped;
   std::map<std::string, ValuePtr> values;
-  std::vector<size_t> consumers;  // indices of needed nodes that read this one
-  std::vector<size_t> deps;       // indices of needed nodes this one reads
-  std::vector<std::vector<size_t>> sources;  // per input port (node->inputs order), index of each source
+  std::span<const size_t> consumers;  // indices of needed nodes that read this one
+  std::span<const size_t> deps;       // indices of needed nodes this one reads (each once)
+  const size_t* sources = nullptr;    // index of every source, port by port in node->inputs order
   bool is_output = false;
   std::atomic<int> pending{0};
   double seconds = 0;
@@ -52,7 +88,7 @@ struct NodeState {
 
 class Context final : public ComputeContext {
  public:
-  Context(NodeState& self, const std::vector<std::unique_ptr<NodeState>>& all, const EvalOptions& opt,
+  Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt,
           const ResolvedGraph& g, const std::atomic<bool>& abort, uint64_t memory_budget)
       : self_(self),
         all_(all),
@@ -69,12 +105,14 @@ class Context final : public ComputeContext {
   }
   std::vector<ValuePtr> inputs(const std::string& port) const override {
     std::vector<ValuePtr> out;
-    for (size_t k = 0; k < self_.node->inputs.size(); ++k) {
-      auto& [p, srcs] = self_.node->inputs[k];
-      if (p != port) continue;
-      for (size_t j = 0; j < srcs.size(); ++j) {
-        const Source& s = srcs[j];
-        auto& src = *all_[self_.sources[k][j]];
+    const size_t* index = self_.sources;
+    for (auto& [p, srcs] : self_.node->inputs) {
+      if (p != port) {
+        index += srcs.size();
+        continue;
+      }
+      for (const Source& s : srcs) {
+        auto& src = *all_[*index++];
         auto it = src.values.find(s.port);
         out.push_back(it == src.values.end() ? nullptr : it->second);
       }
@@ -113,7 +151,7 @@ class Context final : public ComputeContext {
 
  private:
   NodeState& self_;
-  const std::vector<std::unique_ptr<NodeState>>& all_;
+  const std::vector<NodeState*>& all_;
   const EvalOptions& opt_;
   const ResolvedGraph& graph_;
   const std::atomic<bool>& abort_;
@@ -159,9 +197,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   // 1. The nodes the outputs need, in topological order. Ids are looked up once, through a hash
   // index by position in topo_order: string-keyed trees cost more than the rest of a cached run.
   const size_t total = g.topo_order.size();
-  std::unordered_map<std::string_view, size_t> topo_pos;
-  topo_pos.reserve(total);
-  for (size_t i = 0; i < total; ++i) topo_pos.emplace(g.topo_order[i], i);
+  const IdIndex topo_pos(g.topo_order);
   std::vector<const ResolvedNode*> by_pos(total, nullptr);
   for (auto& [id, rn] : g.nodes) by_pos[topo_pos.at(id)] = &rn;
   std::vector<char> needed(total, 0), is_output(total, 0);
@@ -181,42 +217,71 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         for (auto& s : srcs) stack.push_back(topo_pos.at(s.node));
     }
   }
-  std::vector<std::unique_ptr<NodeState>> nodes;
+  size_t count = 0, edges = 0, ports = 0;
+  for (size_t i = 0; i < total; ++i) {
+    if (!needed[i]) continue;
+    ++count;
+    for (auto& [_, srcs] : by_pos[i]->inputs) edges += srcs.size();
+    ports += by_pos[i]->type->spec.outputs.size();
+  }
+  std::unique_ptr<NodeState[]> storage(new NodeState[count]);
+  std::vector<NodeState*> nodes;
+  nodes.reserve(count);
   std::vector<size_t> index(total, SIZE_MAX);  // topo position -> position in `nodes`
   for (size_t i = 0; i < total; ++i) {
     if (!needed[i]) continue;
     index[i] = nodes.size();
-    auto st = std::make_unique<NodeState>();
+    NodeState* st = &storage[nodes.size()];
     st->node = by_pos[i];
     st->is_output = is_output[i] != 0;
-    nodes.push_back(std::move(st));
+    nodes.push_back(st);
   }
 
   // 2. Keys: hash(local part, input keys, fingerprints of files read). A Merkle chain.
+  // The flat arrays are sized up front, so the pointers and spans into them stay valid.
+  std::vector<size_t> sources, deps, consumers(edges), consumer_count(count, 0);
+  sources.reserve(edges);
+  deps.reserve(edges);
+  std::vector<Hash128> port_keys;
+  port_keys.reserve(ports);
   for (size_t i = 0; i < nodes.size(); ++i) {
     NodeState& n = *nodes[i];
     Hasher h;
     h.u64(n.node->local_hash_lo).u64(n.node->local_hash_hi);
-    n.sources.resize(n.node->inputs.size());
-    for (size_t k = 0; k < n.node->inputs.size(); ++k) {
-      auto& [port, srcs] = n.node->inputs[k];
+    n.sources = sources.data() + sources.size();
+    size_t deps_begin = deps.size();
+    for (auto& [port, srcs] : n.node->inputs) {
       h.str(port).u64(srcs.size());
       for (auto& s : srcs) {
         size_t j = index[topo_pos.at(s.node)];
-        n.sources[k].push_back(j);
+        sources.push_back(j);
         h.hash(nodes[j]->key).str(s.port);
-        if (std::find(n.deps.begin(), n.deps.end(), j) == n.deps.end()) {
-          n.deps.push_back(j);
-          nodes[j]->consumers.push_back(i);
+        if (std::find(deps.begin() + std::ptrdiff_t(deps_begin), deps.end(), j) == deps.end()) {
+          deps.push_back(j);
+          ++consumer_count[j];
         }
       }
     }
+    n.deps = std::span<const size_t>(deps.data() + deps_begin, deps.size() - deps_begin);
     for (auto& f : n.node->input_files) {
       auto fp = fingerprint_file(f);
       h.str(f).u64(fp.size).u64(uint64_t(fp.mtime_ns));
     }
     n.key = h.finish();
-    for (auto& o : n.node->type->spec.outputs) n.port_keys.push_back(Hasher().hash(n.key).str(o.name).finish());
+    n.port_keys = port_keys.data() + port_keys.size();
+    for (auto& o : n.node->type->spec.outputs) port_keys.push_back(Hasher().hash(n.key).str(o.name).finish());
+  }
+  // Consumers, grouped per node in the order the consumers come (topological).
+  {
+    std::vector<size_t> fill(count, 0);
+    size_t offset = 0;
+    for (size_t j = 0; j < count; ++j) {
+      fill[j] = offset;
+      nodes[j]->consumers = std::span<const size_t>(consumers.data() + offset, consumer_count[j]);
+      offset += consumer_count[j];
+    }
+    for (size_t i = 0; i < count; ++i)
+      for (size_t j : nodes[i]->deps) consumers[fill[j]++] = i;
   }
 
   EvalResult result;
