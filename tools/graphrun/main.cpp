@@ -71,6 +71,10 @@ void print_stats(const texgraph::EvalResult& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First thing: a signal that arrives while the graph loads must also end in exit 130, not in death
+  // by the default action (the evaluation that follows sees the token and stops at once).
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   CLI::App app{"graphrun: evaluate a texgraph graph file (contract section 3)", "graphrun"};
   std::string graph_arg, out_dir, cache_dir, stats_json, describe;
   std::vector<std::string> sets, wedges, only;
@@ -173,8 +177,6 @@ int main(int argc, char** argv) {
     cache.disk_dir = cache_dir;
     cache.disk_budget_bytes = uint64_t(cache_gib * double(1ull << 30));
     texgraph::Evaluator evaluator(cache);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
     graphrun::ProgressReporter progress(isatty(STDERR_FILENO) != 0, quiet);
     texgraph::EvalOptions opt;
     opt.threads = threads;
