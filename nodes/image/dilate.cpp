@@ -58,33 +58,46 @@ void row_transform(const int64_t* f, int n, int64_t* arg, std::vector<int>& v, s
 // (xs[x], rows[xs[x]]) (xs[x] = -1: none). Pass 1 finds per column the nearest inside row, pass 2 the
 // lower envelope of parabolas along each row (Felzenszwalb & Huttenlocher), so the cost is O(W H)
 // whatever the distance.
-template <class RowFn>
-void nearest_rows(const std::vector<uint8_t>& inside, int W, int H, int threads, RowFn&& row_fn) {
-  std::vector<int32_t> near_row;
-  assign_large(near_row, size_t(W) * size_t(H), int32_t(kNone));
+// Pass 1 of the distance transform: per texel, the nearest inside row of its column (ties: above), as T
+// (int16_t is enough below 32768 rows and halves the memory of this per-texel map).
+template <class T>
+void column_pass(const std::vector<uint8_t>& inside, int W, int H, int threads, std::vector<T>& near_row) {
+  const T none = T(kNone);
+  assign_large(near_row, size_t(W) * size_t(H), none);
   const int block = 256;
   parallel_ranges(0, (W + block - 1) / block, threads, 1, [&](int64_t b0, int64_t b1) {
     for (int64_t b = b0; b < b1; ++b) {
       const int x0 = int(b) * block, x1 = std::min(W, x0 + block);
-      std::vector<int32_t> last(static_cast<size_t>(x1 - x0), kNone);
+      std::vector<T> last(static_cast<size_t>(x1 - x0), none);
       for (int y = 0; y < H; ++y)
         for (int x = x0; x < x1; ++x) {
           const size_t i = size_t(y) * size_t(W) + size_t(x);
-          if (inside[i]) last[size_t(x - x0)] = y;
+          if (inside[i]) last[size_t(x - x0)] = T(y);
           near_row[i] = last[size_t(x - x0)];
         }
-      std::fill(last.begin(), last.end(), kNone);
+      std::fill(last.begin(), last.end(), none);
       for (int y = H - 1; y >= 0; --y)
         for (int x = x0; x < x1; ++x) {
           const size_t i = size_t(y) * size_t(W) + size_t(x);
-          if (inside[i]) last[size_t(x - x0)] = y;
-          const int32_t below = last[size_t(x - x0)];
-          if (below == kNone) continue;
-          const int32_t above = near_row[i];
-          if (above == kNone || (below - y) < (y - above)) near_row[i] = below;
+          if (inside[i]) last[size_t(x - x0)] = T(y);
+          const T below = last[size_t(x - x0)];
+          if (below == none) continue;
+          const T above = near_row[i];
+          if (above == none || (below - y) < (y - above)) near_row[i] = below;
         }
     }
   });
+}
+
+// Calls row_fn(y, xs, rows) for every image row: for each x, the nearest inside texel is
+// (xs[x], rows[xs[x]]) (xs[x] = -1: none). Pass 1 finds per column the nearest inside row, pass 2 the
+// lower envelope of parabolas along each row (Felzenszwalb & Huttenlocher), so the cost is O(W H)
+// whatever the distance.
+template <class T, class RowFn>
+void nearest_rows_as(const std::vector<uint8_t>& inside, int W, int H, int threads, RowFn&& row_fn) {
+  std::vector<T> near_row;
+  column_pass(inside, W, H, threads, near_row);
+  const T none = T(kNone);
   parallel_rows(
       0, H, threads,
       [&](int y0, int y1) {
@@ -92,16 +105,24 @@ void nearest_rows(const std::vector<uint8_t>& inside, int W, int H, int threads,
         std::vector<int> v(static_cast<size_t>(W));
         std::vector<double> z(static_cast<size_t>(W) + 1);
         for (int y = y0; y < y1; ++y) {
-          const int32_t* nr = near_row.data() + size_t(y) * size_t(W);
+          const T* nr = near_row.data() + size_t(y) * size_t(W);
           for (int x = 0; x < W; ++x) {
             const int64_t d = int64_t(nr[x]) - y;
-            f[size_t(x)] = nr[x] == kNone ? std::numeric_limits<int64_t>::max() : d * d;
+            f[size_t(x)] = nr[x] == none ? std::numeric_limits<int64_t>::max() : d * d;
           }
           row_transform(f.data(), W, arg.data(), v, z);
           row_fn(y, arg.data(), nr);
         }
       },
       16);
+}
+
+template <class RowFn>
+void nearest_rows(const std::vector<uint8_t>& inside, int W, int H, int threads, RowFn&& row_fn) {
+  if (H < 32767)
+    nearest_rows_as<int16_t>(inside, W, H, threads, row_fn);
+  else
+    nearest_rows_as<int32_t>(inside, W, H, threads, row_fn);
 }
 
 }  // namespace
@@ -111,7 +132,7 @@ NearestMap nearest_inside(const std::vector<uint8_t>& inside, int W, int H, int 
   NearestMap m;
   m.index.assign(size_t(W) * size_t(H), kNone);
   m.dist2.assign(size_t(W) * size_t(H), kNone);
-  nearest_rows(inside, W, H, threads, [&](int y, const int64_t* xs, const int32_t* rows) {
+  nearest_rows(inside, W, H, threads, [&](int y, const int64_t* xs, const auto* rows) {
     for (int x = 0; x < W; ++x) {
       const int64_t sx = xs[x];
       if (sx == kNone) continue;
@@ -133,18 +154,18 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
     return src;
   ImageBuffer dst = copy_buffer(src);
   if (pixels > 0) {
-    const NearestMap m = nearest_inside(inside, W, H, threads);
     const int64_t limit = int64_t(pixels) * pixels;
-    parallel_rows(
-        0, H, threads,
-        [&](int y0, int y1) {
-          for (size_t i = size_t(y0) * size_t(W); i < size_t(y1) * size_t(W); ++i) {
-            if (inside[i] || m.index[i] < 0 || m.dist2[i] > limit) continue;
-            const float* s = src.pixels.data() + size_t(m.index[i]) * size_t(C);
-            std::copy(s, s + C, dst.pixels.data() + i * size_t(C));
-          }
-        },
-        32);
+    nearest_rows(inside, W, H, threads, [&](int y, const int64_t* xs, const auto* rows) {
+      const size_t row = size_t(y) * size_t(W);
+      for (int x = 0; x < W; ++x) {
+        const int64_t sx = xs[x];
+        if (inside[row + size_t(x)] || sx == kNone) continue;
+        const int64_t sy = rows[sx];
+        if ((x - sx) * (x - sx) + (sy - y) * (sy - y) > limit) continue;
+        const float* s = src.pixels.data() + (size_t(sy) * size_t(W) + size_t(sx)) * size_t(C);
+        std::copy(s, s + C, dst.pixels.data() + (row + size_t(x)) * size_t(C));
+      }
+    });
     return dst;
   }
   // Push-pull: OIIO wants an alpha channel marking the known texels, with colour premultiplied (0 in holes).
@@ -166,7 +187,8 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
       64);
   ImageBuf out = ImageBufAlgo::fillholes_pushpull(in, {}, threads);
   if (out.has_error()) throw std::runtime_error("fillholes_pushpull: " + out.geterror());
-  std::vector<float> filled(size_t(W) * size_t(H) * size_t(C + 1));
+  std::vector<float> filled;
+  assign_large(filled, size_t(W) * size_t(H) * size_t(C + 1));
   out.get_pixels(ROI(0, W, 0, H, 0, 1, 0, C + 1), TypeDesc::FLOAT, filled.data());
   parallel_rows(
       0, H, threads,

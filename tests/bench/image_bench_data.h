@@ -20,6 +20,9 @@ UvLayout grid_layout();
 double cpu_seconds();
 double sys_seconds();  // the system (kernel) part: page faults, file I/O
 
+// Current resident set size, in MiB.
+double rss_mib();
+
 // Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();
 

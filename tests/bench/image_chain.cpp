@@ -270,16 +270,20 @@ int prepare(int n, const fs::path& dir) {
 int chain(int n, const fs::path& dir) {
   struct Step {
     const char* name;
-    double s, cpu, sys;
+    double s, cpu, sys, rss_after, peak_after;
   };
   std::vector<Step> steps;
   auto timed = [&](const char* name, const std::function<void()>& f) {
     const auto t0 = std::chrono::steady_clock::now();
     const double c0 = bench::cpu_seconds(), s0 = bench::sys_seconds();
     f();
-    steps.push_back({name, seconds_since(t0), bench::cpu_seconds() - c0, bench::sys_seconds() - s0});
+    steps.push_back({name, seconds_since(t0), bench::cpu_seconds() - c0, bench::sys_seconds() - s0,
+                     bench::rss_mib(), bench::peak_rss_mib()});
   };
-  const Contacts contacts = bench::pendulum_contacts(kContacts);
+  // Freed after the histogram, as an evaluator frees a value once its consumers have run.
+  Contacts contacts = bench::pendulum_contacts(kContacts);
+  contacts.previous.clear();
+  contacts.previous.shrink_to_fit();
   const UvLayout layout = bench::grid_layout();
   ImageBuffer base, density, heat, overlay, height, normal, padded;
   std::vector<ImageTile> hist, dir_map;
@@ -295,6 +299,7 @@ int chain(int n, const fs::path& dir) {
     hist = std::move(r.image);
     dir_map = std::move(r.direction);
   });
+  contacts = Contacts();
   dir_map.clear();
   timed("blur_r8", [&] { density = box_filter(hist[0].buffer, 8, Edge::Clamp); });
   timed("blur_r64", [&] { benchmark::DoNotOptimize(box_filter(hist[0].buffer, 64, Edge::Clamp)); });
@@ -312,9 +317,12 @@ int chain(int n, const fs::path& dir) {
         [&] { normal = normal_from_height(height, 2.f, NormalMethod::Sobel, NormalConvention::OpenGL); });
   normal = {};
   timed("dilate", [&] {
-    const IslandMap m = rasterize_islands(layout, n, n);
-    std::vector<uint8_t> inside(m.id.size());
-    for (size_t i = 0; i < inside.size(); ++i) inside[i] = m.id[i] >= 0;
+    std::vector<uint8_t> inside;
+    {
+      const IslandMap m = rasterize_islands(layout, n, n);
+      inside.resize(m.id.size());
+      for (size_t i = 0; i < inside.size(); ++i) inside[i] = m.id[i] >= 0;
+    }
     padded = dilate(overlay, inside, 16);
   });
   padded = {};
@@ -326,7 +334,8 @@ int chain(int n, const fs::path& dir) {
   });
   double total = 0, compute = 0;
   for (const Step& s : steps) {
-    std::printf("step %s %.4f cpu %.4f sys %.4f\n", s.name, s.s, s.cpu, s.sys);
+    std::printf("step %s %.4f cpu %.4f sys %.4f rss_mib %.0f peak_mib %.0f\n", s.name, s.s, s.cpu, s.sys,
+                s.rss_after, s.peak_after);
     total += s.s;
     const std::string nm = s.name;
     if (nm != "read" && nm != "png_write") compute += s.s;
