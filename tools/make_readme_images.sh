@@ -24,5 +24,14 @@ done
 oiiotool "$T/sweep/contact_sheet.png" --resize 768x0 -o "$D/contact_sheet.png"
 "$G" scratch_default.json --dot > "$T/default.dot"
 dot -Tpng -Gdpi=72 "$T/default.dot" -o "$D/scratch_default_graph.png"
-"$G" --node-table > "$D/node_table.md"
+# The README's node table, spliced between its markers.
+"$G" --node-table > "$T/node_table.md"
+python3 - "$T/node_table.md" <<'PY'
+import re, sys
+table = open(sys.argv[1]).read()
+readme = open("README.md").read()
+readme = re.sub(r"(<!-- node-table:begin -->\n).*?(<!-- node-table:end -->)", lambda m: m.group(1) + table + m.group(2),
+                readme, flags=re.S)
+open("README.md", "w").write(readme)
+PY
 echo "wrote $(ls "$D" | wc -l) files in $D"
