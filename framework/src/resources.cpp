@@ -23,9 +23,16 @@ std::vector<std::filesystem::path> shipped_graph_dirs() {
   if (const char* env = std::getenv("TEXGRAPH_GRAPHS_DIR"); env && *env) dirs.emplace_back(env);
   auto lib = this_library_path();
   if (!lib.empty()) {
-    auto prefix = lib.parent_path().parent_path();
-    for (auto d : {prefix / "share" / "texgraph" / "graphs", lib.parent_path() / ".." / "share" / "texgraph" / "graphs"})
-      if (std::filesystem::is_directory(d)) dirs.push_back(d.lexically_normal());
+    // <prefix>/lib/libtexgraph.so, or <prefix>/lib/<triplet>/libtexgraph.so (GNUInstallDirs with /usr).
+    auto dir = lib.parent_path();
+    for (int up = 0; up < 2 && dir != dir.parent_path(); ++up) {
+      dir = dir.parent_path();
+      auto d = dir / "share" / "texgraph" / "graphs";
+      if (std::filesystem::is_directory(d)) {
+        dirs.push_back(d);
+        break;
+      }
+    }
   }
 #ifdef TEXGRAPH_SOURCE_GRAPHS_DIR
   if (std::filesystem::is_directory(TEXGRAPH_SOURCE_GRAPHS_DIR)) dirs.emplace_back(TEXGRAPH_SOURCE_GRAPHS_DIR);
