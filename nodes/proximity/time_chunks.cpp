@@ -4,6 +4,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -11,6 +12,25 @@
 #include "texgraph/node.h"
 
 namespace texgraph::proximity {
+
+namespace {
+
+template <class T>
+void grow(std::vector<T>& v, size_t n) {
+  if (n <= v.capacity()) return;
+  std::vector<T> bigger;
+  bigger.reserve(n);
+  bigger.insert(bigger.end(), v.begin(), v.end());
+  v.swap(bigger);
+}
+
+void grow(Contacts& c, size_t n) {
+  grow(c.uv, n), grow(c.position, n), grow(c.triangle, n), grow(c.distance, n), grow(c.time, n);
+  grow(c.point_id, n), grow(c.pair, n), grow(c.depth, n), grow(c.wear, n), grow(c.direction, n);
+  grow(c.previous, n);
+}
+
+}  // namespace
 
 void ChunkContacts::clear() {
   first_time = 0;
@@ -98,10 +118,12 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
   } else {
     const size_t need = base + chunk.contacts.size();
     if (need > out_.uv.capacity()) {
-      // Grow once to the projected total rather than by doubling: each regrowth copies everything.
+      // Grow to well beyond the projected total: each regrowth copies everything, while capacity
+      // that is never written costs address space only.
       const size_t times_done = chunk.first_time + chunk.run_begin.size() - 1;
       const double per_time = double(need) / double(std::max<size_t>(times_done, 1));
-      out_.reserve(std::max(need + need / 8, size_t(per_time * double(time_count_) * 1.05) + 64));
+      const size_t projected = size_t(per_time * double(time_count_) * 1.5) + 1024;
+      grow(out_, std::max({2 * need, projected, 2 * out_.uv.capacity()}));
     }
     out_.append(chunk.contacts);
   }
