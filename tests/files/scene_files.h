@@ -1,0 +1,208 @@
+#pragma once
+// Writes the small scene files the tests feed to scene.load: glTF 2.0 as JSON text with an embedded
+// base64 buffer, binary glTF (.glb: a JSON chunk and a BIN chunk), and OBJ frames. Written from the glTF 2.0
+// and Wavefront OBJ specifications, not with any texgraph code, so the importer is checked against
+// files built the way an exporter builds them.
+#include <unistd.h>
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace texgraph::files {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using Vec3 = std::array<float, 3>;
+using Vec2 = std::array<float, 2>;
+
+// A fresh folder under the system temp folder, removed with everything in it at scope end.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag)
+      : path_(fs::temp_directory_path() / ("texgraph-files-" + tag + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  fs::path path_;
+};
+
+inline void write_file(const fs::path& p, const std::string& bytes) {
+  std::ofstream out(p, std::ios::binary);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write " + p.string());
+}
+
+// RFC 4648 base64 with padding.
+inline std::string base64(const std::string& bytes) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const uint32_t n =
+        uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
+    for (int k = 3; k >= 0; --k) out.push_back(abc[(n >> (6 * k)) & 63]);
+  }
+  if (i + 1 == bytes.size()) {
+    const uint32_t n = uint32_t(uint8_t(bytes[i])) << 16;
+    out += {abc[n >> 18], abc[(n >> 12) & 63], '=', '='};
+  } else if (i + 2 == bytes.size()) {
+    const uint32_t n = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8;
+    out += {abc[n >> 18], abc[(n >> 12) & 63], abc[(n >> 6) & 63], '='};
+  }
+  return out;
+}
+
+// A glTF document under construction: one buffer, one buffer view per accessor, float and uint16 data.
+class GltfBuilder {
+ public:
+  json doc = {{"asset", {{"version", "2.0"}, {"generator", "texgraph tests/files"}}},
+              {"scene", 0},
+              {"scenes", json::array({json::object({{"nodes", json::array()}})})},
+              {"nodes", json::array()},
+              {"meshes", json::array()},
+              {"accessors", json::array()},
+              {"bufferViews", json::array()}};
+
+  // Float accessor of `comps` components per element ("SCALAR", "VEC2", "VEC3"), with min/max (the
+  // specification requires them for POSITION and animation inputs).
+  int add_floats(const std::vector<float>& v, int comps) {
+    static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
+    const size_t count = v.size() / size_t(comps);
+    json mn = json::array(), mx = json::array();
+    for (int c = 0; c < comps; ++c) {
+      float lo = v[size_t(c)], hi = v[size_t(c)];
+      for (size_t e = 0; e < count; ++e)
+        lo = std::min(lo, v[e * size_t(comps) + size_t(c)]),
+        hi = std::max(hi, v[e * size_t(comps) + size_t(c)]);
+      mn.push_back(lo);
+      mx.push_back(hi);
+    }
+    const int view = add_view(v.data(), v.size() * 4, 0);
+    doc["accessors"].push_back({{"bufferView", view},
+                                {"componentType", 5126},
+                                {"count", count},
+                                {"type", types[comps]},
+                                {"min", mn},
+                                {"max", mx}});
+    return int(doc["accessors"].size()) - 1;
+  }
+  int add_indices(const std::vector<uint16_t>& idx) {
+    const int view = add_view(idx.data(), idx.size() * 2, 34963);
+    doc["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", 5123}, {"count", idx.size()}, {"type", "SCALAR"}});
+    return int(doc["accessors"].size()) - 1;
+  }
+
+  // A triangle mesh; `uv` in glTF's convention (V runs down the image), empty for none.
+  int add_mesh(const std::string& name, const std::vector<Vec3>& pos, const std::vector<Vec2>& uv,
+               const std::vector<uint16_t>& tris) {
+    std::vector<float> p, t;
+    for (auto& q : pos) p.insert(p.end(), q.begin(), q.end());
+    for (auto& q : uv) t.insert(t.end(), q.begin(), q.end());
+    json attrs = {{"POSITION", add_floats(p, 3)}};
+    if (!uv.empty()) attrs["TEXCOORD_0"] = add_floats(t, 2);
+    doc["meshes"].push_back(
+        {{"name", name},
+         {"primitives",
+          json::array({{{"attributes", attrs}, {"indices", add_indices(tris)}, {"mode", 4}}})}});
+    return int(doc["meshes"].size()) - 1;
+  }
+
+  // A node; `root` puts it in the default scene.
+  int add_node(json node, bool root) {
+    doc["nodes"].push_back(std::move(node));
+    const int i = int(doc["nodes"].size()) - 1;
+    if (root) doc["scenes"][0]["nodes"].push_back(i);
+    return i;
+  }
+
+  // One LINEAR translation channel on `node`: keys (seconds) and values.
+  void animate_translation(int node, const std::vector<float>& times, const std::vector<Vec3>& values) {
+    std::vector<float> v;
+    for (auto& q : values) v.insert(v.end(), q.begin(), q.end());
+    const int in = add_floats(times, 1), out = add_floats(v, 3);
+    if (!doc.contains("animations"))
+      doc["animations"] =
+          json::array({{{"name", "take"}, {"samplers", json::array()}, {"channels", json::array()}}});
+    json& a = doc["animations"][0];
+    a["samplers"].push_back({{"input", in}, {"output", out}, {"interpolation", "LINEAR"}});
+    a["channels"].push_back(
+        {{"sampler", int(a["samplers"].size()) - 1}, {"target", {{"node", node}, {"path", "translation"}}}});
+  }
+
+  // .gltf text with the buffer embedded as a data: URI.
+  std::string gltf_text() const {
+    json d = doc;
+    d["buffers"] = json::array(
+        {{{"byteLength", bin_.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin_)}}});
+    return d.dump(1);
+  }
+
+  // .glb bytes: 12-byte header, JSON chunk (padded with spaces), BIN chunk (padded with zeros), all
+  // little-endian (glTF 2.0 section 4.4).
+  std::string glb_bytes() const {
+    json d = doc;
+    d["buffers"] = json::array({{{"byteLength", bin_.size()}}});
+    std::string js = d.dump();
+    while (js.size() % 4) js.push_back(' ');
+    std::string bin = bin_;
+    while (bin.size() % 4) bin.push_back('\0');
+    std::string out;
+    auto u32 = [&](uint32_t x) {
+      for (int k = 0; k < 4; ++k) out.push_back(char((x >> (8 * k)) & 0xFF));
+    };
+    u32(0x46546C67);  // "glTF"
+    u32(2);
+    u32(uint32_t(12 + 8 + js.size() + 8 + bin.size()));
+    u32(uint32_t(js.size()));
+    u32(0x4E4F534A);  // "JSON"
+    out += js;
+    u32(uint32_t(bin.size()));
+    u32(0x004E4942);  // "BIN\0"
+    out += bin;
+    return out;
+  }
+
+ private:
+  std::string bin_;
+
+  int add_view(const void* data, size_t bytes, int target) {
+    while (bin_.size() % 4) bin_.push_back('\0');
+    json view = {{"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes}};
+    if (target) view["target"] = target;
+    bin_.append(static_cast<const char*>(data), bytes);
+    doc["bufferViews"].push_back(view);
+    return int(doc["bufferViews"].size()) - 1;
+  }
+};
+
+// OBJ text: "v" lines with enough digits that floats survive the round trip.
+inline std::string obj_v(const Vec3& p) {
+  char b[128];
+  std::snprintf(b, sizeof b, "v %.9g %.9g %.9g\n", double(p[0]), double(p[1]), double(p[2]));
+  return b;
+}
+inline std::string obj_vt(const Vec2& t) {
+  char b[96];
+  std::snprintf(b, sizeof b, "vt %.9g %.9g\n", double(t[0]), double(t[1]));
+  return b;
+}
+
+}  // namespace texgraph::files
