@@ -190,6 +190,7 @@ void ScratcheeCursor::seek(size_t t) {
       const glm::dmat4 d =
           (s.scratchee_transform(m.pair(), tn) - s.scratchee_transform(m.pair(), tp)) * inv_t;
       velocity_map_ = glm::mat4(d / double(times[tn] - times[tp]));
+      if (!finite_matrix(glm::dmat4(velocity_map_))) velocity_map_ = glm::mat4(0.f);  // singular placement
     } else {
       velocity_map_ = glm::mat4(0.f);
     }

@@ -295,6 +295,10 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
   const PairScratchees scratchees = make_pair_scratchees(samples);
   const ScratcheeModel& first = *scratchees.models[0];
   result.layout = make_uv_layout(first.mesh(), samples.scratchee_uv_set(first.pair()));
+  for (const auto& m : scratchees.models)
+    if (m->mesh().triangles.size() != first.mesh().triangles.size())
+      throw NodeError("samples", "pairs give the scratchee '" + samples.pair(0).scratchee +
+                                     "' with different triangle counts");
   const TexelSet texels =
       rasterize_texels(result.layout->uv, result.layout->triangles, cfg.width, cfg.height);
 
