@@ -6,7 +6,7 @@ SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
 PKGS=(
   build-essential cmake ninja-build pkg-config git clang-format
-  libopenimageio-dev openimageio-tools python3-openimageio
+  libopenimageio-dev openimageio-tools python3-openimageio zlib1g-dev
   nlohmann-json3-dev libembree-dev libglm-dev libspdlog-dev libfmt-dev
   libtbb-dev libcli11-dev libassimp-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev

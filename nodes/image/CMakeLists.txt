@@ -17,6 +17,7 @@ set(IMAGE_KERNELS
   resample.cpp
   scratch_pattern.cpp
   builtin_textures.cpp
+  png_writer.cpp
   image_io.cpp
 )
 set(IMAGE_NODES
@@ -34,5 +35,7 @@ set(IMAGE_NODES
   node_image_read.cpp
   node_image_write.cpp
 )
+# zlib: the parallel PNG encoder (png_writer.cpp); a dependency of OpenImageIO anyway.
+find_package(ZLIB REQUIRED)
 texgraph_node_family(image SOURCES ${IMAGE_KERNELS} ${IMAGE_NODES}
-  LIBS OpenImageIO::OpenImageIO TBB::tbb)
+  LIBS OpenImageIO::OpenImageIO TBB::tbb ZLIB::ZLIB)

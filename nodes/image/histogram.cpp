@@ -1,5 +1,7 @@
 #include "image/histogram.h"
 
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -274,6 +276,49 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
       }
   }
   seen.clear();
+
+  // Nearest splatting, one tile: tasks own groups of rows and scan the keys in contact order, adding the
+  // contacts that fall in their rows (no sorting, no index lists). Groups are balanced by contact count;
+  // the grouping does not change any texel's order of additions.
+  if (keyed && res.image.size() == 1) {
+    const int nb = (H + kBandRows - 1) / kBandRows;
+    std::vector<std::vector<uint32_t>> part(nchunks);
+    parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+      std::vector<uint32_t> cnt(static_cast<size_t>(nb), 0);
+      for (size_t i = lo; i < hi; ++i)
+        if (keys[i] != kDropped) ++cnt[keys[i] / uint32_t(W) / kBandRows];
+      part[ci] = std::move(cnt);
+    });
+    std::vector<uint64_t> per_band(static_cast<size_t>(nb), 0);
+    uint64_t total = 0;
+    for (const auto& cnt : part)
+      for (int b = 0; b < nb; ++b) per_band[size_t(b)] += cnt[size_t(b)];
+    for (uint64_t v : per_band) total += v;
+    const int groups = std::min(nb, 4 * std::max(1, tbb::this_task_arena::max_concurrency()));
+    std::vector<int> first_row = {0};
+    uint64_t acc = 0;
+    for (int b = 0; b < nb; ++b) {
+      acc += per_band[size_t(b)];
+      if (int(first_row.size()) < groups && acc * uint64_t(groups) >= total * uint64_t(first_row.size()) &&
+          b + 1 < nb)
+        first_row.push_back((b + 1) * kBandRows);
+    }
+    first_row.push_back(H);
+    float* img = res.image[0].buffer.pixels.data();
+    float* dir = p.direction ? res.direction[0].buffer.pixels.data() : nullptr;
+    parallel_ranges(0, int64_t(first_row.size()) - 1, threads, 1, [&](int64_t g0, int64_t g1) {
+      for (int64_t g = g0; g < g1; ++g) {
+        const uint32_t lo = uint32_t(first_row[size_t(g)]) * uint32_t(W),
+                       hi = uint32_t(first_row[size_t(g) + 1]) * uint32_t(W);
+        if (lo == hi) continue;
+        for (size_t i = 0; i < n; ++i) {
+          const uint32_t k = keys[i];
+          if (k >= lo && k < hi) binner.splat(i, k, img, dir, 0, H);
+        }
+      }
+    });
+    return res;
+  }
 
   // Pass 2: a stable counting sort of contact indices into (tile, row band) buckets, so each band is
   // accumulated by one task in contact order.

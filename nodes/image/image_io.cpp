@@ -12,6 +12,7 @@
 
 #include "image/buffer.h"
 #include "image/parallel.h"
+#include "image/png_writer.h"
 #include "image/srgb.h"
 #include "texgraph/atomic_file.h"
 
@@ -42,7 +43,11 @@ bool says_linear(const std::string& cs) {
 // One file -> one buffer.
 ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int threads, ImageRole& role_out) {
   using namespace OIIO;
-  auto in = ImageInput::open(path);
+  // Straight alpha stays straight (OIIO would premultiply PNG/TIFF alpha on read); EXR's premultiplied
+  // colour is divided out below.
+  ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = ImageInput::open(path, &config);
   if (!in) {
     std::string err = OIIO::geterror();
     throw std::runtime_error("cannot read '" + path + "': " + (err.empty() ? "unknown format" : err));
@@ -257,14 +262,38 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   const bool encode = role == ImageRole::Color && integer;
   if (role == ImageRole::Color) spec.attribute("oiio:ColorSpace", integer ? "sRGB" : "Linear");
   if (alpha >= 0 && !is_exr(ext)) spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight
-  if (is_png(ext))
+  if (is_png(ext)) {
     spec.attribute("png:compressionLevel",
                    opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel);
+    // OIIO's png:filter flags for the default sub filter.
+    spec.attribute("png:filter", opt.png_filter >= 0 ? opt.png_filter : 16);
+  }
   if ((is_exr(ext) || is_tiff(ext)) && opt.compression >= 0)
     spec.attribute("compression", opt.compression == 0
                                       ? std::string("none")
                                       : "zip:" + std::to_string(std::min(opt.compression, 9)));
   if (is_jpeg(ext)) spec.attribute("CompressionQuality", std::clamp(opt.quality, 1, 100));
+
+  if (is_png(ext) && opt.png_encoder == WriteOptions::PngEncoder::Texgraph && OC == C) {
+    PngEncodeOptions po;
+    po.bits = bits == Bits::U16 ? 16 : 8;
+    po.level = opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel;
+    const int filter = opt.png_filter >= 0 ? opt.png_filter : kDefaultPngFilter;
+    if (filter != 0 && filter != 1 && filter != 2 && filter != 4)
+      throw std::invalid_argument("PNG filter must be 0 (none), 1 (sub), 2 (up) or 4 (paeth)");
+    po.filter = PngFilter(filter);
+    po.srgb = encode;
+    const fs::path dest(path);
+    if (!dest.parent_path().empty()) fs::create_directories(dest.parent_path());
+    AtomicFile file(dest);
+    try {
+      write_png(src, file.temp_path(), po, threads);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("cannot write '" + path + "': " + e.what());
+    }
+    file.commit();
+    return {dest.string(), uint64_t(fs::file_size(dest)), mtime_ns(dest)};
+  }
 
   // Convert to the file's representation.
   const size_t n = size_t(src.width) * size_t(src.height);

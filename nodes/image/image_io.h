@@ -38,12 +38,18 @@ struct WriteOptions {
   int compression =
       -1;  // zlib level 0..9 for PNG, EXR (zip) and TIFF (zip); -1 = kDefaultPngLevel / format default
   int quality = 90;  // JPEG
+  // PNG encoder: texgraph's band-parallel one (png_writer.h), or OpenImageIO's (libpng, one thread).
+  enum class PngEncoder { Texgraph, Oiio } png_encoder = PngEncoder::Texgraph;
+  // Row filter. Texgraph encoder: 0 none, 1 sub, 2 up, 4 paeth. OIIO encoder: its png:filter flags
+  // (0 = libpng's adaptive choice, 8 none, 16 sub, 32 up, 128 paeth). -1 = kDefaultPngFilter.
+  int png_filter = -1;
 };
 
 // PNG deflate level used when compression = -1. Chosen from bench_image's PNG sweep (see
 // tests/bench/image_chain.cpp): level 1 encodes a 4K heat map several times faster than libpng's
 // default 6 for a file only slightly larger.
 inline constexpr int kDefaultPngLevel = 1;
+inline constexpr int kDefaultPngFilter = 1;  // sub
 
 struct WrittenFile {
   std::string path;

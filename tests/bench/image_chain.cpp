@@ -30,6 +30,8 @@
 #include "image/luminance_contrast.h"
 #include "image/normal_map.h"
 #include "image/over.h"
+#include "image/parallel.h"
+#include "image/srgb.h"
 #include "image_bench_data.h"
 
 using namespace texgraph;
@@ -70,7 +72,7 @@ const Inputs& inputs() {
   in.counts = std::move(histogram(in.contacts, hp).image[0].buffer);
   in.density = box_filter(in.counts, 8, Edge::Clamp);
   in.heat = colormap(in.density, ColormapName::Thesis, normalization({&in.density}, Normalize::Max, 0, 0));
-  in.base = builtin_texture("blue", n, n).first();
+  in.base = painted_metal(n, n);
   in.overlay = over(in.heat, in.base, AlphaMode::Straight);
   in.height = desaturate_contrast(in.overlay, true, LumaSpace::Srgb, 1.5f, 0.5f);
   in.islands = rasterize_islands(bench::grid_layout(), n, n);
@@ -230,24 +232,42 @@ void BM_IslandRaster(benchmark::State& st) {
 }
 BENCHMARK(BM_IslandRaster)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
-// PNG deflate level sweep: encode time and file size of the 4K heat map (RGBA) and overlay (RGB).
+// PNG encode sweep, for the 4K heat map (RGBA, mostly empty) and the overlay (RGB over painted metal):
+// texgraph's band-parallel encoder (arg 0 = 0) by deflate level x filter (0 none, 1 sub, 2 up, 4 paeth),
+// and OpenImageIO's libpng writer (arg 0 = 1) by level x png:filter (0 adaptive, 16 sub, 32 up).
 void BM_PngWrite(benchmark::State& st) {
   const Inputs& in = inputs();
-  const bool rgba = st.range(1) != 0;
+  const bool rgba = st.range(3) != 0;
   const fs::path p =
       fs::temp_directory_path() / (rgba ? "texgraph_bench_heat.png" : "texgraph_bench_overlay.png");
   WriteOptions o;
-  o.compression = int(st.range(0));
+  o.png_encoder = st.range(0) ? WriteOptions::PngEncoder::Oiio : WriteOptions::PngEncoder::Texgraph;
+  o.compression = int(st.range(1));
+  o.png_filter = int(st.range(2));
   WrittenFile f;
   for (auto _ : st) f = write_buffer(rgba ? in.heat : in.overlay, ImageRole::Color, p.string(), o);
   st.counters["MB"] = double(f.size) / 1e6;
   fs::remove(p);
 }
 BENCHMARK(BM_PngWrite)
-    ->ArgsProduct({{0, 1, 2, 3, 6, 9}, {0, 1}})
+    ->ArgsProduct({{0}, {1, 3, 6}, {0, 1, 2, 4}, {0, 1}})
+    ->ArgsProduct({{1}, {1, 6}, {0, 16, 32}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->UseRealTime();
+
+// The quantization alone (float linear -> 8-bit sRGB), to separate it from the encoder.
+void BM_QuantizeSrgb8(benchmark::State& st) {
+  const Inputs& in = inputs();
+  std::vector<uint8_t> out(in.overlay.pixels.size());
+  for (auto _ : st) {
+    parallel_ranges(0, int64_t(out.size()), 0, 1 << 16, [&](int64_t a, int64_t b) {
+      for (int64_t i = a; i < b; ++i) out[size_t(i)] = linear_to_srgb8(in.overlay.pixels[size_t(i)]);
+    });
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_QuantizeSrgb8)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 // ---- chain mode ---------------------------------------------------------------------------------
 

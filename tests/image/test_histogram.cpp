@@ -229,3 +229,38 @@ TEST(Histogram, MatchesSerialReferenceForAnyThreadCount) {
     EXPECT_NEAR(sum_img, sum_w, 1e-6 * sum_w) << int(s);
   }
 }
+
+TEST(Histogram, SingleTileNearestPathMatchesSerialReference) {
+  // One tile and nearest splatting take the path without sorting: same bytes for 1, 2 and 3 threads,
+  // equal to a serial float loop in contact order, for the image and the direction map.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  Contacts c;
+  const size_t n = 300000;
+  c.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    // Clustered like a stroke so texels get many contributions.
+    c.uv[i] = {0.3f + 0.2f * u(rng) * u(rng), 0.6f + 0.1f * u(rng)};
+    c.depth[i] = u(rng);
+    const float a = 6.2831853f * u(rng);
+    c.direction[i] = {std::cos(a), std::sin(a)};
+  }
+  const int W = 257, H = 129;
+  ImageBuffer ref(W, H, 1), rdir(W, H, 2);
+  for (size_t i = 0; i < n; ++i) {
+    const int x = int(std::floor(double(c.uv[i].x) * W));
+    const int y = int(std::ceil((1.0 - double(c.uv[i].y)) * H)) - 1;
+    const double dx = c.direction[i].x, dy = c.direction[i].y, l2 = dx * dx + dy * dy;
+    ref.at(x, y) += c.depth[i];
+    rdir.at(x, y, 0) += c.depth[i] * float((dx * dx - dy * dy) / l2);
+    rdir.at(x, y, 1) += c.depth[i] * float(2 * dx * dy / l2);
+  }
+  auto p = params(W, H);
+  p.weight = HistWeight::Depth;
+  for (int threads : {1, 2, 3}) {
+    const auto r = histogram(c, p, threads);
+    ASSERT_EQ(r.image.size(), 1u);
+    EXPECT_EQ(r.image[0].buffer.pixels, ref.pixels) << threads;
+    EXPECT_EQ(r.direction[0].buffer.pixels, rdir.pixels) << threads;
+  }
+}

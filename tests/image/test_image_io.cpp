@@ -177,3 +177,22 @@ TEST(ImageIo, RefusesImpossibleFormatsAndSelectsChannels) {
   EXPECT_THROW(read_image_file(d / "rgba.png", ro), std::invalid_argument);
   EXPECT_THROW(read_image_file(d / "missing.png"), std::runtime_error);
 }
+
+TEST(ImageIo, StraightAlphaSurvivesPngRoundTrip) {
+  // Half-transparent mid grey: stored straight in the PNG (colour not multiplied by alpha) and read back
+  // straight.
+  TempDir d;
+  ImageBuffer b(3, 1, 4);
+  b.pixels = {0.5f, 0.5f, 0.5f, 0.25f, 1.f, 0.f, 0.f, 0.5f, 0.2f, 0.4f, 0.6f, 1.f};
+  write_buffer(b, ImageRole::Color, d / "a.png");
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(d / "a.png", &config);
+  ASSERT_TRUE(in);
+  std::vector<uint8_t> px(12);
+  in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, px.data());
+  EXPECT_EQ(px[0], linear_to_srgb8(0.5f));
+  EXPECT_EQ(px[3], 64);  // 0.25 * 255 = 63.75
+  const Image back = read_image_file(d / "a.png");
+  for (size_t i = 0; i < b.pixels.size(); ++i) EXPECT_NEAR(back.first().pixels[i], b.pixels[i], 0.004f) << i;
+}

@@ -1,0 +1,30 @@
+#pragma once
+// A PNG encoder that deflates in parallel: rows are quantized, filtered and deflated in fixed bands of
+// 256 rows on different threads (each band an independent raw deflate stream ending on a byte boundary
+// with a sync flush, the last one finished; their Adler-32 checksums combined), which together form one
+// valid zlib stream. libpng deflates on one thread, which made PNG writing the slowest step of the 4K
+// chain (bench_image BM_PngWrite compares both). The band size is fixed, so the file's bytes do not
+// depend on the thread count.
+#include <cstdint>
+#include <string>
+
+#include "texgraph/image.h"
+
+namespace texgraph::imaging {
+
+enum class PngFilter : uint8_t { None = 0, Sub = 1, Up = 2, Paeth = 4 };
+
+struct PngEncodeOptions {
+  int bits = 8;   // 8 or 16
+  int level = 1;  // zlib level 0..9
+  PngFilter filter = PngFilter::Sub;
+  bool srgb = false;  // encode colour channels with the sRGB curve and tag the file sRGB
+};
+
+// Writes `src` (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA channels) to `path` (not atomically: the caller
+// writes to a temporary path). Data values are round(levels * clamp(v, 0, 1)); with `srgb` the colour
+// channels are sRGB-encoded (alpha never). Throws std::invalid_argument / std::runtime_error.
+void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& options,
+               int threads = 0);
+
+}  // namespace texgraph::imaging
