@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <istream>
+#include <memory>
 #include <ostream>
 #include <vector>
 
@@ -110,7 +111,15 @@ ValuePtr Cache::disk_load(const Hash128& key, std::string* problem) {
   if (fd < 0) return nullptr;
   struct stat st {};
   ::fstat(fd, &st);
-  std::vector<char> buf(size_t(std::max<off_t>(st.st_size, 0)));
+  // Left uninitialised (make_unique_for_overwrite): zero-filling a 64 MiB entry before reading over it
+  // costs about as much as its checksum.
+  struct {
+    std::unique_ptr<char[]> bytes;
+    size_t n;
+    char* data() const { return bytes.get(); }
+    size_t size() const { return n; }
+  } buf{std::make_unique_for_overwrite<char[]>(size_t(std::max<off_t>(st.st_size, 0))),
+        size_t(std::max<off_t>(st.st_size, 0))};
   size_t got = 0;
   while (got < buf.size()) {
     ssize_t r = ::read(fd, buf.data() + got, buf.size() - got);
