@@ -67,8 +67,11 @@ struct FilterJob {
           hint[i] = found ? hit.triangle : kNoHint;
           if (!found) continue;
           last = hit.triangle;
-          const glm::vec3 gn = cur.geometric_normal(hit.triangle);
+          // The triangle's frame gives the side (outer), the tangent plane and the UV Jacobian.
           float d = hit.distance;
+          if (cfg.side == Side::Both && !(d <= cfg.threshold)) continue;
+          const TriangleFrame frame = cur.frame(hit.triangle);
+          const glm::vec3& gn = frame.normal;
           if (cfg.side == Side::Outer) {
             const glm::vec3 n =
                 cfg.normal == NormalSource::Shading ? cur.shading_normal(hit.triangle, hit.b1, hit.b2) : gn;
@@ -81,8 +84,6 @@ struct FilterJob {
           const glm::vec2 uv = b0 * uvs[tri.x] + hit.b1 * uvs[tri.y] + hit.b2 * uvs[tri.z];
           const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
           const glm::vec3 v_tan = tangential(v_rel, gn);
-          glm::vec3 a, b, cc;
-          cur.triangle(hit.triangle, a, b, cc);
           const float depth = cfg.threshold - d;
           c.uv.push_back(uv);
           c.position.push_back(hit.point);
@@ -93,7 +94,7 @@ struct FilterJob {
           c.pair.push_back(uint32_t(p));
           c.depth.push_back(depth);
           c.wear.push_back(depth * glm::length(v_tan) * dt);
-          c.direction.push_back(uv_direction(a, b, cc, uvs[tri.x], uvs[tri.y], uvs[tri.z], v_rel, v_tan));
+          c.direction.push_back(uv_direction(frame.jacobian, v_rel, v_tan));
           c.previous.push_back(-1);
         }
       }

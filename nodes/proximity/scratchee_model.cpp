@@ -97,6 +97,15 @@ ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
     if (ref_mirrored_)
       for (glm::vec3& n : ref_normals_) n = -n;
   }
+  ref_frames_.resize(m.triangles.size());
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const glm::uvec3 i = m.triangles[t];
+    const glm::vec3 a = ref_positions_[i.x], b = ref_positions_[i.y], c = ref_positions_[i.z];
+    glm::vec3 n = glm::cross(b - a, c - a);
+    const float len = glm::length(n);
+    n = len > 0.f ? n / len : glm::vec3(0.f);
+    ref_frames_[t] = {ref_mirrored_ ? -n : n, uv_jacobian(a, b, c, (*uv_)[i.x], (*uv_)[i.y], (*uv_)[i.z])};
+  }
   ref_bvh_.build(ref_positions_, m.triangles, TriangleBvh::Usage::Static);
 }
 
@@ -256,11 +265,31 @@ void ScratcheeCursor::triangle(uint32_t tri, glm::vec3& a, glm::vec3& b, glm::ve
 glm::vec3 ScratcheeCursor::geometric_normal(uint32_t tri) const {
   glm::vec3 a, b, c;
   triangle(tri, a, b, c);
+  return normal_of(a, b, c);
+}
+
+glm::vec3 ScratcheeCursor::normal_of(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const {
   glm::vec3 n = glm::cross(b - a, c - a);
   const float len = glm::length(n);
   if (!(len > 0.f)) return glm::vec3(0.f);
   n /= len;
   return mirror_ ? -n : n;
+}
+
+TriangleFrame ScratcheeCursor::frame(uint32_t tri) const {
+  if (use_ref_) {
+    // World normal = Q n_ref, and a world tangent v maps to UV as J_ref (A^-1 v) = J_ref Q^T v / s,
+    // so the world Jacobian's rows are Q row / s (A = s Q from reference space to world).
+    const TriangleFrame& f = model_->reference_frames()[tri];
+    if (identity_) return f;
+    const float inv = 1.f / scale_;
+    return {normal_map_ * f.normal, {normal_map_ * f.jacobian.du * inv, normal_map_ * f.jacobian.dv * inv}};
+  }
+  glm::vec3 a, b, c;
+  triangle(tri, a, b, c);
+  const glm::uvec3 i = model_->mesh().triangles[tri];
+  const auto& uv = model_->uv();
+  return {normal_of(a, b, c), uv_jacobian(a, b, c, uv[i.x], uv[i.y], uv[i.z])};
 }
 
 glm::vec3 ScratcheeCursor::shading_normal(uint32_t tri, float b1, float b2) const {

@@ -19,6 +19,7 @@
 #include <memory>
 #include <vector>
 
+#include "proximity/contact_math.h"
 #include "proximity/triangle_bvh.h"
 #include "scene/samples.h"
 
@@ -29,6 +30,12 @@ struct SurfaceHit {
   float b1 = 0.f, b2 = 0.f;  // barycentric weights of the 2nd and 3rd vertex
   glm::vec3 point{0.f};      // closest point, world space
   float distance = 0.f;      // world space, unsigned
+};
+
+// What a contact needs of its triangle: the unit geometric normal and the UV Jacobian, in world space.
+struct TriangleFrame {
+  glm::vec3 normal{0.f};
+  UvJacobian jacobian;
 };
 
 // Area-weighted vertex normals (unnormalized sums are normalized; isolated vertices get (0,0,0)).
@@ -52,6 +59,9 @@ class ScratcheeModel {
   // Shading normals in reference space (mesh normals, or area-weighted ones if it has none).
   const std::vector<glm::vec3>& reference_normals() const { return ref_normals_; }
   const glm::dmat4& reference_inverse() const { return ref_inv_; }
+  // Per triangle, in reference space (rigid only): geometric normal (outward, mirroring undone) and UV
+  // Jacobian.
+  const std::vector<TriangleFrame>& reference_frames() const { return ref_frames_; }
   bool reference_mirrored() const { return ref_mirrored_; }
 
  private:
@@ -64,6 +74,7 @@ class ScratcheeModel {
   bool ref_mirrored_ = false;
   std::vector<glm::vec3> ref_positions_;
   std::vector<glm::vec3> ref_normals_;
+  std::vector<TriangleFrame> ref_frames_;
   TriangleBvh ref_bvh_;
 };
 
@@ -82,6 +93,10 @@ class ScratcheeCursor {
   void triangle(uint32_t tri, glm::vec3& a, glm::vec3& b, glm::vec3& c) const;
   // Unit geometric normal in world space: by winding, flipped when the transform mirrors.
   glm::vec3 geometric_normal(uint32_t tri) const;
+  // The same for world corners already at hand (from triangle()).
+  glm::vec3 normal_of(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const;
+  // Geometric normal and UV Jacobian of a triangle at the current time (precomputed for rigid motion).
+  TriangleFrame frame(uint32_t tri) const;
   // Unit interpolated shading normal in world space (area-weighted from the current vertices
   // when the mesh has none, and always for deforming scratchees).
   glm::vec3 shading_normal(uint32_t tri, float b1, float b2) const;

@@ -178,7 +178,6 @@ struct TexelJob {
     Box reach = sc.box();
     reach.lo -= glm::vec3(r_space), reach.hi += glm::vec3(r_space);
     const auto& tris = cur.model().mesh().triangles;
-    const auto& uvs = cur.model().uv();
     const glm::vec3* v = cur.space_vertices();
     ClosestHit h;
     const glm::vec3* sv = sc.bvh().vertices();
@@ -198,10 +197,9 @@ struct TexelJob {
       const TexelGroup& gr = texels.groups[g];
       const glm::uvec3 tri = tris[gr.triangle];
       const glm::vec3 a = v[tri.x], bb = v[tri.y], cc = v[tri.z];
-      glm::vec3 wa, wb, wc;
-      cur.triangle(gr.triangle, wa, wb, wc);
-      const glm::vec3 gn = cur.geometric_normal(gr.triangle);
-      const UvJacobian jac = uv_jacobian(wa, wb, wc, uvs[tri.x], uvs[tri.y], uvs[tri.z]);
+      const TriangleFrame frame = cur.frame(gr.triangle);
+      const glm::vec3& gn = frame.normal;
+      const UvJacobian& jac = frame.jacobian;
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
         const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
