@@ -7,7 +7,8 @@
 #   <dir>/lib/cmake/texgraph/              find_package(texgraph CONFIG) -> texgraph::texgraph, texgraph::graphrun
 #   <dir>/lib/pkgconfig/texgraph.pc        pkg-config --cflags --libs texgraph
 #
-# Nothing in the package names an absolute path of the build machine, so the prefix can be moved.
+# The CMake and pkg-config files name no absolute path and the binaries find each other through
+# relative RPATHs; the library finds share/texgraph from its own location. So the prefix can be moved.
 include(CMakePackageConfigHelpers)
 
 set(TEXGRAPH_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/texgraph" CACHE STRING

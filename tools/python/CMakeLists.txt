@@ -11,7 +11,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(texgraph_python MODULE module.cpp convert.cpp errors.cpp evaluate.cpp nodes.cpp)
+# NO_EXTRAS: no LTO (the module is a thin layer over libtexgraph; LTO only slows the link).
+pybind11_add_module(texgraph_python MODULE NO_EXTRAS module.cpp convert.cpp errors.cpp evaluate.cpp nodes.cpp)
 target_link_libraries(texgraph_python PRIVATE texgraph)
 target_compile_options(texgraph_python PRIVATE ${TEXGRAPH_WARNINGS})
 set_target_properties(texgraph_python PROPERTIES

@@ -136,6 +136,7 @@ py::object from_value(const ValuePtr& value) {
     d["island"] = view(value, u->island);
     return d;
   }
+  if (auto j = std::dynamic_pointer_cast<const JsonValue>(value)) return from_json(j->doc);
   if (auto f = std::dynamic_pointer_cast<const WrittenFiles>(value)) {
     py::list l;
     for (auto& file : f->files) l.append(file.path);

@@ -24,8 +24,8 @@ struct PyValue {
   ValuePtr value;
 };
 
-// number -> float, image -> texgraph.Image, contacts / uvlayout -> dict of numpy arrays, files -> list of
-// paths, anything else -> texgraph.Value (type name and summary). nullptr -> None.
+// number -> float, image -> texgraph.Image, contacts / uvlayout -> dict of numpy arrays, json -> its Python
+// form, files -> list of paths, anything else -> texgraph.Value (type name and summary). nullptr -> None.
 py::object from_value(const ValuePtr& value);
 // float/int -> number, texgraph.Image -> image, a numpy array (H, W) or (H, W, C) -> data image (copied).
 ValuePtr to_value(py::handle obj);

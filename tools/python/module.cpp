@@ -62,6 +62,20 @@ const char* level_name(LogLevel l) {
 
 std::atomic<bool> g_python_log_callback{false};
 
+// The value on `port`, or with an empty port on the node's first output in its spec's order (as
+// "node" means in graph files; EvalResult::value("node") takes the alphabetically first port).
+py::object result_value(const EvalResult& r, const std::string& node, std::string port) {
+  if (!r.values.count(node)) throw py::key_error("texgraph: '" + node + "' was not an evaluated output");
+  if (port.empty())
+    for (auto& s : r.nodes)
+      if (s.id == node)
+        if (const NodeType* t = find_node_type(s.type); t && !t->spec.outputs.empty())
+          port = t->spec.outputs[0].name;
+  ValuePtr v = r.value(node, port);
+  if (!v) throw py::key_error("texgraph: node '" + node + "' has no output '" + port + "'");
+  return from_value(v);
+}
+
 std::filesystem::path default_out_dir(const Graph& g) {
   std::string stem = std::filesystem::path(g.file()).stem().string();
   if (stem.empty() || stem.find('<') != std::string::npos) stem = "graph";
@@ -187,19 +201,11 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
       .def(
           "value",
           [](const EvalResult& r, const std::string& node, const std::string& port) {
-            if (!r.values.count(node))
-              throw py::key_error("texgraph: '" + node + "' was not an evaluated output");
-            ValuePtr v = r.value(node, port);
-            if (!v) throw py::key_error("texgraph: node '" + node + "' has no output '" + port + "'");
-            return from_value(v);
+            return result_value(r, node, port);
           },
           py::arg("node"), py::arg("port") = "", "the value on one output port (default: the node's first)")
       .def("__getitem__",
-           [](const EvalResult& r, const std::string& node) {
-             if (!r.values.count(node))
-               throw py::key_error("texgraph: '" + node + "' was not an evaluated output");
-             return from_value(r.value(node));
-           })
+           [](const EvalResult& r, const std::string& node) { return result_value(r, node, ""); })
       .def("__contains__",
            [](const EvalResult& r, const std::string& node) { return r.values.count(node) > 0; })
       .def_property_readonly(

@@ -83,6 +83,43 @@ class Images(unittest.TestCase):
             r["missing"]
 
 
+class ScenePipeline(unittest.TestCase):
+    """Contacts come out as numpy arrays and JSON reports as dicts; checked against each other."""
+
+    def test_contacts_arrays_agree_with_the_histogram(self):
+        threshold = 1.5
+        g = graph({
+            "scene": {"type": "scene.load", "params": {"source": "builtin:pendulum"}},
+            "sample": {"type": "animation.sample", "inputs": {"scene": "scene"}, "params": {"frames": [1, 48]}},
+            "contacts": {"type": "proximity.filter", "inputs": {"samples": "sample"},
+                         "params": {"threshold": threshold}},
+            "hist": {"type": "histogram", "inputs": {"contacts": "contacts.contacts"},
+                     "params": {"resolution": [32, 32]}},
+            "report": {"type": "report.hotspots", "inputs": {"image": "hist.image", "contacts": "contacts.contacts"},
+                       "params": {"count": 3}},
+        }, outputs=["contacts", "hist", "report"])
+        r = memory_evaluator().evaluate(g)
+        c = r.value("contacts", "contacts")
+        n = len(c["distance"])
+        self.assertGreater(n, 0, "the pendulum made no contacts")
+        self.assertEqual(c["uv"].shape, (n, 2))
+        self.assertEqual(c["position"].shape, (n, 3))
+        for key in ("triangle", "time", "point_id", "pair", "depth", "wear", "previous"):
+            self.assertEqual(c[key].shape, (n,), key)
+        self.assertEqual(c["threshold"], threshold)
+        self.assertTrue(np.all(c["distance"] <= threshold))
+        np.testing.assert_allclose(c["depth"], threshold - c["distance"], atol=1e-5)
+        # Every contact in UDIM 1001 adds 1 to one texel (count weight, nearest splat).
+        uv = c["uv"]
+        in_tile = np.sum((uv[:, 0] >= 0) & (uv[:, 0] < 1) & (uv[:, 1] >= 0) & (uv[:, 1] < 1))
+        self.assertEqual(float(np.sum(r["hist"].tile(1001), dtype=np.float64)), float(in_tile))
+        layout = r.value("contacts", "layout")
+        self.assertEqual(layout["triangles"].shape[1], 3)
+        report = r["report"]
+        self.assertIsInstance(report, dict)
+        self.assertLessEqual(len(report["hotspots"]), 3)
+
+
 class Parameters(unittest.TestCase):
     def test_listed_and_set(self):
         g = texgraph.Graph.load_file(GRADIENT)
@@ -101,6 +138,14 @@ class Parameters(unittest.TestCase):
             g.set("sise", [2, 2])
         self.assertIn("size", str(cm.exception))
         self.assertTrue(cm.exception.diagnostics)
+
+    def test_validate_computes_nothing(self):
+        g = texgraph.Graph.load_file(GRADIENT)
+        g.validate()
+        g.set("grad.role", "colour")
+        with self.assertRaises(texgraph.GraphError) as cm:
+            g.validate()
+        self.assertIn("param 'role'", str(cm.exception))
 
     def test_out_of_range_value_names_node_and_param(self):
         g = texgraph.Graph.load_file(GRADIENT)
