@@ -361,3 +361,42 @@ TEST(FilterProgress, ReportsInOrderAndCanBeInterrupted) {
                                           }),
                Stop);
 }
+
+TEST(FilterWeights, RotatedScaledAndMirroredScratchee) {
+  // Plate [0,4]^2 with u = x/4, v = y/4 in local space. Each case: a world point 0.5 above the
+  // plate moving so that, in local space, it slides along +x: the direction must be (1, 0) and
+  // the point must count as outside (positive distance) even when the transform mirrors.
+  struct Case {
+    glm::dmat4 m;
+    glm::vec3 point, velocity;
+  };
+  const glm::dmat4 rot = glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 0, 1));
+  const Case cases[] = {
+      // rotate 90 about z, scale 2: local (1,1,0.25) -> (-2,2,0.5); local +x -> world +y
+      {glm::scale(rot, glm::dvec3(2.0)), {-2.f, 2.f, 0.5f}, {0.f, 3.f, 0.f}},
+      // mirror x: local (1,1,0.5) -> (-1,1,0.5); local +x -> world -x
+      {glm::scale(glm::dmat4(1.0), glm::dvec3(-1, 1, 1)), {-1.f, 1.f, 0.5f}, {-2.f, 0.f, 0.f}},
+  };
+  for (const Case& k : cases) {
+    test::TestSamples s;
+    s.scratchee = test::grid_plate(4, 4, 4.f, 4.f);
+    // Time 0 places the plate elsewhere (so reference space differs from world space); times 1 and 2
+    // hold it still at m, so at time 2 the surface does not move.
+    s.set_times(3);
+    const glm::dmat4 m = k.m;
+    s.transform = [m](size_t t) { return t == 0 ? glm::dmat4(1.0) : m; };
+    s.points = {{{50.f, 50.f, 50.f}}, {{50.f, 50.f, 50.f}}, {k.point}};
+    s.velocities = {{glm::vec3(0.f)}, {glm::vec3(0.f)}, {k.velocity}};
+    for (auto normal : {proximity::NormalSource::Geometric, proximity::NormalSource::Shading}) {
+      ProximitySettings cfg{1.f};
+      cfg.normal = normal;
+      const Contacts c = run(s, cfg);
+      ASSERT_EQ(c.size(), 1u);
+      EXPECT_NEAR(c.distance[0], 0.5f, 1e-5f);
+      EXPECT_NEAR(c.direction[0].x, 1.f, 1e-5f);
+      EXPECT_NEAR(c.direction[0].y, 0.f, 1e-5f);
+      EXPECT_NEAR(c.uv[0].x, 0.25f, 1e-5f);
+      EXPECT_NEAR(c.uv[0].y, 0.25f, 1e-5f);
+    }
+  }
+}
