@@ -36,4 +36,9 @@ double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mod
 // RGBA linear-light heat map of channel 0 of `src` with t = clamp(value / norm, 0, 1).
 ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int threads = 0);
 
+// Makes every texel of an RGBA heat map transparent and colourless where `mask` (channel 0) is <= 0:
+// with the raw histogram as mask, the heat map of a smoothed histogram is transparent exactly where no
+// contact landed. Returns false (and changes nothing) if the sizes differ.
+bool apply_contact_mask(ImageBuffer& rgba, const ImageBuffer& mask);
+
 }  // namespace texgraph::imaging

@@ -265,8 +265,8 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   if (is_png(ext)) {
     spec.attribute("png:compressionLevel",
                    opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel);
-    // OIIO's png:filter flags for the default sub filter.
-    spec.attribute("png:filter", opt.png_filter >= 0 ? opt.png_filter : 16);
+    // OIIO's png:filter flags for the default up filter.
+    spec.attribute("png:filter", opt.png_filter >= 0 ? opt.png_filter : 32);
   }
   if ((is_exr(ext) || is_tiff(ext)) && opt.compression >= 0)
     spec.attribute("compression", opt.compression == 0

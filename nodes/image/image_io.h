@@ -49,7 +49,7 @@ struct WriteOptions {
 // tests/bench/image_chain.cpp): level 1 encodes a 4K heat map several times faster than libpng's
 // default 6 for a file only slightly larger.
 inline constexpr int kDefaultPngLevel = 1;
-inline constexpr int kDefaultPngFilter = 1;  // sub
+inline constexpr int kDefaultPngFilter = 2;  // up: smallest files at level 1 in BM_PngWrite, same speed as sub
 
 struct WrittenFile {
   std::string path;

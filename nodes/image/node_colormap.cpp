@@ -10,7 +10,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "colormap";
-  s.version = 1;
+  s.version = 2;
   s.doc =
       "Heat map of channel 0: t = value / norm clamped to [0, 1]. 'thesis' is the thesis' ramp: red = t, "
       "green = 1 - t, blue = 0; viridis, inferno, magma (Zucker's polynomial fits of matplotlib's maps) and "
@@ -18,7 +18,11 @@ NodeSpec spec() {
       "decoded to linear light, so an 8-bit PNG written by image.write shows exactly red = round(255 t). "
       "Texels <= 0 are transparent with no colour (0, 0, 0, 0); all others have alpha 1. norm is shared by "
       "all UDIM tiles.";
-  s.inputs = {{"image", "image", "scalar image (e.g. the filtered histogram)"}};
+  s.inputs = {{"image", "image", "scalar image (e.g. the filtered histogram)"},
+              {"mask", "image",
+               "optional: texels where its channel 0 is <= 0 are transparent (the raw histogram, so the heat map "
+               "is transparent exactly where there was no contact)",
+               false}};
   s.outputs = {{"image", "image", "RGBA heat map (colour, straight alpha)"}};
   s.params = {
       {"map",
@@ -62,8 +66,16 @@ void compute(ComputeContext& ctx) {
   const double norm = normalization(tiles, mode, p.get_float("percentile"), p.get_float("value"));
   auto out = std::make_shared<Image>();
   out->role = ImageRole::Color;
+  auto mask = ctx.input_as<Image>("mask");
   for (size_t i = 0; i < in->tiles.size(); ++i) {
     out->tiles.push_back({in->tiles[i].udim, colormap(in->tiles[i].buffer, map, norm)});
+    if (mask) {
+      const ImageBuffer* m = nullptr;
+      for (const ImageTile& t : mask->tiles)
+        if (t.udim == in->tiles[i].udim) m = &t.buffer;
+      if (!m || !apply_contact_mask(out->tiles.back().buffer, *m))
+        throw NodeError("mask", "the mask must have the image's size and UDIM tiles");
+    }
     ctx.check_cancelled();
     ctx.progress(double(i + 1) / double(in->tiles.size()));
   }

@@ -69,7 +69,8 @@ ImageBuffer blend(const ImageBuffer& fg, const ImageBuffer& bg, bool premultipli
             } else {
               for (int c = 0; c < oc; ++c) {
                 const float co = colour(f, lf, c) * af + colour(b, lb, c) * k;
-                o[c] = ao > 0.f ? (ao == 1.f ? co : co / ao) : 0.f;
+                // Over an opaque bg a_o is 1 exactly (a + (1 - a) may round below 1): no division.
+                o[c] = !lb.alpha ? co : ao > 0.f ? co / ao : 0.f;
               }
             }
             if (oa) o[oc] = ao;

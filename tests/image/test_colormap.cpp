@@ -105,3 +105,17 @@ TEST(Colormap, PerceptualMapsMatchPublishedEndpoints) {
   EXPECT_NEAR(t1[0], 122 / 255.0, 0.15);
   EXPECT_NEAR(t1[1], 4 / 255.0, 0.05);
 }
+
+// The default graph colours the smoothed histogram but masks it with the raw one: a texel with no contact
+// must be (0, 0, 0, 0) even where smoothing spread density into it (contract section 4).
+TEST(Colormap, ContactMaskClearsTexelsWithoutContacts) {
+  texgraph::ImageBuffer rgba(2, 1, 4, 0.5f), mask(2, 1, 1, 0.f);
+  mask.at(1, 0) = 3.f;  // a contact in texel 1 only
+  ASSERT_TRUE(texgraph::imaging::apply_contact_mask(rgba, mask));
+  for (int c = 0; c < 4; ++c) {
+    EXPECT_EQ(rgba.at(0, 0, c), 0.f);
+    EXPECT_EQ(rgba.at(1, 0, c), 0.5f);
+  }
+  texgraph::ImageBuffer wrong(3, 1, 1, 1.f);
+  EXPECT_FALSE(texgraph::imaging::apply_contact_mask(rgba, wrong));
+}

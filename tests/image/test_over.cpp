@@ -42,6 +42,11 @@ TEST(Over, ThesisBlendPixelByPixel) {
   for (int x = 0; x < 5; ++x)
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(o.at(x, 0, c), 0.8f * alpha[x] + base[c] * (1 - alpha[x]), 2e-6f) << x << c;
+  // Over the opaque base the result is the thesis formula itself, evaluated with the blend's alpha.
+  for (int x = 0; x < 5; ++x) {
+    const float a = scratch_alpha(&mask.at(x, 0, 0), 4, true, 0.2f);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(o.at(x, 0, c), 0.8f * a + base[c] * (1.f - a)) << x << c;
+  }
   EXPECT_NEAR(scratch_alpha(&mask.at(1, 0, 0), 4, true, 0.2f), 0.7f, 1e-6f);
   // A data mask (1 channel) is used as red directly; <= 0 is empty.
   const float d1 = 0.25f, d0 = 0.f;
