@@ -101,17 +101,13 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
   ASSERT_EQ(counts.channels, 1);
   const LitBox lit = lit_box(counts);
   ASSERT_GT(lit.count, 0u) << "no contacts: the arm brushes the body on every frame";
-  // Where the arm passes (header comment): inside columns 206..819, rows 204..307, and reaching them.
-  EXPECT_GE(lit.x0, 206);
-  EXPECT_LE(lit.x1, 819);
-  EXPECT_GE(lit.y0, 204);
-  EXPECT_LE(lit.y1, 307);
-  EXPECT_LE(lit.x0, 208);
-  EXPECT_GE(lit.x1, 817);
-  EXPECT_LE(lit.y0, 205);
-  EXPECT_GE(lit.y1, 306);
+  // Where the arm passes (header comment): exactly columns 206..819, rows 204..307.
+  EXPECT_EQ(lit.x0, 206);
+  EXPECT_EQ(lit.x1, 819);
+  EXPECT_EQ(lit.y0, 204);
+  EXPECT_EQ(lit.y1, 307);
   // 49152 contacts from the in-reach area; the stratified point count per face varies a little.
-  EXPECT_NEAR(lit.total, 49152.0, 0.15 * 49152.0);
+  EXPECT_NEAR(lit.total, 49152.0, 0.05 * 49152.0);
 
   // The data maps and the heat map follow `resolution`.
   for (const char* f : {"density.exr", "heatmap.png"}) {
@@ -119,10 +115,29 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
     EXPECT_EQ(p.width, 1024) << f;
     EXPECT_EQ(p.height, 1024) << f;
   }
+  // Contract section 4: transparent where no contact. Every texel with a contact is opaque (colormap.h:
+  // alpha 1 for any positive value); a texel that no contact reaches, even through the 3-texel box
+  // filter, is transparent (whether the heat map is masked by the raw counts or not).
   const Picture heat = read_picture(out / "heatmap.png");
   ASSERT_EQ(heat.channels, 4);
-  EXPECT_EQ(heat.at(100, 900, 3), 0.f) << "transparent where no contact";
-  EXPECT_GT(heat.at(512, 256, 3), 0.f) << "opaque where the arm passed";
+  size_t bad_opaque = 0, bad_clear = 0;
+  for (int y = 0; y < heat.height; ++y)
+    for (int x = 0; x < heat.width; ++x) {
+      const float a = heat.at(x, y, 3);
+      if (counts.at(x, y) > 0) {
+        bad_clear += a != 1.f;
+        continue;
+      }
+      bool reached = false;
+      for (int dy = -3; dy <= 3 && !reached; ++dy)
+        for (int dx = -3; dx <= 3 && !reached; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          reached = xx >= 0 && yy >= 0 && xx < counts.width && yy < counts.height && counts.at(xx, yy) > 0;
+        }
+      if (!reached) bad_opaque += a != 0.f;
+    }
+  EXPECT_EQ(bad_clear, 0u) << "texels with contacts that the heat map does not show";
+  EXPECT_EQ(bad_opaque, 0u) << "heat map texels far from any contact that are not transparent";
 
   // composite.over documents: "The result has bg's size ... fg and mask of another size are resampled".
   // bg is the base texture, which image.read keeps at its own size: albedo and overlay are the base's
@@ -153,7 +168,9 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
       }
       if (x >= 8 && x <= 31 && y >= 4 && y <= 7 && !same) ++changed_inside;
     }
-  EXPECT_GT(changed_inside, 0) << "no scratches blended where the arm passed";
+  // The footprint's 24 x 4 texels: the scratch alpha is at least the 0.2 padding wherever the heat map is
+  // not empty, so nearly all of them must differ from the base.
+  EXPECT_GE(changed_inside, 72) << "scratches missing where the arm passed";
 }
 
 }  // namespace

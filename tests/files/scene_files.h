@@ -113,16 +113,38 @@ class GltfBuilder {
   // A triangle mesh; `uv` in glTF's convention (V runs down the image), empty for none.
   int add_mesh(const std::string& name, const std::vector<Vec3>& pos, const std::vector<Vec2>& uv,
                const std::vector<uint16_t>& tris) {
-    std::vector<float> p, t;
+    return add_mesh(name, pos,
+                    uv.empty() ? std::vector<std::vector<Vec2>>{} : std::vector<std::vector<Vec2>>{uv}, tris,
+                    -1);
+  }
+  // Several UV sets (TEXCOORD_0, TEXCOORD_1, ...) and a material (-1: none).
+  int add_mesh(const std::string& name, const std::vector<Vec3>& pos,
+               const std::vector<std::vector<Vec2>>& uv_sets, const std::vector<uint16_t>& tris,
+               int material) {
+    std::vector<float> p;
     for (auto& q : pos) p.insert(p.end(), q.begin(), q.end());
-    for (auto& q : uv) t.insert(t.end(), q.begin(), q.end());
     json attrs = {{"POSITION", add_floats(p, 3)}};
-    if (!uv.empty()) attrs["TEXCOORD_0"] = add_floats(t, 2);
-    doc["meshes"].push_back(
-        {{"name", name},
-         {"primitives",
-          json::array({{{"attributes", attrs}, {"indices", add_indices(tris)}, {"mode", 4}}})}});
+    for (size_t k = 0; k < uv_sets.size(); ++k) {
+      std::vector<float> t;
+      for (auto& q : uv_sets[k]) t.insert(t.end(), q.begin(), q.end());
+      attrs["TEXCOORD_" + std::to_string(k)] = add_floats(t, 2);
+    }
+    json prim = {{"attributes", attrs}, {"indices", add_indices(tris)}, {"mode", 4}};
+    if (material >= 0) prim["material"] = material;
+    doc["meshes"].push_back({{"name", name}, {"primitives", json::array({prim})}});
     return int(doc["meshes"].size()) - 1;
+  }
+
+  // A material whose base colour is the image file `uri`, read through TEXCOORD_`tex_coord`.
+  int add_textured_material(const std::string& name, const std::string& uri, int tex_coord) {
+    if (!doc.contains("images")) doc["images"] = doc["textures"] = doc["materials"] = json::array();
+    doc["images"].push_back({{"uri", uri}});
+    doc["textures"].push_back({{"source", int(doc["images"].size()) - 1}});
+    doc["materials"].push_back(
+        {{"name", name},
+         {"pbrMetallicRoughness",
+          {{"baseColorTexture", {{"index", int(doc["textures"].size()) - 1}, {"texCoord", tex_coord}}}}}});
+    return int(doc["materials"].size()) - 1;
   }
 
   // A node; `root` puts it in the default scene.

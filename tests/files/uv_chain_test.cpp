@@ -79,6 +79,23 @@ fs::path write_obj_sequence(const TempDir& dir) {
   return dir / "scr.####.obj";
 }
 
+// The same plate, but as exporters write a lightmapped asset: TEXCOORD_0 is another layout (here u and v
+// swapped: (z, x)) and the material shows its base colour texture through TEXCOORD_1 = (x, z).
+fs::path write_gltf_texture_on_second_uv_set(const TempDir& dir) {
+  GltfBuilder b;
+  std::vector<Vec2> uv0, uv1;
+  for (auto& p : kPlate) uv0.push_back({p[2], p[0]}), uv1.push_back({p[0], p[2]});
+  const int mat = b.add_textured_material("plate_paint", "plate_albedo.png", 1);
+  const int plate = b.add_mesh("plate_mesh", kPlate, {uv0, uv1}, kPlateTris, mat);
+  const int tool = b.add_mesh("tool_mesh", kTool, {}, {0, 1, 2});
+  b.add_node({{"name", "plate"}, {"mesh", plate}}, true);
+  const int tn = b.add_node({{"name", "tool"}, {"mesh", tool}}, true);
+  b.animate_translation(tn, {0.f, 1.f}, {tool_at(0), tool_at(24)});
+  const fs::path file = dir / "lightmapped.gltf";
+  write_file(file, b.gltf_text());
+  return file;
+}
+
 struct Run {
   std::shared_ptr<const Contacts> contacts;
   std::shared_ptr<const Image> hist;
@@ -88,7 +105,7 @@ struct Run {
 // resolve against its folder (contract section 1), here `dir`. (A path given to Graph::set resolves against
 // the working folder instead, like graphrun's --set.)
 Run run_chain(const fs::path& dir, const std::string& source, const std::string& scratcher, int first,
-              int last) {
+              int last, const std::string& uv_set = "") {
   const json graph = {{"texgraph", 1},
                       {"nodes",
                        {{"scene", {{"type", "scene.load"}, {"params", {{"source", source}}}}},
@@ -105,6 +122,7 @@ Run run_chain(const fs::path& dir, const std::string& source, const std::string&
   g.set("sample.scratcher", scratcher);
   g.set("sample.scratchee", "plate");
   g.set("sample.frames", json::array({first, last}));
+  if (!uv_set.empty()) g.set("sample.uv_set", uv_set);
   g.set_outputs({"contacts", "hist"});
   CacheOptions memory;
   memory.use_disk = false;
@@ -195,6 +213,29 @@ TEST(UvChain, ObjSequenceContactsAlongTheFrames) {
   TempDir dir("uv-obj-6");
   write_obj_sequence(dir);
   expect_frames_7_to_12(run_chain(dir.path(), "scr.####.obj", "scr", 7, 12));
+}
+
+}  // namespace
+}  // namespace texgraph::files
+
+namespace texgraph::files {
+namespace {
+
+// Contract section 5: "texel (x, y) of an output is the texel of the scratchee's base texture that the
+// scene's material shows at that point". Here the material reads its texture through TEXCOORD_1, so at
+// frame 12 that is the texel (5, 0) derived above, not TEXCOORD_0's (floor(0.1 * 8), floor(0.7 * 7)) = (0,
+// 4). Nothing in the graph names a UV set: the default graph does not expose animation.sample's uv_set.
+TEST(UvChain, GltfMaterialOnSecondUvSetLinesUpWithItsTexture) {
+  TempDir dir("uv-gltf-texcoord1");
+  write_gltf_texture_on_second_uv_set(dir);
+  expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12));
+}
+
+// The UV data arrives intact: naming the set by hand gives the right texel (the workaround today).
+TEST(UvChain, GltfSecondUvSetPickedByHand) {
+  TempDir dir("uv-gltf-texcoord1-hand");
+  write_gltf_texture_on_second_uv_set(dir);
+  expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12, "1"));
 }
 
 }  // namespace
