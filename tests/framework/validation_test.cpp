@@ -530,4 +530,24 @@ TEST(Validation, DefaultOutputsAreTheNodesWithoutConsumers) {
   EXPECT_EQ(outs, (std::vector<std::string>{"b", "c"}));
 }
 
+// Known bug, reported to the lead: keys are pasted into pointers unescaped, so a param named "a/b"
+// gives /nodes/n/params/a/b. Enable once graph_loader.cpp and validate.cpp escape '~' and '/'.
+TEST(Validation, DISABLED_PointerEscapesSlashAndTilde) {
+  TempDir dir;
+  auto d = problems(graph_doc({{"n", {{"type", "const.number"}, {"params", {{"a/b~c", 1}}}}}}), dir);
+  ASSERT_EQ(d.size(), 1u) << all_messages(d);
+  EXPECT_EQ(d[0].pointer, "/nodes/n/params/a~1b~0c");  // RFC 6901
+}
+
+// Known limitation, reported to the lead: Graph::load_* throws on structural problems before
+// resolve() looks at types, params and inputs, so a misspelt node key hides every later problem.
+TEST(Validation, DISABLED_StructuralAndSemanticProblemsAreReportedTogether) {
+  TempDir dir;
+  json doc = graph_doc({{"a", {{"type", "const.number"}, {"parms", json::object()}}},
+                        {"b", {{"type", "util.sleep"}, {"params", {{"ms", -5}}}}},
+                        {"c", {{"type", "util.sleep"}, {"inputs", {{"in", "nowhere"}}}}}});
+  auto d = problems(doc, dir);
+  EXPECT_EQ(d.size(), 3u) << all_messages(d);
+}
+
 }  // namespace
