@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -21,6 +23,18 @@ namespace texgraph::imaging {
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string reproducible_datetime() {
+  long long t = 0;
+  if (const char* e = std::getenv("SOURCE_DATE_EPOCH"); e && *e) t = std::atoll(e);
+  std::time_t tt = std::time_t(t);
+  std::tm tm{};
+  gmtime_r(&tt, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
+  return buf;
+}
+
 
 std::string lower_ext(const std::string& path) {
   std::string e = fs::path(path).extension().string();
@@ -261,6 +275,9 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   const bool integer = bits == Bits::U8 || bits == Bits::U16;
   const bool encode = role == ImageRole::Color && integer;
   if (role == ImageRole::Color) spec.attribute("oiio:ColorSpace", integer ? "sRGB" : "Linear");
+  // OpenEXR output stamps the wall-clock time unless DateTime is set: outputs must be byte-identical for the
+  // same graph, so the stamp is SOURCE_DATE_EPOCH (the reproducible-builds convention) or the epoch.
+  if (is_exr(ext)) spec.attribute("DateTime", reproducible_datetime());
   if (alpha >= 0 && !is_exr(ext)) spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight
   if (is_png(ext)) {
     spec.attribute("png:compressionLevel",
