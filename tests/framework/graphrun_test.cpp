@@ -343,4 +343,38 @@ TEST(Graphrun, SigintDuringALongNodeExits130WithinASecond) {
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
 }
 
+TEST(Graphrun, SameFilesForAnyThreadCount) {
+  TempDir dir;
+  // A lattice of sums: node (r, c) adds (r, c-1) and (r-1, c) to an offset with a long binary
+  // expansion, so any change of order would show in the written digits. Every last-row node is written.
+  json nodes = json::object();
+  const int rows = 8, cols = 8;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      json srcs = json::array();
+      if (c > 0) srcs.push_back(id("r", r) + id("c", c - 1));
+      if (r > 0) srcs.push_back(id("r", r - 1) + id("c", c));
+      json n = {{"type", "math.add"}, {"params", {{"offset", 1.0 / (3 + r * cols + c)}}}};
+      if (!srcs.empty()) n["inputs"] = {{"values", srcs}};
+      nodes[id("r", r) + id("c", c)] = n;
+    }
+  for (int c = 0; c < cols; ++c)
+    nodes[id("w", c)] = {{"type", "util.write_number"},
+                         {"inputs", {{"in", id("r", rows - 1) + id("c", c)}}},
+                         {"params", {{"path", id("col", c) + ".txt"}}}};
+  auto graph = write_graph(dir, graph_doc(nodes));
+  std::map<std::string, std::string> files[2];
+  for (int t : {1, 2}) {
+    auto out = dir / id("out", t);
+    auto r =
+        graphrun({graph.string(), "--out", out.string(), "--no-cache", "-q", "--threads", std::to_string(t)},
+                 dir.path());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (auto& e : fs::directory_iterator(out))
+      files[t - 1][e.path().filename().string()] = read_text(e.path());
+  }
+  EXPECT_EQ(files[0].size(), size_t(cols));
+  EXPECT_EQ(files[0], files[1]);
+}
+
 }  // namespace
