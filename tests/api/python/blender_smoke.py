@@ -10,8 +10,8 @@ import sys
 
 blender = shutil.which("blender")
 if not blender:
-    print("SKIPPED: blender is not installed (Debian: apt-get install blender, about 55 MB to download, "
-          "267 MB installed with its 48 dependencies)")
+    print("SKIPPED: blender is not installed (Debian 12: apt-get install --no-install-recommends blender, "
+          "49 packages, 81 MB of archives, 267 MB installed)")
     sys.exit(77)
 
 module_dir = os.environ["PYTHONPATH"].split(os.pathsep)[0]
