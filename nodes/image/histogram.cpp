@@ -294,7 +294,7 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
     for (const auto& cnt : part)
       for (int b = 0; b < nb; ++b) per_band[size_t(b)] += cnt[size_t(b)];
     for (uint64_t v : per_band) total += v;
-    const int groups = std::min(nb, 4 * std::max(1, tbb::this_task_arena::max_concurrency()));
+    const int groups = std::min(nb, 2 * std::max(1, tbb::this_task_arena::max_concurrency()));
     std::vector<int> first_row = {0};
     uint64_t acc = 0;
     for (int b = 0; b < nb; ++b) {

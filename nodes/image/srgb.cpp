@@ -132,9 +132,9 @@ float linear_to_srgb(float x) {
   const EncodeTable& t = encode_table();
   const uint32_t off = std::bit_cast<uint32_t>(x) - kEncodeLowBits;
   const uint32_t i = off >> (23 - kEncodeMantBits);
-  const float x0 = std::bit_cast<float>(kEncodeLowBits + (i << (23 - kEncodeMantBits)));
-  const float x1 = std::bit_cast<float>(kEncodeLowBits + ((i + 1) << (23 - kEncodeMantBits)));
-  const float f = (x - x0) / (x1 - x0);
+  // Within a bucket x is linear in the remaining mantissa bits: they are the interpolation weight.
+  const float f =
+      float(off & ((1u << (23 - kEncodeMantBits)) - 1u)) * (1.f / float(1u << (23 - kEncodeMantBits)));
   return t.v[i] + (t.v[i + 1] - t.v[i]) * f;
 }
 
