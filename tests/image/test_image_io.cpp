@@ -196,3 +196,27 @@ TEST(ImageIo, StraightAlphaSurvivesPngRoundTrip) {
   const Image back = read_image_file(d / "a.png");
   for (size_t i = 0; i < b.pixels.size(); ++i) EXPECT_NEAR(back.first().pixels[i], b.pixels[i], 0.004f) << i;
 }
+
+TEST(ImageIo, TiffSixteenBitColourAndFloatDataJpegRead) {
+  TempDir d;
+  ImageBuffer c(6, 4, 3);
+  for (size_t i = 0; i < c.pixels.size(); ++i) c.pixels[i] = float(i) / float(c.pixels.size());
+  WriteOptions o;
+  o.bits = Bits::U16;
+  write_buffer(c, ImageRole::Color, d / "c16.tif", o);
+  const auto px = raw<uint16_t>(d / "c16.tif", OIIO::TypeDesc::UINT16);
+  for (size_t i = 0; i < px.size(); ++i) ASSERT_EQ(px[i], linear_to_srgb16(c.pixels[i])) << i;
+  const Image back = read_image_file(d / "c16.tif");
+  EXPECT_EQ(back.role, ImageRole::Color);
+  for (size_t i = 0; i < c.pixels.size(); ++i) EXPECT_NEAR(back.first().pixels[i], c.pixels[i], 2e-5f) << i;
+  ImageBuffer h(5, 5, 1);
+  for (size_t i = 0; i < h.pixels.size(); ++i) h.pixels[i] = -3.5f + float(i);
+  o.bits = Bits::Float;
+  write_buffer(h, ImageRole::Data, d / "h.tif", o);
+  EXPECT_EQ(read_image_file(d / "h.tif").first().pixels, h.pixels);  // data floats as they are, negatives too
+  // JPEG: lossy, but a flat colour comes back within a couple of 8-bit levels after decoding.
+  write_buffer(ImageBuffer(16, 16, 3, 0.2f), ImageRole::Color, d / "f.jpg");
+  const Image j = read_image_file(d / "f.jpg");
+  EXPECT_EQ(j.role, ImageRole::Color);
+  EXPECT_NEAR(linear_to_srgb8(j.first().at(8, 8, 1)), linear_to_srgb8(0.2f), 2);
+}
