@@ -24,8 +24,6 @@ void validate(const ProximitySettings& s) {
 
 namespace {
 
-constexpr uint32_t kNoHint = std::numeric_limits<uint32_t>::max();
-
 struct FilterJob {
   const Samples& samples;
   const ProximitySettings& cfg;
@@ -42,8 +40,6 @@ struct FilterJob {
     std::vector<glm::vec3> pos, vel;
     const auto& times = samples.times();
     const size_t pairs = samples.pair_count();
-    // Per pair and point: the closest triangle at the previous time, a good first guess now.
-    std::vector<std::vector<uint32_t>> hints(pairs);
     for (size_t t = t0; t < t1; ++t) {
       out.run_begin.push_back(c.size());
       for (ScratcheeCursor& cur : cursors) cur.seek(t);
@@ -58,15 +54,9 @@ struct FilterJob {
           throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
                                          "': " + std::to_string(pos.size()) + " points but " +
                                          std::to_string(vel.size()) + " velocities");
-        std::vector<uint32_t>& hint = hints[p];
-        hint.resize(pos.size(), kNoHint);
-        uint32_t last = kNoHint;
         for (size_t i = 0; i < pos.size(); ++i) {
           SurfaceHit hit;
-          const bool found = cur.closest(pos[i], radius, hit, hint[i] != kNoHint ? hint[i] : last);
-          hint[i] = found ? hit.triangle : kNoHint;
-          if (!found) continue;
-          last = hit.triangle;
+          if (!cur.closest(pos[i], radius, hit)) continue;
           // The triangle's frame gives the side (outer), the tangent plane and the UV Jacobian.
           float d = hit.distance;
           if (cfg.side == Side::Both && !(d <= cfg.threshold)) continue;

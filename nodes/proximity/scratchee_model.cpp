@@ -233,20 +233,19 @@ const glm::vec3* ScratcheeCursor::space_vertices() const {
   return use_ref_ ? model_->reference_positions().data() : world_.data();
 }
 
-bool ScratcheeCursor::closest(const glm::vec3& p, float radius, SurfaceHit& hit, uint32_t hint) const {
+bool ScratcheeCursor::closest(const glm::vec3& p, float radius, SurfaceHit& hit) const {
   ClosestHit h;
   if (use_ref_) {
     if (identity_) {
-      if (!model_->reference_bvh().closest(p, radius, h, hint)) return false;
+      if (!model_->reference_bvh().closest(p, radius, h)) return false;
       hit = {h.triangle, h.b1, h.b2, h.point, std::sqrt(h.distance2)};
       return true;
     }
-    if (!model_->reference_bvh().closest(transform_point(to_space_, p), radius / scale_, h, hint))
-      return false;
+    if (!model_->reference_bvh().closest(transform_point(to_space_, p), radius / scale_, h)) return false;
     hit = {h.triangle, h.b1, h.b2, transform_point(from_space_, h.point), std::sqrt(h.distance2) * scale_};
     return true;
   }
-  if (!world_bvh_.closest(p, radius, h, hint)) return false;
+  if (!world_bvh_.closest(p, radius, h)) return false;
   hit = {h.triangle, h.b1, h.b2, h.point, std::sqrt(h.distance2)};
   return true;
 }

@@ -86,9 +86,7 @@ class ScratcheeCursor {
   void seek(size_t t);
   size_t time() const { return t_; }
 
-  // `hint`: a triangle likely to be closest (see TriangleBvh::closest); never changes the answer.
-  bool closest(const glm::vec3& world_point, float radius, SurfaceHit& hit,
-               uint32_t hint = std::numeric_limits<uint32_t>::max()) const;
+  bool closest(const glm::vec3& world_point, float radius, SurfaceHit& hit) const;
   // World-space triangle corners at the current time.
   void triangle(uint32_t tri, glm::vec3& a, glm::vec3& b, glm::vec3& c) const;
   // Unit geometric normal in world space: by winding, flipped when the transform mirrors.

@@ -158,23 +158,12 @@ void TriangleBvh::update(std::span<const glm::vec3> positions) {
   check_device("BVH refit");
 }
 
-bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit, uint32_t hint) const {
+bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) const {
   const Impl& m = *impl_;
   hit = ClosestHit{};
   if (!m.geom || !(radius >= 0.f)) return false;
-  float r = padded(radius);
+  const float r = padded(radius);
   QueryState s{m.vertices.data(), m.triangles.data(), q, r * r, ClosestHit{}};
-  if (hint < m.nt) {
-    const glm::uvec3 tri = m.triangles[hint];
-    const TrianglePoint cp = closest_on_triangle(q, m.vertices[tri.x], m.vertices[tri.y], m.vertices[tri.z]);
-    const glm::vec3 d = cp.point - q;
-    const float d2 = glm::dot(d, d);
-    if (d2 <= s.limit2) {
-      s.best = {hint, cp.b1, cp.b2, cp.point, d2};
-      r = std::min(r, padded(std::sqrt(d2)));
-      s.limit2 = r * r;
-    }
-  }
   RTCPointQuery query;
   query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
   RTCPointQueryContext ctx;

@@ -44,10 +44,7 @@ class TriangleBvh {
   // Closest point on the mesh among triangles within `radius` of q (radius may be +inf). Ties in
   // distance go to the lowest triangle index, so the answer does not depend on the tree's shape.
   // Triangles up to radius * (1 + 1e-5) may be reported: callers apply their exact bound.
-  // `hint`: a triangle likely to be close (e.g. the answer for a neighbouring query); it is tested
-  // first and shrinks the search radius. It never changes the answer, only the time.
-  bool closest(const glm::vec3& q, float radius, ClosestHit& hit,
-               uint32_t hint = std::numeric_limits<uint32_t>::max()) const;
+  bool closest(const glm::vec3& q, float radius, ClosestHit& hit) const;
   // Every triangle within `radius` of q (inclusive, radius padded as above) as (distance, triangle),
   // appended to `out` in no particular order.
   void collect(const glm::vec3& q, float radius, std::vector<std::pair<float, uint32_t>>& out) const;

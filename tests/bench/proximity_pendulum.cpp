@@ -95,4 +95,4 @@ BENCHMARK(BM_ThesisCase)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TexelBake)->Args({1, 1024})->Args({2, 1024})->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TexelNoCulling)->Args({2, 1024, 8})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelNoCulling)->Args({1, 1024, 8})->UseRealTime()->Unit(benchmark::kMillisecond);

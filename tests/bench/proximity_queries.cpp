@@ -198,7 +198,7 @@ void BM_FilterContacts(benchmark::State& state) {
   proximity::ProximitySettings cfg;
   cfg.threshold = kThreshold;
   cfg.side = proximity::Side::Both;
-  cfg.chunk_times = 1;  // 16 chunks: both threads busy
+  cfg.chunk_times = size_t(state.range(3));  // 1: 16 chunks, both threads busy
   size_t hits = 0;
   for (auto _ : state) hits = proximity::filter_contacts(samples, cfg).contacts->size();
   state.SetLabel(scene_name(int(state.range(0))));
@@ -230,9 +230,10 @@ BENCHMARK(BM_BruteForce)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FilterContacts)
-    ->Args({0, 1000000, 1})
-    ->Args({0, 1000000, 2})
-    ->Args({1, 1000000, 1})
-    ->Args({1, 1000000, 2})
+    ->Args({0, 1000000, 1, 1})
+    ->Args({0, 1000000, 1, 16})
+    ->Args({0, 1000000, 2, 1})
+    ->Args({1, 1000000, 1, 1})
+    ->Args({1, 1000000, 2, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
