@@ -114,7 +114,9 @@ class GraphLoader {
             if (!port.empty() && port[0] == '_') continue;
             std::string pptr = ptr + "/inputs/" + port;
             auto& list = inst.inputs[port];
-            auto add = [&](const json& s, const std::string& sp) {
+            // Structured bindings are captured through init-captures: clang 14 (the fuzz build) cannot
+            // capture them directly.
+            auto add = [&, &id = id, &port = port](const json& s, const std::string& sp) {
               Source so;
               if (!s.is_string() || !parse_source(s.get<std::string>(), so))
                 error(sp, id, port, "a source must be \"node\" or \"node.port\"");
@@ -156,7 +158,7 @@ class GraphLoader {
         gp.default_value = gp.value = p["default"];
       if (p.contains("bind")) {
         const json& b = p["bind"];
-        auto add = [&](const json& e) {
+        auto add = [&, &name = name](const json& e) {
           if (e.is_string() && e.get<std::string>().find('.') != std::string::npos)
             gp.bind.push_back(e);
           else
@@ -328,7 +330,13 @@ json Graph::parse_set_value(const std::string& text) {
     throw GraphError(
         {{"--set", "", "", "", fmt::format("number {} is out of range (numbers must be finite)", overflow_literal(e.what()))}});
   } catch (const json::parse_error&) {
-    return json(text);  // a bare string: --set scene=robot.glb
+    json bare(text);  // a bare string: --set scene=robot.glb
+    try {
+      (void)bare.dump();  // cache keys and messages print it: it must be UTF-8 like a graph file
+    } catch (const json::type_error&) {
+      throw GraphError({{"--set", "", "", "", "the value is not valid UTF-8 text"}});
+    }
+    return bare;
   }
 }
 

@@ -196,7 +196,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     json resolved = json::object();
     for (auto& [k, v] : params[id].items()) {
       if (!k.empty() && k[0] == '_') continue;
-      auto it = std::find_if(spec.params.begin(), spec.params.end(), [&](auto& p) { return p.name == k; });
+      auto it = std::find_if(spec.params.begin(), spec.params.end(), [&k = k](auto& p) { return p.name == k; });
       const Origin& o = origin[id][k];
       if (it == spec.params.end()) {
         std::string hint = did_you_mean(k, pnames);
