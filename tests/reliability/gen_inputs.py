@@ -145,7 +145,12 @@ def deep_set_args(depth=50000):
     return ["--set", "value=" + "[" * depth + "]" * depth]
 
 
-ARG_GENERATORS = {"deep_set": deep_set_args}
+def invalid_utf8_set_args():
+    """A --set whose bare-string value is Latin-1, not UTF-8 (found by fuzz_set_value)."""
+    return [b"--set", b"value=caf\xe9"]
+
+
+ARG_GENERATORS = {"deep_set": deep_set_args, "invalid_utf8_set": invalid_utf8_set_args}
 
 GENERATORS = {
     "png": png,

@@ -182,7 +182,8 @@ def run_case(case, graphrun, types, keep):
             problems += [f"work folder: {d}" for d in diff(before["work"], snapshot(work))]
         if problems:
             detail = "; ".join(problems)
-            command = " ".join(a if len(a) < 200 else a[:60] + f"...({len(a)} chars)" for a in args)
+            shown = [os.fsdecode(a) for a in args]
+            command = " ".join(a if len(a) < 200 else a[:60] + f"...({len(a)} chars)" for a in shown)
             return "fail", f"{detail}\n    command: {command}\n    stderr: {clip(stderr.strip(), 1500)}"
         return "pass", f"{seconds:.2f} s: {clip(lines[0], 300) if lines else 'exit 0'}"
     finally:
