@@ -6,6 +6,18 @@
 namespace texgraph {
 namespace {
 
+ParamSpec param(std::string name, ParamType type, json value, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name), p.type = type, p.default_value = std::move(value), p.doc = std::move(doc);
+  return p;
+}
+
+PortSpec port(std::string name, std::string type, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name), p.type = std::move(type), p.doc = std::move(doc);
+  return p;
+}
+
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.filter";
@@ -19,24 +31,25 @@ NodeSpec spec() {
       "UV "
       "island. side 'outer' ignores points on the far side of the surface they are closest to (beyond the "
       "penetration tolerance); 'both' is the thesis' behaviour. Also outputs the scratchee's UV layout.";
-  s.inputs = {{"samples", "samples", "animation.sample's scratcher points and scratchee surface"}};
-  s.outputs = {{"contacts", "contacts", "kept contacts, ordered by time, pair, scratcher point"},
-               {"layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids"}};
-  ParamSpec threshold{"threshold", ParamType::Float, 1.5, "max scratcher-to-surface distance, scene units"};
+  s.inputs = {port("samples", "samples", "animation.sample's scratcher points and scratchee surface")};
+  s.outputs = {port("contacts", "contacts", "kept contacts, ordered by time, pair, scratcher point"),
+               port("layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids")};
+  ParamSpec threshold =
+      param("threshold", ParamType::Float, 1.5, "max scratcher-to-surface distance, scene units");
   threshold.min = 0;
-  ParamSpec side{
-      "side", ParamType::Enum, "outer",
-      "'outer': only points on the outer side of the surface they are closest to, or inside it by at "
-      "most 'penetration' (distance is then negative); 'both': either side (the thesis)"};
+  ParamSpec side =
+      param("side", ParamType::Enum, "outer",
+            "'outer': only points on the outer side of the surface they are closest to, or inside it by at "
+            "most 'penetration' (distance is then negative); 'both': either side (the thesis)");
   side.choices = {"outer", "both"};
-  ParamSpec normal{"normal", ParamType::Enum, "geometric",
-                   "which normal decides the side: the triangle's ('geometric', by winding) or the "
-                   "interpolated vertex normal ('shading')"};
+  ParamSpec normal = param("normal", ParamType::Enum, "geometric",
+                           "which normal decides the side: the triangle's ('geometric', by winding) or the "
+                           "interpolated vertex normal ('shading')");
   normal.choices = {"geometric", "shading"};
-  ParamSpec penetration{
-      "penetration", ParamType::Float, -1.0,
-      "side 'outer': how far inside the surface a point may be and still count, scene units; "
-      "negative means half the threshold"};
+  ParamSpec penetration =
+      param("penetration", ParamType::Float, -1.0,
+            "side 'outer': how far inside the surface a point may be and still count, scene units; "
+            "negative means half the threshold");
   s.params = {threshold, side, normal, penetration};
   return s;
 }

@@ -6,6 +6,18 @@
 namespace texgraph {
 namespace {
 
+ParamSpec param(std::string name, ParamType type, json value, std::string doc) {
+  ParamSpec p;
+  p.name = std::move(name), p.type = type, p.default_value = std::move(value), p.doc = std::move(doc);
+  return p;
+}
+
+PortSpec port(std::string name, std::string type, std::string doc) {
+  PortSpec p;
+  p.name = std::move(name), p.type = std::move(type), p.doc = std::move(doc);
+  return p;
+}
+
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.texels";
@@ -20,27 +32,30 @@ NodeSpec spec() {
       "unless it is inside the surface by at most 'penetration' without the scratchee in between; 'both' "
       "keeps "
       "either side. Needs a samples value that provides the scratcher's triangles.";
-  s.inputs = {{"samples", "samples", "animation.sample's scratcher and scratchee"}};
-  s.outputs = {{"contacts", "contacts", "one contact per texel and sampled time within the threshold"},
-               {"layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids"}};
-  ParamSpec threshold{"threshold", ParamType::Float, 1.5, "max texel-to-scratcher distance, scene units"};
+  s.inputs = {port("samples", "samples", "animation.sample's scratcher and scratchee")};
+  s.outputs = {port("contacts", "contacts", "one contact per texel and sampled time within the threshold"),
+               port("layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids")};
+  ParamSpec threshold =
+      param("threshold", ParamType::Float, 1.5, "max texel-to-scratcher distance, scene units");
   threshold.min = 0;
-  ParamSpec resolution{"resolution", ParamType::IntPair, json::array({1024, 1024}),
-                       "[width, height] of the texel grid per UDIM tile"};
+  ParamSpec resolution = param("resolution", ParamType::IntPair, json::array({1024, 1024}),
+                               "[width, height] of the texel grid per UDIM tile");
   resolution.min = 1;
   resolution.max = 65535;
-  ParamSpec side{"side", ParamType::Enum, "outer",
-                 "'outer': only texels whose surface faces the scratcher (or that it penetrates by at most "
-                 "'penetration'); 'both': either side"};
+  ParamSpec side =
+      param("side", ParamType::Enum, "outer",
+            "'outer': only texels whose surface faces the scratcher (or that it penetrates by at most "
+            "'penetration'); 'both': either side");
   side.choices = {"outer", "both"};
-  ParamSpec normal{"normal", ParamType::Enum, "geometric",
-                   "the texel's normal for 'outer': the triangle's ('geometric') or the interpolated vertex "
-                   "normal ('shading')"};
+  ParamSpec normal =
+      param("normal", ParamType::Enum, "geometric",
+            "the texel's normal for 'outer': the triangle's ('geometric') or the interpolated vertex "
+            "normal ('shading')");
   normal.choices = {"geometric", "shading"};
-  ParamSpec penetration{
-      "penetration", ParamType::Float, -1.0,
-      "side 'outer': how far inside the surface the scratcher may be and still count, scene "
-      "units; negative means half the threshold"};
+  ParamSpec penetration =
+      param("penetration", ParamType::Float, -1.0,
+            "side 'outer': how far inside the surface the scratcher may be and still count, scene "
+            "units; negative means half the threshold");
   s.params = {threshold, resolution, side, normal, penetration};
   return s;
 }
