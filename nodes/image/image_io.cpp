@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <cctype>
@@ -34,7 +35,6 @@ std::string reproducible_datetime() {
   std::strftime(buf, sizeof buf, "%Y:%m:%d %H:%M:%S", &tm);
   return buf;
 }
-
 
 std::string lower_ext(const std::string& path) {
   std::string e = fs::path(path).extension().string();
@@ -114,31 +114,52 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
   const size_t n = size_t(W) * size_t(H);
   const TypeDesc rt = u8 ? TypeDesc::UINT8 : u16 ? TypeDesc::UINT16 : TypeDesc::FLOAT;
   const size_t bytes = rt.size();
-  std::vector<unsigned char> raw(n * size_t(NC) * bytes);
-  if (!in->read_image(0, 0, 0, NC, rt, raw.data()))
-    throw std::runtime_error("cannot read '" + path + "': " + in->geterror());
-  in->close();
   const float* lut8 = srgb8_decode_table();
   const float* lut16 = u16 ? srgb16_decode_table() : nullptr;
-  parallel_ranges(0, int64_t(n), threads, 1 << 16, [&](int64_t a, int64_t e) {
-    for (size_t i = size_t(a); i < size_t(e); ++i)
+  // Decoding (libpng / libtiff / OpenEXR on this thread) is pipelined with the conversion to linear
+  // float (another task): chunk k+1 is decoded while chunk k is converted, through two small buffers.
+  const int chunk_rows =
+      std::max(1, int((size_t(1) << 20) / std::max<size_t>(1, size_t(W) * size_t(NC) * bytes)));
+  const size_t row_bytes = size_t(W) * size_t(NC) * bytes;
+  std::vector<unsigned char> raw[2];
+  raw[0].resize(size_t(chunk_rows) * row_bytes);
+  raw[1].resize(size_t(chunk_rows) * row_bytes);
+  auto convert = [&](const unsigned char* data, int y0, int y1) {
+    for (size_t i = size_t(y0) * size_t(W), r = 0; i < size_t(y1) * size_t(W); ++i, ++r)
       for (int k = 0; k < C; ++k) {
-        const size_t src = i * size_t(NC) + size_t(sel[size_t(k)]);
+        const size_t src = r * size_t(NC) + size_t(sel[size_t(k)]);
         const bool dec = decode && !is_alpha[size_t(k)];
         float v;
         if (u8) {
-          const uint8_t q = raw[src];
+          const uint8_t q = data[src];
           v = dec ? lut8[q] : float(q) * (1.f / 255.f);
         } else if (u16) {
-          const uint16_t q = reinterpret_cast<const uint16_t*>(raw.data())[src];
+          const uint16_t q = reinterpret_cast<const uint16_t*>(data)[src];
           v = dec ? lut16[q] : float(q) * (1.f / 65535.f);
         } else {
-          v = reinterpret_cast<const float*>(raw.data())[src];
+          v = reinterpret_cast<const float*>(data)[src];
           if (dec) v = srgb_to_linear(v);
         }
         b.pixels[i * size_t(C) + size_t(k)] = v;
       }
-  });
+  };
+  {
+    tbb::task_group pending;
+    int k = 0;
+    for (int y0 = 0; y0 < H; y0 += chunk_rows, k ^= 1) {
+      const int y1 = std::min(H, y0 + chunk_rows);
+      const bool ok = in->read_scanlines(0, 0, y0, y1, 0, 0, NC, rt, raw[k].data());
+      pending.wait();  // the conversion of the previous chunk (the other buffer) is done
+      if (!ok) throw std::runtime_error("cannot read '" + path + "': " + in->geterror());
+      const unsigned char* data = raw[k].data();
+      if (threads == 1)
+        convert(data, y0, y1);
+      else
+        pending.run([&convert, data, y0, y1] { convert(data, y0, y1); });
+    }
+    pending.wait();
+  }
+  in->close();
   // EXR colour with alpha: premultiplied on disk -> straight inside.
   int alpha_k = -1;
   for (int k = 0; k < C; ++k)

@@ -30,7 +30,8 @@ echo "work folder: $WORK   threads: $THREADS   $(nproc) cores   load: $(cut -d' 
 # oiiotool --runstats lines "   -op   :  1.23" -> "op seconds"
 parse_oiio() { awk '/runtime statistics/{on=1} on && /:/ && $1 ~ /^-|^chappend|^chnames|^unaccounted/ {
   n=$0; sub(/:[ \t]*[0-9.]+[ \t]*$/, "", n); gsub(/^[ \t]+|[ \t]+$/, "", n); v=$NF; print n, v }
-  /Total time:/ { t=$3; sub(/s$/, "", t); print "TOTAL", t }
+  /Total time:/ { t=0; for (i=3; i<=NF; i++) { v=$i; u=substr(v, length(v)); sub(/[hms]$/, "", v);
+                   t += v * (u=="h" ? 3600 : u=="m" ? 60 : 1) } print "TOTAL", t }
   /Peak memory:/ { print "PEAK", $3, $4 }' "$1"; }
 
 for N in "${SIZES[@]}"; do
