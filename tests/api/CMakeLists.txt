@@ -8,11 +8,15 @@ target_compile_definitions(api_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:gr
 add_dependencies(api_tests graphrun)
 gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS api)
 
-# Sanitizer builds: Python must load the sanitizer runtime first, and the consumer must link it.
+# Sanitizer builds: Python must load the sanitizer runtime first (and libstdc++ with it, or ASan's
+# __cxa_throw interceptor finds nothing to forward to), and the consumer must link it.
 set(_api_preload "")
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _api_preload
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _asan
                   OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE _stdcxx
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(_api_preload "${_asan}:${_stdcxx}")
 endif()
 
 # The installed package: install to a temporary prefix, build tests/api/consumer against it, run the
