@@ -6,6 +6,8 @@
 #   <dir>/share/texgraph/graphs/*.json     the shipped graphs (`graphrun scratch_default.json`)
 #   <dir>/lib/cmake/texgraph/              find_package(texgraph CONFIG) -> texgraph::texgraph, texgraph::graphrun
 #   <dir>/lib/pkgconfig/texgraph.pc        pkg-config --cflags --libs texgraph
+#   <dir>/lib/python3.X/dist-packages/     the Python module (tools/python), if built
+#   <dir>/share/texgraph/examples/         embedding examples (tools/examples)
 #
 # The CMake and pkg-config files name no absolute path and the binaries find each other through
 # relative RPATHs; the library finds share/texgraph from its own location. So the prefix can be moved.
@@ -23,6 +25,9 @@ set(TEXGRAPH_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/texgraph" CACHE STRING
 # publicly stays in the build interface (graphrun and tests here keep seeing it), and the install
 # interface is the installed include folder plus those two header-only libraries.
 get_target_property(_texgraph_iface texgraph INTERFACE_LINK_LIBRARIES)
+if(NOT _texgraph_iface)
+  set(_texgraph_iface "")
+endif()
 set(_texgraph_build_iface "")
 foreach(_lib IN LISTS _texgraph_iface)
   list(APPEND _texgraph_build_iface "$<BUILD_INTERFACE:${_lib}>")
@@ -33,7 +38,6 @@ set_property(TARGET texgraph PROPERTY INTERFACE_LINK_LIBRARIES
   "$<INSTALL_INTERFACE:glm::glm>")
 target_include_directories(texgraph INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(texgraph INTERFACE cxx_std_20)  # the headers use C++20
-set_target_properties(texgraph PROPERTIES EXPORT_NAME texgraph)
 
 # Installed executables find the library relative to themselves, so a moved prefix still runs.
 file(RELATIVE_PATH _texgraph_bin_to_lib "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
