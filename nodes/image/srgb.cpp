@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace texgraph::imaging {
@@ -66,7 +67,8 @@ struct Quantizer {
 
   Quantizer(int lv, int octaves, int mbits) : levels(lv), mant_bits(mbits) {
     low_bits = std::bit_cast<uint32_t>(std::ldexp(1.0f, -octaves));
-    thresholds.resize(size_t(levels));
+    thresholds.resize(size_t(levels) + 1);
+    thresholds[size_t(levels)] = std::numeric_limits<float>::infinity();  // sentinel for the one-step scan
     for (int k = 0; k < levels; ++k) {
       // The smallest float x with srgb_encode(x) * levels >= k + 0.5, so the scan reproduces rounding in
       // double.
@@ -92,13 +94,15 @@ struct Quantizer {
     }
   }
 
+  // A bucket (relative width 2^-mant_bits) is narrower than one output level everywhere on [2^-octaves, 1)
+  // for both configurations used (the level spacing in linear light is smallest near 0, 3e-4 resp. 1.2e-6,
+  // and relatively smallest near 1), so at most one threshold lies inside it: one branchless step.
   int operator()(float x) const {
     if (!(x >= std::bit_cast<float>(low_bits))) return 0;  // also NaN
     if (x >= 1.f) return levels;
     const uint32_t bits = std::bit_cast<uint32_t>(x);
-    int k = bucket[(bits - low_bits) >> (23 - mant_bits)];
-    while (k < levels && x >= thresholds[size_t(k)]) ++k;
-    return k;
+    const int k = bucket[(bits - low_bits) >> (23 - mant_bits)];
+    return k + int(x >= thresholds[size_t(k)]);
   }
 };
 

@@ -32,6 +32,11 @@ TEST(Srgb, QuantizersRoundExactly) {
     for (float x : {std::nextafter(t, 0.f), t, std::nextafter(t, 1.f)})
       ASSERT_EQ(linear_to_srgb8(x), ref_q(x, 255)) << k;
   }
+  for (int k = 0; k < 65535; ++k) {
+    const float t = float(dec((k + 0.5) / 65535.0));
+    for (float x : {std::nextafter(t, 0.f), t, std::nextafter(t, 1.f)})
+      ASSERT_EQ(linear_to_srgb16(x), ref_q(x, 65535)) << k;
+  }
   EXPECT_EQ(linear_to_srgb8(-1.f), 0);
   EXPECT_EQ(linear_to_srgb8(std::nanf("")), 0);
   EXPECT_EQ(linear_to_srgb8(7.f), 255);
