@@ -175,8 +175,13 @@ size_t EvalResult::computed_count() const {
 ValuePtr EvalResult::value(const std::string& node, const std::string& port) const {
   auto it = values.find(node);
   if (it == values.end() || it->second.empty()) return nullptr;
-  if (port.empty()) return it->second.begin()->second;
-  auto p = it->second.find(port);
+  const std::string* want = &port;
+  if (port.empty()) {
+    auto m = main_port.find(node);
+    if (m == main_port.end()) return it->second.begin()->second;
+    want = &m->second;
+  }
+  auto p = it->second.find(*want);
   return p == it->second.end() ? nullptr : p->second;
 }
 
@@ -467,7 +472,10 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (s.summary.empty()) s.summary = it->second->summary();
     }
     result.nodes.push_back(std::move(s));
-    if (n->is_output && !opt.dry_run) result.values[n->node->id] = n->values;
+    if (n->is_output && !opt.dry_run) {
+      result.values[n->node->id] = n->values;
+      result.main_port[n->node->id] = n->node->type->spec.outputs.front().name;
+    }
   }
   if (!opt.dry_run && cache.disk_enabled() && result.computed_count() > 0) cache.disk_evict();
   result.total_seconds = seconds_since(t0);

@@ -12,6 +12,7 @@ namespace {
 struct NodeRegistry {
   std::mutex mutex;
   std::map<std::string, std::unique_ptr<NodeType>> types;
+  std::vector<std::unique_ptr<NodeType>> replaced;
 };
 NodeRegistry& node_registry() {
   static NodeRegistry r;
@@ -66,6 +67,9 @@ void register_node_type(NodeSpec spec, ComputeFn fn) {
   std::lock_guard lock(r.mutex);
   if (spec.outputs.empty()) throw std::logic_error("node type " + spec.type + " declares no output");
   std::string name = spec.type;
+  // A host may register a type again (a Blender user re-running a script): graphs resolved earlier still
+  // point at the old one, so it is kept alive, never destroyed.
+  if (auto old = r.types.find(name); old != r.types.end()) r.replaced.push_back(std::move(old->second));
   r.types[name] = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
 }
 

@@ -1,6 +1,7 @@
 // graphrun: runs a texgraph graph file from the command line (contract section 3).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -113,6 +114,8 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? 0 : kExitInvalid;
   }
+  // Messages go to stderr: stdout carries --dot, --schema and the other printed results.
+  spdlog::set_default_logger(spdlog::stderr_logger_mt("graphrun"));
   spdlog::set_pattern("graphrun: %l: %v");
   spdlog::set_level(quiet ? spdlog::level::err : verbose ? spdlog::level::debug : spdlog::level::info);
 

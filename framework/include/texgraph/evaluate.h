@@ -38,9 +38,11 @@ struct NodeStats {
 
 struct EvalResult {
   std::map<std::string, std::map<std::string, ValuePtr>> values;  // output node id -> port -> value
+  std::map<std::string, std::string> main_port;  // output node id -> its first declared output port
   std::vector<NodeStats> nodes;  // every node the requested outputs depend on, in topological order
   double total_seconds = 0;
   size_t computed_count() const;
+  // The value on `port` of an output node; with no port, on the node's first declared output.
   ValuePtr value(const std::string& node, const std::string& port = "") const;
 };
 
