@@ -17,6 +17,10 @@ namespace texgraph::imaging {
 
 namespace {
 
+// Longest stroke drawn between two consecutive samples, in UV units (see segment_start).
+constexpr double kMaxSegmentUv = 0.8;
+
+
 constexpr size_t kChunk = size_t(1) << 16;  // contacts per counting chunk
 constexpr int kBandRows = 64;               // rows per accumulation band
 constexpr int kMaxTiles = 1000;             // u in [0,10) x v in [0,100)
@@ -74,6 +78,11 @@ class Binner {
     const int32_t j = c_.previous[i];
     if (j < 0 || size_t(j) >= c_.size() || size_t(j) == i) return false;
     const double u = c_.uv[size_t(j)].x, v = c_.uv[size_t(j)].y;
+    // A UV island can wrap (a cylinder's strip): consecutive samples on either side of its seam are on the
+    // same island but at opposite ends of the texture. A stroke between two samples spanning most of the
+    // texture is such a wrap, so the contact is splatted as a dot.
+    const double du = u - c_.uv[i].x, dv = v - c_.uv[i].y;
+    if (du * du + dv * dv > kMaxSegmentUv * kMaxSegmentUv) return false;
     int ju, jv;
     if (!tile_of(u, v, ju, jv) || ju != tu || jv != tv) return false;
     px0 = (u - tu) * W_;

@@ -12,7 +12,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram";
-  s.version = 1;
+  s.version = 2;  // 2: segments longer than 0.8 UV (island wraps) are splatted as dots
   s.doc =
       "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum of "
       "a per-contact weight. Texel (x, y), row 0 at the top, covers u in [x/W, (x+1)/W) and "

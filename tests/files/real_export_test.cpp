@@ -4,7 +4,7 @@
 // transform parent, per-face UVs on the arm's box) and a PNG base texture of the body.
 //
 // The scene (Y up, scene units; the graph's defaults apply: threshold 1.5, frames 1..256 at the file's
-// 24 fps, surface sampling at 16 points per square unit, 1024 x 1024 maps):
+// 24 fps, surface sampling at 100 points per square unit (the default graph's density), 1024 x 1024 maps):
 //   "body":    the square y = 0, x and z in [-10, 10], front face +Y, glTF UV (u, v_gltf) =
 //              ((x + 10) / 20, (z + 10) / 20) (V runs down the image).
 //   "rig":     a transform, translation (0, 1.5, -5), parent of
@@ -16,8 +16,8 @@
 // v_gltf in [0.2, 0.3]; texels (contract section 5, glTF V-down: (floor(u W), floor(v_gltf H))):
 // columns floor(206.8) .. floor(819.2) = 206 .. 819, rows floor(204.8) .. floor(307.2) = 204 .. 307.
 // The side faces lie exactly on those bounds, so with points on every face the box is met exactly.
-// Contacts: in-reach area = bottom 4 + four side faces x 2 (their lower halves) = 12 square units, x 16
-// points per square unit x 256 frames = 49152.
+// Contacts: in-reach area = bottom 4 + four side faces x 2 (their lower halves) = 12 square units, x 100
+// points per square unit x 256 frames = 307200.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,8 +106,8 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
   EXPECT_EQ(lit.x1, 819);
   EXPECT_EQ(lit.y0, 204);
   EXPECT_EQ(lit.y1, 307);
-  // 49152 contacts from the in-reach area; the stratified point count per face varies a little.
-  EXPECT_NEAR(lit.total, 49152.0, 0.05 * 49152.0);
+  // 307200 contacts from the in-reach area; the stratified point count per face varies a little.
+  EXPECT_NEAR(lit.total, 307200.0, 0.05 * 307200.0);
 
   // The data maps and the heat map follow `resolution`.
   for (const char* f : {"density.exr", "heatmap.png"}) {
