@@ -67,11 +67,13 @@ for N in "${SIZES[@]}"; do
       if (op=="TOTAL") { ototal=v; next }
       if (op=="PEAK") { opeak=$2 " " $3; next }
       g="other"
-      if (op=="-i") g="read"
+      # -i only opens files (ImageCache is lazy); --ch is the first op that touches base.png's pixels, so
+      # its time is the decode (plus adding alpha): both count as read.
+      if (op=="-i" || op=="--ch") g="read"
       else if (op=="-convolve" || op=="-kernel") g="blur_r8"
       else if (op=="-divc") g="normalize"
       else if (op=="-colormap" || op=="-mulc" || op ~ /^--clamp/ || op=="chappend" || op=="chnames" || op=="-premult") g="colormap"
-      else if (op=="-over" || op=="--ch") g="over"
+      else if (op=="-over") g="over"
       else if (op=="-chsum" || op ~ /^-contrast/) g="desaturate_contrast"
       else if (op=="-o" || op=="-attrib") g="png_write"
       oi[g]+=v
