@@ -67,7 +67,7 @@ for N in "${SIZES[@]}"; do
       if (op=="TOTAL") { ototal=v; next }
       if (op=="PEAK") { opeak=$2 " " $3; next }
       g="other"
-      # -i only opens files (ImageCache is lazy); --ch is the first op that touches base.png's pixels, so
+      # -i only opens files (ImageCache is lazy); --ch is the first op that touches the base texture pixels, so
       # its time is the decode (plus adding alpha): both count as read.
       if (op=="-i" || op=="--ch") g="read"
       else if (op=="-convolve" || op=="-kernel") g="blur_r8"
