@@ -5,25 +5,34 @@
 // faults in ~130 huge pages instead of ~65000 small ones. Purely a performance hint: results are the same.
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "image/parallel.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {
 
-// Empties `v` and reserves storage for n elements, advised as huge pages when large.
+// Empties `v` and reserves storage for n elements. Large storage is advised as huge pages and faulted in
+// by all threads of the current arena (one write per 4 KiB page), so the kernel's page zeroing runs in
+// parallel instead of inside the vector's single-threaded fill that follows.
 template <class T>
 void reserve_large(std::vector<T>& v, size_t n) {
   constexpr size_t kHuge = size_t(2) << 20;
   std::vector<T>().swap(v);
   v.reserve(n);
-  if (n * sizeof(T) >= 2 * kHuge) {
-    const uintptr_t a = (reinterpret_cast<uintptr_t>(v.data()) + kHuge - 1) & ~uintptr_t(kHuge - 1);
-    const uintptr_t e = (reinterpret_cast<uintptr_t>(v.data()) + n * sizeof(T)) & ~uintptr_t(kHuge - 1);
-    if (e > a) madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
-  }
+  const size_t bytes = n * sizeof(T);
+  if (bytes < 4 * kHuge) return;
+  const uintptr_t a = (reinterpret_cast<uintptr_t>(v.data()) + kHuge - 1) & ~uintptr_t(kHuge - 1);
+  const uintptr_t e = (reinterpret_cast<uintptr_t>(v.data()) + bytes) & ~uintptr_t(kHuge - 1);
+  if (e > a) madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);
+  // The reserved storage is raw memory from the allocator; bytes written here are overwritten by the fill.
+  unsigned char* p = reinterpret_cast<unsigned char*>(v.data());
+  parallel_ranges(0, int64_t((bytes + kHuge - 1) / kHuge), 0, 1, [&](int64_t b0, int64_t b1) {
+    for (size_t off = size_t(b0) * kHuge; off < std::min(bytes, size_t(b1) * kHuge); off += 4096) p[off] = 0;
+  });
 }
 
 template <class T>
