@@ -10,7 +10,7 @@ seconds=${2:-60}
 targets=(graph set_value scene)
 CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTEXGRAPH_BUILD_FUZZERS=ON \
   -DTEXGRAPH_BUILD_BENCHMARKS=OFF -DTEXGRAPH_BUILD_PYTHON=OFF \
-  "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" > "$build.configure.log"
+  "-DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -Wno-unknown-warning-option" > "$build.configure.log"
 cmake --build "$build" --target "${targets[@]/#/fuzz_}"
 python3 tests/fuzz/make_seeds.py "$build/seeds"
 mkdir -p "$build/artifacts"
