@@ -232,7 +232,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
         if (fp.is_relative()) fp = (o.file == "--set" ? std::filesystem::current_path() : base_dir_) / fp;
         fp = fp.lexically_normal();
         resolved[p.name] = fp.string();
-        if (s.find('#') == std::string::npos) {
+        if (s.find('#') == std::string::npos && s.find("<UDIM>") == std::string::npos) {  // patterns: the node checks its files
           std::error_code ec;
           if (!std::filesystem::exists(fp, ec))
             err(o.file, o.pointer, id, p.name, fmt::format("file not found: {}", fp.string()));
