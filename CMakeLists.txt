@@ -19,7 +19,10 @@ include(TexgraphDependencies)
 
 # -Wno-missing-field-initializers: node specs use aggregate initialisation with trailing defaults.
 # -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC bug 105651).
-set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers -Wno-restrict)
+set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND TEXGRAPH_WARNINGS -Wno-restrict)  # a GCC-only flag: clang would warn about it
+endif()
 
 add_subdirectory(framework)
 add_subdirectory(nodes)

@@ -4,6 +4,20 @@
 
 namespace texgraph {
 
+std::string json_pointer_token(const std::string& key) {
+  std::string out;
+  out.reserve(key.size());
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
+
 std::string Diagnostic::format() const {
   std::string s = file.empty() ? std::string("<graph>") : file;
   s += ": ";

@@ -26,8 +26,9 @@ class GraphLoader {
       if (!k.empty() && k[0] == '_') continue;
       if (std::find(allowed.begin(), allowed.end(), k) != allowed.end()) continue;
       std::string hint = did_you_mean(k, allowed);
-      error(pointer + "/" + k, node, "",
-            fmt::format("unknown {} key '{}'{}", what, k, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+      error(pointer + "/" + json_pointer_token(k), node, "",
+            fmt::format("unknown {} key '{}'{}", what, k,
+                        hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
     }
   }
 
@@ -82,7 +83,7 @@ class GraphLoader {
     }
     static const std::regex id_re("^[A-Za-z_][A-Za-z0-9_]*$");
     for (auto& [id, n] : nodes.items()) {
-      std::string ptr = "/nodes/" + id;
+      std::string ptr = "/nodes/" + json_pointer_token(id);
       if (!std::regex_match(id, id_re)) {
         error(ptr, id, "", "node ids must match [A-Za-z_][A-Za-z0-9_]*");
         continue;
@@ -112,7 +113,7 @@ class GraphLoader {
         } else {
           for (auto& [port, src] : n["inputs"].items()) {
             if (!port.empty() && port[0] == '_') continue;
-            std::string pptr = ptr + "/inputs/" + port;
+            std::string pptr = ptr + "/inputs/" + json_pointer_token(port);
             auto& list = inst.inputs[port];
             // Structured bindings are captured through init-captures: clang 14 (the fuzz build) cannot
             // capture them directly.
@@ -144,7 +145,7 @@ class GraphLoader {
     }
     for (auto& [name, p] : ps.items()) {
       if (!name.empty() && name[0] == '_') continue;
-      std::string ptr = "/parameters/" + name;
+      std::string ptr = "/parameters/" + json_pointer_token(name);
       if (!p.is_object()) {
         error(ptr, "", name, "a parameter must be an object with \"default\"");
         continue;
@@ -207,7 +208,8 @@ class GraphLoader {
         for (auto& [k, _] : g_.nodes_) ids.push_back(k);
         std::string hint = did_you_mean(id, ids);
         error("/outputs/" + std::to_string(i), id, "",
-              "output names no node" + (hint.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", hint)));
+              "output names no node" +
+                  (hint.empty() ? std::string() : fmt::format(" (did you mean '{}'?)", hint)));
         continue;
       }
       g_.outputs_.push_back(id);
@@ -273,7 +275,8 @@ static std::pair<size_t, size_t> line_and_column(const std::string& text, size_t
   return {line, col};
 }
 
-Graph Graph::load_string(const std::string& text, const std::filesystem::path& base_dir, const std::string& name) {
+Graph Graph::load_string(const std::string& text, const std::filesystem::path& base_dir,
+                         const std::string& name) {
   Graph g;
   g.file_ = name;
   g.base_dir_ = std::filesystem::absolute(base_dir).lexically_normal();
@@ -282,18 +285,19 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
   if (size_t at = excessive_nesting_at(text); at != std::string::npos) {
     auto [line, col] = line_and_column(text, at);
     throw GraphError({{name, "", "", "",
-                       fmt::format("malformed JSON at line {}, column {}: nested more than {} levels", line, col,
-                                   kMaxJsonDepth)}});
+                       fmt::format("malformed JSON at line {}, column {}: nested more than {} levels", line,
+                                   col, kMaxJsonDepth)}});
   }
   try {
     doc = json::parse(text);
   } catch (const json::out_of_range& e) {
     std::string literal = overflow_literal(e.what());
     auto [line, col] = line_and_column(text, literal.empty() ? 0 : text.find(literal));
-    throw GraphError({{name, "", "", "",
-                       fmt::format("malformed JSON at line {}, column {}: number {} is out of range (numbers must "
-                                   "be finite)",
-                                   line, col, literal)}});
+    throw GraphError(
+        {{name, "", "", "",
+          fmt::format("malformed JSON at line {}, column {}: number {} is out of range (numbers must "
+                      "be finite)",
+                      line, col, literal)}});
   } catch (const json::parse_error& e) {
     auto [line, col] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: <what>".
@@ -328,7 +332,8 @@ json Graph::parse_set_value(const std::string& text) {
     return json::parse(text);
   } catch (const json::out_of_range& e) {
     throw GraphError(
-        {{"--set", "", "", "", fmt::format("number {} is out of range (numbers must be finite)", overflow_literal(e.what()))}});
+        {{"--set", "", "", "",
+          fmt::format("number {} is out of range (numbers must be finite)", overflow_literal(e.what()))}});
   } catch (const json::parse_error&) {
     json bare(text);  // a bare string: --set scene=robot.glb
     try {
@@ -348,10 +353,11 @@ void Graph::set(const std::string& name, const json& value) {
       std::vector<std::string> names;
       for (auto& [k, _] : parameters_) names.push_back(k);
       std::string hint = did_you_mean(name, names);
-      throw GraphError({{"--set", "", "", name,
-                         fmt::format("'{}' is not a parameter of {}{}; parameters: {}; use node.param for node params",
-                                     name, file_, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
-                                     names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")))}});
+      throw GraphError(
+          {{"--set", "", "", name,
+            fmt::format("'{}' is not a parameter of {}{}; parameters: {}; use node.param for node params",
+                        name, file_, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
+                        names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")))}});
     }
     it->second.value = value;
     return;

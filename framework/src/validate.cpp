@@ -51,7 +51,8 @@ std::string check_param(const ParamSpec& p, json& v) {
   };
   switch (p.type) {
     case ParamType::Bool:
-      return v.is_boolean() ? "" : fmt::format("expected true or false, got {} {}", kind_of(v), short_dump(v));
+      return v.is_boolean() ? ""
+                            : fmt::format("expected true or false, got {} {}", kind_of(v), short_dump(v));
     case ParamType::Int:
       if (!as_int(v)) return fmt::format("expected an integer, got {} {}", kind_of(v), short_dump(v));
       return in_range(double(v.get<int64_t>()));
@@ -61,7 +62,8 @@ std::string check_param(const ParamSpec& p, json& v) {
     case ParamType::String:
       return v.is_string() ? "" : fmt::format("expected a string, got {} {}", kind_of(v), short_dump(v));
     case ParamType::Enum:
-      if (!v.is_string() || std::find(p.choices.begin(), p.choices.end(), v.get<std::string>()) == p.choices.end()) {
+      if (!v.is_string() ||
+          std::find(p.choices.begin(), p.choices.end(), v.get<std::string>()) == p.choices.end()) {
         std::string hint = v.is_string() ? did_you_mean(v.get<std::string>(), p.choices) : "";
         return fmt::format("expected one of {}, got {}{}", fmt::join(p.choices, ", "), short_dump(v),
                            hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint));
@@ -93,11 +95,13 @@ std::string check_param(const ParamSpec& p, json& v) {
       if (v.is_string()) return "";
       if (v.is_array() && !v.empty()) {
         for (auto& e : v)
-          if (!e.is_string()) return fmt::format("expected a string or a list of strings, got {}", short_dump(v));
+          if (!e.is_string())
+            return fmt::format("expected a string or a list of strings, got {}", short_dump(v));
         return "";
       }
       return fmt::format("expected a string or a non-empty list of strings, got {}", short_dump(v));
-    case ParamType::Json: return "";
+    case ParamType::Json:
+      return "";
   }
   return "";
 }
@@ -118,7 +122,8 @@ bool inside(const std::filesystem::path& path, const std::filesystem::path& dir)
 
 ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow_outside_out) const {
   std::vector<Diagnostic> diags = pending_;
-  auto err = [&](const std::string& file, std::string pointer, std::string node, std::string param, std::string msg) {
+  auto err = [&](const std::string& file, std::string pointer, std::string node, std::string param,
+                 std::string msg) {
     diags.push_back({file, std::move(pointer), std::move(node), std::move(param), std::move(msg)});
   };
   ResolvedGraph rg;
@@ -131,12 +136,13 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
   std::map<std::string, std::map<std::string, Origin>> origin;
   for (auto& [id, n] : nodes_) {
     params[id] = n.params;
-    for (auto& [k, _] : n.params.items()) origin[id][k] = {file_, "/nodes/" + id + "/params/" + k};
+    for (auto& [k, _] : n.params.items())
+      origin[id][k] = {file_, "/nodes/" + id + "/params/" + json_pointer_token(k)};
   }
   for (auto& [name, gp] : parameters_) {
     bool from_set = gp.value != gp.default_value;
     std::string pfile = from_set ? "--set" : file_;
-    std::string pptr = from_set ? "" : "/parameters/" + name + "/default";
+    std::string pptr = from_set ? "" : "/parameters/" + json_pointer_token(name) + "/default";
     size_t problems_before = diags.size();
     if (gp.min || gp.max) {
       if (gp.value.is_number()) {
@@ -144,12 +150,14 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
         if (!std::isfinite(x) || (gp.min && x < *gp.min) || (gp.max && x > *gp.max))
           err(pfile, pptr, "", name,
               fmt::format("parameter '{}' = {} is outside [{}, {}]", name, short_dump(gp.value),
-                          gp.min ? fmt::format("{}", *gp.min) : "-inf", gp.max ? fmt::format("{}", *gp.max) : "inf"));
+                          gp.min ? fmt::format("{}", *gp.min) : "-inf",
+                          gp.max ? fmt::format("{}", *gp.max) : "inf"));
       }
     }
     if (!gp.choices.empty() && std::find(gp.choices.begin(), gp.choices.end(), gp.value) == gp.choices.end())
       err(pfile, pptr, "", name,
-          fmt::format("parameter '{}' must be one of {}, got {}", name, json(gp.choices).dump(), short_dump(gp.value)));
+          fmt::format("parameter '{}' must be one of {}, got {}", name, json(gp.choices).dump(),
+                      short_dump(gp.value)));
     // A value refused here is not bound as well: the node params it drives would report it a second time.
     bool refused = diags.size() > problems_before;
     for (size_t i = 0; i < gp.bind.size(); ++i) {
@@ -157,13 +165,13 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
       auto dot = b.find('.');
       std::string node = b.substr(0, dot), param = b.substr(dot + 1);
       if (!nodes_.count(node)) {
-        err(file_, fmt::format("/parameters/{}/bind/{}", name, i), node, param,
+        err(file_, fmt::format("/parameters/{}/bind/{}", json_pointer_token(name), i), node, param,
             fmt::format("parameter '{}' binds to a missing node '{}'", name, node));
         continue;
       }
       if (refused) continue;
       params[node][param] = gp.value;
-      origin[node][param] = {pfile, from_set ? "" : fmt::format("/parameters/{}", name)};
+      origin[node][param] = {pfile, from_set ? "" : fmt::format("/parameters/{}", json_pointer_token(name))};
     }
   }
   for (auto& [node, ps] : set_node_params_.items())
@@ -191,12 +199,14 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     }
     rn.type = type;
     const NodeSpec& spec = type->spec;
+    const size_t node_problems_before = diags.size();
     std::vector<std::string> pnames;
     for (auto& p : spec.params) pnames.push_back(p.name);
     json resolved = json::object();
     for (auto& [k, v] : params[id].items()) {
       if (!k.empty() && k[0] == '_') continue;
-      auto it = std::find_if(spec.params.begin(), spec.params.end(), [&k = k](auto& p) { return p.name == k; });
+      auto it =
+          std::find_if(spec.params.begin(), spec.params.end(), [&k = k](auto& p) { return p.name == k; });
       const Origin& o = origin[id][k];
       if (it == spec.params.end()) {
         std::string hint = did_you_mean(k, pnames);
@@ -216,7 +226,8 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     for (auto& p : spec.params) {
       if (resolved.contains(p.name) || params[id].contains(p.name)) continue;
       if (p.default_value.is_null())
-        err(file_, "/nodes/" + id + "/params", id, p.name, fmt::format("required param '{}' is missing", p.name));
+        err(file_, "/nodes/" + id + "/params", id, p.name,
+            fmt::format("required param '{}' is missing", p.name));
       else
         resolved[p.name] = p.default_value;
     }
@@ -232,7 +243,8 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
         if (fp.is_relative()) fp = (o.file == "--set" ? std::filesystem::current_path() : base_dir_) / fp;
         fp = fp.lexically_normal();
         resolved[p.name] = fp.string();
-        if (s.find('#') == std::string::npos && s.find("<UDIM>") == std::string::npos) {  // patterns: the node checks its files
+        if (s.find('#') == std::string::npos &&
+            s.find("<UDIM>") == std::string::npos) {  // patterns: the node checks its files
           std::error_code ec;
           if (!std::filesystem::exists(fp, ec))
             err(o.file, o.pointer, id, p.name, fmt::format("file not found: {}", fp.string()));
@@ -253,6 +265,15 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
       }
     }
     rn.params = resolved;
+    if (spec.check_params && diags.size() == node_problems_before) {
+      try {
+        spec.check_params(ParamView(rn.params, spec, id));
+      } catch (const NodeError& e) {
+        const Origin o =
+            origin[id].count(e.param()) ? origin[id][e.param()] : Origin{file_, "/nodes/" + id + "/params"};
+        err(o.file, o.pointer, id, e.param(), e.what());
+      }
+    }
 
     // Inputs.
     std::vector<std::string> port_names;
@@ -260,21 +281,27 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     for (auto& [port, srcs] : n.inputs) {
       if (std::find(port_names.begin(), port_names.end(), port) == port_names.end()) {
         std::string hint = did_you_mean(port, port_names);
-        err(file_, "/nodes/" + id + "/inputs/" + port, id, port,
+        err(file_, "/nodes/" + id + "/inputs/" + json_pointer_token(port), id, port,
             fmt::format("{} has no input '{}'{}", spec.type, port,
-                        hint.empty() ? fmt::format("; inputs: {}", port_names.empty() ? "none" : fmt::format("{}", fmt::join(port_names, ", ")))
-                                     : fmt::format(" (did you mean '{}'?)", hint)));
+                        hint.empty()
+                            ? fmt::format("; inputs: {}",
+                                          port_names.empty() ? "none"
+                                                             : fmt::format("{}", fmt::join(port_names, ", ")))
+                            : fmt::format(" (did you mean '{}'?)", hint)));
       }
     }
     for (auto& p : spec.inputs) {
       std::string ptr = "/nodes/" + id + "/inputs/" + p.name;
       auto it = n.inputs.find(p.name);
       if (it == n.inputs.end() || it->second.empty()) {
-        if (p.required) err(file_, ptr, id, p.name, fmt::format("required input '{}' ({}) is not connected", p.name, p.type));
+        if (p.required)
+          err(file_, ptr, id, p.name,
+              fmt::format("required input '{}' ({}) is not connected", p.name, p.type));
         continue;
       }
       if (!p.multi && it->second.size() > 1)
-        err(file_, ptr, id, p.name, fmt::format("input '{}' takes one source, got {}", p.name, it->second.size()));
+        err(file_, ptr, id, p.name,
+            fmt::format("input '{}' takes one source, got {}", p.name, it->second.size()));
       std::vector<Source> checked;
       for (auto src : it->second) {
         auto sn = nodes_.find(src.node);
@@ -300,14 +327,15 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
             std::vector<std::string> outs;
             for (auto& o : st->spec.outputs) outs.push_back(o.name);
             err(file_, ptr, id, p.name,
-                fmt::format("node '{}' ({}) has no output '{}'; outputs: {}", src.node, st->spec.type, src.port,
-                            fmt::join(outs, ", ")));
+                fmt::format("node '{}' ({}) has no output '{}'; outputs: {}", src.node, st->spec.type,
+                            src.port, fmt::join(outs, ", ")));
             continue;
           }
         }
         if (p.type != "any" && out->type != "any" && out->type != p.type)
           err(file_, ptr, id, p.name,
-              fmt::format("input '{}' expects {}, but '{}.{}' gives {}", p.name, p.type, src.node, out->name, out->type));
+              fmt::format("input '{}' expects {}, but '{}.{}' gives {}", p.name, p.type, src.node, out->name,
+                          out->type));
         checked.push_back(src);
       }
       rn.inputs.emplace_back(p.name, std::move(checked));
@@ -372,7 +400,8 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
   }
 
   rg.outputs = outputs_;
-  if (rg.outputs.empty() && !nodes_.empty() && diags.empty()) err(file_, "/outputs", "", "", "the graph has no outputs to evaluate");
+  if (rg.outputs.empty() && !nodes_.empty() && diags.empty())
+    err(file_, "/outputs", "", "", "the graph has no outputs to evaluate");
   if (!diags.empty()) throw GraphError(diags);
 
   // 4. Local part of each cache key: type, version, resolved params, node-specific extras.

@@ -264,13 +264,13 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
     return "auto";
   };
   if (is_jpeg(ext) && bits != Bits::U8)
-    throw std::invalid_argument(std::string("JPEG files are 8-bit; bits=") + name(bits) + " is not possible");
+    throw UnsupportedBits(std::string("JPEG files are 8-bit; bits=") + name(bits) + " is not possible");
   if (is_png(ext) && (bits == Bits::Half || bits == Bits::Float))
-    throw std::invalid_argument(std::string("PNG files are 8 or 16-bit; bits=") + name(bits) +
-                                " needs .exr or .tif");
+    throw UnsupportedBits(std::string("PNG files are 8 or 16-bit; bits=") + name(bits) +
+                          " needs .exr or .tif");
   if (is_exr(ext) && (bits == Bits::U8 || bits == Bits::U16))
-    throw std::invalid_argument(std::string("EXR files are half or float; bits=") + name(bits) +
-                                " needs .png or .tif");
+    throw UnsupportedBits(std::string("EXR files are half or float; bits=") + name(bits) +
+                          " needs .png or .tif");
   auto out = ImageOutput::create(path);
   if (!out) throw std::invalid_argument("no image writer for '" + path + "' (use .png, .jpg, .tif or .exr)");
 

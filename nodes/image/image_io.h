@@ -8,6 +8,7 @@
 //  - data images are written as they are (8/16-bit: round(levels * clamp(v, 0, 1))).
 // Writes are atomic (temporary file in the same folder, then rename).
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -49,7 +50,8 @@ struct WriteOptions {
 // tests/bench/image_chain.cpp): level 1 encodes a 4K heat map several times faster than libpng's
 // default 6 for a file only slightly larger.
 inline constexpr int kDefaultPngLevel = 1;
-inline constexpr int kDefaultPngFilter = 2;  // up: smallest files at level 1 in BM_PngWrite, same speed as sub
+inline constexpr int kDefaultPngFilter =
+    2;  // up: smallest files at level 1 in BM_PngWrite, same speed as sub
 
 struct WrittenFile {
   std::string path;
@@ -57,9 +59,15 @@ struct WrittenFile {
   int64_t mtime_ns = 0;
 };
 
+// A bit depth the file format cannot store (bits=half for a PNG): the fix is the `bits` param. Every
+// other std::invalid_argument from writing is about the path (its format) or the image.
+struct UnsupportedBits : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
+
 // Writes every tile (path with "<UDIM>": one file per tile, the tile number substituted; otherwise the
-// first tile only). Throws std::invalid_argument for unsupported format/bits combinations and
-// std::runtime_error for I/O failures.
+// first tile only). Throws UnsupportedBits for format/bits combinations, std::invalid_argument for a
+// format with no writer, and std::runtime_error for I/O failures.
 std::vector<WrittenFile> write_image_file(const Image& image, const std::string& path,
                                           const WriteOptions& options = {}, int threads = 0);
 

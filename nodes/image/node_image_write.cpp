@@ -57,7 +57,7 @@ void compute(ComputeContext& ctx) {
   std::vector<WrittenFile> written;
   try {
     written = write_image_file(*in, path, o);
-  } catch (const std::invalid_argument& e) {
+  } catch (const UnsupportedBits& e) {
     throw NodeError("bits", e.what());
   } catch (const std::exception& e) {
     throw NodeError("path", e.what());

@@ -106,9 +106,7 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
 
 }  // namespace
 
-std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const SampleSettings& s) {
-  if (!scene_ptr) throw NodeError("scene", "no scene");
-  const Scene& scene = *scene_ptr;
+void check_settings(const SampleSettings& s) {
   if (s.first_frame > s.last_frame)
     throw NodeError("frames", "reversed frame range [" + std::to_string(s.first_frame) + ", " +
                                   std::to_string(s.last_frame) +
@@ -121,6 +119,13 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
                                   " sampled times (limit " + std::to_string(kMaxSampleTimes) + ")");
   if (s.sampling == SamplingMode::Surface && (!std::isfinite(s.density) || !(s.density > 0)))
     throw NodeError("density", "must be a positive number of points per square unit");
+}
+
+std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const SampleSettings& s) {
+  if (!scene_ptr) throw NodeError("scene", "no scene");
+  const Scene& scene = *scene_ptr;
+  check_settings(s);
+  const double span = double(s.last_frame) - double(s.first_frame) + 1.0;
 
   std::shared_ptr<LazySamples> out(new LazySamples());
   out->scene_ = scene_ptr;

@@ -42,6 +42,10 @@ struct SampleSettings {
 constexpr int64_t kMaxSampleTimes = 100'000'000;
 constexpr size_t kMaxSurfacePoints = 50'000'000;
 
+// The checks on settings that need no scene (frame range, substeps, fps, density); throws NodeError
+// naming the param. create() runs them too.
+void check_settings(const SampleSettings& settings);
+
 // Also a proximity::ScratcherSurface (the scratcher's own triangles and vertices over time), which
 // proximity.texels needs and samples.h does not (yet) offer.
 class LazySamples final : public Samples, public proximity::ScratcherSurface {

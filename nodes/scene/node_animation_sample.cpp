@@ -6,6 +6,8 @@
 namespace texgraph {
 namespace {
 
+scene::SampleSettings settings_from(const ParamView& p);
+
 NodeSpec spec() {
   NodeSpec s;
   s.type = "animation.sample";
@@ -50,13 +52,12 @@ NodeSpec spec() {
   // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
   // duplicate the scene. The value still serializes, should the policy change.
   s.cache = CachePolicy::Memory;
+  // A reversed frame range is a graph error (exit 2), found before the scene is loaded.
+  s.check_params = [](const ParamView& p) { scene::check_settings(settings_from(p)); };
   return s;
 }
 
-void compute(ComputeContext& ctx) {
-  const ParamView& p = ctx.params();
-  auto scene = ctx.input_as<scene::Scene>("scene");
-  if (!scene) throw NodeError("the 'scene' input is not a scene value");
+scene::SampleSettings settings_from(const ParamView& p) {
   scene::SampleSettings s;
   s.scratcher = p.get_strings("scratcher");
   s.scratchee = p.get_strings("scratchee");
@@ -69,7 +70,13 @@ void compute(ComputeContext& ctx) {
   s.density = p.get_float("density");
   s.seed = uint64_t(p.get_int("seed"));
   s.uv_set = p.get_string("uv_set");
-  ctx.set_output("samples", scene::LazySamples::create(scene, s));
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  auto scene = ctx.input_as<scene::Scene>("scene");
+  if (!scene) throw NodeError("the 'scene' input is not a scene value");
+  ctx.set_output("samples", scene::LazySamples::create(scene, settings_from(ctx.params())));
 }
 
 }  // namespace

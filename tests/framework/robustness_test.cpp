@@ -2,6 +2,8 @@
 // run is correct and the cache folder never holds a corrupt entry.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <thread>
 
@@ -179,6 +181,45 @@ TEST(Robustness, ThreadsOptionBoundsConcurrency) {
   double two = total("2"), one = total("1");
   EXPECT_LT(two, 1.5 * 0.4) << "--threads 2: " << two << " s";
   EXPECT_GE(one, 2 * 0.4 * 0.98) << "--threads 1: " << one << " s";
+}
+
+}  // namespace
+
+namespace {
+
+// The pid of a process that has exited (and been reaped): nobody owns its temporaries any more.
+pid_t dead_pid() {
+  pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return pid;
+}
+
+// A SIGKILL between writing a temporary and renaming it leaves ".name.tmp-<pid>-<salt>-<n>.ext" in --out.
+// The next run removes those of dead processes and nothing else.
+TEST(Robustness, NextRunRemovesTemporariesOfKilledRuns) {
+  TempDir dir;
+  write_text(dir / "g.json", long_chain(0).dump());
+  auto out = dir / "out", cache = dir / "cache";
+  fs::create_directories(out / "sub");
+  const std::string dead = std::to_string(dead_pid()), alive = std::to_string(::getpid());
+  const fs::path orphan = out / (".heatmap.tmp-" + dead + "-123-0.png");
+  const fs::path nested_orphan = out / "sub" / (".normal.tmp-" + dead + "-123-7.exr");
+  const fs::path in_progress = out / (".heatmap.tmp-" + alive + "-9-0.png");  // a live process writing
+  const fs::path users_file = out / ".notes.tmp-draft.txt";                   // not ours: wrong pattern
+  const fs::path earlier_output = out / "earlier.png";
+  for (const fs::path& f : {orphan, nested_orphan, in_progress, users_file, earlier_output})
+    write_text(f, "x");
+
+  auto r = graphrun(args_for(dir / "g.json", out, cache), dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(orphan));
+  EXPECT_FALSE(fs::exists(nested_orphan));
+  EXPECT_TRUE(fs::exists(in_progress));
+  EXPECT_TRUE(fs::exists(users_file));
+  EXPECT_EQ(read_text(earlier_output), "x");
+  EXPECT_EQ(read_text(out / "result.txt"), "21\n");
 }
 
 }  // namespace

@@ -530,9 +530,8 @@ TEST(Validation, DefaultOutputsAreTheNodesWithoutConsumers) {
   EXPECT_EQ(outs, (std::vector<std::string>{"b", "c"}));
 }
 
-// Known bug, reported to the lead: keys are pasted into pointers unescaped, so a param named "a/b"
-// gives /nodes/n/params/a/b. Enable once graph_loader.cpp and validate.cpp escape '~' and '/'.
-TEST(Validation, DISABLED_PointerEscapesSlashAndTilde) {
+// A key holding '/' or '~' still points at itself (RFC 6901 section 3: "~0" and "~1").
+TEST(Validation, PointerEscapesSlashAndTilde) {
   TempDir dir;
   auto d = problems(graph_doc({{"n", {{"type", "const.number"}, {"params", {{"a/b~c", 1}}}}}}), dir);
   ASSERT_EQ(d.size(), 1u) << all_messages(d);
@@ -548,6 +547,52 @@ TEST(Validation, DISABLED_StructuralAndSemanticProblemsAreReportedTogether) {
                         {"c", {{"type", "util.sleep"}, {"inputs", {{"in", "nowhere"}}}}}});
   auto d = problems(doc, dir);
   EXPECT_EQ(d.size(), 3u) << all_messages(d);
+}
+
+}  // namespace
+
+namespace {
+
+// test.range: a node whose params are checked together (first <= last), as animation.sample checks frames.
+texgraph::NodeSpec range_spec() {
+  texgraph::NodeSpec s;
+  s.type = "test.range";
+  s.doc = "Test node: refuses a reversed [first, last] before anything runs.";
+  s.outputs = {{"out", "number", "last - first"}};
+  s.params = {{"span", texgraph::ParamType::IntPair, json::array({1, 2}), "[first, last]"}};
+  s.cache = texgraph::CachePolicy::None;
+  s.check_params = [](const texgraph::ParamView& p) {
+    auto [first, last] = p.get_int_pair("span");
+    if (first > last) throw texgraph::NodeError("span", "first must not be after last");
+  };
+  return s;
+}
+void range_compute(texgraph::ComputeContext& ctx) {
+  auto [first, last] = ctx.params().get_int_pair("span");
+  ctx.set_output("out", std::make_shared<texgraph::Number>(double(last - first)));
+}
+TEXGRAPH_REGISTER_NODE(range_spec(), range_compute);
+
+TEST(Validation, ParamsCheckedTogetherAreGraphErrorsWithTheirPointer) {
+  TempDir dir;
+  auto d = problems(graph_doc({{"r", {{"type", "test.range"}, {"params", {{"span", {5, 4}}}}}},
+                               {"ok", {{"type", "test.range"}, {"params", {{"span", {4, 5}}}}}}}),
+                    dir);
+  ASSERT_EQ(d.size(), 1u) << all_messages(d);
+  EXPECT_EQ(d[0].node, "r");
+  EXPECT_EQ(d[0].param, "span");
+  EXPECT_EQ(d[0].pointer, "/nodes/r/params/span");
+  EXPECT_NE(d[0].message.find("first must not be after last"), std::string::npos) << d[0].message;
+}
+
+TEST(Validation, ParamsCheckedTogetherSeeValuesFromSet) {
+  TempDir dir;
+  auto g = load(graph_doc({{"r", {{"type", "test.range"}}}}), dir.path());
+  g.set("r.span", json::array({9, 1}));
+  auto d = graph_errors([&] { g.resolve(dir / "out"); });
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].file, "--set");
+  EXPECT_EQ(d[0].param, "span");
 }
 
 }  // namespace

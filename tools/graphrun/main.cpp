@@ -1,10 +1,10 @@
 // graphrun: runs a texgraph graph file from the command line (contract section 3).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -33,7 +33,8 @@ void print_graph_error(const texgraph::GraphError& e) {
 }
 
 std::string dot_of(const texgraph::Graph& g) {
-  std::string out = "digraph texgraph {\n  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n";
+  std::string out =
+      "digraph texgraph {\n  rankdir=LR;\n  node [shape=box, style=rounded, fontname=\"Helvetica\"];\n";
   std::set<std::string> outputs(g.outputs().begin(), g.outputs().end());
   for (auto& [id, n] : g.nodes())
     out += fmt::format("  \"{}\" [label=\"{}\\n{}\"{}];\n", id, id, n.type,
@@ -62,11 +63,13 @@ void write_stats_json(const std::string& path, const texgraph::EvalResult& r) {
 }
 
 void print_stats(const texgraph::EvalResult& r) {
-  std::fprintf(stderr, "%-18s %-26s %9s  %-9s %-7s %s\n", "node", "type", "seconds", "cache", "from", "value");
+  std::fprintf(stderr, "%-18s %-26s %9s  %-9s %-7s %s\n", "node", "type", "seconds", "cache", "from",
+               "value");
   for (auto& n : r.nodes)
     std::fprintf(stderr, "%-18s %-26s %9.4f  %-9s %-7s %s\n", n.id.c_str(), n.type.c_str(), n.seconds,
                  n.computed ? "computed" : "hit", n.source.c_str(), n.summary.c_str());
-  std::fprintf(stderr, "total %.3f s, %zu of %zu nodes computed\n", r.total_seconds, r.computed_count(), r.nodes.size());
+  std::fprintf(stderr, "total %.3f s, %zu of %zu nodes computed\n", r.total_seconds, r.computed_count(),
+               r.nodes.size());
 }
 
 }  // namespace
@@ -86,15 +89,19 @@ int main(int argc, char** argv) {
   double cache_gib = 20;
   std::string wedge_image = "heatmap.png";
   app.add_option("graph", graph_arg, "graph file, or a bare name of a shipped graph (scratch_default.json)");
-  app.add_option("--set", sets, "NAME=VALUE for a graph parameter, or node.param=VALUE (VALUE is JSON or a bare string)");
+  app.add_option("--set", sets,
+                 "NAME=VALUE for a graph parameter, or node.param=VALUE (VALUE is JSON or a bare string)");
   app.add_option("--out", out_dir, "folder for written files (default ./out/<graph stem>/)");
   app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
-  auto* cache_opt = app.add_option("--cache", cache_dir, "persistent cache folder (default $XDG_CACHE_HOME/texgraph)");
+  auto* cache_opt =
+      app.add_option("--cache", cache_dir, "persistent cache folder (default $XDG_CACHE_HOME/texgraph)");
   app.add_flag("--no-cache", no_cache, "do not read or write the persistent cache")->excludes(cache_opt);
-  app.add_option("--cache-size", cache_gib, "persistent cache budget in GiB (least recently used entries go first)");
+  app.add_option("--cache-size", cache_gib,
+                 "persistent cache budget in GiB (least recently used entries go first)");
   app.add_flag("--stats", stats, "print a table of nodes: time, cache hit or computed, value");
   app.add_option("--stats-json", stats_json, "write the stats as JSON to FILE");
-  app.add_flag("--dry-run", dry_run, "validate and print the plan (what would be a cache hit); compute nothing");
+  app.add_flag("--dry-run", dry_run,
+               "validate and print the plan (what would be a cache hit); compute nothing");
   app.add_flag("--dot", dot, "print the graph in Graphviz dot and exit");
   app.add_flag("--allow-outside-out", allow_outside, "let the graph write outside --out");
   app.add_option("--max-pixels", max_pixels, "ceiling on pixels per image, checked before allocation");
@@ -122,8 +129,8 @@ int main(int argc, char** argv) {
   if (version) return std::printf("graphrun (texgraph) %s\n", texgraph::version()), 0;
   if (list_nodes) {
     for (auto* t : texgraph::all_node_types()) {
-      std::string doc = t->spec.doc.substr(0, t->spec.doc.find(". ") == std::string::npos ? t->spec.doc.size()
-                                                                                          : t->spec.doc.find(". ") + 1);
+      std::string doc = t->spec.doc.substr(
+          0, t->spec.doc.find(". ") == std::string::npos ? t->spec.doc.size() : t->spec.doc.find(". ") + 1);
       std::printf("%-26s %s\n", t->spec.type.c_str(), doc.c_str());
     }
     return 0;
@@ -174,6 +181,13 @@ int main(int argc, char** argv) {
     }
     if (!problems.empty()) throw texgraph::GraphError(problems);
     if (dot) return std::printf("%s", dot_of(graph).c_str()), 0;
+    if (!dry_run) {
+      std::error_code ec;
+      if (std::filesystem::is_directory(resolved.out_dir, ec))
+        if (size_t n = texgraph::remove_orphaned_temporaries(resolved.out_dir))
+          spdlog::info("removed {} temporary file(s) left in {} by an interrupted run", n,
+                       resolved.out_dir.string());
+    }
 
     texgraph::CacheOptions cache;
     cache.use_disk = !no_cache;
@@ -216,8 +230,9 @@ int main(int argc, char** argv) {
         for (auto& [_, v] : ports)
           if (auto f = std::dynamic_pointer_cast<const texgraph::WrittenFiles>(v))
             for (auto& file : f->files) written.push_back(file.path);
-      std::fprintf(stderr, "graphrun: %zu of %zu nodes computed in %.2f s; outputs in %s\n", result.computed_count(),
-                   result.nodes.size(), result.total_seconds, resolved.out_dir.string().c_str());
+      std::fprintf(stderr, "graphrun: %zu of %zu nodes computed in %.2f s; outputs in %s\n",
+                   result.computed_count(), result.nodes.size(), result.total_seconds,
+                   resolved.out_dir.string().c_str());
       if (verbose)
         for (auto& w : written) std::fprintf(stderr, "  %s\n", w.c_str());
     }

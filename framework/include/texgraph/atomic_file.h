@@ -27,4 +27,10 @@ class AtomicFile {
 // Writes `bytes` to `path` atomically.
 void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
 
+// Removes temporary files under `dir` (recursively) that AtomicFile created in a process that no longer
+// exists: a SIGKILL or power cut leaves them behind. A temporary whose process is alive (another
+// graphrun writing into the same folder) is left alone. Returns how many were removed; never throws.
+// Assumes the folder is not shared with processes on other machines (their pids mean nothing here).
+size_t remove_orphaned_temporaries(const std::filesystem::path& dir);
+
 }  // namespace texgraph

@@ -17,6 +17,10 @@ struct Diagnostic {
   std::string format() const;  // "<file>: node 'x' param 'p' (/nodes/x/params/p): message"
 };
 
+// One reference token of a JSON pointer (RFC 6901): '~' becomes "~0" and '/' becomes "~1", so a key
+// holding either still points at itself.
+std::string json_pointer_token(const std::string& key);
+
 // The graph (or a --set) is invalid: nothing was computed. graphrun exits 2.
 class GraphError : public std::runtime_error {
  public:

@@ -26,7 +26,8 @@ enum class ParamType {
   Float,
   String,
   Enum,        // string, one of `choices`
-  InputPath,   // a file the node reads; relative to the graph file; "builtin:NAME" allowed; its content is in the key
+  InputPath,   // a file the node reads; relative to the graph file; "builtin:NAME" allowed; its content is in
+               // the key
   OutputPath,  // a file the node writes; relative to --out; must stay inside it unless allowed
   IntPair,     // [a, b], e.g. resolution or frame range
   FloatList,   // [x, y, ...] of any length (or `size` if > 0)
@@ -41,9 +42,9 @@ struct ParamSpec {
   ParamType type = ParamType::Float;
   json default_value;  // null means required
   std::string doc;
-  std::optional<double> min, max;     // inclusive bounds for numbers and each element of pairs/lists
-  std::vector<std::string> choices;   // Enum
-  size_t size = 0;                    // FloatList: required length (0 = any)
+  std::optional<double> min, max;    // inclusive bounds for numbers and each element of pairs/lists
+  std::vector<std::string> choices;  // Enum
+  size_t size = 0;                   // FloatList: required length (0 = any)
 };
 
 struct PortSpec {
@@ -66,6 +67,10 @@ class ParamView;
 // Extra key material a node folds into its cache key (e.g. the content of files it reads that are not
 // plain InputPath params, such as an OBJ sequence's frames). Default: none.
 using HashExtraFn = std::function<std::string(const ParamView&)>;
+// Checks a node's params together, before anything runs (e.g. a frame range whose first frame is after
+// its last): throws NodeError(param, message), which graphrun reports as a graph error (exit 2) with the
+// param's file and JSON pointer. Single-param limits belong in ParamSpec (min, max, choices).
+using ParamCheckFn = std::function<void(const ParamView&)>;
 
 struct NodeSpec {
   std::string type;  // "filter.box"
@@ -76,6 +81,7 @@ struct NodeSpec {
   CachePolicy cache = CachePolicy::Disk;
   bool writes_files = false;  // its outputs are files: re-run if a written file is missing or changed
   HashExtraFn hash_extra;
+  ParamCheckFn check_params;
 };
 
 // Read-only access to a node's resolved params (defaults filled in, paths resolved).
@@ -91,7 +97,8 @@ class ParamView {
   std::string get_string(const std::string& name) const { return raw(name).get<std::string>(); }
   std::pair<int64_t, int64_t> get_int_pair(const std::string& name) const;
   std::vector<double> get_floats(const std::string& name) const;
-  std::vector<std::string> get_strings(const std::string& name) const;  // a single string becomes a list of one
+  std::vector<std::string> get_strings(
+      const std::string& name) const;  // a single string becomes a list of one
   // Resolved path for InputPath/OutputPath params ("builtin:..." is returned unchanged).
   std::string get_path(const std::string& name) const { return get_string(name); }
   const std::string& node_id() const { return node_id_; }
@@ -139,7 +146,8 @@ class ComputeContext {
     if (cancelled()) throw Cancelled();
   }
   // Ceiling on pixels per image, checked by nodes before they allocate (throws NodeError naming the size).
-  virtual void check_image_size(const std::string& param, int64_t width, int64_t height, int64_t channels) const = 0;
+  virtual void check_image_size(const std::string& param, int64_t width, int64_t height,
+                                int64_t channels) const = 0;
   // Where relative OutputPath params were resolved against (the --out folder).
   virtual const std::filesystem::path& out_dir() const = 0;
   const std::string& node_id() const { return params().node_id(); }
