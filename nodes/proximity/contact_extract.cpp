@@ -47,8 +47,6 @@ struct FilterJob {
       const float dt = float(sample_interval(times, t));
       for (size_t p = 0; p < pairs; ++p) {
         const ScratcheeCursor& cur = cursors[scratchees.model_of_pair[p]];
-        const std::vector<glm::vec2>& uvs = cur.model().uv();
-        const auto& tris = cur.model().mesh().triangles;
         samples.scratcher_points(p, t, pos, vel);
         if (vel.size() != pos.size())
           throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
@@ -69,9 +67,7 @@ struct FilterJob {
           }
           if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
 
-          const glm::uvec3 tri = tris[hit.triangle];
-          const float b0 = 1.f - hit.b1 - hit.b2;
-          const glm::vec2 uv = b0 * uvs[tri.x] + hit.b1 * uvs[tri.y] + hit.b2 * uvs[tri.z];
+          const glm::vec2 uv = frame.uv_at(hit.b1, hit.b2);
           const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
           const glm::vec3 v_tan = tangential(v_rel, gn);
           const float depth = cfg.threshold - d;

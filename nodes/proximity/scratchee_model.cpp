@@ -104,7 +104,9 @@ ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
     glm::vec3 n = glm::cross(b - a, c - a);
     const float len = glm::length(n);
     n = len > 0.f ? n / len : glm::vec3(0.f);
-    ref_frames_[t] = {ref_mirrored_ ? -n : n, uv_jacobian(a, b, c, (*uv_)[i.x], (*uv_)[i.y], (*uv_)[i.z])};
+    ref_frames_[t] = {ref_mirrored_ ? -n : n,
+                      uv_jacobian(a, b, c, (*uv_)[i.x], (*uv_)[i.y], (*uv_)[i.z]),
+                      {(*uv_)[i.x], (*uv_)[i.y], (*uv_)[i.z]}};
   }
   ref_bvh_.build(ref_positions_, m.triangles, TriangleBvh::Usage::Static);
 }
@@ -282,13 +284,15 @@ TriangleFrame ScratcheeCursor::frame(uint32_t tri) const {
     const TriangleFrame& f = model_->reference_frames()[tri];
     if (identity_) return f;
     const float inv = 1.f / scale_;
-    return {normal_map_ * f.normal, {normal_map_ * f.jacobian.du * inv, normal_map_ * f.jacobian.dv * inv}};
+    return {normal_map_ * f.normal,
+            {normal_map_ * f.jacobian.du * inv, normal_map_ * f.jacobian.dv * inv},
+            {f.uv[0], f.uv[1], f.uv[2]}};
   }
   glm::vec3 a, b, c;
   triangle(tri, a, b, c);
   const glm::uvec3 i = model_->mesh().triangles[tri];
   const auto& uv = model_->uv();
-  return {normal_of(a, b, c), uv_jacobian(a, b, c, uv[i.x], uv[i.y], uv[i.z])};
+  return {normal_of(a, b, c), uv_jacobian(a, b, c, uv[i.x], uv[i.y], uv[i.z]), {uv[i.x], uv[i.y], uv[i.z]}};
 }
 
 glm::vec3 ScratcheeCursor::shading_normal(uint32_t tri, float b1, float b2) const {

@@ -33,9 +33,13 @@ struct SurfaceHit {
 };
 
 // What a contact needs of its triangle: the unit geometric normal and the UV Jacobian, in world space.
-struct TriangleFrame {
+// What a contact needs of its triangle, in one cache line: contacts land on random triangles, and
+// gathering the normal, the Jacobian and three corner UVs from separate arrays cost a miss each.
+struct alignas(64) TriangleFrame {
   glm::vec3 normal{0.f};
   UvJacobian jacobian;
+  glm::vec2 uv[3] = {glm::vec2(0.f), glm::vec2(0.f), glm::vec2(0.f)};  // corner UVs
+  glm::vec2 uv_at(float b1, float b2) const { return (1.f - b1 - b2) * uv[0] + b1 * uv[1] + b2 * uv[2]; }
 };
 
 // Area-weighted vertex normals (unnormalized sums are normalized; isolated vertices get (0,0,0)).

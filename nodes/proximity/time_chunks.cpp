@@ -1,5 +1,6 @@
 #include "proximity/time_chunks.h"
 
+#include <sys/mman.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
@@ -15,11 +16,24 @@ namespace texgraph::proximity {
 
 namespace {
 
+// Contact arrays reach hundreds of MB (texel mode: 6.9M contacts, 414 MB), and the kernel's first-touch
+// faults on 4 KiB pages were a tenth of the run (perf). Asking for transparent huge pages on the
+// untouched capacity cuts the faults 512-fold where the kernel allows it (THP "madvise" or "always");
+// elsewhere the hint is ignored. Results never depend on it.
+void advise_huge_pages(const void* data, size_t bytes) {
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  if (bytes < 2 * kHuge) return;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 template <class T>
 void grow(std::vector<T>& v, size_t n) {
   if (n <= v.capacity()) return;
   std::vector<T> bigger;
   bigger.reserve(n);
+  advise_huge_pages(bigger.data(), n * sizeof(T));
   bigger.insert(bigger.end(), v.begin(), v.end());
   v.swap(bigger);
 }
@@ -89,7 +103,7 @@ void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total) {
   const size_t n = chunk.contacts.size();
   if (n == 0 || done >= total) return;
   const size_t projected = n / done * total + n / 4 + 16;
-  if (chunk.contacts.uv.capacity() < projected) chunk.contacts.reserve(projected);
+  if (chunk.contacts.uv.capacity() < projected) grow(chunk.contacts, projected);
 }
 
 void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin, size_t cur_end,

@@ -55,14 +55,17 @@ bool point_query(RTCPointQueryFunctionArguments* args) {
   const glm::vec3 d = cp.point - s->q;
   const float d2 = glm::dot(d, d);
   if (!(d2 <= s->limit2)) return false;
-  if (d2 < s->best.distance2 || (d2 == s->best.distance2 && prim < s->best.triangle)) {
+  if (d2 < s->best.distance2) {
     s->best = {prim, cp.b1, cp.b2, cp.point, d2};
-  }
-  const float r = padded(std::sqrt(d2));
-  if (r < args->query->radius) {
-    args->query->radius = r;
-    s->limit2 = r * r;
-    return true;
+    // Only a strictly closer triangle can shrink the radius: the square root is paid once per improvement.
+    const float r = padded(std::sqrt(d2));
+    if (r < args->query->radius) {
+      args->query->radius = r;
+      s->limit2 = r * r;
+      return true;
+    }
+  } else if (d2 == s->best.distance2 && prim < s->best.triangle) {
+    s->best = {prim, cp.b1, cp.b2, cp.point, d2};
   }
   return false;
 }
