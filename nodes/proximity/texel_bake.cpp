@@ -7,7 +7,6 @@
 
 #include "proximity/closest_point.h"
 #include "proximity/scratchee_model.h"
-#include "proximity/scratcher_surface.h"
 #include "proximity/texel_raster.h"
 #include "proximity/triangle_bvh.h"
 #include "proximity/uv_islands.h"
@@ -50,8 +49,7 @@ void group_boxes(const TexelSet& set, const std::vector<glm::uvec3>& tris, const
 // The scratcher's surface of one pair over time, as a BVH in the scratchee's query space.
 class ScratcherCursor {
  public:
-  ScratcherCursor(const Samples& s, const ScratcherSurface& surf, size_t pair)
-      : s_(s), surf_(surf), pair_(pair), tris_(surf.scratcher_triangles(pair)) {}
+  ScratcherCursor(const Samples& s, size_t pair) : s_(s), pair_(pair), tris_(s.scratcher_triangles(pair)) {}
 
   void seek(size_t t, const glm::mat4& to_space, bool identity) {
     const auto& times = s_.times();
@@ -106,14 +104,13 @@ class ScratcherCursor {
 
  private:
   void fetch(size_t t, std::vector<glm::vec3>& out) const {
-    surf_.scratcher_surface_positions(pair_, t, out);
+    s_.scratcher_surface_positions(pair_, t, out);
     if (built_ && out.size() != vertex_count_)
       throw NodeError("samples",
                       "scratcher '" + s_.pair(pair_).scratcher + "' changes its vertex count over time");
   }
 
   const Samples& s_;
-  const ScratcherSurface& surf_;
   size_t pair_;
   const std::vector<glm::uvec3>& tris_;
   size_t t_ = SIZE_MAX, vertex_count_ = 0;
@@ -128,7 +125,6 @@ using Candidates = std::vector<std::pair<float, uint32_t>>;  // (distance to gro
 
 struct TexelJob {
   const Samples& samples;
-  const ScratcherSurface& surface;
   const TexelSettings& cfg;
   const PairScratchees& scratchees;
   const TexelSet& texels;
@@ -143,7 +139,7 @@ struct TexelJob {
     std::vector<ScratcherCursor> scratchers;
     const size_t pairs = samples.pair_count();
     scratchers.reserve(pairs);
-    for (size_t p = 0; p < pairs; ++p) scratchers.emplace_back(samples, surface, p);
+    for (size_t p = 0; p < pairs; ++p) scratchers.emplace_back(samples, p);
     std::vector<Box> world_boxes;
     Candidates candidates;
     const auto& times = samples.times();
@@ -284,12 +280,11 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
     result.layout = std::make_shared<UvLayout>();
     return result;
   }
-  const auto* surface = dynamic_cast<const ScratcherSurface*>(&samples);
-  if (!surface)
+  if (!samples.has_scratcher_surface())
     throw NodeError(
         "samples",
-        "proximity.texels needs the scratcher's surface (triangles), which this samples value does not "
-        "provide (see nodes/proximity/scratcher_surface.h)");
+        "proximity.texels needs the scratcher's surface (triangles), which this samples value does "
+        "not provide (Samples::has_scratcher_surface)");
   const PairScratchees scratchees = make_pair_scratchees(samples);
   const ScratcheeModel& first = *scratchees.models[0];
   result.layout = make_uv_layout(first.mesh(), samples.scratchee_uv_set(first.pair()));
@@ -308,7 +303,7 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
 
   const float penetration = effective_penetration(base);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
-  TexelJob job{samples, *surface, cfg, scratchees, texels, ref_boxes, penetration, radius};
+  TexelJob job{samples, cfg, scratchees, texels, ref_boxes, penetration, radius};
   ChunkMerger merge(*result.contacts, nullptr, samples.times().size());
   stream_time_chunks(
       samples.times().size(), cfg.chunk_times, cfg.chunks_in_flight,

@@ -19,8 +19,8 @@
 // (velocity of the scratcher's surface relative to the scratchee's, at the texel), previous = -1
 // (a texel does not move in UV, there is no stroke to draw). Ordered by time, pair, texel.
 //
-// The scratcher's surface comes from proximity::ScratcherSurface (scratcher_surface.h), which the
-// Samples value must also implement; NodeError("samples") otherwise.
+// The scratcher's surface comes from Samples::scratcher_triangles and scratcher_surface_positions;
+// NodeError("samples") when the Samples value has none (has_scratcher_surface() is false).
 #include <cstddef>
 
 #include "proximity/contact_extract.h"

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "proximity/scratcher_surface.h"
 #include "scene/samples.h"
 #include "scene/scene_model.h"
 #include "scene/skinning.h"
@@ -46,9 +45,7 @@ constexpr size_t kMaxSurfacePoints = 50'000'000;
 // naming the param. create() runs them too.
 void check_settings(const SampleSettings& settings);
 
-// Also a proximity::ScratcherSurface (the scratcher's own triangles and vertices over time), which
-// proximity.texels needs and samples.h does not (yet) offer.
-class LazySamples final : public Samples, public proximity::ScratcherSurface {
+class LazySamples final : public Samples {
  public:
   // Resolves names, validates everything, builds the tables. Throws NodeError naming the param.
   static std::shared_ptr<const LazySamples> create(ScenePtr scene, const SampleSettings& settings);
@@ -66,7 +63,8 @@ class LazySamples final : public Samples, public proximity::ScratcherSurface {
   glm::dmat4 scratchee_transform(size_t p, size_t t) const override;
   void scratchee_world_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const override;
 
-  // proximity::ScratcherSurface: every mesh of the scratcher node, concatenated.
+  // The scratcher's surface: every mesh of the scratcher node, concatenated.
+  bool has_scratcher_surface() const override { return true; }
   const std::vector<glm::uvec3>& scratcher_triangles(size_t p) const override;
   void scratcher_surface_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const override;
 

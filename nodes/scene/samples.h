@@ -15,8 +15,9 @@ namespace texgraph {
 
 struct TriMesh {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;                 // per vertex (may be empty: use geometric normals)
-  std::vector<std::vector<glm::vec2>> uv_sets;    // per vertex, V up (OpenGL convention; glTF V is flipped at import)
+  std::vector<glm::vec3> normals;  // per vertex (may be empty: use geometric normals)
+  std::vector<std::vector<glm::vec2>>
+      uv_sets;  // per vertex, V up (OpenGL convention; glTF V is flipped at import)
   std::vector<std::string> uv_set_names;
   std::vector<glm::uvec3> triangles;
 };
@@ -50,6 +51,20 @@ class Samples : public Value {
   // Deforming scratchee (skinning, morphs, OBJ sequences): world-space vertex positions at time t,
   // same topology and UVs as scratchee_mesh(p).
   virtual void scratchee_world_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const = 0;
+
+  // The scratcher as a surface, for texel-space proximity (proximity.texels), which tests texels against
+  // the scratcher's triangles rather than its sample points. Optional: an implementation without one
+  // (points from a point cloud, say) keeps these defaults.
+  virtual bool has_scratcher_surface() const { return false; }
+  // Triangles for pair p, indexing the positions of scratcher_surface_positions (empty by default).
+  virtual const std::vector<glm::uvec3>& scratcher_triangles(size_t p) const {
+    static const std::vector<glm::uvec3> none;
+    return none;
+  }
+  // World-space vertex positions of the scratcher's surface at time index t, the same count every time.
+  virtual void scratcher_surface_positions(size_t p, size_t t, std::vector<glm::vec3>& positions) const {
+    positions.clear();
+  }
 };
 
 }  // namespace texgraph

@@ -6,12 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "proximity/scratcher_surface.h"
 #include "scene/samples.h"
 
 namespace texgraph::test {
 
-class TestSamples final : public Samples, public proximity::ScratcherSurface {
+class TestSamples final : public Samples {
  public:
   TriMesh scratchee;
   int uv_set = 0;
@@ -64,6 +63,7 @@ class TestSamples final : public Samples, public proximity::ScratcherSurface {
     for (size_t i = 0; i < out.size(); ++i)
       out[i] = glm::vec3(m * glm::dvec4(glm::dvec3(scratchee.positions[i]), 1.0));
   }
+  bool has_scratcher_surface() const override { return true; }
   const std::vector<glm::uvec3>& scratcher_triangles(size_t) const override { return scratcher_tris; }
   void scratcher_surface_positions(size_t, size_t t, std::vector<glm::vec3>& out) const override {
     out = points.at(t);

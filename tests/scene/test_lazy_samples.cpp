@@ -238,8 +238,8 @@ TEST(LazySamples, ScratcherSurfaceForTexelMode) {
   s.first_frame = 1;
   s.last_frame = 20;
   auto samples = LazySamples::create(load_scene("builtin:pendulum", {}), s);
-  const auto* surf = dynamic_cast<const texgraph::proximity::ScratcherSurface*>(samples.get());
-  ASSERT_NE(surf, nullptr);
+  const texgraph::Samples* surf = samples.get();
+  ASSERT_TRUE(surf->has_scratcher_surface());
   EXPECT_EQ(surf->scratcher_triangles(0).size(), 12u);
   std::vector<glm::vec3> S, P, V;
   for (size_t t : {0u, 19u}) {
