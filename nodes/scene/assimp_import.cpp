@@ -1,5 +1,6 @@
 #include "scene/assimp_import.h"
 
+#include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -59,6 +60,19 @@ struct Builder {
     for (unsigned i = 0; i < n->mNumChildren; ++i) add_nodes(n->mChildren[i], self);
   }
 
+  // The UV channel the mesh's material samples its base colour (else diffuse) texture with; -1 if none.
+  int material_uv_channel(const aiMesh* am) const {
+    if (am->mMaterialIndex >= ai->mNumMaterials) return -1;
+    const aiMaterial* mat = ai->mMaterials[am->mMaterialIndex];
+    for (aiTextureType type : {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE}) {
+      if (mat->GetTextureCount(type) == 0) continue;
+      int channel = 0;  // Assimp's default when the file names none
+      mat->Get(AI_MATKEY_UVWSRC(type, 0), channel);
+      return channel;
+    }
+    return -1;
+  }
+
   void add_mesh(const aiMesh* am) {
     SceneMesh m;
     m.name = am->mName.C_Str();
@@ -71,8 +85,10 @@ struct Builder {
       for (unsigned v = 0; v < nv; ++v)
         m.normals[v] = {am->mNormals[v].x, am->mNormals[v].y, am->mNormals[v].z};
     }
+    const int texture_channel = material_uv_channel(am);
     for (unsigned set = 0; set < AI_MAX_NUMBER_OF_TEXTURECOORDS; ++set) {
       if (!am->HasTextureCoords(set)) continue;
+      if (int(set) == texture_channel) m.texture_uv_set = int(m.uv_sets.size());
       std::vector<glm::vec2> uv(nv);
       for (unsigned v = 0; v < nv; ++v) uv[v] = {am->mTextureCoords[set][v].x, am->mTextureCoords[set][v].y};
       m.uv_sets.push_back(std::move(uv));

@@ -91,6 +91,11 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
   for (size_t i = 0; i < mesh.uv_sets.size(); ++i)
     have += (i ? ", " : "") + std::to_string(i) +
             (mesh.uv_set_names[i].empty() ? "" : " '" + mesh.uv_set_names[i] + "'");
+  // "auto": the set the material shows its base colour texture through, so contacts land on the texels the
+  // artist painted (contract section 5); the first set when the material names none.
+  if (want == "auto")
+    return mesh.texture_uv_set >= 0 && size_t(mesh.texture_uv_set) < mesh.uv_sets.size() ? mesh.texture_uv_set
+                                                                                         : 0;
   const bool numeric =
       !want.empty() && std::all_of(want.begin(), want.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (numeric) {
@@ -289,6 +294,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
       tm.uv_set_names =
           std::vector<std::string>(scene.meshes[scratchee.parts[0].mesh()].uv_set_names.begin(),
                                    scene.meshes[scratchee.parts[0].mesh()].uv_set_names.begin() + long(n_uv));
+      tm.texture_uv_set = scene.meshes[scratchee.parts[0].mesh()].texture_uv_set;
       for (const auto& part : scratchee.parts) {
         const SceneMesh& m = scene.meshes[part.mesh()];
         const uint32_t base = uint32_t(tm.positions.size());

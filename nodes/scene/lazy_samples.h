@@ -34,7 +34,7 @@ struct SampleSettings {
   SamplingMode sampling = SamplingMode::Vertices;
   double density = 16.0;  // surface points per square scene unit (world area at the first sample)
   uint64_t seed = 0;
-  std::string uv_set = "0";  // index or name of the scratchee UV set
+  std::string uv_set = "auto";  // "auto" (the set the base colour texture uses), an index or a name
 };
 
 // Caps that keep a typo from exhausting memory.

@@ -11,7 +11,7 @@ scene::SampleSettings settings_from(const ParamView& p);
 NodeSpec spec() {
   NodeSpec s;
   s.type = "animation.sample";
-  s.version = 1;
+  s.version = 2;  // 2: uv_set "auto"
   s.doc =
       "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
       "time, and "
@@ -47,7 +47,10 @@ NodeSpec spec() {
   density.min = 0;
   ParamSpec seed{"seed", ParamType::Int, 0, "surface sampling: seed of the point layout"};
   seed.min = 0;
-  ParamSpec uv{"uv_set", ParamType::String, "0", "scratchee UV set: index (\"0\" = first) or name"};
+  ParamSpec uv{
+      "uv_set", ParamType::String, "auto",
+      "scratchee UV set: \"auto\" (the set its material's base colour texture uses; else the first), "
+      "an index (\"0\" = first) or a name"};
   s.params = {scratcher, scratchee, pairs, frames, substeps, fps, sampling, density, seed, uv};
   // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
   // duplicate the scene. The value still serializes, should the policy change.

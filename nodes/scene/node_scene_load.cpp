@@ -8,7 +8,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "scene.load";
-  s.version = 1;
+  s.version = 2;  // 2: meshes record the UV set their texture uses
   s.doc =
       "A scene: a file (.gltf, .glb, .fbx, .dae, .obj, or an OBJ sequence such as arm.####.obj with one file "
       "per "

@@ -19,6 +19,7 @@ struct TriMesh {
   std::vector<std::vector<glm::vec2>>
       uv_sets;  // per vertex, V up (OpenGL convention; glTF V is flipped at import)
   std::vector<std::string> uv_set_names;
+  int texture_uv_set = -1;  // the UV set the material's base colour texture uses, -1 if unknown
   std::vector<glm::uvec3> triangles;
 };
 

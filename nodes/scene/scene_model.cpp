@@ -75,7 +75,7 @@ std::string Scene::summary() const {
 
 namespace {
 
-constexpr uint64_t kMagic = 0x31454e4353475854ull;  // "TXGSCNE1"
+constexpr uint64_t kMagic = 0x32454e4353475854ull;  // "TXGSCNE2" (2: SceneMesh::texture_uv_set)
 
 template <class T>
 void write_vec(std::ostream& o, const std::vector<T>& v) {
@@ -154,6 +154,7 @@ bool Scene::serialize(std::ostream& o) const {
     io::write_u64(o, m.uv_sets.size());
     for (const auto& uv : m.uv_sets) write_vec(o, uv);
     write_strings(o, m.uv_set_names);
+    io::write_u64(o, uint64_t(int64_t(m.texture_uv_set) + 1));
     write_vec(o, m.triangles);
     io::write_u64(o, m.bones.size());
     for (const auto& b : m.bones) {
@@ -208,6 +209,9 @@ ValuePtr Scene::read(std::istream& i) {
     m.uv_sets.resize(nuv);
     for (auto& uv : m.uv_sets) uv = read_vec<glm::vec2>(i);
     m.uv_set_names = read_strings(i);
+    const uint64_t texture_uv = io::read_u64(i);
+    if (texture_uv > nuv) throw std::runtime_error("scene: corrupt texture uv set");
+    m.texture_uv_set = int(texture_uv) - 1;
     m.triangles = read_vec<glm::uvec3>(i);
     uint64_t nb = io::read_u64(i);
     if (nb > (uint64_t(1) << 20)) throw std::runtime_error("scene: corrupt bone count");

@@ -65,6 +65,9 @@ struct SceneMesh {
   std::vector<glm::vec3> normals;               // per vertex, may be empty
   std::vector<std::vector<glm::vec2>> uv_sets;  // per vertex, V up
   std::vector<std::string> uv_set_names;        // same length as uv_sets ("" when the file has none)
+  // The UV set (index into uv_sets) the mesh's material reads its base colour texture through (glTF
+  // baseColorTexture.texCoord, FBX/Collada diffuse UV source), or -1 when the material has no texture.
+  int texture_uv_set = -1;
   std::vector<glm::uvec3> triangles;
   // Linear blend skinning, compressed rows: vertex v's influences are [influence_offsets[v], [v+1]).
   std::vector<BoneRef> bones;

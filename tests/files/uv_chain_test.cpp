@@ -224,9 +224,8 @@ namespace {
 // Contract section 5: "texel (x, y) of an output is the texel of the scratchee's base texture that the
 // scene's material shows at that point". Here the material reads its texture through TEXCOORD_1, so at
 // frame 12 that is the texel (5, 0) derived above, not TEXCOORD_0's (floor(0.1 * 8), floor(0.7 * 7)) = (0,
-// 4). Nothing in the graph names a UV set: the default graph does not expose animation.sample's uv_set.
-// Disabled: known gap, see the issue note (scene import does not read which UV set the material uses).
-TEST(UvChain, DISABLED_GltfMaterialOnSecondUvSetLinesUpWithItsTexture) {
+// 4). Nothing in the graph names a UV set: animation.sample's uv_set "auto" follows the material.
+TEST(UvChain, GltfMaterialOnSecondUvSetLinesUpWithItsTexture) {
   TempDir dir("uv-gltf-texcoord1");
   write_gltf_texture_on_second_uv_set(dir);
   expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12));
