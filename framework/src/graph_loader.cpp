@@ -275,6 +275,41 @@ static std::pair<size_t, size_t> line_and_column(const std::string& text, size_t
   return {line, col};
 }
 
+// A graph with structural problems (a misspelt key, a node that is not an object) is not returned, but
+// what could be loaded is still resolved, so one run reports every problem instead of one kind per fix.
+// Left out: problems of nodes already reported, and references to nodes that could not be loaded.
+void Graph::add_semantic_problems(const Graph& g, const json& doc, std::vector<Diagnostic>& diags) {
+  // "/nodes/x/params/y" -> "/nodes/x": the object a diagnostic is about.
+  auto owner = [](const std::string& pointer) {
+    size_t second = pointer.find('/', 1);
+    if (second == std::string::npos) return pointer;
+    size_t third = pointer.find('/', second + 1);
+    return third == std::string::npos ? pointer : pointer.substr(0, third);
+  };
+  std::set<std::string> reported, reported_owners, dropped;
+  for (const Diagnostic& d : diags) {
+    if (!d.node.empty()) reported.insert(d.node);
+    if (!d.pointer.empty()) reported_owners.insert(owner(d.pointer));
+  }
+  if (doc.is_object() && doc.contains("nodes") && doc["nodes"].is_object())
+    for (auto& [id, _] : doc["nodes"].items())
+      if (!g.nodes_.count(id)) dropped.insert(id);
+  try {
+    (void)g.resolve(g.base_dir_ / "out", /*allow_outside_out=*/true);  // --out is not known yet
+  } catch (const GraphError& e) {
+    for (const Diagnostic& d : e.diagnostics()) {
+      if (reported.count(d.node) || reported_owners.count(owner(d.pointer)) || d.pointer == "/outputs")
+        continue;
+      bool about_dropped = false;
+      for (const std::string& id : dropped)
+        about_dropped |= d.message.find("'" + id + "'") != std::string::npos;
+      if (!about_dropped) diags.push_back(d);
+    }
+  } catch (const std::exception&) {
+    // Whatever resolve() could not make of a broken graph: the structural problems already say enough.
+  }
+}
+
 Graph Graph::load_string(const std::string& text, const std::filesystem::path& base_dir,
                          const std::string& name) {
   Graph g;
@@ -311,7 +346,10 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
   GraphLoader loader(g, diags);
   loader.load(doc);
   loader.default_outputs();
-  if (!diags.empty()) throw GraphError(diags);
+  if (!diags.empty()) {
+    add_semantic_problems(g, doc, diags);
+    throw GraphError(diags);
+  }
   return g;
 }
 

@@ -193,6 +193,9 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
         err(file_, "/nodes/" + id + "/type", id, "",
             fmt::format("unknown node type '{}'{}; see graphrun --list-nodes", n.type,
                         hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint)));
+      } else {
+        // The loader reports it too; resolve() must never return a node without a type.
+        err(file_, "/nodes/" + id + "/type", id, "", "missing or non-string \"type\"");
       }
       rg.nodes[id] = std::move(rn);
       continue;

@@ -538,9 +538,8 @@ TEST(Validation, PointerEscapesSlashAndTilde) {
   EXPECT_EQ(d[0].pointer, "/nodes/n/params/a~1b~0c");  // RFC 6901
 }
 
-// Known limitation, reported to the lead: Graph::load_* throws on structural problems before
-// resolve() looks at types, params and inputs, so a misspelt node key hides every later problem.
-TEST(Validation, DISABLED_StructuralAndSemanticProblemsAreReportedTogether) {
+// A misspelt node key (structural) does not hide the problems resolve() finds in the rest of the graph.
+TEST(Validation, StructuralAndSemanticProblemsAreReportedTogether) {
   TempDir dir;
   json doc = graph_doc({{"a", {{"type", "const.number"}, {"parms", json::object()}}},
                         {"b", {{"type", "util.sleep"}, {"params", {{"ms", -5}}}}},

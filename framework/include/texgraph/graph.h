@@ -32,7 +32,7 @@ struct NodeInstance {
 struct GraphParameter {
   std::string name;
   json default_value;
-  json value;  // default unless set
+  json value;                     // default unless set
   std::vector<std::string> bind;  // "node.param"
   std::string doc;
   std::optional<double> min, max;
@@ -50,11 +50,11 @@ struct ResolvedNode {
 };
 
 struct ResolvedGraph {
-  std::string file;                       // for messages
-  std::filesystem::path out_dir;          // absolute
-  std::vector<std::string> outputs;       // node ids
+  std::string file;                  // for messages
+  std::filesystem::path out_dir;     // absolute
+  std::vector<std::string> outputs;  // node ids
   std::map<std::string, ResolvedNode> nodes;
-  std::vector<std::string> topo_order;    // every node, dependencies first
+  std::vector<std::string> topo_order;  // every node, dependencies first
   bool allow_outside_out = false;
 };
 
@@ -88,6 +88,7 @@ class Graph {
   ResolvedGraph resolve(const std::filesystem::path& out_dir, bool allow_outside_out = false) const;
 
  private:
+  static void add_semantic_problems(const Graph& g, const json& doc, std::vector<Diagnostic>& diags);
   std::string file_;
   std::filesystem::path base_dir_;
   std::string description_;
