@@ -264,6 +264,7 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   // glTF is already indexed: keeping its vertex order lets vertex ids match the file. FBX, Collada
   // and OBJ arrive with one vertex per face corner; joining makes vertices surface points again.
   if (!gltf) flags |= aiProcess_JoinIdenticalVertices;
+  if (gltf) check_gltf_layout(file);  // before Assimp, which trusts the file's offsets
   const aiScene* ai = importer.ReadFile(file.string(), flags);
   if (!ai || !ai->mRootNode)
     throw NodeError("source",

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -153,6 +154,75 @@ class AccessorReader {
     return out;
   }
 
+  // Every buffer view and accessor inside its data, as the glTF 2.0 specification requires (3.6.2.4
+  // "Data Alignment", 3.6.2.2 "Accessor Data Types"): Assimp 5.2 trusts these and reads past its buffers
+  // when they lie (found by fuzz_scene: a MAT4 accessor one byte past its 128-byte view). Throws naming
+  // the offending view or accessor.
+  void check_layout() {
+    constexpr uint64_t kLimit = uint64_t(1) << 40;  // no real glTF buffer is a terabyte: no overflow below
+    auto number = [&](const json& o, const char* key, const std::string& what) -> uint64_t {
+      if (!o.contains(key)) return 0;
+      const json& v = o[key];
+      if (!v.is_number_unsigned() || v.get<uint64_t>() >= kLimit)
+        fail(file_, what + ": " + key + " must be a non-negative integer");
+      return v.get<uint64_t>();
+    };
+    const json& views = doc_.gltf.value("bufferViews", json::array());
+    for (size_t i = 0; i < views.size(); ++i) {
+      const std::string what = "bufferView " + std::to_string(i);
+      const json& v = views[i];
+      if (!v.is_object()) fail(file_, what + " is not an object");
+      const uint64_t b = number(v, "buffer", what), off = number(v, "byteOffset", what),
+                     len = number(v, "byteLength", what), stride = number(v, "byteStride", what);
+      if (b >= uint64_t(std::numeric_limits<int>::max())) fail(file_, what + ": buffer index out of range");
+      const std::string& data = buffer(int(b));
+      if (off + len > data.size()) fail(file_, what + " runs past the end of buffer " + std::to_string(b));
+      if (v.contains("byteStride") && (stride < 4 || stride > 252 || stride % 4 != 0))
+        fail(file_, what + ": byteStride must be a multiple of 4 in [4, 252]");
+    }
+    const json& accessors = doc_.gltf.value("accessors", json::array());
+    for (size_t i = 0; i < accessors.size(); ++i) {
+      const std::string what = "accessor " + std::to_string(i);
+      const json& a = accessors[i];
+      if (!a.is_object()) fail(file_, what + " is not an object");
+      const int components = type_components(a.value("type", std::string()));
+      if (components == 0) fail(file_, what + ": unknown type");
+      const uint64_t csize = component_size(a.value("componentType", 0));
+      const uint64_t count = number(a, "count", what), off = number(a, "byteOffset", what);
+      if (count > (uint64_t(1) << 31)) fail(file_, what + ": count too large");
+      if (a.contains("bufferView")) {
+        const uint64_t vi = number(a, "bufferView", what);
+        if (vi >= views.size()) fail(file_, what + ": bufferView " + std::to_string(vi) + " missing");
+        const json& v = views[vi];
+        const uint64_t elem = csize * uint64_t(components);
+        const uint64_t stride = v.contains("byteStride") ? number(v, "byteStride", what) : elem;
+        const uint64_t view_len = number(v, "byteLength", what), view_off = number(v, "byteOffset", what);
+        if (off % csize != 0 || (view_off + off) % csize != 0)
+          fail(file_, what + ": byteOffset is not a multiple of its component size");
+        if (count > 0 && off + stride * (count - 1) + elem > view_len)
+          fail(file_, what + " runs past the end of bufferView " + std::to_string(vi));
+      }
+      if (a.contains("sparse")) {
+        const json& sp = a["sparse"];
+        const uint64_t n = number(sp, "count", what + " sparse");
+        if (n > count) fail(file_, what + ": more sparse entries than elements");
+        for (const char* part : {"indices", "values"}) {
+          if (!sp.contains(part) || !sp[part].is_object())
+            fail(file_, what + ": sparse " + part + " missing");
+          const json& p = sp[part];
+          const uint64_t vi = number(p, "bufferView", what + " sparse");
+          if (vi >= views.size())
+            fail(file_, what + ": sparse bufferView " + std::to_string(vi) + " missing");
+          const uint64_t size = std::string(part) == "indices"
+                                    ? component_size(p.value("componentType", 5125))
+                                    : csize * uint64_t(components);
+          if (number(p, "byteOffset", what) + n * size > number(views[vi], "byteLength", what))
+            fail(file_, what + ": sparse " + part + " run past the end of bufferView " + std::to_string(vi));
+        }
+      }
+    }
+  }
+
  private:
   const fs::path& file_;
   const Document& doc_;
@@ -290,6 +360,15 @@ std::vector<fs::path> gltf_external_files(const fs::path& file) {
       if (uri.rfind("data:", 0) != 0) out.push_back(file.parent_path() / percent_decode(uri));
     }
   return out;
+}
+
+void check_gltf_layout(const fs::path& file) {
+  Document d = parse_container(file);
+  try {
+    AccessorReader(file, d).check_layout();
+  } catch (const json::exception& e) {
+    fail(file, std::string("malformed glTF: ") + e.what());
+  }
 }
 
 GltfDocument read_gltf_document(const fs::path& file) {

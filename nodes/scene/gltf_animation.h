@@ -35,6 +35,9 @@ struct GltfDocument {
   std::vector<std::string> external_files;  // buffers referenced by URI (for cache keys)
 };
 
+// Checks that every buffer view and accessor lies inside its data (Assimp does not, and reads past its
+// buffers when they do not). Throws NodeError("source", ...) naming the view or accessor.
+void check_gltf_layout(const std::filesystem::path& file);
 // Reads the node tree and every animation channel. Throws NodeError("source", ...) on malformed data.
 GltfDocument read_gltf_document(const std::filesystem::path& file);
 

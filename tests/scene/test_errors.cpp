@@ -219,3 +219,40 @@ TEST(SceneErrors, TransformsThatOverflowAtSampledTimes) {
   s->nodes[1].translation.values = {0, std::nan(""), 0};
   EXPECT_EQ(expect_node_error([&] { validate_scene(*s, "source"); }).param(), "source");
 }
+
+// glTF 2.0 section 3.6.2.4: an accessor must lie inside its buffer view. Assimp 5.2 does not check and
+// reads past the buffer (fuzz_scene found it, tests/fuzz/regressions/scene/); we refuse the file first.
+TEST(SceneErrors, GltfAccessorPastItsBufferViewIsRefusedBeforeAssimpReadsIt) {
+  TempDir dir;
+  struct Case {
+    std::string from, to, message;
+  };
+  const std::vector<Case> cases = {
+      // 3 VEC3 floats are 36 bytes; at offset 4 the last one ends at 40 > 36.
+      {R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min")",
+       R"({"bufferView":0,"byteOffset":4,"componentType":5126,"count":3,"type":"VEC3","min")",
+       "accessor 0 runs past the end of bufferView 0"},
+      // A view of 24 bytes at offset 44 ends at 68 = the buffer; at offset 48 it ends at 72 > 68.
+      {R"("byteOffset":44,"byteLength":24)", R"("byteOffset":48,"byteLength":24)",
+       "bufferView 2 runs past the end of buffer 0"},
+      // Offsets must be multiples of the component size (4 for floats).
+      {R"({"bufferView":1,"componentType":5126,"count":2,"type":"SCALAR")",
+       R"({"bufferView":1,"byteOffset":1,"componentType":5126,"count":1,"type":"SCALAR")",
+       "accessor 1: byteOffset is not a multiple of its component size"},
+  };
+  for (const Case& c : cases) {
+    std::string text = gltf_with_translation_key(2.f);
+    const size_t at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, c.from.size(), c.to);
+    const auto file = dir.path() / "broken.gltf";
+    std::ofstream(file) << text;
+    const auto e = expect_node_error([&] { load_scene(file.string(), {}); });
+    EXPECT_EQ(e.param(), "source");
+    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+  }
+  // The unmodified file loads: the check refuses only what the specification forbids.
+  const auto good = dir.path() / "good.gltf";
+  std::ofstream(good) << gltf_with_translation_key(2.f);
+  EXPECT_NO_THROW(load_scene(good.string(), {}));
+}
