@@ -1,5 +1,7 @@
 #include "proximity/uv_islands.h"
 
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cstring>
 #include <numeric>
@@ -38,8 +40,10 @@ std::vector<uint32_t> weld_ids(const std::vector<glm::vec3>& pos, const std::vec
   auto less = [](const Key& a, const Key& b) {
     return std::lexicographical_compare(a.w, a.w + 5, b.w, b.w + 5);
   };
-  std::sort(keys.begin(), keys.end(),
-            [&](const Key& a, const Key& b) { return less(a, b) || (!less(b, a) && a.vertex < b.vertex); });
+  // A total order (the vertex breaks ties), so the parallel sort's result is the same for any thread count.
+  tbb::parallel_sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
+    return less(a, b) || (!less(b, a) && a.vertex < b.vertex);
+  });
   std::vector<uint32_t> id(pos.size());
   uint32_t next = 0;
   for (size_t i = 0; i < keys.size(); ++i) {
@@ -61,7 +65,8 @@ std::vector<uint32_t> uv_islands(const TriMesh& mesh, int uv_set) {
 
   // Every triangle edge as (lower weld id, higher weld id, triangle); equal edges are adjacent after sorting.
   struct Edge {
-    uint32_t a, b, tri;
+    uint64_t ab;  // lower weld id << 32 | higher: one compare orders both
+    uint32_t tri;
   };
   const size_t nt = mesh.triangles.size();
   std::vector<Edge> edges;
@@ -72,16 +77,15 @@ std::vector<uint32_t> uv_islands(const TriMesh& mesh, int uv_set) {
     for (int k = 0; k < 3; ++k) {
       uint32_t a = w[k], b = w[(k + 1) % 3];
       if (a == b) continue;  // collapsed edge: connects nothing
-      edges.push_back({std::min(a, b), std::max(a, b), uint32_t(t)});
+      edges.push_back({uint64_t(std::min(a, b)) << 32 | std::max(a, b), uint32_t(t)});
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-    return x.a != y.a ? x.a < y.a : x.b != y.b ? x.b < y.b : x.tri < y.tri;
-  });
+  // 1M triangles: 3M edges; sorting them was a fifth of proximity.filter's time on such a scratchee.
+  tbb::parallel_sort(edges.begin(), edges.end(),
+                     [](const Edge& x, const Edge& y) { return x.ab != y.ab ? x.ab < y.ab : x.tri < y.tri; });
   UnionFind uf(nt);
   for (size_t i = 1; i < edges.size(); ++i)
-    if (edges[i].a == edges[i - 1].a && edges[i].b == edges[i - 1].b)
-      uf.unite(edges[i].tri, edges[i - 1].tri);
+    if (edges[i].ab == edges[i - 1].ab) uf.unite(edges[i].tri, edges[i - 1].tri);
 
   std::vector<uint32_t> island(nt), root_id(nt, UINT32_MAX);
   uint32_t next = 0;

@@ -235,5 +235,8 @@ BENCHMARK(BM_FilterContacts)
     ->Args({0, 1000000, 2, 1})
     ->Args({1, 1000000, 1, 1})
     ->Args({1, 1000000, 2, 1})
+    ->Args({0, 10000000, 2, 1})  // the 10^7 points
+    ->Args({2, 1000000, 1, 1})   // 1M-triangle scratchee
+    ->Args({2, 1000000, 2, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
