@@ -109,6 +109,7 @@ ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
                       {(*uv_)[i.x], (*uv_)[i.y], (*uv_)[i.z]}};
   }
   ref_bvh_.build(ref_positions_, m.triangles, TriangleBvh::Usage::Static);
+  ref_bvh_.set_prefetch(ref_frames_.data(), sizeof(TriangleFrame));
 }
 
 PairScratchees make_pair_scratchees(const Samples& samples) {

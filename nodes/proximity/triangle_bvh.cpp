@@ -45,6 +45,8 @@ struct QueryState {
   glm::vec3 q;
   float limit2;  // squared padded radius: farther triangles are not candidates
   ClosestHit best;
+  const char* prefetch_base;
+  size_t prefetch_stride;
 };
 
 bool point_query(RTCPointQueryFunctionArguments* args) {
@@ -57,6 +59,7 @@ bool point_query(RTCPointQueryFunctionArguments* args) {
   if (!(d2 <= s->limit2)) return false;
   if (d2 < s->best.distance2) {
     s->best = {prim, cp.b1, cp.b2, cp.point, d2};
+    if (s->prefetch_base) __builtin_prefetch(s->prefetch_base + size_t(prim) * s->prefetch_stride);
     // Only a strictly closer triangle can shrink the radius: the square root is paid once per improvement.
     const float r = padded(std::sqrt(d2));
     if (r < args->query->radius) {
@@ -97,6 +100,8 @@ struct TriangleBvh::Impl {
   std::vector<glm::vec3> vertices;  // one extra element: Embree reads 16 bytes at the last vertex
   std::vector<glm::uvec3> triangles;
   size_t nv = 0, nt = 0;
+  const char* prefetch_base = nullptr;
+  size_t prefetch_stride = 0;
 
   ~Impl() { release(); }
   void release() {
@@ -166,7 +171,8 @@ bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) con
   hit = ClosestHit{};
   if (!m.geom || !(radius >= 0.f)) return false;
   const float r = padded(radius);
-  QueryState s{m.vertices.data(), m.triangles.data(), q, r * r, ClosestHit{}};
+  QueryState s{m.vertices.data(), m.triangles.data(), q, r * r, ClosestHit{},
+               m.prefetch_base,   m.prefetch_stride};
   RTCPointQuery query;
   query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
   RTCPointQueryContext ctx;
@@ -202,6 +208,11 @@ bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b, float 
   ray.time = 0.f, ray.mask = 0xFFFFFFFFu, ray.id = 0, ray.flags = 0;
   rtcOccluded1(m.scene, &ctx, &ray);
   return ray.tfar < 0.f;  // Embree sets tfar to -inf on a hit
+}
+
+void TriangleBvh::set_prefetch(const void* base, size_t stride) {
+  impl_->prefetch_base = static_cast<const char*>(base);
+  impl_->prefetch_stride = stride;
 }
 
 size_t TriangleBvh::vertex_count() const { return impl_->nv; }

@@ -52,6 +52,11 @@ class TriangleBvh {
   // each end (so a segment starting on the surface does not hit its own triangle).
   bool segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim = 1e-4f) const;
 
+  // Per-triangle records the caller reads right after closest() (record i at base + i * stride):
+  // each improving candidate's record is prefetched during traversal, so its cache miss overlaps the
+  // rest of the search instead of following it. A hint only: results never depend on it.
+  void set_prefetch(const void* base, size_t stride);
+
   size_t vertex_count() const;
   size_t triangle_count() const;
   const glm::vec3* vertices() const;  // the vertex positions the tree was built or refitted on
