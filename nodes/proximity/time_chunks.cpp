@@ -38,6 +38,28 @@ void grow(std::vector<T>& v, size_t n) {
   v.swap(bigger);
 }
 
+// The output's fresh pages were faulted in one trap at a time by the merge's copy (a fifth of the run
+// on a 20k-triangle plate, most of it the hypervisor's trap cost). Populating the range about to be
+// written in one call per array batches those faults in the kernel. Older kernels reject the advice
+// (EINVAL) and the pages fault in as before: results never depend on it.
+template <class T>
+void populate_tail(std::vector<T>& v, size_t extra) {
+  constexpr uintptr_t kPage = 4096;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(v.data() + v.size()) + kPage - 1) & ~(kPage - 1);
+  const uintptr_t end =
+      reinterpret_cast<uintptr_t>(v.data() + std::min(v.capacity(), v.size() + extra)) & ~(kPage - 1);
+#ifdef MADV_POPULATE_WRITE
+  if (end > begin + 16 * kPage) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);
+#endif
+}
+
+void populate_tail(Contacts& c, size_t n) {
+  populate_tail(c.uv, n), populate_tail(c.position, n), populate_tail(c.triangle, n);
+  populate_tail(c.distance, n), populate_tail(c.time, n), populate_tail(c.point_id, n);
+  populate_tail(c.pair, n), populate_tail(c.depth, n), populate_tail(c.wear, n);
+  populate_tail(c.direction, n), populate_tail(c.previous, n);
+}
+
 void grow(Contacts& c, size_t n) {
   grow(c.uv, n), grow(c.position, n), grow(c.triangle, n), grow(c.distance, n), grow(c.time, n);
   grow(c.point_id, n), grow(c.pair, n), grow(c.depth, n), grow(c.wear, n), grow(c.direction, n);
@@ -139,6 +161,7 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
       const size_t projected = size_t(per_time * double(time_count_) * 1.5) + 1024;
       grow(out_, std::max({2 * need, projected, 2 * out_.uv.capacity()}));
     }
+    populate_tail(out_, chunk.contacts.size());
     out_.append(chunk.contacts);
   }
   const size_t runs = chunk.run_begin.size() - 1;
