@@ -84,9 +84,12 @@ void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_
   const size_t chunks = (time_count + chunk_times - 1) / chunk_times;
   if (chunks == 0) return;
   if (chunks_in_flight == 0) chunks_in_flight = 2 * size_t(tbb::this_task_arena::max_concurrency()) + 2;
-  // Buffers go back to the pool after merging, so their pages are reused by later chunks.
+  // Buffers go back to the pool after merging, so their pages are reused by later chunks. They are owned
+  // here, not by the tokens in flight: a cancelled pipeline (an exception in compute, merge or progress)
+  // drops its tokens without running the later stages.
   std::mutex pool_mutex;
-  std::vector<std::unique_ptr<ChunkContacts>> pool;
+  std::vector<std::unique_ptr<ChunkContacts>> owned;
+  std::vector<ChunkContacts*> pool;
   size_t next = 0;
   tbb::parallel_pipeline(
       chunks_in_flight,
@@ -97,25 +100,29 @@ void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_
         }
         return next++;
       }) & tbb::make_filter<size_t, ChunkContacts*>(tbb::filter_mode::parallel, [&](size_t c) {
-        std::unique_ptr<ChunkContacts> buf;
+        ChunkContacts* buf = nullptr;
         {
           std::lock_guard lock(pool_mutex);
-          if (!pool.empty()) buf = std::move(pool.back()), pool.pop_back();
+          if (!pool.empty()) {
+            buf = pool.back();
+            pool.pop_back();
+          } else {
+            owned.push_back(std::make_unique<ChunkContacts>());
+            buf = owned.back().get();
+          }
         }
-        if (!buf) buf = std::make_unique<ChunkContacts>();
         buf->clear();
         const size_t t0 = c * chunk_times;
         const size_t t1 = std::min(time_count, t0 + chunk_times);
         compute(t0, t1, *buf);
         buf->first_time = t0;
-        return buf.release();
-      }) & tbb::make_filter<ChunkContacts*, void>(tbb::filter_mode::serial_in_order, [&](ChunkContacts* raw) {
-        std::unique_ptr<ChunkContacts> buf(raw);
+        return buf;
+      }) & tbb::make_filter<ChunkContacts*, void>(tbb::filter_mode::serial_in_order, [&](ChunkContacts* buf) {
         const size_t done = buf->first_time / chunk_times + 1;
         merge(*buf);
         {
           std::lock_guard lock(pool_mutex);
-          pool.push_back(std::move(buf));
+          pool.push_back(buf);
         }
         if (progress) progress(double(done) / double(chunks));
       }));
