@@ -19,6 +19,12 @@ file(MAKE_DIRECTORY ${elsewhere})
 
 # Runs a command with a clean environment for texgraph lookups; fails the test on a non-zero exit.
 # run(<name> <out-var> [DIR <dir>] COMMAND ...)
+# Under TSan, LD_LIBRARY_PATH is the tsan preset's TSan-built oneTBB and stays: with Debian's uninstrumented
+# libtbb every task hand-off would be reported as a race.
+set(unset_library_path --unset=LD_LIBRARY_PATH)
+if(CXX_FLAGS MATCHES "sanitize=thread")
+  set(unset_library_path "")
+endif()
 function(run name out)
   cmake_parse_arguments(R "" "DIR" "COMMAND" ${ARGN})
   if(NOT R_DIR)
@@ -26,7 +32,7 @@ function(run name out)
   endif()
   execute_process(
     COMMAND ${CMAKE_COMMAND} -E env --unset=TEXGRAPH_GRAPHS_DIR --unset=PKG_CONFIG_PATH --unset=CMAKE_PREFIX_PATH
-            --unset=PYTHONPATH --unset=LD_LIBRARY_PATH ${R_COMMAND}
+            --unset=PYTHONPATH ${unset_library_path} ${R_COMMAND}
     WORKING_DIRECTORY ${R_DIR}
     RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
   if(NOT rc EQUAL 0)
