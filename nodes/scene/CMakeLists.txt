@@ -9,6 +9,7 @@ texgraph_node_family(scene SOURCES
   builtin_pendulum.cpp
   builtin_robot.cpp
   gltf_animation.cpp
+  collada_check.cpp
   assimp_import.cpp
   obj_sequence.cpp
   scene_load.cpp

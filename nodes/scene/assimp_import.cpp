@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 
+#include "scene/collada_check.h"
 #include "scene/gltf_animation.h"
 #include "texgraph/node.h"
 
@@ -264,7 +265,8 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   // glTF is already indexed: keeping its vertex order lets vertex ids match the file. FBX, Collada
   // and OBJ arrive with one vertex per face corner; joining makes vertices surface points again.
   if (!gltf) flags |= aiProcess_JoinIdenticalVertices;
-  if (gltf) check_gltf_layout(file);  // before Assimp, which trusts the file's offsets
+  if (gltf) check_gltf_layout(file);                   // before Assimp, which trusts the file's offsets
+  if (ext == ".dae") check_collada_index_lists(file);  // before Assimp's Collada parser
   const aiScene* ai = importer.ReadFile(file.string(), flags);
   if (!ai || !ai->mRootNode)
     throw NodeError("source",

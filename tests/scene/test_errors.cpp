@@ -256,3 +256,38 @@ TEST(SceneErrors, GltfAccessorPastItsBufferViewIsRefusedBeforeAssimpReadsIt) {
   std::ofstream(good) << gltf_with_translation_key(2.f);
   EXPECT_NO_THROW(load_scene(good.string(), {}));
 }
+
+// fuzz_scene: a non-numeric token in a Collada <p> made Debian's Assimp 5.2 allocate gigabytes (12 GB and
+// 140 s in graphrun before std::bad_alloc). The index lists are checked first; a good file still loads.
+TEST(SceneErrors, ColladaIndexListWithNonNumericTokenIsRefusedBeforeAssimpReadsIt) {
+  TempDir dir;
+  const std::string head = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><up_axis>Y_UP</up_axis></asset>
+  <library_geometries><geometry id="plate" name="plate"><mesh>
+    <source id="p"><float_array id="pa" count="9">0 0 0 1 0 0 0 0 1</float_array>
+      <technique_common><accessor source="#pa" count="3" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>)";
+  const std::string tail = R"(</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node name="plate">
+    <instance_geometry url="#plate"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+  for (const std::string bad : {"0 1 2xxxx", "0 1 2\xe7\xe7", "0 -1 2"}) {
+    const auto file = dir.path() / "broken.dae";
+    std::ofstream(file, std::ios::binary) << head << bad << tail;
+    const auto e = expect_node_error([&] { load_scene(file.string(), {}); });
+    EXPECT_EQ(e.param(), "source");
+    EXPECT_NE(std::string(e.what()).find("<p> holds a character"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("broken.dae"), std::string::npos) << e.what();
+  }
+  const auto good = dir.path() / "good.dae";
+  std::ofstream(good, std::ios::binary) << head << "0 1 2" << tail;
+  const auto scene = load_scene(good.string(), {});
+  ASSERT_NE(scene, nullptr);
+}
