@@ -266,7 +266,7 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   // and OBJ arrive with one vertex per face corner; joining makes vertices surface points again.
   if (!gltf) flags |= aiProcess_JoinIdenticalVertices;
   if (gltf) check_gltf_layout(file);                   // before Assimp, which trusts the file's offsets
-  if (ext == ".dae") check_collada_index_lists(file);  // before Assimp's Collada parser
+  if (ext == ".dae") check_collada_layout(file);  // before Assimp's Collada parser
   const aiScene* ai = importer.ReadFile(file.string(), flags);
   if (!ai || !ai->mRootNode)
     throw NodeError("source",

@@ -259,7 +259,7 @@ TEST(SceneErrors, GltfAccessorPastItsBufferViewIsRefusedBeforeAssimpReadsIt) {
 
 // fuzz_scene: a non-numeric token in a Collada <p> made Debian's Assimp 5.2 allocate gigabytes (12 GB and
 // 140 s in graphrun before std::bad_alloc). The index lists are checked first; a good file still loads.
-TEST(SceneErrors, ColladaIndexListWithNonNumericTokenIsRefusedBeforeAssimpReadsIt) {
+TEST(SceneErrors, MalformedColladaArraysAndIndexListsAreRefusedBeforeAssimpReadsThem) {
   TempDir dir;
   const std::string head = R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
@@ -285,6 +285,27 @@ TEST(SceneErrors, ColladaIndexListWithNonNumericTokenIsRefusedBeforeAssimpReadsI
     EXPECT_EQ(e.param(), "source");
     EXPECT_NE(std::string(e.what()).find("<p> holds a character"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("broken.dae"), std::string::npos) << e.what();
+  }
+  // fuzz_scene again: an array whose count disagrees with its values, or an accessor reading past its
+  // array, made Assimp read through a null pointer.
+  struct Edit {
+    std::string from, to, message;
+  };
+  const std::vector<Edit> edits = {
+      {R"(id="pa" count="9")", R"(id="pa" count="0")", "count=\"0\" but holds 9 values"},
+      {R"(accessor source="#pa" count="3")", R"(accessor source="#pa" count="4")", "from an array of 9"},
+      {R"(count="3" stride="3")", R"(count="3" stride="-3")", "a non-negative integer is required"},
+  };
+  for (const Edit& e : edits) {
+    std::string text = head + "0 1 2" + tail;
+    const size_t at = text.find(e.from);
+    ASSERT_NE(at, std::string::npos) << e.from;
+    text.replace(at, e.from.size(), e.to);
+    const auto file = dir.path() / "broken.dae";
+    std::ofstream(file, std::ios::binary) << text;
+    const auto err = expect_node_error([&] { load_scene(file.string(), {}); });
+    EXPECT_EQ(err.param(), "source");
+    EXPECT_NE(std::string(err.what()).find(e.message), std::string::npos) << err.what();
   }
   const auto good = dir.path() / "good.dae";
   std::ofstream(good, std::ios::binary) << head << "0 1 2" << tail;
