@@ -3,6 +3,7 @@ add_library(texgraph_framework OBJECT
   src/value.cpp
   src/image.cpp
   src/contacts.cpp
+  src/huge_page_allocator.cpp
   src/node.cpp
   src/registry.cpp
   src/graph_loader.cpp

@@ -52,20 +52,21 @@ bool Contacts::serialize(std::ostream& out) const {
 ValuePtr Contacts::read(std::istream& in) {
   auto c = std::make_shared<Contacts>();
   c->threshold = float(io::read_f64(in));
-  c->uv = io::read_pod_vector<glm::vec2>(in);
-  c->position = io::read_pod_vector<glm::vec3>(in);
-  c->triangle = io::read_pod_vector<uint32_t>(in);
-  c->distance = io::read_pod_vector<float>(in);
-  c->time = io::read_pod_vector<float>(in);
-  c->point_id = io::read_pod_vector<uint32_t>(in);
-  c->pair = io::read_pod_vector<uint32_t>(in);
-  c->depth = io::read_pod_vector<float>(in);
-  c->wear = io::read_pod_vector<float>(in);
-  c->direction = io::read_pod_vector<glm::vec2>(in);
-  c->previous = io::read_pod_vector<int32_t>(in);
+  io::read_pod_vector(in, c->uv);
+  io::read_pod_vector(in, c->position);
+  io::read_pod_vector(in, c->triangle);
+  io::read_pod_vector(in, c->distance);
+  io::read_pod_vector(in, c->time);
+  io::read_pod_vector(in, c->point_id);
+  io::read_pod_vector(in, c->pair);
+  io::read_pod_vector(in, c->depth);
+  io::read_pod_vector(in, c->wear);
+  io::read_pod_vector(in, c->direction);
+  io::read_pod_vector(in, c->previous);
   size_t n = c->uv.size();
-  for (size_t m : {c->position.size(), c->triangle.size(), c->distance.size(), c->time.size(), c->point_id.size(),
-                   c->pair.size(), c->depth.size(), c->wear.size(), c->direction.size(), c->previous.size()})
+  for (size_t m :
+       {c->position.size(), c->triangle.size(), c->distance.size(), c->time.size(), c->point_id.size(),
+        c->pair.size(), c->depth.size(), c->wear.size(), c->direction.size(), c->previous.size()})
     if (m != n) throw std::runtime_error("contacts arrays differ in length");
   return c;
 }
@@ -86,7 +87,8 @@ ValuePtr UvLayout::read(std::istream& in) {
   l->uv = io::read_pod_vector<glm::vec2>(in);
   l->triangles = io::read_pod_vector<glm::uvec3>(in);
   l->island = io::read_pod_vector<uint32_t>(in);
-  if (l->island.size() != l->triangles.size()) throw std::runtime_error("uv layout islands do not match triangles");
+  if (l->island.size() != l->triangles.size())
+    throw std::runtime_error("uv layout islands do not match triangles");
   for (auto& t : l->triangles)
     if (t.x >= l->uv.size() || t.y >= l->uv.size() || t.z >= l->uv.size())
       throw std::runtime_error("uv layout index out of range");

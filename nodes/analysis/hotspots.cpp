@@ -4,8 +4,8 @@
 
 namespace texgraph {
 
-std::vector<Hotspot> find_hotspots(const ImageBuffer& map, const Contacts& contacts, const std::vector<float>& weights,
-                                   const HotspotOptions& options) {
+std::vector<Hotspot> find_hotspots(const ImageBuffer& map, const Contacts& contacts,
+                                   std::span<const float> weights, const HotspotOptions& options) {
   const int w = map.width, h = map.height;
   std::vector<int> region(size_t(w) * size_t(h), -1);
   double total = 0;

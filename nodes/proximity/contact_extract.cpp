@@ -33,11 +33,12 @@ struct FilterJob {
   float radius;
 
   void run(size_t t0, size_t t1, ChunkContacts& out) const {
-    Contacts& c = out.contacts;
+    HugePageVector<ContactRecord>& c = out.records;
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
-    std::vector<glm::vec3> pos, vel;
+    // Per-thread scratch: fresh megabytes per chunk would be faulted in page by page.
+    thread_local std::vector<glm::vec3> pos, vel;
     const auto& times = samples.times();
     const size_t pairs = samples.pair_count();
     for (size_t t = t0; t < t1; ++t) {
@@ -71,17 +72,8 @@ struct FilterJob {
           const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
           const glm::vec3 v_tan = tangential(v_rel, gn);
           const float depth = cfg.threshold - d;
-          c.uv.push_back(uv);
-          c.position.push_back(hit.point);
-          c.triangle.push_back(hit.triangle);
-          c.distance.push_back(d);
-          c.time.push_back(time);
-          c.point_id.push_back(uint32_t(i));
-          c.pair.push_back(uint32_t(p));
-          c.depth.push_back(depth);
-          c.wear.push_back(depth * glm::length(v_tan) * dt);
-          c.direction.push_back(uv_direction(frame.jacobian, v_rel, v_tan));
-          c.previous.push_back(-1);
+          c.push_back({uv, hit.point, hit.triangle, d, time, uint32_t(i), uint32_t(p), depth,
+                       depth * glm::length(v_tan) * dt, uv_direction(frame.jacobian, v_rel, v_tan), -1});
         }
       }
       reserve_for_chunk(out, t - t0 + 1, t1 - t0);

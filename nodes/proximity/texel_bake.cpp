@@ -132,7 +132,7 @@ struct TexelJob {
   float penetration, radius;
 
   void run(size_t t0, size_t t1, ChunkContacts& out) const {
-    Contacts& c = out.contacts;
+    HugePageVector<ContactRecord>& c = out.records;
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
@@ -168,7 +168,8 @@ struct TexelJob {
   }
 
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
-                size_t p, float time, float dt, bool identity, Candidates& candidates, Contacts& c) const {
+                size_t p, float time, float dt, bool identity, Candidates& candidates,
+                HugePageVector<ContactRecord>& c) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -215,17 +216,8 @@ struct TexelJob {
         const glm::vec3 v_rel = sc.velocity(h) - cur.velocity(gr.triangle, tx.b1, tx.b2, x_world);
         const glm::vec3 v_tan = tangential(v_rel, gn);
         const float depth = cfg.threshold - d;
-        c.uv.push_back(tx.uv);
-        c.position.push_back(x_world);
-        c.triangle.push_back(gr.triangle);
-        c.distance.push_back(d);
-        c.time.push_back(time);
-        c.point_id.push_back(k);
-        c.pair.push_back(uint32_t(p));
-        c.depth.push_back(depth);
-        c.wear.push_back(depth * glm::length(v_tan) * dt);
-        c.direction.push_back(uv_direction(jac, v_rel, v_tan));
-        c.previous.push_back(-1);
+        c.push_back({tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth,
+                     depth * glm::length(v_tan) * dt, uv_direction(jac, v_rel, v_tan), -1});
       }
     }
   }

@@ -16,34 +16,17 @@ namespace texgraph::proximity {
 
 namespace {
 
-// Contact arrays reach hundreds of MB (texel mode: 6.9M contacts, 414 MB), and the kernel's first-touch
-// faults on 4 KiB pages were a tenth of the run (perf). Asking for transparent huge pages on the
-// untouched capacity cuts the faults 512-fold where the kernel allows it (THP "madvise" or "always");
-// elsewhere the hint is ignored. Results never depend on it.
-void advise_huge_pages(const void* data, size_t bytes) {
-  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-  if (bytes < 2 * kHuge) return;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-
-template <class T>
-void grow(std::vector<T>& v, size_t n) {
-  if (n <= v.capacity()) return;
-  std::vector<T> bigger;
-  bigger.reserve(n);
-  advise_huge_pages(bigger.data(), n * sizeof(T));
-  bigger.insert(bigger.end(), v.begin(), v.end());
-  v.swap(bigger);
+template <class T, class A>
+void grow(std::vector<T, A>& v, size_t n) {
+  if (n > v.capacity()) v.reserve(n);
 }
 
 // The output's fresh pages were faulted in one trap at a time by the merge's copy (a fifth of the run
 // on a 20k-triangle plate, most of it the hypervisor's trap cost). Populating the range about to be
 // written in one call per array batches those faults in the kernel. Older kernels reject the advice
 // (EINVAL) and the pages fault in as before: results never depend on it.
-template <class T>
-void populate_tail(std::vector<T>& v, size_t extra) {
+template <class T, class A>
+void populate_tail(std::vector<T, A>& v, size_t extra) {
   constexpr uintptr_t kPage = 4096;
   const uintptr_t begin = (reinterpret_cast<uintptr_t>(v.data() + v.size()) + kPage - 1) & ~(kPage - 1);
   const uintptr_t end =
@@ -71,10 +54,7 @@ void grow(Contacts& c, size_t n) {
 void ChunkContacts::clear() {
   first_time = 0;
   run_begin.clear();
-  Contacts& c = contacts;
-  c.uv.clear(), c.position.clear(), c.triangle.clear(), c.distance.clear(), c.time.clear();
-  c.point_id.clear(), c.pair.clear(), c.depth.clear(), c.wear.clear(), c.direction.clear(),
-      c.previous.clear();
+  records.clear();
 }
 
 void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_flight,
@@ -129,47 +109,78 @@ void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_
 }
 
 void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total) {
-  const size_t n = chunk.contacts.size();
+  const size_t n = chunk.size();
   if (n == 0 || done >= total) return;
   const size_t projected = n / done * total + n / 4 + 16;
-  if (chunk.contacts.uv.capacity() < projected) grow(chunk.contacts, projected);
+  // Geometric growth: the projection rises as the chunk's contacts do, and each regrowth copies them all.
+  const size_t capacity = chunk.records.capacity();
+  if (capacity < projected)
+    chunk.records.reserve(std::max(projected + projected / 4, capacity + capacity / 2));
 }
 
-void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin, size_t cur_end,
-               const std::vector<uint32_t>& island) {
-  auto key = [&](size_t i) { return (uint64_t(c.pair[i]) << 32) | c.point_id[i]; };
+namespace {
+
+// key(i) for the previous run and key(j) for the current one are (pair << 32 | point_id), ascending.
+template <class Key, class SameIsland, class Link>
+void link_sorted_runs(size_t prev_begin, size_t prev_end, size_t cur_begin, size_t cur_end, Key key,
+                      SameIsland same_island, Link link) {
   size_t i = prev_begin;
   for (size_t j = cur_begin; j < cur_end; ++j) {
     const uint64_t kj = key(j);
     while (i < prev_end && key(i) < kj) ++i;
     if (i == prev_end) break;
-    if (key(i) == kj && island[c.triangle[i]] == island[c.triangle[j]]) c.previous[j] = int32_t(i);
+    if (key(i) == kj && same_island(i, j)) link(i, j);
   }
+}
+
+}  // namespace
+
+void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin, size_t cur_end,
+               const std::vector<uint32_t>& island) {
+  link_sorted_runs(
+      prev_begin, prev_end, cur_begin, cur_end,
+      [&](size_t i) { return (uint64_t(c.pair[i]) << 32) | c.point_id[i]; },
+      [&](size_t i, size_t j) { return island[c.triangle[i]] == island[c.triangle[j]]; },
+      [&](size_t i, size_t j) { c.previous[j] = int32_t(i); });
+}
+
+void link_runs(std::span<ContactRecord> r, size_t prev_begin, size_t prev_end, size_t cur_begin,
+               size_t cur_end, const std::vector<uint32_t>& island) {
+  link_sorted_runs(
+      prev_begin, prev_end, cur_begin, cur_end,
+      [&](size_t i) { return (uint64_t(r[i].pair) << 32) | r[i].point_id; },
+      [&](size_t i, size_t j) { return island[r[i].triangle] == island[r[j].triangle]; },
+      [&](size_t i, size_t j) { r[j].previous = int32_t(i); });
 }
 
 void ChunkMerger::operator()(ChunkContacts& chunk) {
   if (chunk.run_begin.size() < 2) return;
   const size_t base = out_.size();
-  if (base + chunk.contacts.size() > size_t(std::numeric_limits<int32_t>::max()))
+  const size_t n = chunk.size();
+  if (base + n > size_t(std::numeric_limits<int32_t>::max()))
     throw NodeError("threshold",
                     "more than 2^31 contacts (Contacts::previous is 32-bit): lower the threshold or "
                     "sample fewer points or times");
-  if (base == 0) {
-    const float threshold = out_.threshold;
-    out_ = std::move(chunk.contacts);
-    out_.threshold = threshold;
-  } else {
-    const size_t need = base + chunk.contacts.size();
-    if (need > out_.uv.capacity()) {
-      // Grow to well beyond the projected total: each regrowth copies everything, while capacity
-      // that is never written costs address space only.
-      const size_t times_done = chunk.first_time + chunk.run_begin.size() - 1;
-      const double per_time = double(need) / double(std::max<size_t>(times_done, 1));
-      const size_t projected = size_t(per_time * double(time_count_) * 1.5) + 1024;
-      grow(out_, std::max({2 * need, projected, 2 * out_.uv.capacity()}));
-    }
-    populate_tail(out_, chunk.contacts.size());
-    out_.append(chunk.contacts);
+  const size_t need = base + n;
+  if (need > out_.uv.capacity()) {
+    // Grow to well beyond the projected total: each regrowth copies everything, while capacity
+    // that is never written costs address space only.
+    const size_t times_done = chunk.first_time + chunk.run_begin.size() - 1;
+    const double per_time = double(need) / double(std::max<size_t>(times_done, 1));
+    const size_t projected = size_t(per_time * double(time_count_) * 1.5) + 1024;
+    grow(out_, std::max({2 * need, projected, 2 * out_.uv.capacity()}));
+  }
+  populate_tail(out_, n);
+  out_.resize(need);
+  // Transpose the chunk's records into the arrays; chunk-local links become output indices.
+  Contacts& c = out_;
+  const ContactRecord* r = chunk.records.data();
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = base + k;
+    c.uv[i] = r[k].uv, c.position[i] = r[k].position, c.triangle[i] = r[k].triangle;
+    c.distance[i] = r[k].distance, c.time[i] = r[k].time, c.point_id[i] = r[k].point_id;
+    c.pair[i] = r[k].pair, c.depth[i] = r[k].depth, c.wear[i] = r[k].wear, c.direction[i] = r[k].direction;
+    c.previous[i] = r[k].previous < 0 ? -1 : r[k].previous + int32_t(base);
   }
   const size_t runs = chunk.run_begin.size() - 1;
   if (island_ && last_time_ != SIZE_MAX && last_time_ + 1 == chunk.first_time)

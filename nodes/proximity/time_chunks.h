@@ -6,17 +6,39 @@
 // threads.
 #include <cstddef>
 #include <functional>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <span>
 #include <vector>
 
 #include "texgraph/contacts.h"
+#include "texgraph/huge_page_allocator.h"
 
 namespace texgraph::proximity {
 
+// One contact as a compute stage writes it: a cache line, so a chunk fills one write stream with one
+// capacity check per contact; the in-order merge transposes records into Contacts' arrays.
+struct alignas(64) ContactRecord {
+  glm::vec2 uv;
+  glm::vec3 position;
+  uint32_t triangle;
+  float distance;
+  float time;
+  uint32_t point_id;
+  uint32_t pair;
+  float depth;
+  float wear;
+  glm::vec2 direction;
+  int32_t previous;  // index in the chunk, or -1
+};
+static_assert(sizeof(ContactRecord) == 64);
+
 struct ChunkContacts {
   size_t first_time = 0;
-  Contacts contacts;
+  HugePageVector<ContactRecord> records;
   std::vector<size_t> run_begin;  // contacts of time first_time + k are [run_begin[k], run_begin[k+1])
-  void clear();                   // keeps capacity
+  size_t size() const { return records.size(); }
+  void clear();  // keeps capacity
 };
 
 // Called from the serial merge stage (one call at a time, any thread); may throw to cancel.
@@ -31,9 +53,11 @@ void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_
 
 // Links each contact of run `cur` to the contact of the same (pair, point_id) in run `prev` when
 // both lie on the same UV island: previous[j] = i. Runs are sorted by (pair, point_id). Indices
-// are positions in `c`.
+// are positions in `c` (the output) or in `records` (a chunk).
 void link_runs(Contacts& c, size_t prev_begin, size_t prev_end, size_t cur_begin, size_t cur_end,
                const std::vector<uint32_t>& island);
+void link_runs(std::span<ContactRecord> records, size_t prev_begin, size_t prev_end, size_t cur_begin,
+               size_t cur_end, const std::vector<uint32_t>& island);
 
 // Merges chunks into one Contacts, linking the first run of each chunk to the last run of the one
 // before it (runs inside a chunk are linked by the chunk itself).

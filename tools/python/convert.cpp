@@ -72,8 +72,8 @@ py::capsule keep_alive(ValuePtr v) {
   return py::capsule(new ValuePtr(std::move(v)), [](void* p) { delete static_cast<ValuePtr*>(p); });
 }
 
-template <class T>
-py::array view(const ValuePtr& owner, const std::vector<T>& v, std::vector<py::ssize_t> inner = {}) {
+template <class T, class A>
+py::array view(const ValuePtr& owner, const std::vector<T, A>& v, std::vector<py::ssize_t> inner = {}) {
   using Scalar = std::conditional_t<std::is_same_v<T, glm::vec2> || std::is_same_v<T, glm::vec3>, float,
                                     std::conditional_t<std::is_same_v<T, glm::uvec3>, uint32_t, T>>;
   std::vector<py::ssize_t> shape{py::ssize_t(v.size())};

@@ -1,31 +1,33 @@
 #pragma once
 // Contacts: where the scratcher came within the threshold of the scratchee, in the scratchee's
 // UV space. Structure of arrays so histogramming and serialization stream through memory.
+#include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "texgraph/huge_page_allocator.h"
 #include "texgraph/value.h"
 
 namespace texgraph {
 
 class Contacts final : public Value {
  public:
-  // One entry per kept query, all arrays the same length.
-  std::vector<glm::vec2> uv;         // on the chosen UV set; U right, V up (glTF-style V is converted at import)
-  std::vector<glm::vec3> position;   // closest point on the scratchee, world space
-  std::vector<uint32_t> triangle;    // scratchee triangle index
-  std::vector<float> distance;       // scratcher point to surface (signed: < 0 means penetrating)
-  std::vector<float> time;           // seconds
-  std::vector<uint32_t> point_id;    // scratcher sample point id
-  std::vector<uint32_t> pair;        // scratcher/scratchee pair index
-  std::vector<float> depth;          // threshold - distance (>= 0): how far inside the threshold
-  std::vector<float> wear;           // Archard-style: depth * sliding distance since previous sample
-  std::vector<glm::vec2> direction;  // unit sliding direction in UV space (axial), (0,0) if unknown
-  std::vector<int32_t> previous;     // index of the same point's contact on the previous sample of the same
-                                     // stroke (same pair, same UV island), or -1: strokes for segment splatting
+  // One entry per kept query, all arrays the same length (huge-page backed: they reach hundreds of MB).
+  HugePageVector<glm::vec2> uv;  // on the chosen UV set; U right, V up (glTF-style V is converted at import)
+  HugePageVector<glm::vec3> position;   // closest point on the scratchee, world space
+  HugePageVector<uint32_t> triangle;    // scratchee triangle index
+  HugePageVector<float> distance;       // scratcher point to surface (signed: < 0 means penetrating)
+  HugePageVector<float> time;           // seconds
+  HugePageVector<uint32_t> point_id;    // scratcher sample point id
+  HugePageVector<uint32_t> pair;        // scratcher/scratchee pair index
+  HugePageVector<float> depth;          // threshold - distance (>= 0): how far inside the threshold
+  HugePageVector<float> wear;           // Archard-style: depth * sliding distance since previous sample
+  HugePageVector<glm::vec2> direction;  // unit sliding direction in UV space (axial), (0,0) if unknown
+  HugePageVector<int32_t>
+      previous;  // index of the same point's contact on the previous sample of the same
+                 // stroke (same pair, same UV island), or -1: strokes for segment splatting
 
   float threshold = 0.f;
   size_t size() const { return uv.size(); }

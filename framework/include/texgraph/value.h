@@ -34,7 +34,8 @@ void register_value_type(const std::string& type_name, ValueReader reader);
 // nullptr if the type is unknown.
 const ValueReader* find_value_reader(const std::string& type_name);
 
-// Registers a value type at static-initialisation time: `TEXGRAPH_REGISTER_VALUE(Image, "image", read_image);`
+// Registers a value type at static-initialisation time: `TEXGRAPH_REGISTER_VALUE(Image, "image",
+// read_image);`
 struct ValueTypeRegistrar {
   ValueTypeRegistrar(const std::string& type_name, ValueReader reader) {
     register_value_type(type_name, std::move(reader));
@@ -57,19 +58,24 @@ void write_bytes(std::ostream& o, const void* p, size_t n);
 void read_bytes(std::istream& i, void* p, size_t n);  // throws on short read
 
 // A vector of trivially copyable elements: count, then the raw bytes.
-template <class T>
-void write_pod_vector(std::ostream& o, const std::vector<T>& v) {
+template <class T, class A>
+void write_pod_vector(std::ostream& o, const std::vector<T, A>& v) {
   static_assert(std::is_trivially_copyable_v<T>);
   write_u64(o, v.size());
   write_bytes(o, v.data(), v.size() * sizeof(T));
 }
-template <class T>
-std::vector<T> read_pod_vector(std::istream& i, size_t max_count = size_t(1) << 34) {
+template <class T, class A>
+void read_pod_vector(std::istream& i, std::vector<T, A>& v, size_t max_count = size_t(1) << 34) {
   static_assert(std::is_trivially_copyable_v<T>);
   uint64_t n = read_u64(i);
   if (n > max_count) throw std::runtime_error("implausible element count in value data");
-  std::vector<T> v(n);
+  v.resize(n);
   read_bytes(i, v.data(), n * sizeof(T));
+}
+template <class T>
+std::vector<T> read_pod_vector(std::istream& i, size_t max_count = size_t(1) << 34) {
+  std::vector<T> v;
+  read_pod_vector(i, v, max_count);
   return v;
 }
 }  // namespace io
