@@ -31,9 +31,11 @@ struct FilterJob {
   const std::vector<uint32_t>& island;
   float penetration;
   float radius;
+  size_t queries_per_time;  // scratcher points of every pair
 
   void run(size_t t0, size_t t1, ChunkContacts& out) const {
     HugePageVector<ContactRecord>& c = out.records;
+    reserve_chunk_records(out, queries_per_time * (t1 - t0));
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
@@ -104,10 +106,13 @@ ProximityResult filter_contacts(const Samples& samples, const ProximitySettings&
 
   const float penetration = effective_penetration(cfg);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
-  FilterJob job{samples, cfg, scratchees, result.layout->island, penetration, radius};
+  size_t queries_per_time = 0;
+  for (size_t p = 0; p < samples.pair_count(); ++p) queries_per_time += samples.point_count(p);
+  FilterJob job{samples, cfg, scratchees, result.layout->island, penetration, radius, queries_per_time};
+  const size_t chunk_times = cfg.chunk_times > 0 ? cfg.chunk_times : auto_chunk_times(queries_per_time);
   ChunkMerger merge(*result.contacts, &result.layout->island, samples.times().size());
   stream_time_chunks(
-      samples.times().size(), cfg.chunk_times, cfg.chunks_in_flight,
+      samples.times().size(), chunk_times, cfg.chunks_in_flight,
       [&](size_t t0, size_t t1, ChunkContacts& c) { job.run(t0, t1, c); },
       [&](ChunkContacts& c) { merge(c); }, progress);
   return result;

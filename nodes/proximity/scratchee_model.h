@@ -22,6 +22,7 @@
 #include "proximity/contact_math.h"
 #include "proximity/triangle_bvh.h"
 #include "scene/samples.h"
+#include "texgraph/huge_page_allocator.h"
 
 namespace texgraph::proximity {
 
@@ -65,7 +66,7 @@ class ScratcheeModel {
   const glm::dmat4& reference_inverse() const { return ref_inv_; }
   // Per triangle, in reference space (rigid only): geometric normal (outward, mirroring undone) and UV
   // Jacobian.
-  const std::vector<TriangleFrame>& reference_frames() const { return ref_frames_; }
+  const HugePageVector<TriangleFrame>& reference_frames() const { return ref_frames_; }
   bool reference_mirrored() const { return ref_mirrored_; }
 
  private:
@@ -78,7 +79,7 @@ class ScratcheeModel {
   bool ref_mirrored_ = false;
   std::vector<glm::vec3> ref_positions_;
   std::vector<glm::vec3> ref_normals_;
-  std::vector<TriangleFrame> ref_frames_;
+  HugePageVector<TriangleFrame> ref_frames_;
   TriangleBvh ref_bvh_;
 };
 

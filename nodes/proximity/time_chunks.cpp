@@ -108,6 +108,17 @@ void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_
       }));
 }
 
+size_t auto_chunk_times(size_t queries_per_time) {
+  constexpr size_t kQueriesPerChunk = size_t(1) << 16;
+  return std::clamp<size_t>(kQueriesPerChunk / std::max<size_t>(queries_per_time, 1), 1, 64);
+}
+
+void reserve_chunk_records(ChunkContacts& chunk, size_t queries) {
+  constexpr size_t kMaxRecords = size_t(1) << 20;  // 64 MiB of address space
+  const size_t n = std::min(queries, kMaxRecords);
+  if (chunk.records.capacity() < n) chunk.records.reserve(n);
+}
+
 void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total) {
   const size_t n = chunk.size();
   if (n == 0 || done >= total) return;

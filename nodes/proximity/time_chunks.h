@@ -75,6 +75,15 @@ class ChunkMerger {
   size_t last_begin_ = 0, last_end_ = 0, last_time_ = SIZE_MAX;
 };
 
+// Sampled times per chunk for `queries_per_time` queries at each time: about 64k queries per chunk, so
+// a chunk's contacts stay in cache for the merge and there are chunks enough to keep threads busy.
+// Depends only on the input, never on the thread count.
+size_t auto_chunk_times(size_t queries_per_time);
+
+// Reserves a chunk's records up front for at most `queries` contacts (capped): on huge pages, capacity
+// that is never written costs address space only, and the chunk then never regrows.
+void reserve_chunk_records(ChunkContacts& chunk, size_t queries);
+
 // Reserves a chunk's arrays for its projected size after `done` of its `total` times, so they grow
 // once or twice instead of doubling from empty (capacity only: never changes results).
 void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total);

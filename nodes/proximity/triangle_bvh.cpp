@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "proximity/closest_point.h"
+#include "texgraph/huge_page_allocator.h"
 
 namespace texgraph::proximity {
 namespace {
@@ -97,8 +98,8 @@ struct TriangleBvh::Impl {
   RTCScene scene = nullptr;
   RTCGeometry geom = nullptr;
   Usage usage = Usage::Static;
-  std::vector<glm::vec3> vertices;  // one extra element: Embree reads 16 bytes at the last vertex
-  std::vector<glm::uvec3> triangles;
+  HugePageVector<glm::vec3> vertices;  // one extra element: Embree reads 16 bytes at the last vertex
+  HugePageVector<glm::uvec3> triangles;
   size_t nv = 0, nt = 0;
   const char* prefetch_base = nullptr;
   size_t prefetch_stride = 0;

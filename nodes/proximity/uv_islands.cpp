@@ -7,11 +7,14 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "texgraph/huge_page_allocator.h"
+
 namespace texgraph::proximity {
+// Scratch arrays on huge pages: a 1M-triangle scratchee needs 100 MB of them, faulted in once per run.
 namespace {
 
 struct UnionFind {
-  std::vector<uint32_t> parent;
+  HugePageVector<uint32_t> parent;
   explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
   uint32_t find(uint32_t x) {
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -24,12 +27,12 @@ struct UnionFind {
 };
 
 // Vertices are welded on (position, uv) bits, so an edge is a pair of weld ids.
-std::vector<uint32_t> weld_ids(const std::vector<glm::vec3>& pos, const std::vector<glm::vec2>& uv) {
+HugePageVector<uint32_t> weld_ids(const std::vector<glm::vec3>& pos, const std::vector<glm::vec2>& uv) {
   struct Key {
     uint32_t w[5];
     uint32_t vertex;
   };
-  std::vector<Key> keys(pos.size());
+  HugePageVector<Key> keys(pos.size());
   for (size_t i = 0; i < pos.size(); ++i) {
     float f[5] = {pos[i].x, pos[i].y, pos[i].z, uv[i].x, uv[i].y};
     for (float& x : f)
@@ -44,7 +47,7 @@ std::vector<uint32_t> weld_ids(const std::vector<glm::vec3>& pos, const std::vec
   tbb::parallel_sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
     return less(a, b) || (!less(b, a) && a.vertex < b.vertex);
   });
-  std::vector<uint32_t> id(pos.size());
+  HugePageVector<uint32_t> id(pos.size());
   uint32_t next = 0;
   for (size_t i = 0; i < keys.size(); ++i) {
     if (i > 0 && less(keys[i - 1], keys[i])) ++next;
@@ -61,33 +64,43 @@ std::vector<uint32_t> uv_islands(const TriMesh& mesh, int uv_set) {
   const auto& uv = mesh.uv_sets[size_t(uv_set)];
   if (uv.size() != mesh.positions.size())
     throw std::invalid_argument("uv set size differs from vertex count");
-  const std::vector<uint32_t> weld = weld_ids(mesh.positions, uv);
+  const HugePageVector<uint32_t> weld = weld_ids(mesh.positions, uv);
 
-  // Every triangle edge as (lower weld id, higher weld id, triangle); equal edges are adjacent after sorting.
-  struct Edge {
-    uint64_t ab;  // lower weld id << 32 | higher: one compare orders both
-    uint32_t tri;
-  };
+  // Triangles around each welded vertex (counting sort: linear, no comparison sort of 3 edges per
+  // triangle, which was two fifths of the fixed cost on a 1M-triangle scratchee). Two triangles share
+  // an edge when one holds both of the other's edge ends.
   const size_t nt = mesh.triangles.size();
-  std::vector<Edge> edges;
-  edges.reserve(nt * 3);
+  const size_t nw = weld.empty() ? 0 : size_t(*std::max_element(weld.begin(), weld.end())) + 1;
+  HugePageVector<glm::uvec3> corners(nt);
+  HugePageVector<uint32_t> first(nw + 1, 0), around(3 * nt);
   for (size_t t = 0; t < nt; ++t) {
     const glm::uvec3 tri = mesh.triangles[t];
-    const uint32_t w[3] = {weld[tri.x], weld[tri.y], weld[tri.z]};
+    corners[t] = {weld[tri.x], weld[tri.y], weld[tri.z]};
+    ++first[corners[t].x + 1], ++first[corners[t].y + 1], ++first[corners[t].z + 1];
+  }
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  {
+    HugePageVector<uint32_t> fill(first.begin(), first.end() - 1);
+    for (size_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k) around[fill[corners[t][k]]++] = uint32_t(t);
+  }
+  UnionFind uf(nt);
+  for (size_t t = 0; t < nt; ++t) {
+    const glm::uvec3 w = corners[t];
     for (int k = 0; k < 3; ++k) {
-      uint32_t a = w[k], b = w[(k + 1) % 3];
+      const uint32_t a = w[k], b = w[(k + 1) % 3];
       if (a == b) continue;  // collapsed edge: connects nothing
-      edges.push_back({uint64_t(std::min(a, b)) << 32 | std::max(a, b), uint32_t(t)});
+      for (uint32_t i = first[a]; i < first[a + 1]; ++i) {
+        const uint32_t u = around[i];
+        if (u <= t) continue;  // each pair once, from its lower triangle
+        const glm::uvec3 wu = corners[u];
+        if (wu.x == b || wu.y == b || wu.z == b) uf.unite(uint32_t(t), u);
+      }
     }
   }
-  // 1M triangles: 3M edges; sorting them was a fifth of proximity.filter's time on such a scratchee.
-  tbb::parallel_sort(edges.begin(), edges.end(),
-                     [](const Edge& x, const Edge& y) { return x.ab != y.ab ? x.ab < y.ab : x.tri < y.tri; });
-  UnionFind uf(nt);
-  for (size_t i = 1; i < edges.size(); ++i)
-    if (edges[i].ab == edges[i - 1].ab) uf.unite(edges[i].tri, edges[i - 1].tri);
 
-  std::vector<uint32_t> island(nt), root_id(nt, UINT32_MAX);
+  std::vector<uint32_t> island(nt);
+  HugePageVector<uint32_t> root_id(nt, UINT32_MAX);
   uint32_t next = 0;
   for (size_t t = 0; t < nt; ++t) {
     const uint32_t r = uf.find(uint32_t(t));

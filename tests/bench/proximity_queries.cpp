@@ -198,7 +198,7 @@ void BM_FilterContacts(benchmark::State& state) {
   proximity::ProximitySettings cfg;
   cfg.threshold = kThreshold;
   cfg.side = proximity::Side::Both;
-  cfg.chunk_times = size_t(state.range(3));  // 1: 16 chunks, both threads busy
+  cfg.chunk_times = size_t(state.range(3));
   size_t hits = 0;
   for (auto _ : state) hits = proximity::filter_contacts(samples, cfg).contacts->size();
   state.SetLabel(scene_name(int(state.range(0))));
@@ -229,14 +229,16 @@ BENCHMARK(BM_BruteForce)
     ->Args({1, 2000, 1})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FilterContacts)
-    ->Args({0, 1000000, 1, 1})
-    ->Args({0, 1000000, 1, 16})
-    ->Args({0, 1000000, 2, 1})
-    ->Args({1, 1000000, 1, 1})
-    ->Args({1, 1000000, 2, 1})
-    ->Args({0, 10000000, 2, 1})  // the 10^7 points
-    ->Args({2, 1000000, 1, 1})   // 1M-triangle scratchee
-    ->Args({2, 1000000, 2, 1})
+BENCHMARK(BM_FilterContacts)  // last arg: sampled times per chunk, 0 = the node's default (auto)
+    ->Args({0, 1000000, 1, 0})
+    ->Args({0, 1000000, 2, 0})
+    ->Args({0, 1000000, 2, 16})  // one chunk: no parallelism across times
+    ->Args({1, 1000000, 1, 0})
+    ->Args({1, 1000000, 2, 0})
+    ->Args({0, 10000000, 2, 0})  // the 10^7 points
+    ->Args({2, 1000000, 1, 0})   // 1M-triangle scratchee
+    ->Args({2, 1000000, 2, 0})
+    ->Args({0, 16, 1, 0})  // 16 points: the fixed cost (scratchee BVH build, UV islands)
+    ->Args({2, 16, 1, 0})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "test_meshes.h"
 
@@ -72,4 +73,63 @@ TEST(TestMeshes, BoxLatticeIsTheThesisPrism) {
                     glm::cross(glm::dvec3(m.positions[t.y]), glm::dvec3(m.positions[t.z]))) /
            6;
   EXPECT_NEAR(vol, 4.0, 1e-5);
+}
+
+// Brute force: two triangles are adjacent when both hold the two ends of an edge, ends being corners
+// that match in position and UV bit for bit and differ from each other (a collapsed edge joins nothing);
+// islands are the connected components, numbered in order of their first triangle.
+static std::vector<uint32_t> islands_by_brute_force(const TriMesh& m) {
+  const auto& uv = m.uv_sets[0];
+  auto same = [&](uint32_t a, uint32_t b) { return m.positions[a] == m.positions[b] && uv[a] == uv[b]; };
+  const size_t nt = m.triangles.size();
+  auto holds = [&](size_t t, uint32_t v) {
+    return same(m.triangles[t][0], v) || same(m.triangles[t][1], v) || same(m.triangles[t][2], v);
+  };
+  auto shares_edge = [&](size_t s, size_t t) {
+    for (int i = 0; i < 3; ++i) {
+      const uint32_t a = m.triangles[s][i], b = m.triangles[s][(i + 1) % 3];
+      if (!same(a, b) && holds(t, a) && holds(t, b)) return true;
+    }
+    return false;
+  };
+  std::vector<uint32_t> island(nt, UINT32_MAX);
+  uint32_t next = 0;
+  for (size_t seed = 0; seed < nt; ++seed) {
+    if (island[seed] != UINT32_MAX) continue;
+    std::vector<size_t> stack{seed};
+    island[seed] = next;
+    while (!stack.empty()) {
+      const size_t s = stack.back();
+      stack.pop_back();
+      for (size_t t = 0; t < nt; ++t)
+        if (island[t] == UINT32_MAX && shares_edge(s, t)) island[t] = next, stack.push_back(t);
+    }
+    ++next;
+  }
+  return island;
+}
+
+TEST(UvIslands, MatchBruteForceOnRandomMeshesWithDuplicatedVertices) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    // A small pool of distinct (position, UV) corners, each stored as several vertices: triangles
+    // drawn from it share edges often, through different vertex indices.
+    const int pool = 6 + trial % 10;
+    std::uniform_int_distribution<int> pick(0, pool - 1);
+    TriMesh m;
+    m.uv_sets.resize(1);
+    for (int copy = 0; copy < 3; ++copy)
+      for (int k = 0; k < pool; ++k) {
+        m.positions.push_back({float(k), float(k * k % 7), 0.f});
+        m.uv_sets[0].push_back(
+            {float(k % 3) * 0.25f, copy == 2 && k % 4 == 0 ? 0.9f : 0.1f});  // some UV seams
+      }
+    const int tris = 10 + trial * 3;
+    for (int t = 0; t < tris; ++t) {
+      auto vertex = [&] { return uint32_t(pick(rng) + pool * (rng() % 3)); };
+      m.triangles.push_back(
+          {vertex(), vertex(), vertex()});  // may be degenerate: collapsed edges join nothing
+    }
+    EXPECT_EQ(proximity::uv_islands(m, 0), islands_by_brute_force(m)) << "trial " << trial;
+  }
 }
