@@ -40,7 +40,7 @@ ValuePtr Image::read(std::istream& in) {
     t.buffer.width = int(io::read_u64(in));
     t.buffer.height = int(io::read_u64(in));
     t.buffer.channels = int(io::read_u64(in));
-    t.buffer.pixels = io::read_pod_vector<float>(in);
+    io::read_pod_vector(in, t.buffer.pixels);
     if (t.buffer.pixels.size() != size_t(t.buffer.width) * t.buffer.height * t.buffer.channels)
       throw std::runtime_error("image size does not match its pixel count");
     img->tiles.push_back(std::move(t));
@@ -51,7 +51,8 @@ ValuePtr Image::read(std::istream& in) {
 std::string Image::summary() const {
   if (tiles.empty()) return "empty image";
   auto& b = tiles[0].buffer;
-  std::string s = fmt::format("{}x{}x{} {}", b.width, b.height, b.channels, role == ImageRole::Color ? "color" : "data");
+  std::string s =
+      fmt::format("{}x{}x{} {}", b.width, b.height, b.channels, role == ImageRole::Color ? "color" : "data");
   if (tiles.size() > 1) s += fmt::format(", {} UDIM tiles", tiles.size());
   return s;
 }

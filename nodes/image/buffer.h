@@ -18,10 +18,10 @@ namespace texgraph::imaging {
 // Empties `v` and reserves storage for n elements. Large storage is advised as huge pages and faulted in
 // by all threads of the current arena (one write per 4 KiB page), so the kernel's page zeroing runs in
 // parallel instead of inside the vector's single-threaded fill that follows.
-template <class T>
-void reserve_large(std::vector<T>& v, size_t n) {
+template <class T, class A>
+void reserve_large(std::vector<T, A>& v, size_t n) {
   constexpr size_t kHuge = size_t(2) << 20;
-  std::vector<T>().swap(v);
+  std::vector<T, A>().swap(v);
   v.reserve(n);
   const size_t bytes = n * sizeof(T);
   if (bytes < 4 * kHuge) return;
@@ -35,8 +35,8 @@ void reserve_large(std::vector<T>& v, size_t n) {
   });
 }
 
-template <class T>
-void assign_large(std::vector<T>& v, size_t n, T fill = T()) {
+template <class T, class A>
+void assign_large(std::vector<T, A>& v, size_t n, T fill = T()) {
   reserve_large(v, n);
   v.resize(n, fill);
 }

@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/huge_page_allocator.h"
 #include "texgraph/value.h"
 
 namespace texgraph {
 
 struct ImageBuffer {
   int width = 0, height = 0, channels = 0;
-  std::vector<float> pixels;  // width * height * channels, row-major, row 0 = top
+  HugePageVector<float>
+      pixels;  // width * height * channels, row-major, row 0 = top (huge pages: see the allocator)
 
   ImageBuffer() = default;
   ImageBuffer(int w, int h, int c, float fill = 0.f)
