@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -125,7 +126,8 @@ void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeO
         if (rc == Z_STREAM_ERROR || zs.avail_in != 0) throw std::runtime_error("deflate failed");
         std::swap(prev, cur);
       }
-      band.z.resize(band.z.size() - zs.avail_out);
+      // Shrink only (erase, not resize: GCC 12 warns about resize's fill path under ASan).
+      band.z.erase(band.z.end() - std::ptrdiff_t(zs.avail_out), band.z.end());
       deflateEnd(&zs);
     }
   });

@@ -16,15 +16,10 @@ namespace texgraph::proximity {
 
 namespace {
 
-template <class T, class A>
-void grow(std::vector<T, A>& v, size_t n) {
-  if (n > v.capacity()) v.reserve(n);
-}
-
-// The output's fresh pages were faulted in one trap at a time by the merge's copy (a fifth of the run
-// on a 20k-triangle plate, most of it the hypervisor's trap cost). Populating the range about to be
-// written in one call per array batches those faults in the kernel. Older kernels reject the advice
-// (EINVAL) and the pages fault in as before: results never depend on it.
+// The output's fresh pages would be faulted in one trap at a time by the merge's writes (most of the
+// cost the hypervisor's, on VMs with software-managed page tables). Populating the range about to be
+// written in one call per array batches those faults in the kernel (2 MiB at a time on huge pages).
+// Older kernels reject the advice (EINVAL) and the pages fault in as before: results never depend on it.
 template <class T, class A>
 void populate_tail(std::vector<T, A>& v, size_t extra) {
   constexpr uintptr_t kPage = 4096;
@@ -41,12 +36,6 @@ void populate_tail(Contacts& c, size_t n) {
   populate_tail(c.distance, n), populate_tail(c.time, n), populate_tail(c.point_id, n);
   populate_tail(c.pair, n), populate_tail(c.depth, n), populate_tail(c.wear, n);
   populate_tail(c.direction, n), populate_tail(c.previous, n);
-}
-
-void grow(Contacts& c, size_t n) {
-  grow(c.uv, n), grow(c.position, n), grow(c.triangle, n), grow(c.distance, n), grow(c.time, n);
-  grow(c.point_id, n), grow(c.pair, n), grow(c.depth, n), grow(c.wear, n), grow(c.direction, n);
-  grow(c.previous, n);
 }
 
 }  // namespace
@@ -179,7 +168,7 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
     const size_t times_done = chunk.first_time + chunk.run_begin.size() - 1;
     const double per_time = double(need) / double(std::max<size_t>(times_done, 1));
     const size_t projected = size_t(per_time * double(time_count_) * 1.5) + 1024;
-    grow(out_, std::max({2 * need, projected, 2 * out_.uv.capacity()}));
+    out_.reserve(std::max({2 * need, projected, 2 * out_.uv.capacity()}));
   }
   populate_tail(out_, n);
   out_.resize(need);

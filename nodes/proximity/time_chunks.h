@@ -45,7 +45,7 @@ struct ChunkContacts {
 using ProgressFn = std::function<void(double)>;
 
 // compute(t0, t1, chunk): fill the (cleared) chunk with the contacts of times [t0, t1).
-// merge(chunk): called in time order; may take the chunk's buffers.
+// merge(chunk): called in time order; the chunk's buffers go back to the pool after it returns.
 // chunks_in_flight: 0 means twice the thread count, plus two.
 void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_flight,
                         const std::function<void(size_t, size_t, ChunkContacts&)>& compute,
@@ -80,11 +80,12 @@ class ChunkMerger {
 // Depends only on the input, never on the thread count.
 size_t auto_chunk_times(size_t queries_per_time);
 
-// Reserves a chunk's records up front for at most `queries` contacts (capped): on huge pages, capacity
-// that is never written costs address space only, and the chunk then never regrows.
+// Reserves a chunk's records up front for at most `queries` contacts (capped at 2^20 records, 64 MiB):
+// on huge pages, capacity that is never written costs address space only, so below the cap the chunk
+// never regrows.
 void reserve_chunk_records(ChunkContacts& chunk, size_t queries);
 
-// Reserves a chunk's arrays for its projected size after `done` of its `total` times, so they grow
+// Reserves a chunk's records for its projected size after `done` of its `total` times, so they grow
 // once or twice instead of doubling from empty (capacity only: never changes results).
 void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total);
 
