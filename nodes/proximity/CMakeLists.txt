@@ -1,6 +1,7 @@
 texgraph_node_family(proximity
   SOURCES
     triangle_bvh.cpp
+    query_order.cpp
     uv_islands.cpp
     scratchee_model.cpp
     time_chunks.cpp

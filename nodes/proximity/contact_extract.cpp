@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "proximity/query_order.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/uv_islands.h"
 #include "texgraph/node.h"
@@ -24,6 +25,8 @@ void validate(const ProximitySettings& s) {
 
 namespace {
 
+constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+
 struct FilterJob {
   const Samples& samples;
   const ProximitySettings& cfg;
@@ -41,6 +44,9 @@ struct FilterJob {
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
     // Per-thread scratch: fresh megabytes per chunk would be faulted in page by page.
     thread_local std::vector<glm::vec3> pos, vel;
+    thread_local SpatialOrder order;
+    thread_local std::vector<uint32_t> slot;             // point -> its record in `visited`, or kNone
+    thread_local HugePageVector<ContactRecord> visited;  // kept contacts in visiting order
     const auto& times = samples.times();
     const size_t pairs = samples.pair_count();
     for (size_t t = t0; t < t1; ++t) {
@@ -55,7 +61,21 @@ struct FilterJob {
           throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
                                          "': " + std::to_string(pos.size()) + " points but " +
                                          std::to_string(vel.size()) + " velocities");
-        for (size_t i = 0; i < pos.size(); ++i) {
+        // Queries go in spatial order, so neighbours share BVH nodes and triangles in cache; records
+        // come out in point order, as Contacts keeps them.
+        // Points and velocities are read in that order, a few queries ahead of use: each would otherwise
+        // be a cache miss the traversal waits for.
+        const std::span<const uint32_t> visit = order(pos);
+        const bool scatter = !order.identity();
+        HugePageVector<ContactRecord>& out_records = scatter ? visited : c;
+        if (scatter) visited.clear(), slot.assign(pos.size(), kNone);
+        constexpr size_t kAhead = 8;
+        for (size_t k = 0; k < visit.size(); ++k) {
+          const uint32_t i = visit[k];
+          if (k + kAhead < visit.size()) {
+            __builtin_prefetch(&pos[visit[k + kAhead]]);
+            __builtin_prefetch(&vel[visit[k + kAhead]]);
+          }
           SurfaceHit hit;
           if (!cur.closest(pos[i], radius, hit)) continue;
           // The triangle's frame gives the side (outer), the tangent plane and the UV Jacobian.
@@ -74,8 +94,18 @@ struct FilterJob {
           const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
           const glm::vec3 v_tan = tangential(v_rel, gn);
           const float depth = cfg.threshold - d;
-          c.push_back({uv, hit.point, hit.triangle, d, time, uint32_t(i), uint32_t(p), depth,
-                       depth * glm::length(v_tan) * dt, uv_direction(frame.jacobian, v_rel, v_tan), -1});
+          if (scatter) slot[i] = uint32_t(visited.size());
+          out_records.push_back({uv, hit.point, hit.triangle, d, time, i, uint32_t(p), depth,
+                                 depth * glm::length(v_tan) * dt, uv_direction(frame.jacobian, v_rel, v_tan),
+                                 -1});
+        }
+        if (scatter) {
+          // Records read in point order are scattered over `visited`.
+          const size_t n = slot.size();
+          for (size_t i = 0; i < n; ++i) {
+            if (i + kAhead < n && slot[i + kAhead] != kNone) __builtin_prefetch(&visited[slot[i + kAhead]]);
+            if (slot[i] != kNone) c.push_back(visited[slot[i]]);
+          }
         }
       }
       reserve_for_chunk(out, t - t0 + 1, t1 - t0);

@@ -11,6 +11,7 @@
 
 #include "proximity/closest_point.h"
 #include "proximity/contact_extract.h"
+#include "proximity/query_order.h"
 #include "proximity/triangle_bvh.h"
 #include "proximity_scenes.h"
 
@@ -132,6 +133,29 @@ void BM_BareEmbree(benchmark::State& state) {
   report(state, s.points.size(), hits);
 }
 
+// The same queries in 16 blocks (the node's sampled times), each visited in SpatialOrder: what the
+// visiting order alone is worth, ordering included in the time.
+void BM_BareEmbreeOrdered(benchmark::State& state) {
+  const auto& s = scene(int(state.range(0)), size_t(state.range(1)));
+  tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(state.range(2)));
+  BareBvh bvh(s.mesh);
+  const size_t blocks = 16, per = s.points.size() / blocks;
+  size_t hits = 0;
+  for (auto _ : state) {
+    std::atomic<size_t> h{0};
+    tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+      thread_local proximity::SpatialOrder order;
+      const std::span<const glm::vec3> block(s.points.data() + b * per, per);
+      size_t k = 0;
+      for (uint32_t i : order(block)) k += bvh.query(block[i], kThreshold);
+      h += k;
+    });
+    hits = h;
+  }
+  state.SetLabel(scene_name(int(state.range(0))));
+  report(state, per * blocks, hits);
+}
+
 void BM_TriangleBvhBounded(benchmark::State& state) {
   const auto& s = scene(int(state.range(0)), size_t(state.range(1)));
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(state.range(2)));
@@ -215,6 +239,7 @@ void query_args(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_BareEmbree)->Apply(query_args)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BareEmbreeOrdered)->Apply(query_args)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangleBvhBounded)->Apply(query_args)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangleBvhUnbounded)
     ->Args({0, 1000000, 1})

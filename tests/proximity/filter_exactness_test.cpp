@@ -35,6 +35,10 @@ void check_against_brute_force(const test::TestSamples& s, float threshold, doub
   for (size_t i = 0; i < c.size(); ++i) {
     while (float(s.time_list[time_index]) != c.time[i]) ++time_index;
     got[{time_index, c.point_id[i]}] = i;
+    // Contacts keep (time, point) order whatever order the queries ran in.
+    if (i > 0 && c.time[i] == c.time[i - 1]) {
+      ASSERT_LT(c.point_id[i - 1], c.point_id[i]) << "contact " << i;
+    }
   }
   size_t kept = 0, judged = 0, unjudged_kept = 0;
   for (size_t t = 0; t < s.time_list.size(); ++t) {
