@@ -100,11 +100,17 @@ struct FilterJob {
                                  -1});
         }
         if (scatter) {
-          // Records read in point order are scattered over `visited`.
-          const size_t n = slot.size();
-          for (size_t i = 0; i < n; ++i) {
-            if (i + kAhead < n && slot[i + kAhead] != kNone) __builtin_prefetch(&visited[slot[i + kAhead]]);
-            if (slot[i] != kNone) c.push_back(visited[slot[i]]);
+          // The kept points' records in point order, compacted in place; read that way they are
+          // scattered over `visited` (megabytes: past L2), so each is prefetched well ahead.
+          size_t m = 0;
+          for (const uint32_t k : slot)
+            if (k != kNone) slot[m++] = k;
+          static constexpr size_t kAheadRecords = 32;
+          const ContactRecord* v = visited.data();
+          const uint32_t* from = slot.data();
+          for (size_t j = 0; j < m; ++j) {
+            if (j + kAheadRecords < m) __builtin_prefetch(v + from[j + kAheadRecords]);
+            c.push_back(v[from[j]]);
           }
         }
       }
