@@ -70,4 +70,52 @@ inline TrianglePoint closest_on_triangle(const glm::vec3& p, const glm::vec3& a,
   return {a + ab * v + ac * w, v, w};
 }
 
+// A triangle prepared for many queries, in one cache line: a BVH callback reads one line per candidate
+// instead of an index triple and three scattered vertices, and the edge Gram matrix is stored, so the
+// six dot products of closest_on_triangle come from two (ab.bp = ab.ap - ab.ab, and so on). The same
+// Voronoi-region tests in the same order, so degenerate and sliver triangles are handled as there.
+struct alignas(64) PreparedTriangle {
+  glm::vec3 a{0.f}, b{0.f}, c{0.f};
+  float d00 = 0.f, d01 = 0.f, d11 = 0.f;  // ab.ab, ab.ac, ac.ac
+};
+static_assert(sizeof(PreparedTriangle) == 64);
+
+inline PreparedTriangle prepare_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const glm::vec3 ab = b - a, ac = c - a;
+  return {a, b, c, glm::dot(ab, ab), glm::dot(ab, ac), glm::dot(ac, ac)};
+}
+
+inline TrianglePoint closest_on_prepared(const glm::vec3& p, const PreparedTriangle& t) {
+  const glm::vec3 ab = t.b - t.a, ac = t.c - t.a, ap = p - t.a;
+  const float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.f && d2 <= 0.f) return {t.a, 0.f, 0.f};
+  const float d3 = d1 - t.d00, d4 = d2 - t.d01;  // ab.bp, ac.bp
+  if (d3 >= 0.f && d4 <= d3) return {t.b, 1.f, 0.f};
+  const float vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.f && d1 >= 0.f && d3 <= 0.f) {
+    if (!(d1 - d3 > 0.f)) return closest_on_degenerate(p, t.a, t.b, t.c);  // a == b
+    const float v = d1 / (d1 - d3);
+    return {t.a + v * ab, v, 0.f};
+  }
+  const float d5 = d1 - t.d01, d6 = d2 - t.d11;  // ab.cp, ac.cp
+  if (d6 >= 0.f && d5 <= d6) return {t.c, 0.f, 1.f};
+  const float vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.f && d2 >= 0.f && d6 <= 0.f) {
+    if (!(d2 - d6 > 0.f)) return closest_on_degenerate(p, t.a, t.b, t.c);  // a == c
+    const float w = d2 / (d2 - d6);
+    return {t.a + w * ac, 0.f, w};
+  }
+  const float va = d3 * d6 - d5 * d4;
+  if (va <= 0.f && (d4 - d3) >= 0.f && (d5 - d6) >= 0.f) {
+    const float len2 = (d4 - d3) + (d5 - d6);
+    if (!(len2 > 0.f)) return closest_on_degenerate(p, t.a, t.b, t.c);  // b == c
+    const float w = (d4 - d3) / len2;
+    return {t.b + w * (t.c - t.b), 1.f - w, w};
+  }
+  const float sum = va + vb + vc;
+  if (!(sum > 0.f)) return closest_on_degenerate(p, t.a, t.b, t.c);
+  const float v = vb / sum, w = vc / sum;
+  return {t.a + ab * v + ac * w, v, w};
+}
+
 }  // namespace texgraph::proximity

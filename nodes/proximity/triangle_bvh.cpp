@@ -41,8 +41,7 @@ void check_device(const char* what) {
 inline float padded(float r) { return r * (1.f + 1e-5f) + 1e-30f; }
 
 struct QueryState {
-  const glm::vec3* v;
-  const glm::uvec3* t;
+  const PreparedTriangle* t;
   glm::vec3 q;
   float limit2;  // squared padded radius: farther triangles are not candidates
   ClosestHit best;
@@ -53,8 +52,7 @@ struct QueryState {
 bool point_query(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<QueryState*>(args->userPtr);
   const uint32_t prim = args->primID;
-  const glm::uvec3 tri = s->t[prim];
-  const TrianglePoint cp = closest_on_triangle(s->q, s->v[tri.x], s->v[tri.y], s->v[tri.z]);
+  const TrianglePoint cp = closest_on_prepared(s->q, s->t[prim]);
   const glm::vec3 d = cp.point - s->q;
   const float d2 = glm::dot(d, d);
   if (!(d2 <= s->limit2)) return false;
@@ -75,8 +73,7 @@ bool point_query(RTCPointQueryFunctionArguments* args) {
 }
 
 struct CollectState {
-  const glm::vec3* v;
-  const glm::uvec3* t;
+  const PreparedTriangle* t;
   glm::vec3 q;
   float limit2;
   std::vector<std::pair<float, uint32_t>>* out;
@@ -84,8 +81,7 @@ struct CollectState {
 
 bool collect_query(RTCPointQueryFunctionArguments* args) {
   auto* s = static_cast<CollectState*>(args->userPtr);
-  const glm::uvec3 tri = s->t[args->primID];
-  const TrianglePoint cp = closest_on_triangle(s->q, s->v[tri.x], s->v[tri.y], s->v[tri.z]);
+  const TrianglePoint cp = closest_on_prepared(s->q, s->t[args->primID]);
   const glm::vec3 d = cp.point - s->q;
   const float d2 = glm::dot(d, d);
   if (d2 <= s->limit2) s->out->push_back({std::sqrt(d2), args->primID});
@@ -100,11 +96,19 @@ struct TriangleBvh::Impl {
   Usage usage = Usage::Static;
   HugePageVector<glm::vec3> vertices;  // one extra element: Embree reads 16 bytes at the last vertex
   HugePageVector<glm::uvec3> triangles;
+  HugePageVector<PreparedTriangle> prepared;  // what the query callbacks read: one line per triangle
   size_t nv = 0, nt = 0;
   const char* prefetch_base = nullptr;
   size_t prefetch_stride = 0;
 
   ~Impl() { release(); }
+  void prepare() {
+    prepared.resize(nt);
+    for (size_t i = 0; i < nt; ++i) {
+      const glm::uvec3 t = triangles[i];
+      prepared[i] = prepare_triangle(vertices[t.x], vertices[t.y], vertices[t.z]);
+    }
+  }
   void release() {
     if (scene) rtcReleaseScene(scene);
     scene = nullptr;
@@ -132,6 +136,7 @@ void TriangleBvh::build(std::span<const glm::vec3> positions, std::span<const gl
   m.vertices.push_back(glm::vec3(0.f));
   m.triangles.assign(triangles.begin(), triangles.end());
   m.triangles.push_back(glm::uvec3(0));
+  m.prepare();
 
   m.scene = rtcNewScene(device());
   check_device("rtcNewScene");
@@ -161,6 +166,7 @@ void TriangleBvh::update(std::span<const glm::vec3> positions) {
                                 " vertices, built with " + std::to_string(m.nv));
   if (!m.geom) return;
   std::memcpy(m.vertices.data(), positions.data(), m.nv * sizeof(glm::vec3));
+  m.prepare();
   rtcUpdateGeometryBuffer(m.geom, RTC_BUFFER_TYPE_VERTEX, 0);
   rtcCommitGeometry(m.geom);
   rtcCommitScene(m.scene);
@@ -172,8 +178,7 @@ bool TriangleBvh::closest(const glm::vec3& q, float radius, ClosestHit& hit) con
   hit = ClosestHit{};
   if (!m.geom || !(radius >= 0.f)) return false;
   const float r = padded(radius);
-  QueryState s{m.vertices.data(), m.triangles.data(), q, r * r, ClosestHit{},
-               m.prefetch_base,   m.prefetch_stride};
+  QueryState s{m.prepared.data(), q, r * r, ClosestHit{}, m.prefetch_base, m.prefetch_stride};
   RTCPointQuery query;
   query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
   RTCPointQueryContext ctx;
@@ -188,7 +193,7 @@ void TriangleBvh::collect(const glm::vec3& q, float radius,
   const Impl& m = *impl_;
   if (!m.geom || !(radius >= 0.f)) return;
   const float r = padded(radius);
-  CollectState s{m.vertices.data(), m.triangles.data(), q, r * r, &out};
+  CollectState s{m.prepared.data(), q, r * r, &out};
   RTCPointQuery query;
   query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f, query.radius = r;
   RTCPointQueryContext ctx;

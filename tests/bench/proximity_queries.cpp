@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <map>
+#include <random>
 
 #include "proximity/closest_point.h"
 #include "proximity/contact_extract.h"
@@ -229,6 +230,41 @@ void BM_FilterContacts(benchmark::State& state) {
   report(state, per * times, hits);
 }
 
+// The point-triangle kernel alone, on candidates as a plate query meets them (a 1024-triangle patch of
+// the 20k plate, points 0..1.5 above it): arg 0 closest_on_triangle on indexed vertices, 1
+// closest_on_prepared on PreparedTriangle (what TriangleBvh's callback uses).
+void BM_ClosestPointKernel(benchmark::State& state) {
+  const TriMesh plate = test::grid_plate(16, 32, 16.f, 16.f);
+  std::vector<proximity::PreparedTriangle> prepared;
+  for (const auto& t : plate.triangles)
+    prepared.push_back(
+        proximity::prepare_triangle(plate.positions[t.x], plate.positions[t.y], plate.positions[t.z]));
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> xy(0.f, 16.f), z(0.f, 1.5f);
+  std::uniform_int_distribution<uint32_t> tri(0, uint32_t(plate.triangles.size() - 1));
+  const size_t n = 1 << 16;
+  std::vector<std::pair<glm::vec3, uint32_t>> jobs(n);
+  for (auto& j : jobs) j = {{xy(rng), xy(rng), z(rng)}, tri(rng)};
+  const bool use_prepared = state.range(0) == 1;
+  float sum = 0.f;
+  for (auto _ : state) {
+    for (const auto& [q, t] : jobs) {
+      proximity::TrianglePoint cp;
+      if (use_prepared) {
+        cp = proximity::closest_on_prepared(q, prepared[t]);
+      } else {
+        const glm::uvec3 i = plate.triangles[t];
+        cp = proximity::closest_on_triangle(q, plate.positions[i.x], plate.positions[i.y],
+                                            plate.positions[i.z]);
+      }
+      sum += cp.point.x + cp.b1;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
+  state.SetLabel(use_prepared ? "prepared" : "indexed vertices");
+}
+
 void query_args(benchmark::internal::Benchmark* b) {
   for (int sc : {0, 1})
     for (int th : {1, 2}) b->Args({sc, 1000000, th});
@@ -238,6 +274,7 @@ void query_args(benchmark::internal::Benchmark* b) {
 
 }  // namespace
 
+BENCHMARK(BM_ClosestPointKernel)->Arg(0)->Arg(1);
 BENCHMARK(BM_BareEmbree)->Apply(query_args)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareEmbreeOrdered)->Apply(query_args)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangleBvhBounded)->Apply(query_args)->UseRealTime()->Unit(benchmark::kMillisecond);
