@@ -136,9 +136,9 @@ ProximityResult filter_contacts(const Samples& samples, const ProximitySettings&
     result.layout = std::make_shared<UvLayout>();
     return result;
   }
-  const PairScratchees scratchees = make_pair_scratchees(samples);
-  const ScratcheeModel& first = *scratchees.models[0];
-  result.layout = make_uv_layout(first.mesh(), samples.scratchee_uv_set(first.pair()));
+  ScratcheeSetup setup = make_scratchee_setup(samples);
+  const PairScratchees& scratchees = setup.scratchees;
+  result.layout = std::move(setup.layout);
 
   const float penetration = effective_penetration(cfg);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;

@@ -1,11 +1,14 @@
 #include "proximity/scratchee_model.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <string>
 
+#include "proximity/uv_islands.h"
 #include "texgraph/node.h"
 
 namespace texgraph::proximity {
@@ -60,12 +63,8 @@ std::vector<glm::vec3> area_weighted_normals(const std::vector<glm::vec3>& posit
   return n;
 }
 
-ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
-    : samples_(&samples),
-      pair_(pair),
-      mesh_(&samples.scratchee_mesh(pair)),
-      rigid_(samples.scratchee_rigid(pair)) {
-  const TriMesh& m = *mesh_;
+void check_scratchee_mesh(const Samples& samples, size_t pair) {
+  const TriMesh& m = samples.scratchee_mesh(pair);
   const std::string name = samples.pair(pair).scratchee;
   const size_t nv = m.positions.size();
   for (const glm::uvec3& t : m.triangles)
@@ -75,10 +74,22 @@ ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
   if (set < 0 || size_t(set) >= m.uv_sets.size())
     throw NodeError("samples", "scratchee '" + name + "' has no UV set " + std::to_string(set) + " (it has " +
                                    std::to_string(m.uv_sets.size()) + ")");
-  uv_ = &m.uv_sets[size_t(set)];
-  if (uv_->size() != nv)
-    throw NodeError("samples", "scratchee '" + name + "': UV set has " + std::to_string(uv_->size()) +
+  const size_t nuv = m.uv_sets[size_t(set)].size();
+  if (nuv != nv)
+    throw NodeError("samples", "scratchee '" + name + "': UV set has " + std::to_string(nuv) +
                                    " entries for " + std::to_string(nv) + " vertices");
+}
+
+ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
+    : samples_(&samples),
+      pair_(pair),
+      mesh_(&samples.scratchee_mesh(pair)),
+      rigid_(samples.scratchee_rigid(pair)) {
+  check_scratchee_mesh(samples, pair);
+  const TriMesh& m = *mesh_;
+  const std::string name = samples.pair(pair).scratchee;
+  const size_t nv = m.positions.size();
+  uv_ = &m.uv_sets[size_t(samples.scratchee_uv_set(pair))];
   if (!rigid_ || samples.times().empty()) return;
 
   const glm::dmat4 m0 = samples.scratchee_transform(pair, 0);
@@ -110,6 +121,17 @@ ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
   }
   ref_bvh_.build(ref_positions_, m.triangles, TriangleBvh::Usage::Static);
   ref_bvh_.set_prefetch(ref_frames_.data(), sizeof(TriangleFrame));
+}
+
+ScratcheeSetup make_scratchee_setup(const Samples& samples) {
+  // The layout reads the mesh without checking it: check first, then build both at once (on one
+  // thread they run one after the other; on more, the UV islands overlap the BVH build).
+  check_scratchee_mesh(samples, 0);
+  ScratcheeSetup setup;
+  tbb::parallel_invoke(
+      [&] { setup.scratchees = make_pair_scratchees(samples); },
+      [&] { setup.layout = make_uv_layout(samples.scratchee_mesh(0), samples.scratchee_uv_set(0)); });
+  return setup;
 }
 
 PairScratchees make_pair_scratchees(const Samples& samples) {

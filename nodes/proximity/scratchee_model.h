@@ -22,6 +22,7 @@
 #include "proximity/contact_math.h"
 #include "proximity/triangle_bvh.h"
 #include "scene/samples.h"
+#include "texgraph/contacts.h"
 #include "texgraph/huge_page_allocator.h"
 
 namespace texgraph::proximity {
@@ -147,5 +148,18 @@ struct PairScratchees {
   std::vector<size_t> model_of_pair;
 };
 PairScratchees make_pair_scratchees(const Samples& samples);
+
+// Checks a pair's scratchee mesh (indices in range, the UV set present with one UV per vertex):
+// NodeError("samples", ...) otherwise.
+void check_scratchee_mesh(const Samples& samples, size_t pair);
+
+// What both proximity nodes set up before their queries: the pairs' scratchee models and the UV
+// layout of pair 0's scratchee (for all pairs: make_pair_scratchees requires one scratchee), built
+// concurrently. Samples must have at least one pair.
+struct ScratcheeSetup {
+  PairScratchees scratchees;
+  std::shared_ptr<UvLayout> layout;
+};
+ScratcheeSetup make_scratchee_setup(const Samples& samples);
 
 }  // namespace texgraph::proximity

@@ -277,9 +277,10 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
         "samples",
         "proximity.texels needs the scratcher's surface (triangles), which this samples value does "
         "not provide (Samples::has_scratcher_surface)");
-  const PairScratchees scratchees = make_pair_scratchees(samples);
+  ScratcheeSetup setup = make_scratchee_setup(samples);
+  const PairScratchees& scratchees = setup.scratchees;
   const ScratcheeModel& first = *scratchees.models[0];
-  result.layout = make_uv_layout(first.mesh(), samples.scratchee_uv_set(first.pair()));
+  result.layout = std::move(setup.layout);
   for (const auto& m : scratchees.models)
     if (m->mesh().triangles.size() != first.mesh().triangles.size())
       throw NodeError("samples", "pairs give the scratchee '" + samples.pair(0).scratchee +

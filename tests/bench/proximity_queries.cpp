@@ -301,6 +301,8 @@ BENCHMARK(BM_FilterContacts)  // last arg: sampled times per chunk, 0 = the node
     ->Args({2, 1000000, 1, 0})   // 1M-triangle scratchee
     ->Args({2, 1000000, 2, 0})
     ->Args({0, 16, 1, 0})  // 16 points: the fixed cost (scratchee BVH build, UV islands)
+    ->Args({0, 16, 2, 0})
     ->Args({2, 16, 1, 0})
+    ->Args({2, 16, 2, 0})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
