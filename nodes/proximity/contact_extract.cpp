@@ -26,6 +26,7 @@ void validate(const ProximitySettings& s) {
 namespace {
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+constexpr size_t kBlock = size_t(1) << 16;
 
 struct FilterJob {
   const Samples& samples;
@@ -36,6 +37,66 @@ struct FilterJob {
   float radius;
   size_t queries_per_time;  // scratcher points of every pair
 
+  // Contacts of points [first, first + pos.size()) of pair p at one time, appended to c in point order.
+  // Queries go in spatial order, so neighbours share BVH nodes and triangles in cache; points and
+  // velocities are read in that order a few queries ahead of use (each would otherwise be a cache miss
+  // the traversal waits for), and kept records are put back in point order.
+  void query_block(const ScratcheeCursor& cur, uint32_t p, float time, float dt, uint32_t first,
+                   std::span<const glm::vec3> pos, std::span<const glm::vec3> vel,
+                   HugePageVector<ContactRecord>& c) const {
+    thread_local SpatialOrder order;
+    thread_local std::vector<uint32_t> slot;             // point -> its record in `visited`, or kNone
+    thread_local HugePageVector<ContactRecord> visited;  // kept contacts in visiting order
+    const std::span<const uint32_t> visit = order(pos);
+    const bool scatter = !order.identity();
+    HugePageVector<ContactRecord>& out_records = scatter ? visited : c;
+    if (scatter) visited.clear(), slot.assign(pos.size(), kNone);
+    constexpr size_t kAhead = 8;
+    for (size_t k = 0; k < visit.size(); ++k) {
+      const uint32_t i = visit[k];
+      if (k + kAhead < visit.size()) {
+        __builtin_prefetch(&pos[visit[k + kAhead]]);
+        __builtin_prefetch(&vel[visit[k + kAhead]]);
+      }
+      SurfaceHit hit;
+      if (!cur.closest(pos[i], radius, hit)) continue;
+      // The triangle's frame gives the side (outer), the tangent plane and the UV Jacobian.
+      float d = hit.distance;
+      if (cfg.side == Side::Both && !(d <= cfg.threshold)) continue;
+      const TriangleFrame frame = cur.frame(hit.triangle);
+      const glm::vec3& gn = frame.normal;
+      if (cfg.side == Side::Outer) {
+        const glm::vec3 n =
+            cfg.normal == NormalSource::Shading ? cur.shading_normal(hit.triangle, hit.b1, hit.b2) : gn;
+        d = signed_distance(d, pos[i] - hit.point, n);
+      }
+      if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
+
+      const glm::vec2 uv = frame.uv_at(hit.b1, hit.b2);
+      const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
+      const glm::vec3 v_tan = tangential(v_rel, gn);
+      const float depth = cfg.threshold - d;
+      if (scatter) slot[i] = uint32_t(visited.size());
+      out_records.push_back({uv, hit.point, hit.triangle, d, time, first + i, p, depth,
+                             depth * glm::length(v_tan) * dt, uv_direction(frame.jacobian, v_rel, v_tan),
+                             -1});
+    }
+    if (scatter) {
+      // The kept points' records in point order, compacted in place; read that way they are
+      // scattered over `visited` (megabytes: past L2), so each is prefetched well ahead.
+      size_t m = 0;
+      for (const uint32_t k : slot)
+        if (k != kNone) slot[m++] = k;
+      static constexpr size_t kAheadRecords = 32;
+      const ContactRecord* v = visited.data();
+      const uint32_t* from = slot.data();
+      for (size_t j = 0; j < m; ++j) {
+        if (j + kAheadRecords < m) __builtin_prefetch(v + from[j + kAheadRecords]);
+        c.push_back(v[from[j]]);
+      }
+    }
+  }
+
   void run(size_t t0, size_t t1, ChunkContacts& out) const {
     HugePageVector<ContactRecord>& c = out.records;
     reserve_chunk_records(out, queries_per_time * (t1 - t0));
@@ -44,9 +105,6 @@ struct FilterJob {
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
     // Per-thread scratch: fresh megabytes per chunk would be faulted in page by page.
     thread_local std::vector<glm::vec3> pos, vel;
-    thread_local SpatialOrder order;
-    thread_local std::vector<uint32_t> slot;             // point -> its record in `visited`, or kNone
-    thread_local HugePageVector<ContactRecord> visited;  // kept contacts in visiting order
     const auto& times = samples.times();
     const size_t pairs = samples.pair_count();
     for (size_t t = t0; t < t1; ++t) {
@@ -61,57 +119,12 @@ struct FilterJob {
           throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
                                          "': " + std::to_string(pos.size()) + " points but " +
                                          std::to_string(vel.size()) + " velocities");
-        // Queries go in spatial order, so neighbours share BVH nodes and triangles in cache; records
-        // come out in point order, as Contacts keeps them.
-        // Points and velocities are read in that order, a few queries ahead of use: each would otherwise
-        // be a cache miss the traversal waits for.
-        const std::span<const uint32_t> visit = order(pos);
-        const bool scatter = !order.identity();
-        HugePageVector<ContactRecord>& out_records = scatter ? visited : c;
-        if (scatter) visited.clear(), slot.assign(pos.size(), kNone);
-        constexpr size_t kAhead = 8;
-        for (size_t k = 0; k < visit.size(); ++k) {
-          const uint32_t i = visit[k];
-          if (k + kAhead < visit.size()) {
-            __builtin_prefetch(&pos[visit[k + kAhead]]);
-            __builtin_prefetch(&vel[visit[k + kAhead]]);
-          }
-          SurfaceHit hit;
-          if (!cur.closest(pos[i], radius, hit)) continue;
-          // The triangle's frame gives the side (outer), the tangent plane and the UV Jacobian.
-          float d = hit.distance;
-          if (cfg.side == Side::Both && !(d <= cfg.threshold)) continue;
-          const TriangleFrame frame = cur.frame(hit.triangle);
-          const glm::vec3& gn = frame.normal;
-          if (cfg.side == Side::Outer) {
-            const glm::vec3 n =
-                cfg.normal == NormalSource::Shading ? cur.shading_normal(hit.triangle, hit.b1, hit.b2) : gn;
-            d = signed_distance(d, pos[i] - hit.point, n);
-          }
-          if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
-
-          const glm::vec2 uv = frame.uv_at(hit.b1, hit.b2);
-          const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
-          const glm::vec3 v_tan = tangential(v_rel, gn);
-          const float depth = cfg.threshold - d;
-          if (scatter) slot[i] = uint32_t(visited.size());
-          out_records.push_back({uv, hit.point, hit.triangle, d, time, i, uint32_t(p), depth,
-                                 depth * glm::length(v_tan) * dt, uv_direction(frame.jacobian, v_rel, v_tan),
-                                 -1});
-        }
-        if (scatter) {
-          // The kept points' records in point order, compacted in place; read that way they are
-          // scattered over `visited` (megabytes: past L2), so each is prefetched well ahead.
-          size_t m = 0;
-          for (const uint32_t k : slot)
-            if (k != kNone) slot[m++] = k;
-          static constexpr size_t kAheadRecords = 32;
-          const ContactRecord* v = visited.data();
-          const uint32_t* from = slot.data();
-          for (size_t j = 0; j < m; ++j) {
-            if (j + kAheadRecords < m) __builtin_prefetch(v + from[j + kAheadRecords]);
-            c.push_back(v[from[j]]);
-          }
+        // Blocks of at most kBlock points: a block's points, velocities and records stay within a few
+        // megabytes while they are read out of order.
+        for (size_t b0 = 0; b0 < pos.size(); b0 += kBlock) {
+          const size_t n = std::min(kBlock, pos.size() - b0);
+          query_block(cur, uint32_t(p), time, dt, uint32_t(b0), std::span(pos).subspan(b0, n),
+                      std::span(vel).subspan(b0, n), c);
         }
       }
       reserve_for_chunk(out, t - t0 + 1, t1 - t0);

@@ -94,6 +94,15 @@ TEST(FilterExactness, RandomSoupStatic) {
   check_against_brute_force(s, 1.0f);
 }
 
+TEST(FilterExactness, MoreQueriesThanOneOrderingBlock) {
+  // 70,000 points at one time: more than the 65,536 queried in one spatially ordered block.
+  test::TestSamples s;
+  s.scratchee = test::random_soup(40, 4.f, 22);
+  s.set_times(1);
+  s.points = random_points(1, 70000, 5.f, 6);
+  check_against_brute_force(s, 1.0f);
+}
+
 TEST(FilterExactness, RandomTerrainMovingRigid) {
   test::TestSamples s;
   s.scratchee = test::random_terrain(24, 8.f, 0.6f, 2);
