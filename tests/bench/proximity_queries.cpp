@@ -231,8 +231,9 @@ void BM_FilterContacts(benchmark::State& state) {
 }
 
 // The point-triangle kernel alone, on candidates as a plate query meets them (a 1024-triangle patch of
-// the 20k plate, points 0..1.5 above it): arg 0 closest_on_triangle on indexed vertices, 1
-// closest_on_prepared on PreparedTriangle (what TriangleBvh's callback uses).
+// the 20k plate, points 0..1.5 above it, random triangles): arg 0 closest_on_triangle on indexed
+// vertices, 1 closest_on_prepared on PreparedTriangle (what TriangleBvh's callback uses). In cache here:
+// this shows the arithmetic, not the misses that packing saves in a real query.
 void BM_ClosestPointKernel(benchmark::State& state) {
   const TriMesh plate = test::grid_plate(16, 32, 16.f, 16.f);
   std::vector<proximity::PreparedTriangle> prepared;

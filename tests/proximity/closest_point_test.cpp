@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "test_meshes.h"
@@ -75,5 +76,28 @@ TEST_P(ClosestPointKernel, DegenerateTrianglesGiveFiniteAnswers) {
     test::ref_closest(glm::dvec3(p), glm::dvec3(t[0]), glm::dvec3(t[1]), glm::dvec3(t[2]), q, w);
     EXPECT_NEAR(glm::length(glm::dvec3(p) - glm::dvec3(r.point)), glm::length(glm::dvec3(p) - q), 1e-6);
     EXPECT_TRUE(std::isfinite(r.b1) && std::isfinite(r.b2));
+  }
+}
+
+// Slivers down to 1e-6 of their size and triangles up to 10^4 across, queries near them. In float,
+// closest_on_triangle's region tests go wrong on such slivers (0.132 for a reference 0.094 at size 7.5
+// in this set); the prepared kernel takes slivers in double and stays within float rounding.
+TEST(ClosestPoint, PreparedKernelIsExactOnThinAndLargeTriangles) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.f, 1.f), e(-6.f, 0.f);
+  for (int k = 0; k < 20000; ++k) {
+    const float scale = std::pow(10.f, 2.f + 2.f * u(rng));
+    const glm::vec3 a = scale * glm::vec3(u(rng), u(rng), u(rng));
+    const glm::vec3 b = scale * glm::vec3(u(rng), u(rng), u(rng));
+    const glm::vec3 c =
+        a + u(rng) * (b - a) + scale * std::pow(10.f, e(rng)) * glm::vec3(u(rng), u(rng), u(rng));
+    const glm::vec3 p = a + (0.5f + u(rng)) * (b - a) + scale * 0.01f * glm::vec3(u(rng), u(rng), u(rng));
+    const auto r = proximity::closest_on_prepared(p, proximity::prepare_triangle(a, b, c));
+    glm::dvec3 q(0.0), w(0.0);
+    test::ref_closest(glm::dvec3(p), glm::dvec3(a), glm::dvec3(b), glm::dvec3(c), q, w);
+    // Float coordinates of magnitude `scale` carry about 1e-7 * scale of rounding each.
+    ASSERT_NEAR(glm::length(glm::dvec3(p) - glm::dvec3(r.point)), glm::length(glm::dvec3(p) - q),
+                1e-5 * scale)
+        << k;
   }
 }
