@@ -21,7 +21,7 @@ PortSpec port(std::string name, std::string type, std::string doc) {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.filter";
-  s.version = 1;
+  s.version = 2;  // 2: spatial query order, prepared-triangle kernel (contacts move by rounding)
   s.doc =
       "For every sampled scratcher point at every sampled time, the closest point on the scratchee's surface "
       "(Embree BVH, queries bounded by the threshold); kept when its distance is within the threshold "

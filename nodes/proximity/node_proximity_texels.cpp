@@ -21,7 +21,7 @@ PortSpec port(std::string name, std::string type, std::string doc) {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.texels";
-  s.version = 1;
+  s.version = 2;  // 2: the prepared-triangle kernel moves contacts by float rounding
   s.doc =
       "Texel-space proximity (how Blender's Dynamic Paint bakes): each texel of the scratchee's UV layout "
       "whose "
