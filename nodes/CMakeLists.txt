@@ -25,7 +25,7 @@ function(texgraph_node_family name)
   set_property(GLOBAL APPEND PROPERTY TEXGRAPH_NODE_FAMILIES texgraph_nodes_${name})
 endfunction()
 
-foreach(family util scene proximity image analysis)
+foreach(family util scene proximity image analysis export)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
     add_subdirectory(${family})
   endif()

@@ -1,0 +1,119 @@
+// model.write_glb: the scene as a binary glTF with the maps on the scratchee (thin adapter over
+// scene_export.h and pbr_material.h).
+#include <memory>
+
+#include "export/gltf_builder.h"
+#include "export/pbr_material.h"
+#include "export/scene_export.h"
+#include "scene/samples.h"
+#include "scene/scene_model.h"
+#include "texgraph/atomic_file.h"
+#include "texgraph/contacts.h"
+#include "texgraph/image.h"
+#include "texgraph/node.h"
+#include "texgraph/texgraph.h"
+
+namespace texgraph {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "model.write_glb";
+  s.version = 1;
+  s.doc =
+      "Writes the scene as a binary glTF (.glb) that any glTF viewer plays: the node hierarchy, every mesh "
+      "(with skins and morph targets), the keyframed animation as it is in the scene (STEP, LINEAR and "
+      "CUBICSPLINE keys kept), and on the scratchee a metallic-roughness material carrying the maps: "
+      "base_color as baseColorTexture (sRGB), normal as normalTexture, and occlusion, roughness and metallic "
+      "packed into one texture's R, G and B (glTF's occlusionTexture and metallicRoughnessTexture). The "
+      "scratchee's TEXCOORD_0 is the UV layout the maps were made in ('layout' from proximity.filter or "
+      "proximity.texels, else the samples' UV set), flipped to glTF's convention (UV 0,0 at the image's "
+      "top-left). Other meshes get a plain grey material and their own UV sets. Written atomically.";
+  s.inputs = {{"scene", "scene", "the scene to write"},
+              {"samples", "samples", "which part is the scratchee (pair 0's), and its UVs when 'layout' is absent"},
+              {"layout", "uvlayout", "the UV layout the maps were made in (proximity's 'layout')", false},
+              {"base_color", "image", "base colour map (albedo)", false},
+              {"normal", "image", "tangent-space normal map, OpenGL convention (+Y up the image)", false},
+              {"occlusion", "image", "ambient occlusion map (channel 0)", false},
+              {"roughness", "image", "roughness map (channel 0)", false},
+              {"metallic", "image", "metallic map (channel 0)", false}};
+  s.outputs = {{"files", "files", "the file written"}};
+  s.params = {
+      {"path", ParamType::OutputPath, "model.glb", "file to write, relative to --out"},
+      {"animation", ParamType::Bool, true, "write the scene's animation"},
+      {"roughness", ParamType::Float, 0.5, "the scratchee's roughness where no roughness map is connected", 0.0, 1.0},
+      {"metallic", ParamType::Float, 0.0, "the scratchee's metallic where no metallic map is connected", 0.0, 1.0},
+      {"normal_scale", ParamType::Float, 1.0, "glTF normalTexture.scale: strength of the normal map", 0.0, {}},
+  };
+  s.writes_files = true;
+  return s;
+}
+
+const ImageBuffer* map_input(const ComputeContext& ctx, const char* port) {
+  ValuePtr v = ctx.input(port);
+  if (!v) return nullptr;
+  auto img = std::dynamic_pointer_cast<const Image>(v);
+  if (!img || img->tiles.empty()) throw NodeError(port, std::string("input '") + port + "' is not an image");
+  return &img->first();
+}
+
+void compute(ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  auto scene = ctx.input_as<scene::Scene>("scene");
+  if (!scene) throw NodeError("scene", "the 'scene' input is not a scene");
+  auto samples = ctx.input_as<Samples>("samples");
+  if (!samples || samples->pair_count() == 0) throw NodeError("samples", "the 'samples' input has no pairs");
+
+  gltf::TexturedPart part;
+  part.node = samples->pair(0).scratchee;
+  if (auto layout = ctx.input_as<UvLayout>("layout")) {
+    part.uvs.uv = layout->uv;
+    part.uvs.triangles = layout->triangles;
+  } else {
+    const TriMesh& mesh = samples->scratchee_mesh(0);
+    part.uvs.uv = mesh.uv_sets.at(size_t(samples->scratchee_uv_set(0)));
+    part.uvs.triangles = mesh.triangles;
+  }
+
+  gltf::Builder b(std::string("texgraph ") + version());
+  gltf::MaterialMaps maps;
+  maps.base_color = map_input(ctx, "base_color");
+  maps.normal = map_input(ctx, "normal");
+  maps.occlusion = map_input(ctx, "occlusion");
+  maps.roughness = map_input(ctx, "roughness");
+  maps.metallic = map_input(ctx, "metallic");
+  maps.roughness_value = float(p.get_float("roughness"));
+  maps.metallic_value = float(p.get_float("metallic"));
+  maps.normal_scale = float(p.get_float("normal_scale"));
+  if (auto base = ctx.input_as<Image>("base_color"); base && base->role == ImageRole::Data)
+    throw NodeError("base_color", "expects a colour image (linear light), got a data image");
+  try {
+    part.material = gltf::add_pbr_material(b, maps, part.node + "_wear");
+    part.tangents = maps.normal != nullptr;
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();  // "<map> map is WxH, ..." names the map that differs
+    throw NodeError(what.substr(0, what.find(' ')), what);
+  }
+  gltf::SceneExportOptions options;
+  options.animation = p.get_bool("animation");
+  options.default_material = gltf::add_plain_material(b, "default", 0.6f, 0.5f, 0.0f);
+  try {
+    gltf::add_scene(b, *scene, {part}, options);
+  } catch (const std::invalid_argument& e) {
+    throw NodeError(ctx.input("layout") ? "layout" : "samples", e.what());
+  }
+  ctx.check_cancelled();
+  const std::string path = p.get_path("path");
+  try {
+    write_file_atomically(path, b.glb());
+  } catch (const std::exception& e) {
+    throw NodeError("path", e.what());
+  }
+  auto files = std::make_shared<WrittenFiles>();
+  files->files.push_back(fingerprint_file(path));
+  ctx.set_output("files", files);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph

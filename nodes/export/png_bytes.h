@@ -1,0 +1,14 @@
+#pragma once
+// An image as the bytes of a PNG file, for embedding in a .glb.
+#include <string>
+
+#include "image/png_writer.h"
+#include "texgraph/image.h"
+
+namespace texgraph::gltf {
+
+// `src` encoded by the project's PNG writer with `options` (8-bit; sRGB for colour images).
+// Throws std::runtime_error if the encoder fails.
+std::string png_bytes(const ImageBuffer& src, const imaging::PngEncodeOptions& options);
+
+}  // namespace texgraph::gltf

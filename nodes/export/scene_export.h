@@ -1,0 +1,44 @@
+#pragma once
+// A texgraph scene as glTF: the node hierarchy with rest transforms, every mesh (positions, normals, UV
+// sets, skins, morph targets), and the keyframed channels as one animation, keys copied as they are
+// (STEP, LINEAR and CUBICSPLINE keep their interpolation). Parts that received maps get their own
+// material and, as TEXCOORD_0, the UVs the maps were made in.
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+#include "export/gltf_builder.h"
+#include "scene/scene_model.h"
+
+namespace texgraph::gltf {
+
+// UVs per triangle corner over all of a node's meshes in the node's order (as animation.sample joins
+// them): corner c of the node's triangle t reads uv[triangles[t][c]]. V up, as inside texgraph.
+struct CornerUvs {
+  std::vector<glm::vec2> uv;
+  std::vector<glm::uvec3> triangles;
+};
+
+struct TexturedPart {
+  std::string node;  // scene node name
+  CornerUvs uvs;
+  int material = -1;     // index in the builder
+  bool tangents = false;  // write TANGENT (the material has a normal map)
+};
+
+struct SceneExportOptions {
+  bool animation = true;
+  int default_material = -1;  // for every other mesh (-1: glTF's default material)
+  std::string animation_name = "animation";
+};
+
+// glTF UV (origin at the top-left of the image, V down) of a texgraph UV (V up).
+inline glm::vec2 gltf_uv(glm::vec2 uv) { return {uv.x, 1.f - uv.y}; }
+
+// Adds scene 0 with the whole scene. Throws std::invalid_argument when a part is not in the scene or
+// its UVs do not cover its triangles.
+void add_scene(Builder& builder, const scene::Scene& scene, const std::vector<TexturedPart>& parts,
+               const SceneExportOptions& options);
+
+}  // namespace texgraph::gltf
