@@ -181,6 +181,7 @@ TEST(BlenderImport, TextureOrientationMatchesGltf) {
                               "--probe quad 0,1,0 1,0,0 --probe quad 1,1,0 0,1,0 "
                               "--probe quad 0,0,0 0,0,1 --probe quad 1,0,0 1,1,1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::cout << r.output.substr(r.output.find("  probe"));
   EXPECT_NE(r.output.find("ALL CHECKS PASSED"), std::string::npos) << r.output;
 }
 
