@@ -22,6 +22,15 @@ for f in counts density; do
 done
 "$G" threshold_sweep.json --out "$T/sweep" --cache "$T/cache" -q
 oiiotool "$T/sweep/contact_sheet.png" --resize 768x0 -o "$D/contact_sheet.png"
+# The textured model.glb and the per-vertex wear_mesh.glb as Blender's importer and Cycles see them.
+if command -v blender >/dev/null; then
+  "$G" wear_mesh.json --out "$T/wear" --cache "$T/cache" -q
+  render() { blender -b --factory-startup --python-exit-code 1 -P tests/export/blender_check_glb.py -- "$@" >/dev/null; }
+  render "$T/default/model.glb" --render "$D/model_render.png" --frame 200
+  render "$T/wear/wear_mesh.glb" --render "$D/wear_mesh_render.png"
+else
+  echo "Blender is absent: docs/images/model_render.png and wear_mesh_render.png kept as they are" >&2
+fi
 "$G" scratch_default.json --dot > "$T/default.dot"
 dot -Tpng -Gdpi=72 "$T/default.dot" -o "$D/scratch_default_graph.png"
 # The README's node table, spliced between its markers.
