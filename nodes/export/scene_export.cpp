@@ -70,7 +70,8 @@ void top_four_influences(const SceneMesh& m, const std::vector<uint32_t>& vertic
 
 // One glTF primitive of a scene mesh. With `corners`, vertices are split where the corner UVs differ
 // and TEXCOORD_0 is those UVs; otherwise the mesh's own UV sets become TEXCOORD_0..n.
-json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int material, bool with_targets) {
+json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int material,
+               const std::vector<std::vector<glm::vec3>>* targets) {
   std::vector<uint32_t> vertex_of;  // glTF vertex -> mesh vertex
   std::vector<uint32_t> indices;
   std::vector<glm::vec2> corner_uv;  // glTF vertex -> UV (with corners)
@@ -132,26 +133,48 @@ json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int m
   }
   json p = {{"attributes", attributes}, {"indices", b.add_indices(indices)}, {"mode", 4}};
   if (material >= 0) p["material"] = material;
-  if (with_targets) {
-    json targets = json::array();
-    for (const auto& d : m.morph_deltas) targets.push_back({{"POSITION", b.add_floats(flat(gather(d)).data(), n, 3)}});
-    p["targets"] = std::move(targets);
+  if (targets) {
+    json list = json::array();
+    for (const auto& d : *targets) list.push_back({{"POSITION", b.add_floats(flat(gather(d)).data(), n, 3)}});
+    p["targets"] = std::move(list);
   }
   return p;
 }
 
+// An OBJ sequence's frames as morph targets (offsets from the mesh's positions), so a weights animation
+// with one key per stored frame, weight 1 on that frame's target, replays it with the same linear blend
+// between frames. Empty when the targets would exceed kMaxSequenceFloats.
+constexpr size_t kMaxSequenceFloats = size_t(1) << 25;
+std::vector<std::vector<glm::vec3>> sequence_targets(const SceneMesh& m) {
+  if (m.sequence_positions.size() * m.positions.size() * 3 > kMaxSequenceFloats) return {};
+  std::vector<std::vector<glm::vec3>> out(m.sequence_positions.size());
+  for (size_t k = 0; k < out.size(); ++k) {
+    out[k].resize(m.positions.size());
+    for (size_t v = 0; v < m.positions.size(); ++v) out[k][v] = m.sequence_positions[k][v] - m.positions[v];
+  }
+  return out;
+}
+
 // A glTF mesh of some of a node's scene meshes; -1 if none has triangles. Morph targets are written when
-// every mesh has the same number of them (glTF requires it of a mesh's primitives); `targets` says how many.
+// every mesh has the same number of them (glTF requires it of a mesh's primitives); `targets` says how many
+// and `sequence` whether they are an OBJ sequence's frames.
 int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name, const std::vector<uint32_t>& meshes,
-             const std::vector<const CornerSlice*>& corners, const std::vector<int>& materials, size_t& targets) {
-  targets = meshes.empty() ? 0 : scene.meshes[meshes[0]].morph_deltas.size();
-  for (uint32_t mi : meshes)
-    if (scene.meshes[mi].morph_deltas.size() != targets) targets = 0;
+             const std::vector<const CornerSlice*>& corners, const std::vector<int>& materials, size_t& targets,
+             bool& sequence) {
+  std::vector<std::vector<std::vector<glm::vec3>>> deltas(meshes.size());
+  sequence = !meshes.empty();
+  for (uint32_t mi : meshes) sequence = sequence && scene.meshes[mi].sequenced() && !scene.meshes[mi].has_morphs();
+  for (size_t k = 0; k < meshes.size(); ++k)
+    deltas[k] = sequence ? sequence_targets(scene.meshes[meshes[k]]) : scene.meshes[meshes[k]].morph_deltas;
+  targets = deltas.empty() ? 0 : deltas[0].size();
+  for (const auto& d : deltas)
+    if (d.size() != targets) targets = 0;
+  if (targets == 0) sequence = false;
   json prims = json::array();
   for (size_t k = 0; k < meshes.size(); ++k) {
     const SceneMesh& m = scene.meshes[meshes[k]];
     if (m.triangles.empty() || m.positions.empty()) continue;
-    prims.push_back(primitive(b, m, corners[k], materials[k], targets > 0));
+    prims.push_back(primitive(b, m, corners[k], materials[k], targets > 0 ? &deltas[k] : nullptr));
   }
   if (prims.empty()) {
     targets = 0;
@@ -162,6 +185,7 @@ int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name, con
     const SceneMesh& m0 = scene.meshes[meshes[0]];
     std::vector<float> w(targets, 0.f);
     for (size_t t = 0; t < targets && t < m0.morph_default_weights.size(); ++t) w[t] = m0.morph_default_weights[t];
+    if (sequence) w[0] = 1.f;  // at rest: the first stored frame
     mesh["weights"] = w;
     if (m0.morph_names.size() == targets) mesh["extras"] = {{"targetNames", m0.morph_names}};
   }
@@ -181,6 +205,19 @@ int add_skin(Builder& b, const SceneMesh& m) {
 }
 
 bool is_identity(const glm::dmat4& m) { return m == glm::dmat4(1.0); }
+
+// The weights track that replays an OBJ sequence stored as morph targets: at stored frame k all weight on
+// target k, linear in between (as the sequence's own evaluation blends the bracketing frames).
+Track sequence_weights(const scene::Scene& scene) {
+  Track t;
+  t.interpolation = Interpolation::Linear;
+  t.width = uint32_t(scene.sequence_frames.size());
+  for (size_t k = 0; k < scene.sequence_frames.size(); ++k) {
+    t.times.push_back(scene.sequence_frames[k] / scene.fps);
+    for (size_t j = 0; j < t.width; ++j) t.values.push_back(j == k ? 1.0 : 0.0);
+  }
+  return t;
+}
 
 void set_trs(json& node, const SceneNode& n) {
   const glm::dvec3 t = n.rest_translation, s = n.rest_scale;
@@ -279,11 +316,17 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
   const size_t n_nodes = scene.nodes.size();
   json nodes = json::array();
   json extra_roots = json::array();
-  std::vector<std::vector<std::pair<int, size_t>>> mesh_nodes(n_nodes);  // glTF nodes carrying a node's morphs
+  struct MorphCarrier {
+    int node;  // glTF node
+    size_t targets;
+    bool sequence;
+  };
+  std::vector<std::vector<MorphCarrier>> mesh_nodes(n_nodes);  // glTF nodes carrying a node's morphs
   struct Pending {
     json node;
     size_t scene_node;
     size_t targets;
+    bool sequence;
   };
   std::vector<Pending> skinned_roots;
   for (size_t i = 0; i < n_nodes; ++i) {
@@ -303,10 +346,12 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
       std::vector<const CornerSlice*> c;
       for (uint32_t mi : rigid) c.push_back(corner_of(mi));
       size_t targets = 0;
-      const int mesh = add_mesh(b, scene, sn.name, rigid, c, std::vector<int>(rigid.size(), material), targets);
+      bool sequence = false;
+      const int mesh =
+          add_mesh(b, scene, sn.name, rigid, c, std::vector<int>(rigid.size(), material), targets, sequence);
       if (mesh >= 0) {
         node["mesh"] = mesh;
-        if (targets) mesh_nodes[i].emplace_back(int(i), targets);
+        if (targets) mesh_nodes[i].push_back({int(i), targets, sequence});
       }
     }
     // glTF ignores a skinned mesh node's transform and warns unless it is an untransformed root, so a
@@ -315,16 +360,17 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
                            skinned.size() == 1;
     for (uint32_t mi : skinned) {
       size_t targets = 0;
+      bool sequence = false;
       const int mesh = add_mesh(b, scene, scene.meshes[mi].name.empty() ? sn.name : scene.meshes[mi].name, {mi},
-                                {corner_of(mi)}, {material}, targets);
+                                {corner_of(mi)}, {material}, targets, sequence);
       if (mesh < 0) continue;
       const int skin = add_skin(b, scene.meshes[mi]);
       if (can_carry) {
         node["mesh"] = mesh;
         node["skin"] = skin;
-        if (targets) mesh_nodes[i].emplace_back(int(i), targets);
+        if (targets) mesh_nodes[i].push_back({int(i), targets, sequence});
       } else {
-        skinned_roots.push_back({{{"name", sn.name}, {"mesh", mesh}, {"skin", skin}}, i, targets});
+        skinned_roots.push_back({{{"name", sn.name}, {"mesh", mesh}, {"skin", skin}}, i, targets, sequence});
       }
     }
     nodes.push_back(std::move(node));
@@ -336,7 +382,7 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
     const int index = int(nodes.size());
     nodes.push_back(std::move(r.node));
     roots.push_back(index);
-    if (r.targets) mesh_nodes[r.scene_node].emplace_back(index, r.targets);
+    if (r.targets) mesh_nodes[r.scene_node].push_back({index, r.targets, r.sequence});
   }
   b.doc()["nodes"] = std::move(nodes);
   b.doc()["scenes"] = json::array({{{"name", scene.source}, {"nodes", roots}}});
@@ -344,13 +390,18 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
 
   if (!options.animation) return;
   AnimationWriter anim(b);
+  const Track sequence = sequence_weights(scene);
   for (size_t i = 0; i < n_nodes; ++i) {
     const SceneNode& sn = scene.nodes[i];
     anim.channel(sn.translation, int(i), "translation");
     anim.channel(sn.rotation, int(i), "rotation");
     anim.channel(sn.scale, int(i), "scale");
-    for (auto [node, targets] : mesh_nodes[i])
-      if (sn.weights.width == targets) anim.channel(sn.weights, node, "weights");
+    for (const MorphCarrier& c : mesh_nodes[i]) {
+      if (c.sequence && sequence.width == c.targets)
+        anim.channel(sequence, c.node, "weights");
+      else if (!c.sequence && sn.weights.width == c.targets)
+        anim.channel(sn.weights, c.node, "weights");
+    }
   }
   anim.finish(options.animation_name);
 }

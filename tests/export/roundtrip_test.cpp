@@ -120,4 +120,35 @@ TEST(GlbRoundTrip, KhronosSamplesKeepSkinsMorphsAndInterpolations) {
   }
 }
 
+// An OBJ sequence (one file per frame) has no keyframes: its frames go out as morph targets with a weights
+// animation, and the motion read back matches the sequence's own frame blend.
+TEST(GlbRoundTrip, ObjSequencePlaysAsMorphTargets) {
+  TempDir dir;
+  for (int f = 1; f <= 3; ++f) {
+    std::ofstream obj(dir / ("blade.000" + std::to_string(f) + ".obj"));
+    const double x = 0.5 * (f - 1) * (f - 1), y = 0.25 * f;  // not linear in the frame: keys matter
+    obj << "o blade\nv " << x << " 0 0\nv " << x + 1 << " " << y << " 0\nv " << x << " 1 " << y << "\nf 1 2 3\n";
+  }
+  auto scene = texgraph::scene::load_scene((dir / "blade.####.obj").string(), {});
+  ASSERT_EQ(scene->sequence_frames.size(), 3u);
+  write_bytes(dir / "blade.glb", scene_glb(*scene));
+  auto back = texgraph::scene::load_scene((dir / "blade.glb").string(), {});
+  ASSERT_EQ(back->meshes.size(), 1u);
+  EXPECT_EQ(back->meshes[0].morph_deltas.size(), 3u);
+  expect_same_motion(*scene, *back, "OBJ sequence");
+}
+
+// The maps' UVs must cover the part's triangles; anything else is refused, not written half right.
+TEST(GlbRoundTrip, RefusesUvsThatDoNotCoverThePart) {
+  auto scene = texgraph::scene::load_scene("builtin:pendulum", {});
+  texgraph::gltf::Builder b("texgraph tests");
+  texgraph::gltf::TexturedPart part;
+  part.node = "plate";
+  part.uvs.uv = {{0, 0}};
+  part.uvs.triangles = {{0, 0, 0}};
+  EXPECT_THROW(texgraph::gltf::add_scene(b, *scene, {part}, {}), std::invalid_argument);
+  part.node = "no_such_part";
+  EXPECT_THROW(texgraph::gltf::add_scene(b, *scene, {part}, {}), std::invalid_argument);
+}
+
 }  // namespace
