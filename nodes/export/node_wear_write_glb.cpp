@@ -27,7 +27,7 @@ NodeSpec spec() {
       "seams do not split the wear). Writes the scratchee as a .glb in its place at the first sampled time, "
       "with per-vertex float attributes _CONTACTS (sum of weights: contacts), _DEPTH (sum of weight x depth) "
       "and _WEAR (sum of weight x Archard wear), and COLOR_0 = heat colours of 'color_by' (t = value / max; "
-      "vertices with nothing are grey) so any glTF viewer shows them.";
+      "vertices with nothing are light grey) so any glTF viewer shows them.";
   s.inputs = {{"samples", "samples", "the scratchee (pair 0's) and its motion"},
               {"contacts", "contacts", "contacts from proximity.filter or proximity.texels"}};
   s.outputs = {{"files", "files", "the file written"}};
@@ -131,7 +131,7 @@ void compute(ComputeContext& ctx) {
   const std::vector<float>& shown = by == "contacts" ? out.wear.contacts : by == "depth" ? out.wear.depth : out.wear.wear;
   const float top = shown.empty() ? 0.f : *std::max_element(shown.begin(), shown.end());
   out.colors.resize(n);
-  const float grey = imaging::srgb_to_linear(0.5f);
+  const float grey = imaging::srgb_to_linear(0.8f);  // light grey: apart from every ramp's low end
   for (size_t v = 0; v < n; ++v) {
     if (!(shown[v] > 0.f) || !(top > 0.f)) {
       out.colors[v] = glm::vec3(grey);

@@ -150,11 +150,11 @@ if "--render" in opts:
     cam.rotation_euler = (centre - cam.location).to_track_quat("-Z", "Y").to_euler()
     scene.camera = cam
     sun = bpy.data.objects.new("probe_sun", bpy.data.lights.new("probe_sun", "SUN"))
-    sun.data.energy = 3.0
+    sun.data.energy = 4.0
     sun.rotation_euler = (0.5, 0.3, 0.0)
     scene.collection.objects.link(sun)
     world = bpy.data.worlds.new("probe_world")
-    world.color = (0.25, 0.25, 0.25)
+    world.color = (0.04, 0.045, 0.05)
     scene.world = world
     scene.render.engine = "CYCLES"
     scene.cycles.samples = 16
