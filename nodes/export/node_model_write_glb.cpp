@@ -36,7 +36,12 @@ NodeSpec spec() {
               {"normal", "image", "tangent-space normal map, OpenGL convention (+Y up the image)", false},
               {"occlusion", "image", "ambient occlusion map (channel 0)", false},
               {"roughness", "image", "roughness map (channel 0)", false},
-              {"metallic", "image", "metallic map (channel 0)", false}};
+              {"metallic", "image", "metallic map (channel 0)", false},
+              {"heatmap", "image",
+               "a second look for the scratchee (the heat map over the base, say): with it, the file has two "
+               "material variants, 'albedo' (the maps) and 'heatmap' (this image as base colour), switchable "
+               "in viewers that support KHR_materials_variants",
+               false}};
   s.outputs = {{"files", "files", "the file written"}};
   s.params = {
       {"path", ParamType::OutputPath, "model.glb", "file to write, relative to --out"},
@@ -95,6 +100,13 @@ void compute(ComputeContext& ctx) {
     throw NodeError(what.substr(0, what.find(' ')), what);
   }
   gltf::SceneExportOptions options;
+  if (const ImageBuffer* heat = map_input(ctx, "heatmap")) {
+    gltf::MaterialMaps look;
+    look.base_color = heat;
+    look.roughness_value = 0.6f;
+    options.variants = {"albedo", "heatmap"};
+    part.variant_materials = {part.material, gltf::add_pbr_material(b, look, part.node + "_heatmap")};
+  }
   options.animation = p.get_bool("animation");
   options.default_material = gltf::add_plain_material(b, "default", 0.6f, 0.5f, 0.0f);
   try {

@@ -21,6 +21,7 @@ struct CornerSlice {
   const CornerUvs* uvs = nullptr;
   size_t first_triangle = 0;
   bool tangents = false;
+  const std::vector<int>* variant_materials = nullptr;
 };
 
 std::vector<float> flat(const std::vector<glm::vec3>& v) {
@@ -133,6 +134,12 @@ json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int m
   }
   json p = {{"attributes", attributes}, {"indices", b.add_indices(indices)}, {"mode", 4}};
   if (material >= 0) p["material"] = material;
+  if (corners && corners->variant_materials && !corners->variant_materials->empty()) {
+    json mappings = json::array();
+    for (size_t v = 0; v < corners->variant_materials->size(); ++v)
+      mappings.push_back({{"material", (*corners->variant_materials)[v]}, {"variants", {v}}});
+    p["extensions"]["KHR_materials_variants"]["mappings"] = std::move(mappings);
+  }
   if (targets) {
     json list = json::array();
     for (const auto& d : *targets) list.push_back({{"POSITION", b.add_floats(flat(gather(d)).data(), n, 3)}});
@@ -304,9 +311,13 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
     part_of[size_t(node)] = int(p);
     size_t first = 0;
     for (uint32_t mi : scene.nodes[size_t(node)].meshes) {
-      slices[size_t(node)].push_back({&parts[p].uvs, first, parts[p].tangents});
+      slices[size_t(node)].push_back({&parts[p].uvs, first, parts[p].tangents, &parts[p].variant_materials});
       first += scene.meshes[mi].triangles.size();
     }
+    if (!parts[p].variant_materials.empty() && parts[p].variant_materials.size() != options.variants.size())
+      throw std::invalid_argument("part '" + parts[p].node + "' has " +
+                                  std::to_string(parts[p].variant_materials.size()) + " variant materials for " +
+                                  std::to_string(options.variants.size()) + " variants");
     if (first != parts[p].uvs.triangles.size())
       throw std::invalid_argument("part '" + parts[p].node + "' has " + std::to_string(first) +
                                   " triangles, its UVs cover " + std::to_string(parts[p].uvs.triangles.size()));
@@ -386,6 +397,12 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
   }
   b.doc()["nodes"] = std::move(nodes);
   b.doc()["scenes"] = json::array({{{"name", scene.source}, {"nodes", roots}}});
+  if (!options.variants.empty()) {
+    json variants = json::array();
+    for (const auto& name : options.variants) variants.push_back({{"name", name}});
+    b.doc()["extensions"]["KHR_materials_variants"]["variants"] = std::move(variants);
+    b.doc()["extensionsUsed"].push_back("KHR_materials_variants");
+  }
   b.doc()["scene"] = 0;
 
   if (!options.animation) return;

@@ -25,19 +25,23 @@ struct TexturedPart {
   CornerUvs uvs;
   int material = -1;     // index in the builder
   bool tangents = false;  // write TANGENT (the material has a normal map)
+  // Material of each variant in SceneExportOptions::variants (KHR_materials_variants), same order.
+  std::vector<int> variant_materials;
 };
 
 struct SceneExportOptions {
   bool animation = true;
   int default_material = -1;  // for every other mesh (-1: glTF's default material)
   std::string animation_name = "animation";
+  // Names of switchable looks (KHR_materials_variants, which model-viewer and Blender offer as a choice).
+  std::vector<std::string> variants;
 };
 
 // glTF UV (origin at the top-left of the image, V down) of a texgraph UV (V up).
 inline glm::vec2 gltf_uv(glm::vec2 uv) { return {uv.x, 1.f - uv.y}; }
 
-// Adds scene 0 with the whole scene. Throws std::invalid_argument when a part is not in the scene or
-// its UVs do not cover its triangles.
+// Adds scene 0 with the whole scene. Throws std::invalid_argument when a part is not in the scene, its
+// UVs do not cover its triangles, or it has not one material per variant.
 void add_scene(Builder& builder, const scene::Scene& scene, const std::vector<TexturedPart>& parts,
                const SceneExportOptions& options);
 

@@ -71,7 +71,23 @@ TEST(GltfValidator, DefaultGraphModelGlb) {
   EXPECT_TRUE(plate->contains("normalTexture"));
   ASSERT_EQ(doc["animations"].size(), 1u);
   EXPECT_EQ(doc["animations"][0]["channels"].size(), 2u);
-  EXPECT_EQ(doc["images"].size(), 3u);
+  EXPECT_EQ(doc["images"].size(), 4u);  // albedo, packed ORM, normal, and the heat map variant's overlay
+  // The heat map is a switchable look: KHR_materials_variants 'albedo' (the maps) and 'heatmap'.
+  ASSERT_TRUE(doc.contains("extensions"));
+  const json& variants = doc["extensions"]["KHR_materials_variants"]["variants"];
+  ASSERT_EQ(variants.size(), 2u);
+  EXPECT_EQ(variants[0]["name"], "albedo");
+  EXPECT_EQ(variants[1]["name"], "heatmap");
+  bool mapped = false;
+  for (const auto& mesh : doc["meshes"])
+    for (const auto& p : mesh["primitives"])
+      if (p.contains("extensions")) {
+        const json& m = p["extensions"]["KHR_materials_variants"]["mappings"];
+        ASSERT_EQ(m.size(), 2u);
+        EXPECT_EQ(doc["materials"][m[1]["material"].get<size_t>()]["name"], "plate_heatmap");
+        mapped = true;
+      }
+  EXPECT_TRUE(mapped);
 }
 
 TEST(GltfValidator, WearMeshGlb) {
