@@ -16,9 +16,11 @@ for f in heatmap overlay albedo height normal; do
 done
 # The raw and filtered histograms are float EXR: show them through the same log-free normalisation as
 # the heat map would (divide by the maximum).
+# The EXRs carry a reproducible DateTime (the epoch): erased, or it becomes a PNG tIME pngcheck rejects.
 for f in counts density; do
-  oiiotool "$T/default/$f.exr" --ch 0,0,0 --rangecompress --resize 256x256 --colorconvert linear sRGB -o "$D/$f.png" 2>/dev/null ||
-    oiiotool "$T/default/$f.exr" --ch 0,0,0 --resize 256x256 -o "$D/$f.png"
+  oiiotool "$T/default/$f.exr" --eraseattrib DateTime --ch 0,0,0 --rangecompress --resize 256x256 \
+    --colorconvert linear sRGB -o "$D/$f.png" 2>/dev/null ||
+    oiiotool "$T/default/$f.exr" --eraseattrib DateTime --ch 0,0,0 --resize 256x256 -o "$D/$f.png"
 done
 "$G" threshold_sweep.json --out "$T/sweep" --cache "$T/cache" -q
 oiiotool "$T/sweep/contact_sheet.png" --resize 768x0 -o "$D/contact_sheet.png"

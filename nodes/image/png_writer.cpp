@@ -31,7 +31,8 @@ void chunk(std::FILE* f, const char* type, const uint8_t* data, size_t n) {
   put32(head, uint32_t(n));
   head.insert(head.end(), type, type + 4);
   uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(type), 4);
-  crc = crc32_z(crc, data, n);
+  // zlib answers 0 for a null buffer whatever the running CRC, so an empty chunk (IEND) must not call it.
+  if (n) crc = crc32_z(crc, data, n);
   std::vector<uint8_t> tail;
   put32(tail, uint32_t(crc));
   if (std::fwrite(head.data(), 1, head.size(), f) != head.size() || (n && std::fwrite(data, 1, n, f) != n) ||

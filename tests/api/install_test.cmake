@@ -133,6 +133,20 @@ if(NOT pc_prefix STREQUAL moved_real)
   message(FATAL_ERROR "pkg-config prefix after the move is ${pc_prefix}, expected ${moved_real}")
 endif()
 
+# A program compiled and linked by hand with pkg-config's flags alone runs without LD_LIBRARY_PATH: the
+# .pc file's Libs carry the rpath to the (moved) prefix's library folder.
+run("pkg-config --cflags --libs after the move" pc_flags
+    COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${moved}/lib/pkgconfig pkg-config --cflags --libs texgraph)
+string(STRIP "${pc_flags}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+separate_arguments(extra_flags UNIX_COMMAND "${CXX_FLAGS} ${LINKER_FLAGS}")
+run("compile a consumer with pkg-config's flags only" out
+    COMMAND ${CXX_COMPILER} ${extra_flags} "-DCONSUMER_GRAPHS_DIR=\"${moved}/share/texgraph/graphs\""
+            ${SOURCE_DIR}/tests/api/consumer/main.cpp ${pc_flags} -o ${WORK_DIR}/consumer_by_hand)
+run("run the hand-linked consumer without LD_LIBRARY_PATH" out DIR ${elsewhere}
+    COMMAND ${WORK_DIR}/consumer_by_hand)
+expect_contains("consumer_by_hand" "${out}" "graphs in ${moved}/share/texgraph/graphs")
+
 if(PYTHON_MODULE)
   file(GLOB_RECURSE module ${moved}/lib/*/texgraph*.so)
   if(NOT module)
