@@ -11,6 +11,7 @@ add_library(texgraph_framework OBJECT
   src/diagnostics.cpp
   src/cache.cpp
   src/evaluator.cpp
+  src/warning_list.cpp
   src/atomic_file.cpp
   src/resources.cpp
   src/session.cpp

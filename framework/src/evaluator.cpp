@@ -20,6 +20,7 @@
 #include "texgraph/evaluate.h"
 #include "texgraph/hash.h"
 #include "texgraph/registry.h"
+#include "warning_list.h"
 
 namespace texgraph {
 namespace {
@@ -84,6 +85,8 @@ struct NodeState {
   double seconds = 0;
   bool computed = false;
   std::string source;
+  // This node's warnings and those of everything upstream (from its compute or from the cache).
+  std::vector<Warning> warnings;
 };
 
 class Context final : public ComputeContext {
@@ -128,6 +131,9 @@ class Context final : public ComputeContext {
   void progress(double f) override {
     if (opt_.progress) opt_.progress(self_.node->id, f);
   }
+  void warn(std::string message) override {
+    warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(message)});
+  }
   bool cancelled() const override {
     return abort_.load(std::memory_order_relaxed) || (opt_.cancel && opt_.cancel->cancelled());
   }
@@ -148,6 +154,7 @@ class Context final : public ComputeContext {
   const std::filesystem::path& out_dir() const override { return graph_.out_dir; }
 
   std::map<std::string, ValuePtr> outputs_;
+  std::vector<Warning> warnings_;
 
  private:
   NodeState& self_;
@@ -379,6 +386,19 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       continue;  // entries that loaded are now in memory
     }
 
+    // A hit's warnings were cached beside its values (only when there were any).
+    for (auto& n : nodes) {
+      if (n->status != Status::Memory && n->status != Status::Disk) continue;
+      if (n->computed) continue;
+      const Hash128 wkey = warnings_key(n->key);
+      ValuePtr v = cache.memory_get(wkey);
+      if (!v && n->node->type->spec.cache == CachePolicy::Disk && cache.disk_contains(wkey)) {
+        v = cache.disk_load(wkey);
+        if (v) cache.memory_put(wkey, v);
+      }
+      if (auto list = std::dynamic_pointer_cast<const WarningList>(v)) n->warnings = list->warnings;
+    }
+
     // 5. Compute what is left, as a task graph.
     std::vector<size_t> roots;
     for (size_t i = 0; i < nodes.size(); ++i) {
@@ -413,11 +433,20 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         n.seconds = seconds_since(t);
         n.computed = true;
         n.source = "computed";
+        for (size_t d : n.deps) append_new(n.warnings, nodes[d]->warnings);
+        append_new(n.warnings, ctx.warnings_);
+        for (auto& w : ctx.warnings_) spdlog::debug("{} ({}) warned: {}", w.node, w.type, w.message);
         if (spec.cache != CachePolicy::None) {
           for (size_t p = 0; p < spec.outputs.size(); ++p) {
             const ValuePtr& v = n.values[spec.outputs[p].name];
             cache.memory_put(n.port_keys[p], v);
             if (spec.cache == CachePolicy::Disk) cache.disk_store(n.port_keys[p], *v);
+          }
+          if (!n.warnings.empty()) {
+            auto list = std::make_shared<WarningList>();
+            list->warnings = n.warnings;
+            cache.memory_put(warnings_key(n.key), list);
+            if (spec.cache == CachePolicy::Disk) cache.disk_store(warnings_key(n.key), *list);
           }
         }
       } catch (const Cancelled&) {
@@ -472,6 +501,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (s.summary.empty()) s.summary = it->second->summary();
     }
     result.nodes.push_back(std::move(s));
+    append_new(result.warnings, n->warnings);
     if (n->is_output && !opt.dry_run) {
       result.values[n->node->id] = n->values;
       result.main_port[n->node->id] = n->node->type->spec.outputs.front().name;

@@ -26,6 +26,8 @@ class FakeContext final : public ComputeContext {
   std::vector<ValuePtr> inputs(const std::string& port) const override { return {input(port)}; }
   void set_output(const std::string& port, ValuePtr v) override { outputs[port] = std::move(v); }
   void progress(double f) override { last_progress = f; }
+  void warn(std::string message) override { warnings.push_back(std::move(message)); }
+  std::vector<std::string> warnings;
   bool cancelled() const override { return false; }
   void check_image_size(const std::string& param, int64_t w, int64_t h, int64_t) const override {
     if (w * h > (int64_t(1) << 26)) throw NodeError(param, "too big");

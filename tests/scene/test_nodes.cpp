@@ -29,6 +29,8 @@ class FakeContext final : public ComputeContext {
   std::vector<ValuePtr> inputs(const std::string& port) const override { return {input(port)}; }
   void set_output(const std::string& port, ValuePtr v) override { out[port] = std::move(v); }
   void progress(double) override {}
+  void warn(std::string message) override { warnings.push_back(std::move(message)); }
+  std::vector<std::string> warnings;
   bool cancelled() const override { return false; }
   void check_image_size(const std::string&, int64_t, int64_t, int64_t) const override {}
   const std::filesystem::path& out_dir() const override { return dir_; }

@@ -58,8 +58,16 @@ void write_stats_json(const std::string& path, const texgraph::EvalResult& r) {
                           {"source", n.source},
                           {"bytes", n.bytes},
                           {"summary", n.summary}});
+  j["warnings"] = texgraph::json::array();
+  for (auto& w : r.warnings) j["warnings"].push_back({{"node", w.node}, {"type", w.type}, {"message", w.message}});
   j["total_seconds"] = r.total_seconds;
   texgraph::write_file_atomically(path, j.dump(2) + "\n");
+}
+
+// Even with -q: a warning says the outputs are probably not what was meant.
+void print_warnings(const texgraph::EvalResult& r) {
+  for (auto& w : r.warnings)
+    std::fprintf(stderr, "warning: %s (%s): %s\n", w.node.c_str(), w.type.c_str(), w.message.c_str());
 }
 
 void print_stats(const texgraph::EvalResult& r) {
@@ -222,6 +230,7 @@ int main(int argc, char** argv) {
         std::printf("  %-18s %-26s %s\n", n.id.c_str(), n.type.c_str(), n.source.c_str());
       return 0;
     }
+    print_warnings(result);
     if (stats) print_stats(result);
     if (!stats_json.empty()) write_stats_json(stats_json, result);
     if (!quiet) {

@@ -106,6 +106,9 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
   for (size_t k = 0; k < variants.size(); ++k) {
     auto& [label, resolved] = variants[k];
     auto r = evaluator.evaluate(resolved, options);
+    for (auto& w : r.warnings)
+      std::fprintf(stderr, "warning: wedge %s: %s (%s): %s\n", label.c_str(), w.node.c_str(), w.type.c_str(),
+                   w.message.c_str());
     if (!quiet)
       std::fprintf(stderr, "graphrun: wedge %zu/%zu %s: %zu nodes computed in %.2f s\n", k + 1, variants.size(),
                    label.c_str(), r.computed_count(), r.total_seconds);

@@ -229,6 +229,21 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
           "bytes, "
           "summary}")
       .def_property_readonly(
+          "warnings",
+          [](const EvalResult& r) {
+            py::list l;
+            for (auto& w : r.warnings) {
+              py::dict d;
+              d["node"] = w.node;
+              d["type"] = w.type;
+              d["message"] = w.message;
+              l.append(d);
+            }
+            return l;
+          },
+          "results that are probably not what was meant (zero contacts, frames past the animation): "
+          "[{node, type, message}], replayed on cache hits")
+      .def_property_readonly(
           "computed",
           [](const EvalResult& r) {
             std::vector<std::string> ids;

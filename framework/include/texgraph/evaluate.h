@@ -36,11 +36,20 @@ struct NodeStats {
   std::string summary;
 };
 
+// A result that is probably not what the user meant (zero contacts, frames past the animation), said by
+// a node through ComputeContext::warn. The run still succeeds.
+struct Warning {
+  std::string node, type, message;  // node id, node type, one line
+};
+
 struct EvalResult {
   std::map<std::string, std::map<std::string, ValuePtr>> values;  // output node id -> port -> value
   std::map<std::string, std::string> main_port;  // output node id -> its first declared output port
   std::vector<NodeStats> nodes;  // every node the requested outputs depend on, in topological order
   double total_seconds = 0;
+  // Every warning of the nodes this evaluation needed, in topological order, each once; a node served
+  // from the cache replays the warnings it and everything upstream of it gave when computed.
+  std::vector<Warning> warnings;
   size_t computed_count() const;
   // The value on `port` of an output node; with no port, on the node's first declared output.
   ValuePtr value(const std::string& node, const std::string& port = "") const;

@@ -141,6 +141,10 @@ class ComputeContext {
   virtual void set_output(const std::string& port, ValuePtr value) = 0;
   // Progress of this node in [0, 1]; cheap, call it as often as you like.
   virtual void progress(double fraction) = 0;
+  // Says that the result is probably not what the user wants (zero contacts, frames past the animation, a
+  // threshold that does not fit the part): the node goes on; the message, one line naming the params
+  // involved, reaches stderr, --stats-json and EvalResult::warnings, and is replayed on cache hits.
+  virtual void warn(std::string message) = 0;
   virtual bool cancelled() const = 0;
   void check_cancelled() const {
     if (cancelled()) throw Cancelled();
