@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
-# Installs what only the tests need (not the main job): Node.js with the Khronos glTF-Validator from npm
-# (into build/npm/, ignored by git) and Blender (its glTF importer and Cycles check model.glb).
-# Idempotent; needs root (or sudo) for the Debian packages. tools/test.sh calls it.
+# Installs what only the test suite needs (tools/test.sh calls it after tools/install-deps.sh):
+# independent readers that every written file must satisfy. Debian 12 packages, and npm packages into
+# build/npm/ (ignored by git); idempotent; needs root (or sudo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-PKGS=(blender)
-# Debian's npm depends on Debian's nodejs; a machine that already has Node with npm keeps it.
+PKGS=(
+  # Image readers that share no code with texgraph's writers: pngcheck (every chunk and CRC), ImageMagick
+  # (with the extra codecs, for EXR), libpng's headers (a reader that goes to png_read_end), Pillow,
+  # libtiff's and libjpeg-turbo's command-line decoders, OpenEXR's tools.
+  pngcheck imagemagick libmagickcore-6.q16-6-extra libpng-dev python3-pil libtiff-tools
+  libjpeg-turbo-progs openexr
+  # Blender: its glTF importer and Cycles read the .glb files.
+  blender
+)
+# Node runs the Khronos glTF-Validator. Debian's npm depends on Debian's nodejs; a machine that already
+# has Node with npm keeps it.
 command -v npm > /dev/null || PKGS+=(nodejs npm)
 missing=()
 for p in "${PKGS[@]}"; do
