@@ -35,9 +35,12 @@ void min_max(const T* data, size_t count, int components, json& mins, json& maxs
 
 size_t component_size(Component c) {
   switch (c) {
-    case Component::UnsignedByte: return 1;
-    case Component::UnsignedShort: return 2;
-    default: return 4;
+    case Component::UnsignedByte:
+      return 1;
+    case Component::UnsignedShort:
+      return 2;
+    default:
+      return 4;
   }
 }
 
@@ -45,12 +48,18 @@ size_t component_size(Component c) {
 
 const char* accessor_type(int components) {
   switch (components) {
-    case 1: return "SCALAR";
-    case 2: return "VEC2";
-    case 3: return "VEC3";
-    case 4: return "VEC4";
-    case 16: return "MAT4";
-    default: throw std::invalid_argument("no glTF accessor type has " + std::to_string(components) + " components");
+    case 1:
+      return "SCALAR";
+    case 2:
+      return "VEC2";
+    case 3:
+      return "VEC3";
+    case 4:
+      return "VEC4";
+    case 16:
+      return "MAT4";
+    default:
+      throw std::invalid_argument("no glTF accessor type has " + std::to_string(components) + " components");
   }
 }
 
@@ -105,7 +114,8 @@ int Builder::add_uints(const void* data, size_t count, int components, Component
     case Component::UnsignedInt:
       min_max(static_cast<const uint32_t*>(data), count, components, acc["min"], acc["max"]);
       break;
-    case Component::Float: throw std::invalid_argument("add_uints takes integer components");
+    case Component::Float:
+      throw std::invalid_argument("add_uints takes integer components");
   }
   return add("accessors", std::move(acc));
 }
@@ -122,7 +132,8 @@ int Builder::add_indices(const std::vector<uint32_t>& indices) {
 
 int Builder::add_png_texture(const std::string& png_bytes, const std::string& name) {
   if (sampler_ < 0)
-    sampler_ = add("samplers", {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
+    sampler_ =
+        add("samplers", {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
   const int view = add_buffer_view(png_bytes.data(), png_bytes.size());
   const int image = add("images", {{"bufferView", view}, {"mimeType", "image/png"}, {"name", name}});
   return add("textures", {{"sampler", sampler_}, {"source", image}, {"name", name}});

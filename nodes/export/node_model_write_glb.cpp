@@ -29,26 +29,34 @@ NodeSpec spec() {
       "scratchee's TEXCOORD_0 is the UV layout the maps were made in ('layout' from proximity.filter or "
       "proximity.texels, else the samples' UV set), flipped to glTF's convention (UV 0,0 at the image's "
       "top-left). Other meshes get a plain grey material and their own UV sets. Written atomically.";
-  s.inputs = {{"scene", "scene", "the scene to write"},
-              {"samples", "samples", "which part is the scratchee (pair 0's), and its UVs when 'layout' is absent"},
-              {"layout", "uvlayout", "the UV layout the maps were made in (proximity's 'layout')", false},
-              {"base_color", "image", "base colour map (albedo)", false},
-              {"normal", "image", "tangent-space normal map, OpenGL convention (+Y up the image)", false},
-              {"occlusion", "image", "ambient occlusion map (channel 0)", false},
-              {"roughness", "image", "roughness map (channel 0)", false},
-              {"metallic", "image", "metallic map (channel 0)", false},
-              {"heatmap", "image",
-               "a second look for the scratchee (the heat map over the base, say): with it, the file has two "
-               "material variants, 'albedo' (the maps) and 'heatmap' (this image as base colour), switchable "
-               "in viewers that support KHR_materials_variants",
-               false}};
+  s.inputs = {
+      {"scene", "scene", "the scene to write"},
+      {"samples", "samples", "which part is the scratchee (pair 0's), and its UVs when 'layout' is absent"},
+      {"layout", "uvlayout", "the UV layout the maps were made in (proximity's 'layout')", false},
+      {"base_color", "image", "base colour map (albedo)", false},
+      {"normal", "image", "tangent-space normal map, OpenGL convention (+Y up the image)", false},
+      {"occlusion", "image", "ambient occlusion map (channel 0)", false},
+      {"roughness", "image", "roughness map (channel 0)", false},
+      {"metallic", "image", "metallic map (channel 0)", false},
+      {"heatmap", "image",
+       "a second look for the scratchee (the heat map over the base, say): with it, the file has two "
+       "material variants, 'albedo' (the maps) and 'heatmap' (this image as base colour), switchable "
+       "in viewers that support KHR_materials_variants",
+       false}};
   s.outputs = {{"files", "files", "the file written"}};
   s.params = {
       {"path", ParamType::OutputPath, "model.glb", "file to write, relative to --out"},
       {"animation", ParamType::Bool, true, "write the scene's animation"},
-      {"roughness", ParamType::Float, 0.5, "the scratchee's roughness where no roughness map is connected", 0.0, 1.0},
-      {"metallic", ParamType::Float, 0.0, "the scratchee's metallic where no metallic map is connected", 0.0, 1.0},
-      {"normal_scale", ParamType::Float, 1.0, "glTF normalTexture.scale: strength of the normal map", 0.0, {}},
+      {"roughness", ParamType::Float, 0.5, "the scratchee's roughness where no roughness map is connected",
+       0.0, 1.0},
+      {"metallic", ParamType::Float, 0.0, "the scratchee's metallic where no metallic map is connected", 0.0,
+       1.0},
+      {"normal_scale",
+       ParamType::Float,
+       1.0,
+       "glTF normalTexture.scale: strength of the normal map",
+       0.0,
+       {}},
   };
   s.writes_files = true;
   return s;
@@ -71,6 +79,12 @@ void compute(ComputeContext& ctx) {
 
   gltf::TexturedPart part;
   part.node = samples->pair(0).scratchee;
+  for (size_t k = 1; k < samples->pair_count(); ++k)
+    if (samples->pair(k).scratchee != part.node) {
+      ctx.warn("the maps go on '" + part.node + "' (pair 0's scratchee) only; '" +
+               samples->pair(k).scratchee + "' keeps the plain material");
+      break;
+    }
   if (auto layout = ctx.input_as<UvLayout>("layout")) {
     part.uvs.uv = layout->uv;
     part.uvs.triangles = layout->triangles;

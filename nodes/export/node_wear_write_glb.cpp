@@ -33,9 +33,20 @@ NodeSpec spec() {
   s.outputs = {{"files", "files", "the file written"}};
   s.params = {
       {"path", ParamType::OutputPath, "wear_mesh.glb", "file to write, relative to --out"},
-      {"color_by", ParamType::Enum, "wear", "what COLOR_0 shows: contacts, depth or wear", {}, {},
+      {"color_by",
+       ParamType::Enum,
+       "wear",
+       "what COLOR_0 shows: contacts, depth or wear",
+       {},
+       {},
        {"contacts", "depth", "wear"}},
-      {"map", ParamType::Enum, "inferno", "colour ramp of COLOR_0", {}, {}, {"thesis", "viridis", "inferno", "magma", "turbo"}},
+      {"map",
+       ParamType::Enum,
+       "inferno",
+       "colour ramp of COLOR_0",
+       {},
+       {},
+       {"thesis", "viridis", "inferno", "magma", "turbo"}},
   };
   s.writes_files = true;
   return s;
@@ -81,7 +92,8 @@ std::vector<gltf::ContactOnTriangle> locate(const ComputeContext& ctx, const Sam
     const glm::uvec3& t = mesh.triangles[c.triangle[i]];
     glm::dvec3 corner[3];
     for (int j = 0; j < 3; ++j)
-      corner[j] = rigid ? glm::dvec3(M * glm::dvec4(glm::dvec3(mesh.positions[t[j]]), 1.0)) : glm::dvec3(world[t[j]]);
+      corner[j] =
+          rigid ? glm::dvec3(M * glm::dvec4(glm::dvec3(mesh.positions[t[j]]), 1.0)) : glm::dvec3(world[t[j]]);
     out[k] = {c.triangle[i], gltf::barycentric(glm::dvec3(c.position[i]), corner[0], corner[1], corner[2]),
               c.depth[i], c.wear[i]};
   }
@@ -99,6 +111,9 @@ void compute(ComputeContext& ctx) {
 
   const TriMesh& mesh = samples->scratchee_mesh(0);
   const auto located = locate(ctx, *samples, *contacts);
+  if (located.empty())
+    ctx.warn("no contacts on '" + samples->pair(0).scratchee +
+             "': every vertex of the wear mesh is zero (grey)");
   size_t welded = 0;
   const std::vector<uint32_t> id = gltf::weld_by_position(mesh.positions, welded);
   std::vector<glm::uvec3> welded_triangles(mesh.triangles.size());
@@ -128,7 +143,9 @@ void compute(ComputeContext& ctx) {
     out.wear.wear[v] = per_point.wear[id[v]];
   }
   const std::string by = p.get_string("color_by");
-  const std::vector<float>& shown = by == "contacts" ? out.wear.contacts : by == "depth" ? out.wear.depth : out.wear.wear;
+  const std::vector<float>& shown = by == "contacts" ? out.wear.contacts
+                                    : by == "depth"  ? out.wear.depth
+                                                     : out.wear.wear;
   const float top = shown.empty() ? 0.f : *std::max_element(shown.begin(), shown.end());
   out.colors.resize(n);
   const float grey = imaging::srgb_to_linear(0.8f);  // light grey: apart from every ramp's low end
@@ -138,7 +155,8 @@ void compute(ComputeContext& ctx) {
       continue;
     }
     const auto d = imaging::colormap_display(map, shown[v] / top);
-    out.colors[v] = {imaging::srgb_to_linear(d[0]), imaging::srgb_to_linear(d[1]), imaging::srgb_to_linear(d[2])};
+    out.colors[v] = {imaging::srgb_to_linear(d[0]), imaging::srgb_to_linear(d[1]),
+                     imaging::srgb_to_linear(d[2])};
   }
   const std::string path = p.get_path("path");
   try {

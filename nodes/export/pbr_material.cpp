@@ -51,16 +51,16 @@ int add_pbr_material(Builder& b, const MaterialMaps& maps, const std::string& na
   json material = {{"name", name}};
   if (maps.base_color) {
     const int channels = maps.base_color->channels >= 3 ? 3 : maps.base_color->channels;
-    const int tex = b.add_png_texture(encode(take_channels(*maps.base_color, channels == 2 ? 1 : channels), true),
-                                      name + "_baseColor");
+    const int tex = b.add_png_texture(
+        encode(take_channels(*maps.base_color, channels == 2 ? 1 : channels), true), name + "_baseColor");
     pbr["baseColorTexture"] = {{"index", tex}};
   }
   pbr["roughnessFactor"] = maps.roughness_value;
   pbr["metallicFactor"] = maps.metallic_value;
   if (maps.occlusion || maps.roughness || maps.metallic) {
     // The texture carries the constants of missing maps too, so the factors are 1.
-    const ImageBuffer orm =
-        pack_orm(maps.occlusion, maps.roughness, maps.metallic, 1.f, maps.roughness_value, maps.metallic_value);
+    const ImageBuffer orm = pack_orm(maps.occlusion, maps.roughness, maps.metallic, 1.f, maps.roughness_value,
+                                     maps.metallic_value);
     const int tex = b.add_png_texture(encode(orm, false), name + "_occlusionRoughnessMetallic");
     pbr["metallicRoughnessTexture"] = {{"index", tex}};
     pbr["roughnessFactor"] = 1.0;

@@ -31,6 +31,7 @@ struct MaterialMaps {
 int add_pbr_material(Builder& builder, const MaterialMaps& maps, const std::string& name);
 
 // A plain untextured material.
-int add_plain_material(Builder& builder, const std::string& name, float grey, float roughness, float metallic);
+int add_plain_material(Builder& builder, const std::string& name, float grey, float roughness,
+                       float metallic);
 
 }  // namespace texgraph::gltf

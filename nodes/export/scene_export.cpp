@@ -44,8 +44,8 @@ std::vector<glm::vec3> unit_normals(const std::vector<glm::vec3>& normals) {
 }
 
 // Up to four influences per vertex (the largest, renormalized to sum 1), as glTF's JOINTS_0 / WEIGHTS_0.
-void top_four_influences(const SceneMesh& m, const std::vector<uint32_t>& vertices, std::vector<uint16_t>& joints,
-                         std::vector<float>& weights) {
+void top_four_influences(const SceneMesh& m, const std::vector<uint32_t>& vertices,
+                         std::vector<uint16_t>& joints, std::vector<float>& weights) {
   joints.assign(vertices.size() * 4, 0);
   weights.assign(vertices.size() * 4, 0.f);
   std::vector<std::pair<float, uint32_t>> inf;
@@ -54,7 +54,8 @@ void top_four_influences(const SceneMesh& m, const std::vector<uint32_t>& vertic
     inf.clear();
     for (uint32_t k = m.influence_offsets[v]; k < m.influence_offsets[v + 1]; ++k)
       if (m.influence_weights[k] > 0.f) inf.emplace_back(m.influence_weights[k], m.influence_bones[k]);
-    std::sort(inf.begin(), inf.end(), [](auto& a, auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+    std::sort(inf.begin(), inf.end(),
+              [](auto& a, auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
     if (inf.size() > 4) inf.resize(4);
     double sum = 0;
     for (auto& [w, b] : inf) sum += w;
@@ -165,12 +166,13 @@ std::vector<std::vector<glm::vec3>> sequence_targets(const SceneMesh& m) {
 // A glTF mesh of some of a node's scene meshes; -1 if none has triangles. Morph targets are written when
 // every mesh has the same number of them (glTF requires it of a mesh's primitives); `targets` says how many
 // and `sequence` whether they are an OBJ sequence's frames.
-int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name, const std::vector<uint32_t>& meshes,
-             const std::vector<const CornerSlice*>& corners, const std::vector<int>& materials, size_t& targets,
-             bool& sequence) {
+int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name,
+             const std::vector<uint32_t>& meshes, const std::vector<const CornerSlice*>& corners,
+             const std::vector<int>& materials, size_t& targets, bool& sequence) {
   std::vector<std::vector<std::vector<glm::vec3>>> deltas(meshes.size());
   sequence = !meshes.empty();
-  for (uint32_t mi : meshes) sequence = sequence && scene.meshes[mi].sequenced() && !scene.meshes[mi].has_morphs();
+  for (uint32_t mi : meshes)
+    sequence = sequence && scene.meshes[mi].sequenced() && !scene.meshes[mi].has_morphs();
   for (size_t k = 0; k < meshes.size(); ++k)
     deltas[k] = sequence ? sequence_targets(scene.meshes[meshes[k]]) : scene.meshes[meshes[k]].morph_deltas;
   targets = deltas.empty() ? 0 : deltas[0].size();
@@ -191,7 +193,8 @@ int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name, con
   if (targets > 0) {
     const SceneMesh& m0 = scene.meshes[meshes[0]];
     std::vector<float> w(targets, 0.f);
-    for (size_t t = 0; t < targets && t < m0.morph_default_weights.size(); ++t) w[t] = m0.morph_default_weights[t];
+    for (size_t t = 0; t < targets && t < m0.morph_default_weights.size(); ++t)
+      w[t] = m0.morph_default_weights[t];
     if (sequence) w[0] = 1.f;  // at rest: the first stored frame
     mesh["weights"] = w;
     if (m0.morph_names.size() == targets) mesh["extras"] = {{"targetNames", m0.morph_names}};
@@ -277,9 +280,8 @@ class AnimationWriter {
     auto [it, fresh] = inputs_.emplace(times, -1);
     if (fresh) it->second = b_.add_floats(times.data(), times.size(), 1, Target::None);
     const bool weights = std::string(path) == "weights";
-    const int output =
-        b_.add_floats(values.data(), weights ? values.size() : values.size() / track.width,
-                      weights ? 1 : int(track.width), Target::None);
+    const int output = b_.add_floats(values.data(), weights ? values.size() : values.size() / track.width,
+                                     weights ? 1 : int(track.width), Target::None);
     const char* interp = track.interpolation == Interpolation::Step     ? "STEP"
                          : track.interpolation == Interpolation::Linear ? "LINEAR"
                                                                         : "CUBICSPLINE";
@@ -315,12 +317,13 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
       first += scene.meshes[mi].triangles.size();
     }
     if (!parts[p].variant_materials.empty() && parts[p].variant_materials.size() != options.variants.size())
-      throw std::invalid_argument("part '" + parts[p].node + "' has " +
-                                  std::to_string(parts[p].variant_materials.size()) + " variant materials for " +
-                                  std::to_string(options.variants.size()) + " variants");
+      throw std::invalid_argument(
+          "part '" + parts[p].node + "' has " + std::to_string(parts[p].variant_materials.size()) +
+          " variant materials for " + std::to_string(options.variants.size()) + " variants");
     if (first != parts[p].uvs.triangles.size())
       throw std::invalid_argument("part '" + parts[p].node + "' has " + std::to_string(first) +
-                                  " triangles, its UVs cover " + std::to_string(parts[p].uvs.triangles.size()));
+                                  " triangles, its UVs cover " +
+                                  std::to_string(parts[p].uvs.triangles.size()));
   }
 
   const auto children = scene.children();
@@ -367,13 +370,13 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
     }
     // glTF ignores a skinned mesh node's transform and warns unless it is an untransformed root, so a
     // skinned mesh goes on such a node: this one when it can, else a new root of the same name.
-    const bool can_carry = sn.parent < 0 && is_identity(sn.rest) && !sn.animated() && rigid.empty() &&
-                           skinned.size() == 1;
+    const bool can_carry =
+        sn.parent < 0 && is_identity(sn.rest) && !sn.animated() && rigid.empty() && skinned.size() == 1;
     for (uint32_t mi : skinned) {
       size_t targets = 0;
       bool sequence = false;
-      const int mesh = add_mesh(b, scene, scene.meshes[mi].name.empty() ? sn.name : scene.meshes[mi].name, {mi},
-                                {corner_of(mi)}, {material}, targets, sequence);
+      const int mesh = add_mesh(b, scene, scene.meshes[mi].name.empty() ? sn.name : scene.meshes[mi].name,
+                                {mi}, {corner_of(mi)}, {material}, targets, sequence);
       if (mesh < 0) continue;
       const int skin = add_skin(b, scene.meshes[mi]);
       if (can_carry) {

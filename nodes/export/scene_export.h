@@ -23,7 +23,7 @@ struct CornerUvs {
 struct TexturedPart {
   std::string node;  // scene node name
   CornerUvs uvs;
-  int material = -1;     // index in the builder
+  int material = -1;      // index in the builder
   bool tangents = false;  // write TANGENT (the material has a normal map)
   // Material of each variant in SceneExportOptions::variants (KHR_materials_variants), same order.
   std::vector<int> variant_materials;

@@ -5,7 +5,8 @@
 
 namespace texgraph::gltf {
 
-std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices) {
+std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<uint32_t>& indices) {
   std::vector<glm::dvec3> sum(positions.size(), glm::dvec3(0.0));
   for (size_t i = 0; i + 2 < indices.size(); i += 3) {
     const glm::dvec3 a(positions[indices[i]]), b(positions[indices[i + 1]]), c(positions[indices[i + 2]]);
@@ -20,14 +21,17 @@ std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions, c
   return out;
 }
 
-std::vector<glm::vec4> vertex_tangents(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-                                       const std::vector<glm::vec2>& uv, const std::vector<uint32_t>& indices) {
+std::vector<glm::vec4> vertex_tangents(const std::vector<glm::vec3>& positions,
+                                       const std::vector<glm::vec3>& normals,
+                                       const std::vector<glm::vec2>& uv,
+                                       const std::vector<uint32_t>& indices) {
   std::vector<glm::dvec3> tan(positions.size(), glm::dvec3(0.0)), bit(positions.size(), glm::dvec3(0.0));
   for (size_t i = 0; i + 2 < indices.size(); i += 3) {
     const uint32_t i0 = indices[i], i1 = indices[i + 1], i2 = indices[i + 2];
     const glm::dvec3 e1 = glm::dvec3(positions[i1]) - glm::dvec3(positions[i0]);
     const glm::dvec3 e2 = glm::dvec3(positions[i2]) - glm::dvec3(positions[i0]);
-    const glm::dvec2 d1 = glm::dvec2(uv[i1]) - glm::dvec2(uv[i0]), d2 = glm::dvec2(uv[i2]) - glm::dvec2(uv[i0]);
+    const glm::dvec2 d1 = glm::dvec2(uv[i1]) - glm::dvec2(uv[i0]),
+                     d2 = glm::dvec2(uv[i2]) - glm::dvec2(uv[i0]);
     const double det = d1.x * d2.y - d2.x * d1.y;
     if (!(std::abs(det) > 1e-20)) continue;
     // dP/du and dP/dv of the triangle, weighted by its UV area's sign-free size through det.

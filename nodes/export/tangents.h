@@ -11,12 +11,15 @@
 namespace texgraph::gltf {
 
 // Area-weighted vertex normals (unit; +Z for a vertex on degenerate triangles only).
-std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices);
+std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<uint32_t>& indices);
 
 // Tangents from each triangle's UV gradient (Lengyel's method), summed per vertex, Gram-Schmidt
 // orthogonalized against the vertex normal. `uv` is V up. A vertex whose triangles have no UV area
 // gets an arbitrary unit tangent perpendicular to its normal.
-std::vector<glm::vec4> vertex_tangents(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-                                       const std::vector<glm::vec2>& uv, const std::vector<uint32_t>& indices);
+std::vector<glm::vec4> vertex_tangents(const std::vector<glm::vec3>& positions,
+                                       const std::vector<glm::vec3>& normals,
+                                       const std::vector<glm::vec2>& uv,
+                                       const std::vector<uint32_t>& indices);
 
 }  // namespace texgraph::gltf

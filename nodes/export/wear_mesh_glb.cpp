@@ -11,8 +11,9 @@ namespace texgraph::gltf {
 std::string wear_mesh_glb(const WearMesh& m, const std::string& generator) {
   const size_t n = m.positions.size();
   if (n == 0 || m.triangles.empty()) throw std::invalid_argument("the wear mesh is empty");
-  if (m.wear.contacts.size() != n || m.wear.depth.size() != n || m.wear.wear.size() != n || m.colors.size() != n ||
-      (!m.normals.empty() && m.normals.size() != n) || (!m.uvs.empty() && m.uvs.size() != n))
+  if (m.wear.contacts.size() != n || m.wear.depth.size() != n || m.wear.wear.size() != n ||
+      m.colors.size() != n || (!m.normals.empty() && m.normals.size() != n) ||
+      (!m.uvs.empty() && m.uvs.size() != n))
     throw std::invalid_argument("per-vertex arrays of the wear mesh differ in size");
   Builder b(generator);
   json attributes;
@@ -21,8 +22,9 @@ std::string wear_mesh_glb(const WearMesh& m, const std::string& generator) {
     std::vector<glm::vec3> unit(n);
     bool ok = true;
     for (size_t v = 0; v < n && ok; ++v) {
-      const double len = std::sqrt(double(m.normals[v].x) * m.normals[v].x + double(m.normals[v].y) * m.normals[v].y +
-                                   double(m.normals[v].z) * m.normals[v].z);
+      const double len =
+          std::sqrt(double(m.normals[v].x) * m.normals[v].x + double(m.normals[v].y) * m.normals[v].y +
+                    double(m.normals[v].z) * m.normals[v].z);
       ok = len > 1e-20 && std::isfinite(len);
       if (ok) unit[v] = glm::vec3(glm::dvec3(m.normals[v]) / len);
     }
@@ -39,18 +41,19 @@ std::string wear_mesh_glb(const WearMesh& m, const std::string& generator) {
   attributes["_WEAR"] = b.add_floats(m.wear.wear.data(), n, 1);
   std::vector<uint32_t> indices;
   for (const auto& t : m.triangles) {
-    if (t.x >= n || t.y >= n || t.z >= n) throw std::invalid_argument("a triangle names a vertex out of range");
+    if (t.x >= n || t.y >= n || t.z >= n)
+      throw std::invalid_argument("a triangle names a vertex out of range");
     indices.insert(indices.end(), {t.x, t.y, t.z});
   }
-  const int material = b.add("materials", {{"name", "wear"},
-                                           {"pbrMetallicRoughness",
-                                            {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}},
-                                             {"roughnessFactor", 0.8},
-                                             {"metallicFactor", 0.0}}}});
-  const int mesh = b.add(
-      "meshes", {{"name", m.name},
-                 {"primitives",
-                  json::array({{{"attributes", attributes}, {"indices", b.add_indices(indices)}, {"material", material}}})}});
+  const int material = b.add(
+      "materials",
+      {{"name", "wear"},
+       {"pbrMetallicRoughness",
+        {{"baseColorFactor", {1.0, 1.0, 1.0, 1.0}}, {"roughnessFactor", 0.8}, {"metallicFactor", 0.0}}}});
+  const int mesh = b.add("meshes", {{"name", m.name},
+                                    {"primitives", json::array({{{"attributes", attributes},
+                                                                 {"indices", b.add_indices(indices)},
+                                                                 {"material", material}}})}});
   json node = {{"name", m.name}, {"mesh", mesh}};
   if (m.matrix != glm::dmat4(1.0)) {
     json mat = json::array();

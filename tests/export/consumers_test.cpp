@@ -17,7 +17,8 @@ using json = nlohmann::json;
 const std::string kGraphs = std::string(TEXGRAPH_SOURCE_DIR) + "/graphs/";
 
 CommandRun graphrun(const fs::path& out, const std::string& args) {
-  return run("'" + std::string(TEXGRAPH_GRAPHRUN) + "' " + args + " --no-cache -q --out '" + out.string() + "'");
+  return run("'" + std::string(TEXGRAPH_GRAPHRUN) + "' " + args + " --no-cache -q --out '" + out.string() +
+             "'");
 }
 
 json glb_json(const fs::path& p) {
@@ -99,16 +100,18 @@ TEST(GltfValidator, WearMeshGlb) {
   EXPECT_EQ(v.exit_code, 0) << v.output;
   std::cout << v.output;
   const json attrs = glb_json(dir / "wear_mesh.glb")["meshes"][0]["primitives"][0]["attributes"];
-  for (const char* a : {"POSITION", "COLOR_0", "_CONTACTS", "_DEPTH", "_WEAR"}) EXPECT_TRUE(attrs.contains(a)) << a;
+  for (const char* a : {"POSITION", "COLOR_0", "_CONTACTS", "_DEPTH", "_WEAR"})
+    EXPECT_TRUE(attrs.contains(a)) << a;
 }
 
 TEST(GltfValidator, MultiPartAssetThroughTheDefaultGraph) {
   REQUIRE_VALIDATOR();
   TempDir dir;
   write_bytes(dir / "multi.glb", multi_part_glb());
-  const CommandRun r = graphrun(dir / "out", kGraphs + "scratch_default.json --set scene='" + (dir / "multi.glb").string() +
-                                          "' --set scratcher=arm --set scratchee=body --set threshold=0.2 "
-                                          "--set frames=[0,24] --set resolution=[256,256]");
+  const CommandRun r =
+      graphrun(dir / "out", kGraphs + "scratch_default.json --set scene='" + (dir / "multi.glb").string() +
+                                "' --set scratcher=arm --set scratchee=body --set threshold=0.2 "
+                                "--set frames=[0,24] --set resolution=[256,256]");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const CommandRun v = validate(dir / "out" / "model.glb");
   EXPECT_EQ(v.exit_code, 0) << v.output;
@@ -121,7 +124,8 @@ TEST(GltfValidator, MultiPartAssetThroughTheDefaultGraph) {
     const std::string material = doc["materials"][prims[0]["material"].get<size_t>()]["name"];
     if (n["name"] == "body") {
       EXPECT_EQ(prims.size(), 2u);
-      for (const auto& p : prims) EXPECT_EQ(doc["materials"][p["material"].get<size_t>()]["name"], "body_wear");
+      for (const auto& p : prims)
+        EXPECT_EQ(doc["materials"][p["material"].get<size_t>()]["name"], "body_wear");
     } else {
       EXPECT_EQ(material, "default") << n["name"];
     }
@@ -141,7 +145,7 @@ TEST(GltfValidator, KhronosSamplesRewritten) {
   }
 }
 
-#define REQUIRE_BLENDER()                                                                          \
+#define REQUIRE_BLENDER()                                                                         \
   do {                                                                                            \
     if (!export_test::have_program("blender"))                                                    \
       GTEST_SKIP() << "Blender is absent (tools/install-test-deps.sh installs Debian's blender)"; \
@@ -190,12 +194,13 @@ TEST(BlenderImport, TextureOrientationMatchesGltf) {
   texgraph::gltf::Builder b("texgraph tests");
   texgraph::gltf::MaterialMaps maps;
   maps.base_color = &img;
-  texgraph::gltf::TexturedPart part{"quad", {m.uv_sets[0], m.triangles}, texgraph::gltf::add_pbr_material(b, maps, "q")};
+  texgraph::gltf::TexturedPart part{
+      "quad", {m.uv_sets[0], m.triangles}, texgraph::gltf::add_pbr_material(b, maps, "q")};
   texgraph::gltf::add_scene(b, s, {part}, {});
   write_bytes(dir / "quad.glb", b.glb());
   const CommandRun r = blender_check(dir / "quad.glb",
-                              "--probe quad 0,1,0 1,0,0 --probe quad 1,1,0 0,1,0 "
-                              "--probe quad 0,0,0 0,0,1 --probe quad 1,0,0 1,1,1");
+                                     "--probe quad 0,1,0 1,0,0 --probe quad 1,1,0 0,1,0 "
+                                     "--probe quad 0,0,0 0,0,1 --probe quad 1,0,0 1,1,1");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::cout << r.output.substr(r.output.find("  probe"));
   EXPECT_NE(r.output.find("ALL CHECKS PASSED"), std::string::npos) << r.output;

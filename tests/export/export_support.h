@@ -24,8 +24,8 @@ inline fs::path gltf_samples() { return fs::path(TEXGRAPH_SHARED_DIR) / "data" /
 // The Khronos samples the writer is tried on: skins, morph targets, the three interpolations, UV-less.
 inline std::map<std::string, fs::path> sample_files() {
   std::map<std::string, fs::path> out;
-  for (const char* name : {"CesiumMan", "RiggedSimple", "SimpleSkin", "AnimatedMorphCube", "InterpolationTest",
-                           "BoxAnimated"}) {
+  for (const char* name :
+       {"CesiumMan", "RiggedSimple", "SimpleSkin", "AnimatedMorphCube", "InterpolationTest", "BoxAnimated"}) {
     for (const char* ext : {".glb", ".gltf"}) {
       const fs::path p = gltf_samples() / name / (std::string(name) + ext);
       if (fs::exists(p)) out[name] = p;
@@ -39,9 +39,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("texgraph_export_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-             std::to_string(::getpid()));
+    path_ = fs::temp_directory_path() / ("texgraph_export_" + std::string(info->test_suite_name()) + "_" +
+                                         info->name() + "_" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -76,7 +75,8 @@ struct CommandRun {
   std::string output;
 };
 inline CommandRun run(const std::string& cmd) {
-  const std::string log = (fs::temp_directory_path() / ("texgraph_export_run_" + std::to_string(::getpid()))).string();
+  const std::string log =
+      (fs::temp_directory_path() / ("texgraph_export_run_" + std::to_string(::getpid()))).string();
   const int status = std::system((cmd + " > '" + log + "' 2>&1").c_str());
   CommandRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -91,14 +91,16 @@ inline CommandRun run(const std::string& cmd) {
 inline bool have_program(const std::string& name) { return run("command -v " + name).exit_code == 0; }
 
 // The validator's npm package as tools/install-test-deps.sh installs it.
-inline fs::path validator_modules() { return fs::path(TEXGRAPH_SOURCE_DIR) / "build" / "npm" / "node_modules"; }
+inline fs::path validator_modules() {
+  return fs::path(TEXGRAPH_SOURCE_DIR) / "build" / "npm" / "node_modules";
+}
 
-#define REQUIRE_VALIDATOR()                                                                               \
-  do {                                                                                                   \
-    if (!export_test::have_program("node") ||                                                            \
-        !fs::exists(export_test::validator_modules() / "gltf-validator" / "package.json"))               \
-      GTEST_SKIP() << "Node or the npm package gltf-validator is absent (tools/install-test-deps.sh "    \
-                      "installs them into build/npm)";                                                    \
+#define REQUIRE_VALIDATOR()                                                                           \
+  do {                                                                                                \
+    if (!export_test::have_program("node") ||                                                         \
+        !fs::exists(export_test::validator_modules() / "gltf-validator" / "package.json"))            \
+      GTEST_SKIP() << "Node or the npm package gltf-validator is absent (tools/install-test-deps.sh " \
+                      "installs them into build/npm)";                                                \
   } while (0)
 
 // Runs the Khronos glTF-Validator: passes with no errors and no warnings but "unused object".

@@ -62,7 +62,8 @@ TEST(VertexWear, AccumulatesContactsByBarycentricWeightsHandDerived) {
 }
 
 TEST(VertexWear, RefusesContactsOnMissingTriangles) {
-  EXPECT_THROW(accumulate_vertex_wear(4, kSquareTriangles, {{7, {1, 0, 0}, 1.f, 1.f}}), std::invalid_argument);
+  EXPECT_THROW(accumulate_vertex_wear(4, kSquareTriangles, {{7, {1, 0, 0}, 1.f, 1.f}}),
+               std::invalid_argument);
 }
 
 TEST(VertexWear, WeldsExactlyEqualPositions) {

@@ -127,7 +127,8 @@ TEST(GlbRoundTrip, ObjSequencePlaysAsMorphTargets) {
   for (int f = 1; f <= 3; ++f) {
     std::ofstream obj(dir / ("blade.000" + std::to_string(f) + ".obj"));
     const double x = 0.5 * (f - 1) * (f - 1), y = 0.25 * f;  // not linear in the frame: keys matter
-    obj << "o blade\nv " << x << " 0 0\nv " << x + 1 << " " << y << " 0\nv " << x << " 1 " << y << "\nf 1 2 3\n";
+    obj << "o blade\nv " << x << " 0 0\nv " << x + 1 << " " << y << " 0\nv " << x << " 1 " << y
+        << "\nf 1 2 3\n";
   }
   auto scene = texgraph::scene::load_scene((dir / "blade.####.obj").string(), {});
   ASSERT_EQ(scene->sequence_frames.size(), 3u);

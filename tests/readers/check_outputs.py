@@ -55,6 +55,10 @@ def require_tools():
         import PIL  # noqa: F401
     except ImportError:
         missing.append("python3-pil")
+    if not (GLTF_VALIDATOR["modules"] / "gltf-validator" / "package.json").exists():
+        missing.append("gltf-validator (npm)")
+    if shutil.which("node") is None:
+        missing.append("node")
     if missing:
         sys.exit("missing independent readers: " + ", ".join(missing) + " (run tools/install-test-deps.sh)")
 
@@ -148,6 +152,15 @@ def check_exr(v, path, work, expect):
     magick_check(v, path, expect)
 
 
+GLTF_VALIDATOR = {}  # "script" and "modules": tests/export/validate_gltf.js and the npm package folder
+
+
+def check_gltf(v, path):
+    env = dict(os.environ, NODE_PATH=str(GLTF_VALIDATOR["modules"]))
+    r = run(["node", str(GLTF_VALIDATOR["script"]), str(path)], env=env)
+    v.add(path, "Khronos glTF-Validator", r.returncode == 0, (r.stdout + r.stderr).strip())
+
+
 def check_file(v, path, png_reader, work, expect=None):
     ext = path.suffix.lower()
     if ext == ".png":
@@ -158,6 +171,8 @@ def check_file(v, path, png_reader, work, expect=None):
         check_tiff(v, path, expect)
     elif ext == ".exr":
         check_exr(v, path, work, expect)
+    elif ext in (".glb", ".gltf"):
+        check_gltf(v, path)
     else:
         return False
     return True
@@ -214,6 +229,8 @@ def main():
     ap.add_argument("--work-dir", required=True, type=Path)
     ap.add_argument("--only-docs", action="store_true", help="check docs/images only")
     a = ap.parse_args()
+    GLTF_VALIDATOR["script"] = a.source_dir / "tests" / "export" / "validate_gltf.js"
+    GLTF_VALIDATOR["modules"] = a.source_dir / "build" / "npm" / "node_modules"
     require_tools()
     work = a.work_dir
     shutil.rmtree(work, ignore_errors=True)
