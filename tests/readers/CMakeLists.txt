@@ -17,4 +17,4 @@ add_test(NAME independent_readers
                  --png-reader ${png_reader} --source-dir ${PROJECT_SOURCE_DIR}
                  --work-dir ${CMAKE_CURRENT_BINARY_DIR}/independent_readers)
 # Runs every shipped graph: in the release build only (the asan preset skips asan_slow).
-set_tests_properties(independent_readers PROPERTIES LABELS "asan_slow;readers" TIMEOUT 600)
+set_tests_properties(independent_readers PROPERTIES LABELS "asan_slow;readers" TIMEOUT 600 COST 1000)
