@@ -72,3 +72,11 @@ file(RELATIVE_PATH _texgraph_pc_to_prefix "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgco
 string(REGEX REPLACE "/$" "" _texgraph_pc_to_prefix "${_texgraph_pc_to_prefix}")
 configure_file(${CMAKE_CURRENT_LIST_DIR}/texgraph.pc.in ${PROJECT_BINARY_DIR}/texgraph.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/texgraph.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The report's 3D viewer, copied into share/texgraph/report so an installed graphrun finds it there.
+if(TEXGRAPH_MODEL_VIEWER_DIR)
+  install(FILES ${TEXGRAPH_MODEL_VIEWER_DIR}/model-viewer-umd.min.js DESTINATION ${TEXGRAPH_INSTALL_DATADIR}/report)
+  if(EXISTS ${TEXGRAPH_MODEL_VIEWER_DIR}/../LICENSE)
+    install(FILES ${TEXGRAPH_MODEL_VIEWER_DIR}/../LICENSE DESTINATION ${TEXGRAPH_INSTALL_DATADIR}/report)
+  endif()
+endif()

@@ -11,9 +11,12 @@
 #include <fstream>
 #include <iostream>
 
+#include "load.h"
 #include "progress.h"
+#include "report.h"
 #include "texgraph/atomic_file.h"
 #include "texgraph/texgraph.h"
+#include "watch.h"
 #include "wedge.h"
 
 namespace {
@@ -80,17 +83,24 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   CLI::App app{"graphrun: evaluate a texgraph graph file (contract section 3)", "graphrun"};
-  std::string graph_arg, out_dir, cache_dir, stats_json, describe;
+  std::string graph_arg, out_dir, cache_dir, stats_json, describe, set_file;
   std::vector<std::string> sets, wedges, only;
   int threads = 0;
   bool no_cache = false, stats = false, dry_run = false, dot = false, allow_outside = false, quiet = false,
-       verbose = false, list_nodes = false, schema = false, version = false, node_table = false;
+       verbose = false, list_nodes = false, schema = false, version = false, node_table = false,
+       report = false, watch = false;
   int64_t max_pixels = int64_t(1) << 28;
   double cache_gib = 20;
   std::string wedge_image = "heatmap.png";
   app.add_option("graph", graph_arg, "graph file, or a bare name of a shipped graph (scratch_default.json)");
   app.add_option("--set", sets,
                  "NAME=VALUE for a graph parameter, or node.param=VALUE (VALUE is JSON or a bare string)");
+  app.add_option(
+      "--set-file", set_file,
+      "JSON object of values as --set takes them ({\"threshold\": 2}); --set wins; --watch follows it");
+  app.add_flag("--report", report, "also write report/index.html under --out (opens from file://)");
+  app.add_flag("--watch", watch,
+               "stay running; re-evaluate when the graph, a file it reads or --set-file changes");
   app.add_option("--out", out_dir, "folder for written files (default ./out/<graph stem>/)");
   app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
   auto* cache_opt =
@@ -155,31 +165,9 @@ int main(int argc, char** argv) {
   }
 
   try {
-    auto path = texgraph::find_graph_file(graph_arg);
-    texgraph::Graph graph = texgraph::Graph::load_file(path);
-    std::vector<texgraph::Diagnostic> problems;
-    for (auto& s : sets) {
-      try {
-        graph.set_assignment(s);
-      } catch (const texgraph::GraphError& e) {
-        problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
-      }
-    }
-    if (!only.empty()) {
-      try {
-        graph.set_outputs(only);
-      } catch (const texgraph::GraphError& e) {
-        problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
-      }
-    }
-    if (out_dir.empty()) out_dir = (std::filesystem::path("out") / path.stem()).string();
-    texgraph::ResolvedGraph resolved;
-    try {
-      resolved = graph.resolve(out_dir, allow_outside);
-    } catch (const texgraph::GraphError& e) {
-      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
-    }
-    if (!problems.empty()) throw texgraph::GraphError(problems);
+    graphrun::GraphRequest request{graph_arg, set_file, sets, only, out_dir, allow_outside};
+    auto [path, graph, resolved, resolved_out] = graphrun::load_graph(request);
+    out_dir = resolved_out;
     if (dot) return std::printf("%s", dot_of(graph).c_str()), 0;
     if (!dry_run) {
       std::error_code ec;
@@ -214,6 +202,16 @@ int main(int argc, char** argv) {
     if (!wedges.empty())
       return graphrun::run_wedges(graph, wedges, out_dir, allow_outside, evaluator, opt, wedge_image, quiet);
 
+    if (watch) {
+      graphrun::WatchOutput w{report, {}, quiet, verbose};
+      w.on_result = [&](const texgraph::EvalResult& r) {
+        if (stats) print_stats(r);
+        if (!stats_json.empty()) write_stats_json(stats_json, r);
+      };
+      return graphrun::run_watch(request, evaluator, opt, w, g_cancel);
+    }
+    // A report shows every value the outputs depend on, so it asks for them all.
+    if (report && !dry_run) resolved.outputs = graphrun::nodes_needed_by_outputs(resolved);
     auto result = evaluator.evaluate(resolved, opt);
     progress.finish();
     if (dry_run) {
@@ -224,6 +222,12 @@ int main(int argc, char** argv) {
     }
     if (stats) print_stats(result);
     if (!stats_json.empty()) write_stats_json(stats_json, result);
+    if (report) {
+      graphrun::RunInfo info{path.string(), sets, threads, false};
+      if (!set_file.empty()) info.sets.push_back("--set-file " + set_file);
+      auto page = graphrun::ReportWriter(resolved.out_dir).write(graph, resolved, result, info);
+      if (!quiet) std::fprintf(stderr, "graphrun: report: %s\n", page.c_str());
+    }
     if (!quiet) {
       std::vector<std::string> written;
       for (auto& [id, ports] : result.values)

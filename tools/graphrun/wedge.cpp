@@ -19,8 +19,10 @@ std::vector<std::string> split_wedge_values(const std::string& list) {
   for (size_t i = 0; i < list.size(); ++i) {
     char c = list[i];
     if (in_string) {
-      if (c == '\\' && i + 1 < list.size()) cur += c, c = list[++i];
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < list.size())
+        cur += c, c = list[++i];
+      else if (c == '"')
+        in_string = false;
     } else if (c == '"') {
       in_string = true;
     } else if (c == '[' || c == '{') {
@@ -57,9 +59,9 @@ std::string safe_label(std::string s) {
 }
 }  // namespace
 
-int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wedges, const std::string& out_dir,
-               bool allow_outside, texgraph::Evaluator& evaluator, const texgraph::EvalOptions& options,
-               const std::string& sheet_image, bool quiet) {
+int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wedges,
+               const std::string& out_dir, bool allow_outside, texgraph::Evaluator& evaluator,
+               const texgraph::EvalOptions& options, const std::string& sheet_image, bool quiet) {
   std::vector<Axis> axes;
   std::vector<texgraph::Diagnostic> problems;
   for (auto& w : wedges) {
@@ -107,8 +109,8 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
     auto& [label, resolved] = variants[k];
     auto r = evaluator.evaluate(resolved, options);
     if (!quiet)
-      std::fprintf(stderr, "graphrun: wedge %zu/%zu %s: %zu nodes computed in %.2f s\n", k + 1, variants.size(),
-                   label.c_str(), r.computed_count(), r.total_seconds);
+      std::fprintf(stderr, "graphrun: wedge %zu/%zu %s: %zu nodes computed in %.2f s\n", k + 1,
+                   variants.size(), label.c_str(), r.computed_count(), r.total_seconds);
     int x = int(k % size_t(cols)) * cell, y = int(k / size_t(cols)) * (cell + label_h);
     OIIO::ImageBuf img((resolved.out_dir / sheet_image).string());
     if (img.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
@@ -131,7 +133,8 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
   std::filesystem::create_directories(sheet_path.parent_path());
   texgraph::AtomicFile file(sheet_path);
   if (!sheet.write(file.temp_path())) {
-    std::fprintf(stderr, "graphrun: error: cannot write %s: %s\n", sheet_path.string().c_str(), sheet.geterror().c_str());
+    std::fprintf(stderr, "graphrun: error: cannot write %s: %s\n", sheet_path.string().c_str(),
+                 sheet.geterror().c_str());
     return 3;
   }
   file.commit();

@@ -1,0 +1,66 @@
+#include "load.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace graphrun {
+
+void apply_set_file(texgraph::Graph& graph, const std::string& file,
+                    std::vector<texgraph::Diagnostic>& problems) {
+  if (file.empty()) return;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    problems.push_back({file, "", "", "", "cannot read the --set-file"});
+    return;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  texgraph::json values = texgraph::json::parse(text.str(), nullptr, false);
+  if (values.is_discarded() || !values.is_object()) {
+    problems.push_back({file, "", "", "",
+                        "a --set-file holds one JSON object: {\"threshold\": 2, \"albedo.padding\": 0.3}"});
+    return;
+  }
+  for (auto& [name, value] : values.items()) {
+    try {
+      graph.set(name, value);
+    } catch (const texgraph::GraphError& e) {
+      for (auto d : e.diagnostics()) {
+        d.message += " (in --set-file " + file + ")";
+        problems.push_back(d);
+      }
+    }
+  }
+}
+
+LoadedGraph load_graph(const GraphRequest& r) {
+  LoadedGraph l;
+  l.path = texgraph::find_graph_file(r.graph);
+  l.graph = texgraph::Graph::load_file(l.path);
+  std::vector<texgraph::Diagnostic> problems;
+  apply_set_file(l.graph, r.set_file, problems);
+  for (auto& s : r.sets) {
+    try {
+      l.graph.set_assignment(s);
+    } catch (const texgraph::GraphError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!r.only.empty()) {
+    try {
+      l.graph.set_outputs(r.only);
+    } catch (const texgraph::GraphError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  l.out_dir = r.out_dir.empty() ? (std::filesystem::path("out") / l.path.stem()).string() : r.out_dir;
+  try {
+    l.resolved = l.graph.resolve(l.out_dir, r.allow_outside_out);
+  } catch (const texgraph::GraphError& e) {
+    problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+  }
+  if (!problems.empty()) throw texgraph::GraphError(problems);
+  return l;
+}
+
+}  // namespace graphrun
