@@ -34,7 +34,7 @@ hist = next(n for n in data["nodes"] if n["id"] == "hist")
 im = next(o["image"] for o in hist["outputs"] if o["name"] == "image")
 out = subprocess.run(["oiiotool", "--stats", sys.argv[2]], capture_output=True, text=True, check=True).stdout
 def row(name):
-    return [float(v) for v in re.search(name + r":\s*(.*)", out).group(1).split()]
+    return [float(v) for v in re.search("Stats " + name + r":\s*(.*)", out).group(1).split() if not v.startswith("(")]
 ref = {"min": row("Min"), "max": row("Max"), "mean": row("Avg")}
 ok = im["width"] == 256 and im["height"] == 256 and im["channels"] == 1
 for k in ("min", "max", "mean"):
