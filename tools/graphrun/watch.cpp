@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <sys/inotify.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -89,6 +90,14 @@ std::set<fs::path> files_read(const LoadedGraph& l, const GraphRequest& r) {
   return files;
 }
 
+// Processor time of this process (all threads), user and system: what an evaluation costs on a machine
+// whose wall clock is shared with other work.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 std::string join(const std::set<std::string>& names) {
   std::string s;
   for (auto& n : names) s += (s.empty() ? "" : ", ") + n;
@@ -106,6 +115,7 @@ int run_watch(const GraphRequest& request, texgraph::Evaluator& evaluator,
   std::set<std::string> changed;
   for (int generation = 0;; ++generation) {
     const auto start = Clock::now();
+    const double cpu_start = cpu_seconds();
     try {
       // Until the graph has loaded once, its own file is all there is to watch.
       if (generation == 0) {
@@ -119,13 +129,14 @@ int run_watch(const GraphRequest& request, texgraph::Evaluator& evaluator,
       l.resolved.outputs = nodes_needed_by_outputs(l.resolved);
       auto result = evaluator.evaluate(l.resolved, options);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+      const double cpu = cpu_seconds() - cpu_start;
       if (!output.quiet) {
         std::string what;
         for (auto& n : result.nodes)
           if (n.computed) what += (what.empty() ? "" : ", ") + n.id;
-        std::fprintf(stderr, "graphrun: watch: %s%zu of %zu nodes recomputed in %.3f s%s%s\n",
+        std::fprintf(stderr, "graphrun: watch: %s%zu of %zu nodes recomputed in %.3f s (cpu %.3f s)%s%s\n",
                      changed.empty() ? "" : (join(changed) + " changed: ").c_str(), result.computed_count(),
-                     result.nodes.size(), seconds, what.empty() ? "" : ": ", what.c_str());
+                     result.nodes.size(), seconds, cpu, what.empty() ? "" : ": ", what.c_str());
       }
       if (output.on_result) output.on_result(result);
       if (output.report) {
