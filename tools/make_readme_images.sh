@@ -25,11 +25,12 @@ oiiotool "$T/sweep/contact_sheet.png" --resize 768x0 -o "$D/contact_sheet.png"
 "$G" scratch_default.json --dot > "$T/default.dot"
 dot -Tpng -Gdpi=72 "$T/default.dot" -o "$D/scratch_default_graph.png"
 # The report page of the default graph, as headless Chromium shows it (needs tools/install-test-deps.sh).
-if command -v chromium >/dev/null && NODE_PATH=$(npm root -g) node -e "require('playwright-core')" 2>/dev/null; then
+export NODE_PATH=$PWD/build/npm/node_modules
+if command -v chromium >/dev/null && node -e "require('playwright-core')" 2>/dev/null; then
   "$G" scratch_default.json --out "$T/default" --cache "$T/cache" -q --report
   expect=()
   [ -f "$T/default/model.glb" ] && expect=(--expect-model)
-  NODE_PATH=$(npm root -g) node tests/report/check_report_page.js "$T/default/report/index.html" "$T/report.png" "${expect[@]}" >/dev/null
+  node tests/report/check_report_page.js "$T/default/report/index.html" "$T/report.png" "${expect[@]}" >/dev/null
   oiiotool "$T/report.png" --resize 1024x0 -o "$D/report_page.png"
 else
   echo "no Chromium or playwright-core (tools/install-test-deps.sh): $D/report_page.png left as it is" >&2

@@ -1,7 +1,9 @@
 // Opens a graphrun report in headless Chromium (Debian's, driven by playwright-core) and checks it:
 // no console error or page error, every thumbnail decoded, the 3D view loaded its model (when the report
 // has one) and plays its animation, the heat-map toggle swaps a texture, and a screenshot is not blank.
-// Usage: node check_report_page.js REPORT/index.html SCREENSHOT.png [--expect-model]
+// With --same-texture FILE.png (the albedo the model carries), the toggle is also checked for texture
+// orientation and colour: with FILE.png put in place of the heat map, the model must look as it did.
+// Usage: node check_report_page.js REPORT/index.html SCREENSHOT.png [--expect-model] [--same-texture FILE.png]
 // Prints one line per check; exits 1 if any fails.
 'use strict';
 const path = require('path');
@@ -9,6 +11,7 @@ const { chromium } = require('playwright-core');
 
 const [page_path, screenshot_path, ...flags] = process.argv.slice(2);
 const expect_model = flags.includes('--expect-model');
+const same_texture = flags.includes('--same-texture') ? flags[flags.indexOf('--same-texture') + 1] : null;
 const failures = [];
 const check = (ok, what) => {
   console.log(`${ok ? 'ok' : 'FAIL'}: ${what}`);
@@ -38,6 +41,27 @@ async function imageSpread(page, file) {
   }, b64);
 }
 
+// Mean absolute difference of two PNG screenshots (0..255), decoded in the page.
+async function meanDifference(page, a, b) {
+  const [da, db] = [a, b].map((f) => require('fs').readFileSync(f).toString('base64'));
+  return page.evaluate(async ([x, y]) => {
+    const pixels = async (data) => {
+      const img = new Image();
+      img.src = 'data:image/png;base64,' + data;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width, c.height = img.height;
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+    const [p, q] = [await pixels(x), await pixels(y)];
+    let sum = 0;
+    for (let i = 0; i < p.length; ++i) if (i % 4 !== 3) sum += Math.abs(p[i] - q[i]);
+    return sum / ((p.length / 4) * 3);
+  }, [da, db]);
+}
+
 (async () => {
   const profile = require('fs').mkdtempSync(path.join(require('os').tmpdir(), 'texgraph-chromium-'));
   // A fresh profile (--user-data-dir) each run: no state from an earlier run or another test.
@@ -50,6 +74,8 @@ async function imageSpread(page, file) {
       '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
   });
   try {
+    // Generous: on a loaded 2-core machine Chromium's software WebGL can stall the page for a while.
+    context.setDefaultTimeout(120000);
     const page = context.pages()[0] || (await context.newPage());
     const errors = [];
     const requests = [];
@@ -97,6 +123,32 @@ async function imageSpread(page, file) {
       await page.locator('model-viewer').screenshot({ path: modelShot });
       const s = await imageSpread(page, modelShot);
       check(s.colours > 50 && s.hi - s.lo > 40, `the 3D view is not blank (${s.colours} colours, luminance ${s.lo.toFixed(0)}..${s.hi.toFixed(0)})`);
+    }
+
+    if (expect_model && same_texture) {
+      // The model's own albedo through the toggle: any flip, offset or colour-space slip shows as a difference.
+      const other = await context.newPage();
+      await other.goto('file://' + path.resolve(page_path), { waitUntil: 'load' });
+      await other.waitForFunction(() => window.TEXGRAPH_PAGE.model.state === 'loaded', null, { timeout: 60000 });
+      const data = 'data:image/png;base64,' + require('fs').readFileSync(same_texture).toString('base64');
+      await other.evaluate((d) => {
+        window.TEXGRAPH_HEAT_TEXTURE = d;
+        const v = document.querySelector('model-viewer');
+        v.pause();
+        v.currentTime = 0;
+        v.setAttribute('camera-orbit', '0deg 30deg 60%');  // closer and from above: the scratched part fills the view
+        v.jumpCameraToGoal();
+      }, data);
+      await other.waitForTimeout(1000);
+      const before = screenshot_path.replace(/\.png$/, '') + '-same-before.png';
+      const after = screenshot_path.replace(/\.png$/, '') + '-same-after.png';
+      await other.locator('model-viewer').screenshot({ path: before });
+      await other.evaluate(() => window.TEXGRAPH_PAGE.model.show(true));  // what the button does
+      await other.waitForTimeout(1000);
+      await other.locator('model-viewer').screenshot({ path: after });
+      const d = await meanDifference(other, before, after);
+      check(d < 0.1, `the toggle maps a texture as the model's own (the albedo through it: mean difference ${d.toFixed(2)} of 255)`);
+      await other.close();
     }
 
     await page.screenshot({ path: screenshot_path, fullPage: false });

@@ -8,7 +8,7 @@ set -euo pipefail
 G=$1 SHOT=$2 SHARED=${3:-}
 command -v chromium >/dev/null || { echo "SKIP: chromium is not installed (tools/install-test-deps.sh)"; exit 77; }
 command -v node >/dev/null || { echo "SKIP: node is not installed (tools/install-test-deps.sh)"; exit 77; }
-export NODE_PATH=${NODE_PATH:-$(npm root -g 2>/dev/null || echo /usr/lib/node_modules)}
+export NODE_PATH=${NODE_PATH:-$(cd "$(dirname "$0")/../.." && pwd)/build/npm/node_modules}
 node -e "require('playwright-core')" 2>/dev/null ||
   { echo "SKIP: playwright-core is not installed (tools/install-test-deps.sh)"; exit 77; }
 T=$(mktemp -d)
@@ -18,11 +18,13 @@ run
 # The 3D view needs a .glb: the default graph's model.glb, or else a Khronos sample put where the report
 # looks for one (the report says it was not written by the run).
 expect=()
+# The run's own model carries albedo.png: the toggle is also checked for orientation with it.
+[ -f "$T/out/model.glb" ] && expect=(--same-texture "$T/out/albedo.png")
 if [ ! -f "$T/out/model.glb" ] && [ -n "$SHARED" ] && [ -f "$SHARED/data/gltf/CesiumMan/CesiumMan.glb" ]; then
   cp "$SHARED/data/gltf/CesiumMan/CesiumMan.glb" "$T/out/model.glb"
   run
 fi
-if [ -f "$T/out/model.glb" ]; then expect=(--expect-model); else echo "note: no model.glb: the 3D view is not checked"; fi
+if [ -f "$T/out/model.glb" ]; then expect+=(--expect-model); else echo "note: no model.glb: the 3D view is not checked"; fi
 node "$(dirname "$0")/check_report_page.js" "$T/out/report/index.html" "$SHOT" "${expect[@]}"
 
 # The report's numbers against an independent reader of the file written from the same value.

@@ -65,7 +65,9 @@
     const offset = ((rowsMax - col.length) * DY) / 2;
     col.forEach((n, r) => pos.set(n.id, { x: PAD + c * DX, y: PAD + offset + r * DY }));
   });
-  const svg = svgEl('svg', { width: PAD * 2 + (columns.length - 1) * DX + W, height: PAD * 2 + (rowsMax - 1) * DY + H });
+  const svgW = PAD * 2 + (columns.length - 1) * DX + W, svgH = PAD * 2 + (rowsMax - 1) * DY + H;
+  // Scaled to the page's width (never above its natural size), so the whole graph is in view.
+  const svg = svgEl('svg', { viewBox: `0 0 ${svgW} ${svgH}`, style: `max-width:${svgW}px` });
   for (const n of R.nodes)
     for (const i of n.inputs) {
       const a = pos.get(i.from), b = pos.get(n.id);
@@ -113,7 +115,6 @@
       if (o.contacts) box.append(contactsTable(o.contacts.pairs));
       d.append(box);
     }
-    d.scrollIntoView({ block: 'nearest' });
   }
 
   function imageTable(im) {
@@ -196,7 +197,7 @@
 
   function showModel() {
     const viewer = el('model-viewer', { 'camera-controls': '', autoplay: '', 'shadow-intensity': '0.8', exposure: '1.1',
-      'environment-image': 'neutral', alt: 'the scratched model', 'interaction-prompt': 'none' });
+      'environment-image': 'neutral', 'camera-orbit': '20deg 60deg 80%', alt: 'the scratched model', 'interaction-prompt': 'none' });
     const albedo = el('button', { class: 'active' }, 'albedo');
     const heat = el('button', {}, 'heat map');
     const info = el('span', { class: 'meta' }, ` ${R.model.file}, ${bytes(R.model.bytes)}` + (R.model.written_by_run ? '' : ' (found in the output folder, not written by this run)'));
