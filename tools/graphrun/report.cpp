@@ -153,8 +153,10 @@ texgraph::ImageBuffer heat_texture(const texgraph::Image& heat) {
   return out;
 }
 
-json warnings_json(const texgraph::EvalResult&) {
-  return json::array();  // the evaluator reports no warnings yet
+json warnings_json(const texgraph::EvalResult& r) {
+  json out = json::array();
+  for (auto& w : r.warnings) out.push_back({{"node", w.node}, {"type", w.type}, {"message", w.message}});
+  return out;
 }
 
 }  // namespace
