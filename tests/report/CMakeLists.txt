@@ -1,7 +1,7 @@
 # graphrun's report and watch mode: pure parts as unit tests, the page in headless Chromium, the watch
 # loop against a running graphrun.
 # Linked against graphrun's own library (and so libtexgraph), not the node objects the other tests use.
-add_executable(test_report thumbnail_test.cpp)
+add_executable(test_report report_test.cpp)
 target_link_libraries(test_report PRIVATE graphrun_report GTest::gtest GTest::gtest_main)
 target_compile_options(test_report PRIVATE ${TEXGRAPH_WARNINGS})
 gtest_discover_tests(test_report DISCOVERY_TIMEOUT 60)

@@ -1,10 +1,14 @@
-// The report's image statistics and previews, against values worked out by hand.
+// The report's image statistics and previews against values worked out by hand, and what it writes.
 #include "thumbnail.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "report.h"
 
@@ -99,6 +103,52 @@ TEST(NodesNeededByOutputs, FollowsInputsAndLeavesOutUnusedNodes) {
   auto needed = graphrun::nodes_needed_by_outputs(r);
   std::sort(needed.begin(), needed.end());
   EXPECT_EQ(needed, (std::vector<std::string>{"a", "b", "sum"}));
+}
+
+}  // namespace
+
+namespace {
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// data.js is "window.TEXGRAPH_REPORT = {...};"
+texgraph::json report_data(const std::filesystem::path& dir) {
+  auto text = read_text(dir / "report" / "data.js");
+  auto begin = text.find('='), end = text.rfind(';');
+  return texgraph::json::parse(text.substr(begin + 1, end - begin - 1));
+}
+
+TEST(ReportWriter, WritesTheRunsNodesImagesAndWarnings) {
+  auto dir = std::filesystem::temp_directory_path() / ("texgraph-report-test-" + std::to_string(getpid()));
+  std::filesystem::remove_all(dir);
+  auto g = texgraph::Graph::load_string(R"({"texgraph": 1, "nodes": {
+      "img": {"type": "util.image", "params": {"width": 8, "height": 4, "channels": 1, "value": 3}}},
+      "outputs": ["img"]})",
+                                        ".");
+  auto r = g.resolve(dir);
+  texgraph::Evaluator ev(texgraph::CacheOptions{false});
+  auto result = ev.evaluate(r);
+  result.warnings.push_back({"img", "util.image", "a warning the report must list"});
+  graphrun::ReportWriter writer(dir);
+  auto page = writer.write(g, r, result, {"g.json", {}, 1, false});
+  EXPECT_TRUE(std::filesystem::exists(page));
+  auto data = report_data(dir);
+  ASSERT_EQ(data["nodes"].size(), 1u);
+  auto& image = data["nodes"][0]["outputs"][0]["image"];
+  EXPECT_EQ(image["width"], 8);
+  EXPECT_EQ(image["height"], 4);
+  EXPECT_DOUBLE_EQ(image["channel_stats"][0]["min"].get<double>(), 3.0);
+  EXPECT_DOUBLE_EQ(image["channel_stats"][0]["max"].get<double>(), 3.0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "report" / image["thumbnail"].get<std::string>()));
+  ASSERT_EQ(data["warnings"].size(), 1u);
+  EXPECT_EQ(data["warnings"][0]["message"], "a warning the report must list");
+  EXPECT_EQ(data["nodes"][0]["cache"], "computed");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
