@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Installs what only the test suite needs (tools/test.sh calls it after tools/install-deps.sh):
-# independent readers that every written file must satisfy. Debian 12 packages, and npm packages into
-# build/npm/ (ignored by git); idempotent; needs root (or sudo).
+# independent readers that every written file must satisfy, Blender (its glTF importer and Cycles read the
+# .glb files), Chromium (the report page is tested in it, headless) and Node.js with npm packages under
+# build/npm/ (ignored by git): the Khronos glTF-Validator, and playwright-core, which drives Debian's
+# Chromium (it never downloads a browser of its own). Plus what --report itself needs
+# (tools/install-report-deps.sh). Debian 12 packages and npm; idempotent; needs root (or sudo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""
@@ -14,9 +17,10 @@ PKGS=(
   libjpeg-turbo-progs openexr
   # Blender: its glTF importer and Cycles read the .glb files.
   blender
+  # The report page in a browser.
+  chromium fonts-dejavu-core
 )
-# Node runs the Khronos glTF-Validator. Debian's npm depends on Debian's nodejs; a machine that already
-# has Node with npm keeps it.
+# Debian's npm depends on Debian's nodejs; a machine that already has Node with npm keeps it.
 command -v npm > /dev/null || PKGS+=(nodejs npm)
 missing=()
 for p in "${PKGS[@]}"; do
@@ -25,15 +29,17 @@ done
 if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  # Other installs may hold dpkg's lock for a while on a shared machine: wait for it rather than fail.
+  $SUDO apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "${missing[@]}"
 fi
 NPM_PREFIX=build/npm
-NPM_PKGS=(gltf-validator)
+NPM_PKGS=(gltf-validator playwright-core@1.66.0)
 npm_missing=()
 for p in "${NPM_PKGS[@]}"; do
-  [ -f "$NPM_PREFIX/node_modules/$p/package.json" ] || npm_missing+=("$p")
+  [ -f "$NPM_PREFIX/node_modules/${p%@*}/package.json" ] || npm_missing+=("$p")
 done
 if [ ${#npm_missing[@]} -gt 0 ]; then
   mkdir -p "$NPM_PREFIX"
   npm install --prefix "$NPM_PREFIX" --no-audit --no-fund --loglevel=error "${npm_missing[@]}"
 fi
+bash tools/install-report-deps.sh
