@@ -9,6 +9,8 @@ PKGS=(
   libopenimageio-dev openimageio-tools python3-openimageio zlib1g-dev
   nlohmann-json3-dev libembree-dev libglm-dev libspdlog-dev libfmt-dev
   libtbb-dev libcli11-dev libassimp-dev
+  # the automatic UV layout flattens charts with CGAL (header-only) on Eigen; CGAL needs GMP and MPFR
+  libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   pybind11-dev python3-dev python3-numpy
   # OpenImageIO's CMake config names OpenCV's include folder; without the headers CMake refuses to

@@ -15,7 +15,16 @@ texgraph_node_family(scene SOURCES
   scene_load.cpp
   name_match.cpp
   surface_sampling.cpp
+  uv_flatten.cpp
+  uv_pack.cpp
+  uv_generate.cpp
   lazy_samples.cpp
   node_scene_load.cpp
   node_animation_sample.cpp
   LIBS assimp::assimp TBB::tbb)
+
+# CGAL (header-only here) and Eigen only for the chart flattener: CGAL's compile flags stay off the rest.
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.1 REQUIRED NO_MODULE)
+set_source_files_properties(uv_flatten.cpp PROPERTIES COMPILE_DEFINITIONS "CGAL_EIGEN3_ENABLED")
+target_include_directories(texgraph_nodes_scene SYSTEM PRIVATE ${EIGEN3_INCLUDE_DIRS})

@@ -11,6 +11,10 @@ texgraph_add_test(scene_tests
     test_nodes.cpp
   LIBS texgraph_nodes_scene assimp::assimp)
 
+texgraph_add_test(uv_generate_tests
+  SOURCES test_uv_generate.cpp
+  LIBS texgraph_nodes_scene TBB::tbb)
+
 # Developer tool: top-down PNG of the built-in pendulum's contacts (brute force), for eyeballing.
 add_executable(scene_preview scene_preview.cpp)
 target_link_libraries(scene_preview PRIVATE texgraph_framework texgraph_nodes_scene OpenImageIO::OpenImageIO TBB::tbb)
