@@ -10,6 +10,7 @@
 
 #include "scene/animation_eval.h"
 #include "scene/name_match.h"
+#include "scene/uv_generate.h"
 #include "texgraph/hash.h"
 #include "texgraph/node.h"
 
@@ -33,6 +34,9 @@ struct LazySamples::Object {
   TriMesh mesh;
   int uv_index = 0;
   std::vector<uint32_t> vertex_offset;  // start of each part's vertices in mesh
+  // With a generated UV layout, mesh's vertices are split at the chart seams: per mesh vertex, the
+  // vertex of the concatenated parts it copies. Empty otherwise.
+  std::vector<uint32_t> layout_source;
 };
 
 namespace {
@@ -86,7 +90,8 @@ std::vector<SurfacePoint> distinct_vertices(const Scene& scene, const std::vecto
 int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::string& want) {
   if (mesh.uv_sets.empty())
     throw NodeError("uv_set",
-                    "scratchee '" + object + "' has no UVs, so contacts cannot be mapped to texture space");
+                    "scratchee '" + object + "' has no UVs to pick '" + want +
+                        "' from; \"generate\" (or \"auto\") maps contacts through a generated UV layout");
   std::string have;
   for (size_t i = 0; i < mesh.uv_sets.size(); ++i)
     have += (i ? ", " : "") + std::to_string(i) +
@@ -107,6 +112,29 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
   }
   throw NodeError("uv_set",
                   "scratchee '" + object + "' has no UV set '" + want + "'; its UV sets are: " + have);
+}
+
+// Replaces the scratchee's mesh by a copy split at the charts of a generated UV layout, which becomes
+// its last UV set (the file's sets, if any, are kept on the split vertices). Vertices of different
+// parts never weld, so parts that only touch are charted apart.
+void add_generated_uvs(TriMesh& tm, const std::vector<uint32_t>& vertex_offset, std::vector<uint32_t>& source) {
+  std::vector<uint32_t> part(tm.positions.size());
+  for (size_t p = 0; p < vertex_offset.size(); ++p)
+    std::fill(part.begin() + vertex_offset[p],
+              p + 1 < vertex_offset.size() ? part.begin() + vertex_offset[p + 1] : part.end(), uint32_t(p));
+  GeneratedUvs g = generate_uvs(tm.positions, tm.triangles, part);
+  auto remap = [&](auto& v) {
+    auto copy = v;
+    v.resize(g.source_vertex.size());
+    for (size_t i = 0; i < g.source_vertex.size(); ++i) v[i] = copy[g.source_vertex[i]];
+  };
+  remap(tm.positions);
+  if (!tm.normals.empty()) remap(tm.normals);
+  for (auto& set : tm.uv_sets) remap(set);
+  tm.uv_sets.push_back(std::move(g.uv));
+  tm.uv_set_names.push_back("generated");
+  tm.triangles = std::move(g.triangles);
+  source = std::move(g.source_vertex);
 }
 
 }  // namespace
@@ -315,7 +343,17 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         tm.normals.clear();  // some part had none: use geometric ones
       if (tm.triangles.empty())
         throw NodeError("scratchee", "scratchee '" + scratchee.name + "' has no triangles");
-      scratchee.uv_index = pick_uv_set(tm, scratchee.name, s.uv_set);
+      const bool fallback = s.uv_set == "auto" && tm.uv_sets.empty();
+      if (s.uv_set == "generate" || fallback) {
+        add_generated_uvs(tm, scratchee.vertex_offset, scratchee.layout_source);
+        scratchee.uv_index = int(tm.uv_sets.size()) - 1;
+        if (fallback)
+          out->warnings_.push_back("scratchee '" + scratchee.name +
+                                   "' has no UVs: maps use a generated UV layout (uv_set \"generate\" "
+                                   "asks for it without this warning)");
+      } else {
+        scratchee.uv_index = pick_uv_set(tm, scratchee.name, s.uv_set);
+      }
     }
   }
   return out;
@@ -397,11 +435,15 @@ void LazySamples::scratchee_world_positions(size_t p, size_t t, std::vector<glm:
   PoseRate pose;
   evaluate_pose(*scene_, times_.at(t), fps_, pose);
   std::vector<glm::dvec3> world;
+  std::vector<glm::vec3> parts_order;
+  std::vector<glm::vec3>& dst = o.layout_source.empty() ? positions : parts_order;
+  if (!o.layout_source.empty()) dst.resize(o.vertex_offset.empty() ? 0 : o.vertex_offset.back() + o.parts.back().vertex_count());
   for (size_t part = 0; part < o.parts.size(); ++part) {
     world.resize(o.parts[part].vertex_count());
     o.parts[part].evaluate(pose, nullptr, 0, world.data(), nullptr);
-    for (size_t v = 0; v < world.size(); ++v) positions[o.vertex_offset[part] + v] = glm::vec3(world[v]);
+    for (size_t v = 0; v < world.size(); ++v) dst[o.vertex_offset[part] + v] = glm::vec3(world[v]);
   }
+  for (size_t i = 0; i < o.layout_source.size(); ++i) positions[i] = parts_order[o.layout_source[i]];
 }
 
 const std::vector<glm::uvec3>& LazySamples::scratcher_triangles(size_t p) const {
@@ -437,6 +479,7 @@ size_t LazySamples::byte_size() const {
     n += o->points.size() * sizeof(SurfacePoint) + o->local_points.size() * sizeof(glm::dvec3) +
          o->point_slots.size() * sizeof(glm::uvec3);
     n += o->mesh.positions.size() * (24 + 8 * o->mesh.uv_sets.size()) + o->mesh.triangles.size() * 12;
+    n += o->layout_source.size() * sizeof(uint32_t);
     for (const auto& part : o->parts) n += part.rest_positions().size() * sizeof(glm::dvec3);
   }
   return n;

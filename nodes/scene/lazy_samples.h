@@ -34,7 +34,9 @@ struct SampleSettings {
   SamplingMode sampling = SamplingMode::Vertices;
   double density = 16.0;  // surface points per square scene unit (world area at the first sample)
   uint64_t seed = 0;
-  std::string uv_set = "auto";  // "auto" (the set the base colour texture uses), an index or a name
+  // "auto" (the set the base colour texture uses; a generated layout when there is none), "generate",
+  // an index or a name
+  std::string uv_set = "auto";
 };
 
 // Caps that keep a typo from exhausting memory.
@@ -76,6 +78,8 @@ class LazySamples final : public Samples {
   const Scene& scene() const { return *scene_; }
   const SampleSettings& settings() const { return settings_; }
   double fps() const { return fps_; }
+  // What create() found probably wrong but could work around (a scratchee without UVs under "auto").
+  const std::vector<std::string>& warnings() const { return warnings_; }
   // Scratcher sample points of pair p as (mesh part, vertices, barycentric weights), for tests.
   const std::vector<SurfacePoint>& sample_definitions(size_t p) const;
 
@@ -92,6 +96,7 @@ class LazySamples final : public Samples {
     size_t scratcher, scratchee;
   };
   std::vector<PairRef> pairs_;
+  std::vector<std::string> warnings_;
   int uv_index_ = 0;
 };
 

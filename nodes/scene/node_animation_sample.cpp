@@ -1,5 +1,7 @@
 // animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
 // over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
+#include <spdlog/spdlog.h>
+
 #include "scene/lazy_samples.h"
 #include "texgraph/node.h"
 
@@ -11,7 +13,7 @@ scene::SampleSettings settings_from(const ParamView& p);
 NodeSpec spec() {
   NodeSpec s;
   s.type = "animation.sample";
-  s.version = 2;  // 2: uv_set "auto"
+  s.version = 3;  // 2: uv_set "auto"; 3: generated UV layouts
   s.doc =
       "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
       "time, and "
@@ -49,8 +51,9 @@ NodeSpec spec() {
   seed.min = 0;
   ParamSpec uv{
       "uv_set", ParamType::String, "auto",
-      "scratchee UV set: \"auto\" (the set its material's base colour texture uses; else the first), "
-      "an index (\"0\" = first) or a name"};
+      "scratchee UV set: \"auto\" (the set its material's base colour texture uses; else the first; a "
+      "generated layout, with a warning, when it has none), \"generate\" (an automatic layout: charts cut at "
+      "sharp edges, flattened conformally, packed at one texel density), an index (\"0\" = first) or a name"};
   s.params = {scratcher, scratchee, pairs, frames, substeps, fps, sampling, density, seed, uv};
   // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
   // duplicate the scene. The value still serializes, should the policy change.
@@ -79,7 +82,9 @@ scene::SampleSettings settings_from(const ParamView& p) {
 void compute(ComputeContext& ctx) {
   auto scene = ctx.input_as<scene::Scene>("scene");
   if (!scene) throw NodeError("the 'scene' input is not a scene value");
-  ctx.set_output("samples", scene::LazySamples::create(scene, settings_from(ctx.params())));
+  auto samples = scene::LazySamples::create(scene, settings_from(ctx.params()));
+  for (const std::string& w : samples->warnings()) spdlog::warn("animation.sample: {}", w);
+  ctx.set_output("samples", std::move(samples));
 }
 
 }  // namespace

@@ -119,9 +119,16 @@ TEST(SceneErrors, ScratcheeWithoutUvs) {
   SampleSettings s;
   s.scratcher = {"plate"};
   s.scratchee = {"arm"};  // the prism has no UV set
+  s.uv_set = "0";
   auto e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
   EXPECT_EQ(e.param(), "uv_set");
   EXPECT_NE(std::string(e.what()).find("no UVs"), std::string::npos) << e.what();
+  // "auto" falls back to a generated layout, and says so.
+  s.uv_set = "auto";
+  auto generated = LazySamples::create(load_scene("builtin:pendulum", {}), s);
+  ASSERT_EQ(generated->warnings().size(), 1u);
+  EXPECT_NE(generated->warnings()[0].find("'arm' has no UVs"), std::string::npos) << generated->warnings()[0];
+  EXPECT_EQ(generated->scratchee_mesh(0).uv_set_names.at(size_t(generated->scratchee_uv_set(0))), "generated");
   s.scratcher = {"arm"};
   s.scratchee = {"plate"};
   s.uv_set = "uvs_that_do_not_exist";
