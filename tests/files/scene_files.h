@@ -110,6 +110,24 @@ class GltfBuilder {
     return int(doc["accessors"].size()) - 1;
   }
 
+  // Unsigned-short vertex attribute (JOINTS_0), `comps` per element.
+  int add_u16_attribute(const std::vector<uint16_t>& v, int comps) {
+    static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
+    const int view = add_view(v.data(), v.size() * 2, 34962);
+    doc["accessors"].push_back({{"bufferView", view},
+                                {"componentType", 5123},
+                                {"count", v.size() / size_t(comps)},
+                                {"type", types[comps]}});
+    return int(doc["accessors"].size()) - 1;
+  }
+  // MAT4 float accessor (inverse bind matrices), 16 column-major floats per element.
+  int add_mat4s(const std::vector<float>& v) {
+    const int view = add_view(v.data(), v.size() * 4, 0);
+    doc["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", 5126}, {"count", v.size() / 16}, {"type", "MAT4"}});
+    return int(doc["accessors"].size()) - 1;
+  }
+
   // A triangle mesh; `uv` in glTF's convention (V runs down the image), empty for none.
   int add_mesh(const std::string& name, const std::vector<Vec3>& pos, const std::vector<Vec2>& uv,
                const std::vector<uint16_t>& tris) {
