@@ -117,7 +117,8 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
 // Replaces the scratchee's mesh by a copy split at the charts of a generated UV layout, which becomes
 // its last UV set (the file's sets, if any, are kept on the split vertices). Vertices of different
 // parts never weld, so parts that only touch are charted apart.
-void add_generated_uvs(TriMesh& tm, const std::vector<uint32_t>& vertex_offset, std::vector<uint32_t>& source) {
+void add_generated_uvs(TriMesh& tm, const std::vector<uint32_t>& vertex_offset,
+                       std::vector<uint32_t>& source) {
   std::vector<uint32_t> part(tm.positions.size());
   for (size_t p = 0; p < vertex_offset.size(); ++p)
     std::fill(part.begin() + vertex_offset[p],
@@ -437,7 +438,8 @@ void LazySamples::scratchee_world_positions(size_t p, size_t t, std::vector<glm:
   std::vector<glm::dvec3> world;
   std::vector<glm::vec3> parts_order;
   std::vector<glm::vec3>& dst = o.layout_source.empty() ? positions : parts_order;
-  if (!o.layout_source.empty()) dst.resize(o.vertex_offset.empty() ? 0 : o.vertex_offset.back() + o.parts.back().vertex_count());
+  if (!o.layout_source.empty())
+    dst.resize(o.vertex_offset.empty() ? 0 : o.vertex_offset.back() + o.parts.back().vertex_count());
   for (size_t part = 0; part < o.parts.size(); ++part) {
     world.resize(o.parts[part].vertex_count());
     o.parts[part].evaluate(pose, nullptr, 0, world.data(), nullptr);

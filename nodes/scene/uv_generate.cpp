@@ -223,8 +223,8 @@ bool segments_cross(const std::vector<glm::dvec2>& uv,
 class ChartFlattener {
  public:
   ChartFlattener(const Surface& s, const std::vector<uint32_t>& chart, std::vector<uint32_t>& label,
-                 std::vector<uint32_t>& slot)
-      : s_(s), chart_(chart), label_(label), slot_(slot) {}
+                 std::vector<uint32_t>& slot, size_t max_triangles)
+      : s_(s), chart_(chart), label_(label), slot_(slot), max_triangles_(max_triangles) {}
 
   void run(std::vector<uint32_t> tris, std::vector<Piece>& out) {
     for (auto& component : components(std::move(tris))) flatten(std::move(component), out);
@@ -235,6 +235,7 @@ class ChartFlattener {
   const std::vector<uint32_t>& chart_;
   std::vector<uint32_t>& label_;  // per triangle: which working set it is in (this chart's only)
   std::vector<uint32_t>& slot_;   // per triangle: its index in that set
+  size_t max_triangles_;
   uint32_t next_label_ = 0;
 
   void claim(const std::vector<uint32_t>& tris) {
@@ -266,7 +267,7 @@ class ChartFlattener {
   void flatten(std::vector<uint32_t> tris, std::vector<Piece>& out) {
     claim(tris);
     Piece piece;
-    if (try_flatten(tris, piece)) {
+    if (tris.size() <= std::max<size_t>(max_triangles_, 1) && try_flatten(tris, piece)) {
       out.push_back(std::move(piece));
       return;
     }
@@ -390,7 +391,7 @@ GeneratedUvs generate_uvs(const std::vector<glm::vec3>& positions, const std::ve
   tbb::parallel_for(
       tbb::blocked_range<uint32_t>(0, chart_count, 1), [&](const tbb::blocked_range<uint32_t>& r) {
         for (uint32_t c = r.begin(); c != r.end(); ++c) {
-          ChartFlattener f(surface, chart, label, slot);
+          ChartFlattener f(surface, chart, label, slot, options.max_chart_triangles);
           f.run(std::vector<uint32_t>(members.begin() + first[c], members.begin() + first[c + 1]), pieces[c]);
         }
       });

@@ -18,6 +18,10 @@ struct UvGenerateOptions {
   double sharp_angle = 60;     // degrees: an edge whose two faces' normals differ by more is a seam
   double chart_angle = 60;     // degrees: no triangle of a chart turns further from its first one
   double padding = 1.0 / 256;  // UV gap between charts (4 texels at 1024), half of it to the edges
+  // Larger charts are split before flattening: the sparse factorization grows faster than the chart
+  // (a 90k-triangle chart took 10 s, four of 22k a quarter of that), and charts this size still
+  // hold a 1M-triangle part in about 50 pieces.
+  size_t max_chart_triangles = 20000;
 };
 
 struct GeneratedUvs {

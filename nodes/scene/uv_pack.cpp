@@ -40,6 +40,8 @@ glm::dvec2 orient_to_bounding_rectangle(std::vector<glm::dvec2>& points) {
   // The minimum-area rectangle has a side on a hull edge (Freeman and Shapira 1975): try each.
   const std::vector<glm::dvec2> hull = convex_hull(points);
   glm::dvec2 best_axis(1, 0);
+  if (hull.size() == 2 && hull[1] != hull[0])  // collinear points (a degenerate triangle): along their line
+    best_axis = (hull[1] - hull[0]) / std::hypot(hull[1].x - hull[0].x, hull[1].y - hull[0].y);
   double best_area = INFINITY;
   for (size_t i = 0; i < hull.size() && hull.size() >= 3; ++i) {
     glm::dvec2 e = hull[(i + 1) % hull.size()] - hull[i];

@@ -40,7 +40,8 @@ void add_part(json& prims, GltfBuilder& b, const uvtest::Mesh& m, uint16_t joint
     w.insert(w.end(), {1, 0, 0, 0});
     j.insert(j.end(), {joint, 0, 0, 0});
   }
-  for (const glm::uvec3& t : m.triangles) idx.insert(idx.end(), {uint16_t(t.x), uint16_t(t.y), uint16_t(t.z)});
+  for (const glm::uvec3& t : m.triangles)
+    idx.insert(idx.end(), {uint16_t(t.x), uint16_t(t.y), uint16_t(t.z)});
   prims.push_back({{"attributes",
                     {{"POSITION", b.add_floats(p, 3)},
                      {"JOINTS_0", b.add_u16_attribute(j, 4)},
@@ -95,12 +96,14 @@ Maps run(const fs::path& dir, const std::string& source, const std::string& scra
                          {"scratchee", scratchee},
                          {"frames", {frames.first, frames.second}}})},
         {"contacts", node("proximity.filter", {{"samples", "sample"}}, {{"threshold", threshold}})},
-        {"hist", node("histogram", {{"contacts", "contacts.contacts"}}, {{"resolution", res}, {"splat", "segment"}})},
+        {"hist",
+         node("histogram", {{"contacts", "contacts.contacts"}}, {{"resolution", res}, {"splat", "segment"}})},
         {"aware", node("filter.box", {{"image", "hist.image"}, {"layout", "contacts.layout"}},
                        {{"radius", 32}, {"island_aware", true}})},
         {"plain", node("filter.box", {{"image", "hist.image"}}, {{"radius", 32}})},
         {"dilated", node("dilate", {{"image", "aware"}, {"layout", "contacts.layout"}}, {{"pixels", 4}})},
-        {"mask", node("uv.mask", {{"layout", "contacts.layout"}}, {{"resolution", res}, {"output", "id"}})}}}};
+        {"mask",
+         node("uv.mask", {{"layout", "contacts.layout"}}, {{"resolution", res}, {"output", "id"}})}}}};
   Graph g = Graph::load_string(graph.dump(), dir, "generated_uv.json");
   g.set_outputs({"sample", "contacts", "hist", "aware", "plain", "dilated", "mask"});
   CacheOptions memory;
@@ -167,7 +170,8 @@ TEST(GeneratedUv, SkinnedTwoPartSceneWithoutUvsGetsMapsOnAGeneratedLayout) {
   double world = 0, uv_area = 0;
   for (const glm::uvec3& t : mesh.triangles) {
     const auto& uv = mesh.uv_sets[size_t(r.samples->scratchee_uv_set(0))];
-    world += 0.5 * glm::length(glm::cross(mesh.positions[t.y] - mesh.positions[t.x], mesh.positions[t.z] - mesh.positions[t.x]));
+    world += 0.5 * glm::length(glm::cross(mesh.positions[t.y] - mesh.positions[t.x],
+                                          mesh.positions[t.z] - mesh.positions[t.x]));
     uv_area += 0.5 * std::abs(uvtest::cross2(glm::dvec2(uv[t.y] - uv[t.x]), glm::dvec2(uv[t.z] - uv[t.x])));
   }
   const double s = std::sqrt(uv_area / world);
@@ -188,8 +192,8 @@ TEST(GeneratedUv, SkinnedTwoPartSceneWithoutUvsGetsMapsOnAGeneratedLayout) {
   }
 
   // The maps: every contact texel on the top face's island; the island-aware filter keeps to it,
-  // the plain one (radius 32) spills past the face's edge (0.1 from the stroke's ends: 25 texels); dilation pads past the
-  // islands and leaves them as they were.
+  // the plain one (radius 32) spills past the face's edge (0.1 from the stroke's ends: 25 texels); dilation
+  // pads past the islands and leaves them as they were.
   const Image &hist = *r.hist, &aware = *r.aware, &plain = *r.plain, &dilated = *r.dilated, &ids = *r.mask;
   const float top = at(ids, int(c.uv[0].x * kRes), kRes - 1 - int(c.uv[0].y * kRes));
   ASSERT_GT(top, 0.f);

@@ -128,7 +128,8 @@ TEST(SceneErrors, ScratcheeWithoutUvs) {
   auto generated = LazySamples::create(load_scene("builtin:pendulum", {}), s);
   ASSERT_EQ(generated->warnings().size(), 1u);
   EXPECT_NE(generated->warnings()[0].find("'arm' has no UVs"), std::string::npos) << generated->warnings()[0];
-  EXPECT_EQ(generated->scratchee_mesh(0).uv_set_names.at(size_t(generated->scratchee_uv_set(0))), "generated");
+  EXPECT_EQ(generated->scratchee_mesh(0).uv_set_names.at(size_t(generated->scratchee_uv_set(0))),
+            "generated");
   s.scratcher = {"arm"};
   s.scratchee = {"plate"};
   s.uv_set = "uvs_that_do_not_exist";

@@ -77,6 +77,21 @@ TEST(UvGenerate, MechanicalPart50k) {
   EXPECT_LT(r.mean_angle_error, 3.0);
 }
 
+TEST(UvGenerate, ChartsAboveTheCapAreSplit) {
+  // A flat 150 x 100 grid (30,000 triangles) is one chart, but the cap is 20,000: two pieces or more,
+  // each still undistorted and at the same density.
+  const uvtest::Mesh m = uvtest::grid_surface(150, 100, false, false, false, [](double u, double v) {
+    return glm::vec3(float(3 * u), 0.f, float(-2 * v));
+  });
+  const GeneratedUvs g = generate_uvs(m.positions, m.triangles);
+  const auto r = check("flat grid", m, g);
+  EXPECT_GE(g.chart_count, 2u);
+  EXPECT_LT(r.max_angle_error, 1e-2);
+  UvGenerateOptions uncapped;
+  uncapped.max_chart_triangles = 100000;
+  EXPECT_EQ(generate_uvs(m.positions, m.triangles, {}, uncapped).chart_count, 1u);
+}
+
 TEST(UvGenerate, SameBytesForAnyThreadCount) {
   const uvtest::Mesh m = uvtest::gear(24, 40, 6, 7);
   GeneratedUvs one, many;

@@ -31,23 +31,34 @@ struct Canvas {
 glm::vec3 chart_colour(uint32_t c) {  // golden-ratio hues, mid saturation
   const double h = std::fmod(0.13 + 0.618034 * c, 1.0) * 6;
   const double f = h - std::floor(h);
-  const float v = 0.75f, s = 0.55f, p = v * (1 - s), q = float(v * (1 - s * f)), t = float(v * (1 - s * (1 - f)));
+  const float v = 0.75f, s = 0.55f, p = v * (1 - s), q = float(v * (1 - s * f)),
+              t = float(v * (1 - s * (1 - f)));
   switch (int(h)) {
-    case 0: return {v, t, p};
-    case 1: return {q, v, p};
-    case 2: return {p, v, t};
-    case 3: return {p, q, v};
-    case 4: return {t, p, v};
-    default: return {v, p, q};
+    case 0:
+      return {v, t, p};
+    case 1:
+      return {q, v, p};
+    case 2:
+      return {p, v, t};
+    case 3:
+      return {p, q, v};
+    case 4:
+      return {t, p, v};
+    default:
+      return {v, p, q};
   }
 }
 
 void fill(Canvas& c, glm::vec2 a, glm::vec2 b, glm::vec2 d, glm::vec3 colour, float alpha) {
   const float S = float(c.size);
   a *= S, b *= S, d *= S;
-  const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, d.x})))), x1 = std::min(c.size - 1, int(std::max({a.x, b.x, d.x})));
-  const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, d.y})))), y1 = std::min(c.size - 1, int(std::max({a.y, b.y, d.y})));
-  auto e = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) { return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x); };
+  const int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, d.x})))),
+            x1 = std::min(c.size - 1, int(std::max({a.x, b.x, d.x})));
+  const int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, d.y})))),
+            y1 = std::min(c.size - 1, int(std::max({a.y, b.y, d.y})));
+  auto e = [](glm::vec2 p, glm::vec2 q, glm::vec2 r) {
+    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  };
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const glm::vec2 p(x + 0.5f, y + 0.5f);
@@ -83,7 +94,7 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     const size_t eq = s.find('=');
-    if (eq != std::string::npos && s.find('/') == std::string::npos)
+    if (eq != std::string::npos && (s.substr(0, eq) == "size" || s.substr(0, eq) == "under"))
       opt[s.substr(0, eq)] = s.substr(eq + 1);
     else
       pos.push_back(s);
@@ -92,8 +103,10 @@ int main(int argc, char** argv) {
   std::vector<glm::uvec3> tris;
   std::vector<uint32_t> chart;
   const std::map<std::string, uvtest::Mesh (*)()> shapes = {
-      {"cube", [] { return uvtest::cube(8); }},          {"cylinder", [] { return uvtest::cylinder(64, 16, 8); }},
-      {"sphere", [] { return uvtest::sphere(64, 32); }}, {"torus", [] { return uvtest::torus(96, 32); }},
+      {"cube", [] { return uvtest::cube(8); }},
+      {"cylinder", [] { return uvtest::cylinder(64, 16, 8); }},
+      {"sphere", [] { return uvtest::sphere(64, 32); }},
+      {"torus", [] { return uvtest::torus(96, 32); }},
       {"gear", [] { return uvtest::gear(24, 40, 6, 7); }}};
   if (pos.size() == 2 && shapes.count(pos[1])) {
     const uvtest::Mesh m = shapes.at(pos[1])();
@@ -141,7 +154,8 @@ int main(int argc, char** argv) {
 
   auto out = OIIO::ImageOutput::create(pos[0]);
   OIIO::ImageSpec spec(c.size, c.size, 3, OIIO::TypeDesc::UINT8);
-  if (!out || !out->open(pos[0], spec) || !out->write_image(OIIO::TypeDesc::FLOAT, c.rgb.data()) || !out->close())
+  if (!out || !out->open(pos[0], spec) || !out->write_image(OIIO::TypeDesc::FLOAT, c.rgb.data()) ||
+      !out->close())
     return std::fprintf(stderr, "cannot write %s\n", pos[0].c_str()), 1;
   return 0;
 }
