@@ -136,6 +136,7 @@ std::vector<uint32_t> grow_charts(const Surface& s, double chart_angle, uint32_t
   const double cos_chart = std::cos(chart_angle * M_PI / 180);
   using Item = std::pair<double, uint32_t>;  // (1 - cos, triangle): smallest first, ties by index
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
+  std::vector<glm::dvec3> seed_normal;
   count = 0;
   for (uint32_t seed = 0; seed < nt; ++seed) {
     if (chart[seed] != kNone) continue;
@@ -154,6 +155,29 @@ std::vector<uint32_t> grow_charts(const Surface& s, double chart_angle, uint32_t
       }
     }
     ++count;
+    seed_normal.push_back(n0);
+  }
+  // Growth leaves ragged borders (a triangle poking into its neighbour chart): a triangle with two of
+  // its three neighbours in one other chart moves there when that chart's angle allows. A few passes
+  // in index order; a chart this disconnects is split into its pieces when flattened.
+  for (int pass = 0; pass < 4; ++pass) {
+    bool moved = false;
+    for (uint32_t t = 0; t < nt; ++t) {
+      uint32_t n[3];
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t u = s.across[3 * t + uint32_t(k)];
+        n[k] = u == kNone ? kNone : chart[u];
+      }
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t c = n[k];
+        if (c == kNone || c == chart[t] || (c != n[(k + 1) % 3] && c != n[(k + 2) % 3])) continue;
+        if (glm::dot(s.normal[t], seed_normal[c]) < cos_chart) continue;
+        chart[t] = c;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
   }
   return chart;
 }
