@@ -6,6 +6,7 @@
 #include <map>
 #include <ostream>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "scene/animation_eval.h"
@@ -117,13 +118,18 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
 // Replaces the scratchee's mesh by a copy split at the charts of a generated UV layout, which becomes
 // its last UV set (the file's sets, if any, are kept on the split vertices). Vertices of different
 // parts never weld, so parts that only touch are charted apart.
-void add_generated_uvs(TriMesh& tm, const std::vector<uint32_t>& vertex_offset,
+void add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector<uint32_t>& vertex_offset,
                        std::vector<uint32_t>& source) {
   std::vector<uint32_t> part(tm.positions.size());
   for (size_t p = 0; p < vertex_offset.size(); ++p)
     std::fill(part.begin() + vertex_offset[p],
               p + 1 < vertex_offset.size() ? part.begin() + vertex_offset[p + 1] : part.end(), uint32_t(p));
-  GeneratedUvs g = generate_uvs(tm.positions, tm.triangles, part);
+  GeneratedUvs g;
+  try {
+    g = generate_uvs(tm.positions, tm.triangles, part);
+  } catch (const std::invalid_argument& e) {
+    throw NodeError("uv_set", "cannot lay out UVs for scratchee '" + object + "': " + e.what());
+  }
   auto remap = [&](auto& v) {
     auto copy = v;
     v.resize(g.source_vertex.size());
@@ -346,7 +352,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         throw NodeError("scratchee", "scratchee '" + scratchee.name + "' has no triangles");
       const bool fallback = s.uv_set == "auto" && tm.uv_sets.empty();
       if (s.uv_set == "generate" || fallback) {
-        add_generated_uvs(tm, scratchee.vertex_offset, scratchee.layout_source);
+        add_generated_uvs(tm, scratchee.name, scratchee.vertex_offset, scratchee.layout_source);
         scratchee.uv_index = int(tm.uv_sets.size()) - 1;
         if (fallback)
           out->warnings_.push_back("scratchee '" + scratchee.name +
