@@ -21,7 +21,7 @@ texgraph_node_family(scene SOURCES
   lazy_samples.cpp
   node_scene_load.cpp
   node_animation_sample.cpp
-  LIBS assimp::assimp TBB::tbb spdlog::spdlog)
+  LIBS assimp::assimp TBB::tbb)
 
 # CGAL (header-only here) and Eigen only for the chart flattener: CGAL's compile flags stay off the rest.
 find_package(CGAL REQUIRED)

@@ -1,7 +1,5 @@
 // animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
 // over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
-#include <spdlog/spdlog.h>
-
 #include "scene/lazy_samples.h"
 #include "texgraph/node.h"
 
@@ -83,7 +81,7 @@ void compute(ComputeContext& ctx) {
   auto scene = ctx.input_as<scene::Scene>("scene");
   if (!scene) throw NodeError("the 'scene' input is not a scene value");
   auto samples = scene::LazySamples::create(scene, settings_from(ctx.params()));
-  for (const std::string& w : samples->warnings()) spdlog::warn("animation.sample: {}", w);
+  for (const std::string& w : samples->warnings()) ctx.warn(w);
   ctx.set_output("samples", std::move(samples));
 }
 

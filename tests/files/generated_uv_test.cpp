@@ -76,6 +76,7 @@ fs::path write_scene(const TempDir& dir) {
 }
 
 struct Maps {
+  std::vector<Warning> warnings;
   std::shared_ptr<const scene::LazySamples> samples;
   std::shared_ptr<const Contacts> contacts;
   std::shared_ptr<const Image> hist, aware, plain, dilated, mask;
@@ -111,7 +112,8 @@ Maps run(const fs::path& dir, const std::string& source, const std::string& scra
   Evaluator ev(memory);
   EvalResult r = ev.evaluate(g.resolve(dir / "out"));
   auto image = [&](const char* n) { return std::dynamic_pointer_cast<const Image>(r.value(n, "image")); };
-  return {std::dynamic_pointer_cast<const scene::LazySamples>(r.value("sample", "samples")),
+  return {r.warnings,
+          std::dynamic_pointer_cast<const scene::LazySamples>(r.value("sample", "samples")),
           std::dynamic_pointer_cast<const Contacts>(r.value("contacts", "contacts")),
           image("hist"),
           image("aware"),
@@ -145,6 +147,13 @@ uvtest::LayoutReport check_scratchee_layout(const scene::LazySamples& s) {
   return uvtest::check_layout(m.positions, g, scene::UvGenerateOptions{}.padding);
 }
 
+std::vector<Warning> uv_warnings(const Maps& r) {
+  std::vector<Warning> out;
+  for (const Warning& w : r.warnings)
+    if (w.message.find("no UVs") != std::string::npos) out.push_back(w);
+  return out;
+}
+
 float at(const Image& im, int x, int y) { return im.first().at(x, y); }
 
 TEST(GeneratedUv, SkinnedTwoPartSceneWithoutUvsGetsMapsOnAGeneratedLayout) {
@@ -154,8 +163,11 @@ TEST(GeneratedUv, SkinnedTwoPartSceneWithoutUvsGetsMapsOnAGeneratedLayout) {
   ASSERT_TRUE(r.samples && r.contacts && r.hist && r.aware && r.plain && r.dilated && r.mask);
 
   // "auto" found no UVs, generated a layout and said so.
-  ASSERT_EQ(r.samples->warnings().size(), 1u);
-  EXPECT_NE(r.samples->warnings()[0].find("'body' has no UVs"), std::string::npos);
+  const std::vector<Warning> uv = uv_warnings(r);
+  ASSERT_EQ(uv.size(), 1u);
+  EXPECT_EQ(uv[0].node, "sample");
+  EXPECT_EQ(uv[0].type, "animation.sample");
+  EXPECT_NE(uv[0].message.find("'body' has no UVs"), std::string::npos) << uv[0].message;
   const uvtest::LayoutReport layout = check_scratchee_layout(*r.samples);
   EXPECT_GT(layout.min_signed_area, 0.0);
   EXPECT_EQ(layout.overlap_texels, 0u);
@@ -227,7 +239,7 @@ TEST(GeneratedUv, BoxAnimatedSampleGetsMaps) {
   // The inner box (nodes[2]) turns and slides inside the outer one (nodes[3]); neither has UVs.
   const Maps r = run(dir.path(), file.string(), "nodes?2?", "nodes?3?", {0, 60}, 0.15);
   ASSERT_TRUE(r.samples && r.contacts && r.hist && r.mask);
-  EXPECT_EQ(r.samples->warnings().size(), 1u);
+  EXPECT_EQ(uv_warnings(r).size(), 1u);
   const uvtest::LayoutReport layout = check_scratchee_layout(*r.samples);
   EXPECT_GT(layout.min_signed_area, 0.0);
   EXPECT_EQ(layout.overlap_texels, 0u);
