@@ -106,7 +106,8 @@ std::string check_param(const ParamSpec& p, json& v) {
   return "";
 }
 
-bool is_builtin(const std::string& s) { return s.rfind("builtin:", 0) == 0; }
+// Sources the runtime supplies itself: compiled-in resources and scenes a host application registered.
+bool is_builtin(const std::string& s) { return s.rfind("builtin:", 0) == 0 || s.rfind("host:", 0) == 0; }
 
 bool inside(const std::filesystem::path& path, const std::filesystem::path& dir) {
   auto p = std::filesystem::weakly_canonical(path), d = std::filesystem::weakly_canonical(dir);

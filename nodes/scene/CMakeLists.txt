@@ -13,6 +13,7 @@ texgraph_node_family(scene SOURCES
   assimp_import.cpp
   obj_sequence.cpp
   scene_load.cpp
+  host_scene.cpp
   name_match.cpp
   surface_sampling.cpp
   lazy_samples.cpp

@@ -1,4 +1,5 @@
 // scene.load: a scene from a file or a built-in demo (thin adapter over scene_load.h).
+#include "scene/host_scene.h"
 #include "scene/scene_load.h"
 #include "texgraph/node.h"
 
@@ -16,11 +17,14 @@ NodeSpec spec() {
       "(glTF "
       "STEP/LINEAR/CUBICSPLINE as in the file), skinning and morph targets; or a built-in demo: "
       "builtin:pendulum "
-      "(the thesis' test set-up: a prism 'arm' swinging over a 'plate', with noise making its end skip). "
+      "(the thesis' test set-up: a prism 'arm' swinging over a 'plate', with noise making its end skip); or "
+      "host:NAME, meshes per frame that the host application (e.g. Blender through the Python module) "
+      "registered. "
       "subdivisions, frame_count, noise_amplitude and seed shape the built-ins and are ignored for files.";
   s.outputs = {{"scene", "scene", "the scene (nodes, meshes, animation)"}};
-  ParamSpec source{"source", ParamType::InputPath, "builtin:pendulum",
-                   "scene file, OBJ sequence pattern ('#' = one digit of the frame number) or builtin:NAME"};
+  ParamSpec source{
+      "source", ParamType::InputPath, "builtin:pendulum",
+      "scene file, OBJ sequence pattern ('#' = one digit of the frame number), builtin:NAME or host:NAME"};
   ParamSpec subdivisions{
       "subdivisions", ParamType::Int, 0,
       "built-in arm tessellation: 0 = the thesis' 8-vertex prism; s >= 1 = 8 s + 10 vertices "
@@ -43,7 +47,12 @@ NodeSpec spec() {
   s.params = {source, subdivisions, frames, noise, seed, fps};
   s.cache = CachePolicy::Disk;
   // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.
-  s.hash_extra = [](const ParamView& p) { return scene::source_fingerprint(p.get_path("source")); };
+  // A host scene's key is its content.
+  s.hash_extra = [](const ParamView& p) {
+    const std::string source = p.get_path("source");
+    return scene::is_host_source(source) ? scene::host_scene_fingerprint(source)
+                                         : scene::source_fingerprint(source);
+  };
   return s;
 }
 
@@ -56,7 +65,21 @@ void compute(ComputeContext& ctx) {
   o.seed = uint64_t(p.get_int("seed"));
   o.fps = p.get_float("fps");
   ctx.progress(0.0);
-  ctx.set_output("scene", scene::load_scene(p.get_path("source"), o));
+  const std::string source = p.get_path("source");
+  if (scene::is_host_source(source)) {
+    auto host = scene::find_host_scene(source).scene;
+    if (o.fps > 0 && o.fps != host->fps) {  // retime a copy; the host's scene stays as registered
+      auto retimed = std::make_shared<scene::Scene>(*host);
+      retimed->fps = o.fps;
+      retimed->time_begin = retimed->sequence_frames.front() / o.fps;
+      retimed->time_end = retimed->sequence_frames.back() / o.fps;
+      host = retimed;
+    }
+    ctx.set_output("scene", host);
+    ctx.progress(1.0);
+    return;
+  }
+  ctx.set_output("scene", scene::load_scene(source, o));
   ctx.progress(1.0);
 }
 

@@ -12,6 +12,7 @@
 #include "evaluate.h"
 #include "nodes.h"
 #include "pyref.h"
+#include "scene.h"
 #include "texgraph/texgraph.h"
 
 namespace texgraph::python {
@@ -104,6 +105,7 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
   bind_errors(m);
   bind_values(m);
   bind_nodes(m);
+  bind_scene(m);
 
   py::class_<CancelToken>(m, "CancelToken",
                           "Cancel an evaluation from any thread; it stops within about a second.")
