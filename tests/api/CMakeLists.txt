@@ -52,6 +52,12 @@ if(TARGET texgraph_python)
     COMMAND ${Python3_EXECUTABLE} -m unittest -v test_texgraph
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(api_python PROPERTIES ENVIRONMENT "${_api_py_env}" TIMEOUT 120 LABELS "api;python")
+  # texgraph.Scene (host:NAME scenes from arrays) against brute force and an OBJ sequence via graphrun.
+  add_test(NAME api_python_host_scene
+    COMMAND ${Python3_EXECUTABLE} -m unittest -v test_host_scene
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(api_python_host_scene PROPERTIES ENVIRONMENT "${_api_py_env}" TIMEOUT 120
+    LABELS "api;python")
   # Inside Blender (Debian's blender runs on the same Python 3.11); skipped if blender is not installed.
   add_test(NAME api_blender
     COMMAND ${Python3_EXECUTABLE} blender_smoke.py
