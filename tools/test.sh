@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
+bash tools/install-test-deps.sh
 cmake --preset release
 cmake --build --preset release
 ctest --preset release "$@"

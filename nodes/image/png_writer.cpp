@@ -31,7 +31,7 @@ void chunk(std::FILE* f, const char* type, const uint8_t* data, size_t n) {
   put32(head, uint32_t(n));
   head.insert(head.end(), type, type + 4);
   uLong crc = crc32(0L, reinterpret_cast<const Bytef*>(type), 4);
-  crc = crc32_z(crc, data, n);
+  if (n) crc = crc32_z(crc, data, n);  // crc32_z(crc, nullptr, 0) returns 0, not crc
   std::vector<uint8_t> tail;
   put32(tail, uint32_t(crc));
   if (std::fwrite(head.data(), 1, head.size(), f) != head.size() || (n && std::fwrite(data, 1, n, f) != n) ||

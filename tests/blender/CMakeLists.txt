@@ -1,0 +1,10 @@
+# The Blender add-on in Debian's Blender 3.4, headless: installs the zip, bakes a scene built in the
+# test, compares with Dynamic Paint, checks the material and a Cycles render. About 10-25 s on two
+# busy cores. Skipped (exit 77) when blender is not installed; tools/install-test-deps.sh installs it.
+if(TARGET texgraph_blender_zip)
+  add_test(NAME blender_addon
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_blender.py addon_test.py)
+  set_tests_properties(blender_addon PROPERTIES
+    ENVIRONMENT "TEXGRAPH_BLENDER_ZIP=${TEXGRAPH_BLENDER_ZIP};TEXGRAPH_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/addon_test"
+    TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "blender")
+endif()
