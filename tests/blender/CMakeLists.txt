@@ -8,3 +8,11 @@ if(TARGET texgraph_blender_zip)
     ENVIRONMENT "TEXGRAPH_BLENDER_ZIP=${TEXGRAPH_BLENDER_ZIP};TEXGRAPH_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/addon_test"
     TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "blender")
 endif()
+if(TARGET texgraph_blender_zip)
+  add_test(NAME blender_addon_installed
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix
+            -DPYTHON=${Python3_EXECUTABLE} -DRUNNER=${CMAKE_CURRENT_SOURCE_DIR}/run_blender.py
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/install_addon.cmake)
+  set_tests_properties(blender_addon_installed PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED: blender"
+    LABELS "blender;install")
+endif()
