@@ -16,3 +16,11 @@ if(TARGET texgraph_blender_zip)
   set_tests_properties(blender_addon_installed PROPERTIES TIMEOUT 300 SKIP_REGULAR_EXPRESSION "SKIPPED: blender"
     LABELS "blender;install")
 endif()
+# With a window under Xvfb: the modal bake (timer, worker thread, progress), Esc, and the README's
+# screenshot and render (left in build/<preset>/tests/blender/ui_test/). About 50 s.
+if(TARGET texgraph_blender_zip)
+  add_test(NAME blender_addon_ui COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_ui.py)
+  set_tests_properties(blender_addon_ui PROPERTIES
+    ENVIRONMENT "TEXGRAPH_BLENDER_ZIP=${TEXGRAPH_BLENDER_ZIP};TEXGRAPH_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/ui_test"
+    TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "blender")
+endif()

@@ -14,7 +14,8 @@ here = os.path.dirname(os.path.abspath(__file__))
 out = os.environ.get("TEXGRAPH_TEST_OUT") or tempfile.mkdtemp(prefix="texgraph-blender-")
 with tempfile.TemporaryDirectory(prefix="texgraph-blender-user-") as user:
     env = dict(os.environ, BLENDER_USER_CONFIG=os.path.join(user, "config"),
-               BLENDER_USER_SCRIPTS=os.path.join(user, "scripts"), TEXGRAPH_TEST_OUT=out)
+               BLENDER_USER_SCRIPTS=os.path.join(user, "scripts"), TEXGRAPH_TEST_OUT=out,
+               TEXGRAPH_BLENDER_ZIP=os.path.abspath(os.environ["TEXGRAPH_BLENDER_ZIP"]))
     env.pop("PYTHONPATH", None)  # the add-on must find the module by itself
     run = subprocess.run([blender, "-b", "--factory-startup", "--python-exit-code", "1", "--python",
                           os.path.join(here, sys.argv[1] if len(sys.argv) > 1 else "addon_test.py")],

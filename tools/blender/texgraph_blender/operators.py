@@ -80,7 +80,7 @@ class TEXGRAPH_OT_bake(bpy.types.Operator):
         wm.event_timer_remove(self._timer)
         wm.progress_end()
         context.workspace.status_text_set(None)
-        context.scene.texgraph.status = message or ""
+        context.scene.texgraph.status = ""
         context.scene.texgraph.progress = 0.0
         if message:
             self.report({level}, message)

@@ -6,6 +6,8 @@ from . import runtime
 
 def draw(layout, context):
     s = context.scene.texgraph
+    layout.use_property_split = True
+    layout.use_property_decorate = False
     if not runtime.available():
         layout.label(text="texgraph module not found", icon="ERROR")
     col = layout.column(align=True)
@@ -25,7 +27,7 @@ def draw(layout, context):
     row = layout.row(align=True)
     row.prop(s, "threshold")
     row.operator("texgraph.suggest_threshold", text="", icon="DRIVER_DISTANCE")
-    layout.prop(s, "mode", expand=True)
+    layout.row().prop(s, "mode", expand=True)
     layout.prop(s, "look")
     if s.look == "IMAGE":
         layout.prop(s, "scratch_image")
@@ -35,7 +37,7 @@ def draw(layout, context):
     layout.prop(s, "base_color")
     layout.prop(s, "output_dir")
     layout.prop(s, "graph")
-    if s.status:
+    if s.status:  # a bake is running
         layout.label(text=s.status, icon="TIME")
         layout.prop(s, "progress", text="", slider=True)
     layout.operator("texgraph.bake", icon="RENDER_STILL")

@@ -37,9 +37,9 @@ class TexgraphSettings(bpy.types.PropertyGroup):
         description="How close the scratcher must come to the surface, in scene units")
     mode: EnumProperty(
         name="Mode", default="TEXELS",
-        items=[("TEXELS", "Texel space", "Every texel the scratcher's surface comes within the threshold of "
+        items=[("TEXELS", "Texels", "Every texel the scratcher's surface comes within the threshold of "
                 "(exact coverage at texel resolution, as Dynamic Paint)"),
-               ("SURFACE", "Surface sampling", "Points spread over the scratcher's surface, mapped into "
+               ("SURFACE", "Surface", "Points spread over the scratcher's surface, mapped into "
                 "the scratchee's UV space (the thesis' method; counts and stroke directions)")])
     look: EnumProperty(
         name="Scratches", default="RANDOM",
