@@ -293,6 +293,20 @@ def main():
     w = [x for x in bake.last_job.warnings if x.startswith("no contacts")]
     check(bool(w) and "closest approach was 0.53 " in w[0], f"zero contacts warn with the closest approach ({w})")
     plate.location.z = 0.0
+
+    # Surface sampling: points spread over the parts map to their closest points on the plate, so
+    # they cover the parts' footprints (the texel mode adds the threshold's margin around them):
+    # inside the texel coverage, give or take the splat's reach, and a good part of it.
+    s.mode = "SURFACE"
+    bpy.ops.texgraph.bake()
+    surface = pixels(bpy.data.images["plate_counts"])[..., 0] > 0
+    near = ours.copy()
+    for _ in range(3):
+        near[1:-1, 1:-1] |= near[:-2, 1:-1] | near[2:, 1:-1] | near[1:-1, :-2] | near[1:-1, 2:]
+    print(f"surface mode: {surface.sum()} texels, {(surface & ~near).sum()} more than 3 texels outside texel mode's")
+    check(not (surface & ~near).any() and (surface & ours).sum() > 0.3 * ours.sum(),
+          "surface mode covers the texel mode's strokes")
+    s.mode = "TEXELS"
     s.padding = 0.2
     bpy.ops.texgraph.bake()
 

@@ -94,6 +94,15 @@ class AnimationReader:
                          uvs=uvs or None, texture_uv=texture_uv.get(name) if uvs else None)
         return s
 
+    def surface_area(self, names):
+        """World-space area of the objects' surfaces at the first frame read."""
+        total = 0.0
+        for name in names:
+            tris, corners, _ = self.topology[name]
+            p = self.points[name][0][corners[tris]].astype(np.float64)  # (triangles, 3, 3)
+            total += 0.5 * float(np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1).sum())
+        return total
+
     def closest_approach(self, scratchers, scratchee, max_frames=64, max_points=4000):
         """(distance, frame) of the scratchers' vertices' closest approach to the scratchee's surface."""
         from mathutils.bvhtree import BVHTree

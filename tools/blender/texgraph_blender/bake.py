@@ -154,7 +154,8 @@ class BakeJob:
         base = bpy.path.abspath(s.base_color) if s.base_color else images.base_texture(
             self.scratchee.active_material, self.out_dir, s.resolution)
         self.graph, self.outputs = graph.build(self.tg, s, scene_name(), [o.name for o in self.scratchers],
-                                               self.scratchee.name, self.uv_map, self.frames, base)
+                                               self.scratchee.name, self.uv_map, self.frames, base,
+                                               self.session.reader.surface_area([o.name for o in self.scratchers]))
         self.seconds["prepare"] = time.perf_counter() - t
 
     # -- stage 2: any thread --------------------------------------------------------------------------

@@ -53,7 +53,14 @@ def _adapt(doc, mode, resolution_param):
             doc["outputs"].append("write_roughness")
 
 
-def build(tg, settings, scene_name, scratchers, scratchee, uv_map, frames, base_path):
+def surface_density(threshold, area, max_points=2_000_000):
+    """Surface-sampling points per square unit: about two per threshold along the surface, so strokes
+    have no gaps, bounded so the scratchers carry at most max_points."""
+    d = 4.0 / max(threshold, 1e-9) ** 2
+    return min(d, max_points / area) if area > 0 else d
+
+
+def build(tg, settings, scene_name, scratchers, scratchee, uv_map, frames, base_path, scratcher_area=0.0):
     path = graph_path(tg, settings)
     with open(path) as f:
         doc = json.load(f)
@@ -73,6 +80,9 @@ def build(tg, settings, scene_name, scratchers, scratchee, uv_map, frames, base_
             g.set(f"{nid}.uv_set", uv_map)
             if "pairs" in n["params"]:
                 g.set(f"{nid}.pairs", [])
+            if settings.mode == "SURFACE":
+                g.set(f"{nid}.density", max(float(n["params"].get("density", 16.0)),
+                                            surface_density(settings.threshold, scratcher_area)))
         elif n["type"] in ("proximity.filter", "proximity.texels"):
             g.set(f"{nid}.threshold", settings.threshold)
     gp = g.parameters
