@@ -1,13 +1,19 @@
 #!/usr/bin/env bash
-# Installs what only the tests need (tools/test.sh calls it after tools/install-deps.sh): Debian 12
-# packages in one list per area, so each can be read (and merged) on its own. Idempotent; needs root
+# Installs what only the test suite needs (tools/test.sh calls it after tools/install-deps.sh):
+# independent readers that every written file must satisfy. Debian 12 packages; idempotent; needs root
 # (or sudo).
 set -euo pipefail
 SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
-PKGS=()
-# Blender add-on tests (tests/blender): Debian's Blender 3.4 headless; xvfb for the README's panel
-# screenshot (tools/blender/make_screenshots.sh).
+PKGS=(
+  # Image readers that share no code with texgraph's writers: pngcheck (every chunk and CRC), ImageMagick
+  # (with the extra codecs, for EXR), libpng's headers (a reader that goes to png_read_end), Pillow,
+  # libtiff's and libjpeg-turbo's command-line decoders, OpenEXR's tools.
+  pngcheck imagemagick libmagickcore-6.q16-6-extra libpng-dev python3-pil libtiff-tools
+  libjpeg-turbo-progs openexr
+)
+# Blender add-on tests (tests/blender): Debian's Blender 3.4 headless; xvfb for the test with a window
+# and the README's panel screenshot (tools/blender/make_screenshots.sh).
 PKGS+=(blender xvfb xauth)
 missing=()
 for p in "${PKGS[@]}"; do
