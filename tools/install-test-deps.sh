@@ -22,6 +22,9 @@ PKGS=(
 )
 # Debian's npm depends on Debian's nodejs; a machine that already has Node with npm keeps it.
 command -v npm > /dev/null || PKGS+=(nodejs npm)
+# Blender add-on tests (tests/blender): xvfb for the test with a window and the README's panel screenshot
+# (tools/blender/make_screenshots.sh).
+PKGS+=(xvfb xauth)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
