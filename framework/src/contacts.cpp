@@ -1,9 +1,11 @@
 #include "texgraph/contacts.h"
 
 #include <fmt/format.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <istream>
+#include <mutex>
 #include <ostream>
 #include <stdexcept>
 
@@ -13,6 +15,28 @@ int udim_of(glm::vec2 uv) {
   int u = int(std::floor(uv.x)), v = int(std::floor(uv.y));
   return 1001 + u + 10 * v;
 }
+
+size_t ContactStream::byte_size() const {
+  std::lock_guard lock(mutex_);
+  return 256 + (all_ ? all_->byte_size() : 0);
+}
+
+std::string ContactStream::summary() const {
+  std::lock_guard lock(mutex_);
+  if (all_) return all_->summary();
+  return fmt::format("contacts streamed over {} sampled times", time_count());
+}
+
+std::shared_ptr<const Contacts> ContactStream::contacts() const {
+  // Held while computing: a second consumer waits for the first one's list rather than making its own.
+  std::lock_guard lock(mutex_);
+  // Isolated: while this thread waits inside compute_all's parallel work it must not pick up another
+  // task that asks for the same list (it would lock the mutex it holds).
+  if (!all_) all_ = tbb::this_task_arena::isolate([&] { return compute_all(); });
+  return all_;
+}
+
+ValuePtr ContactStream::materialize() const { return contacts(); }
 
 void Contacts::reserve(size_t n) {
   uv.reserve(n), position.reserve(n), triangle.reserve(n), distance.reserve(n), time.reserve(n);

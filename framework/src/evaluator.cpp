@@ -7,7 +7,10 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
+#include <unistd.h>
+
 #include <atomic>
+#include <cstdio>
 #include <chrono>
 #include <cstdlib>
 #include <mutex>
@@ -96,6 +99,7 @@ class Context final : public ComputeContext {
         graph_(g),
         abort_(abort),
         memory_budget_(memory_budget),
+        max_memory_(opt.max_memory_bytes > 0 ? opt.max_memory_bytes : default_max_memory()),
         view_(self.node->params, self.node->type->spec, self.node->id) {}
 
   const ParamView& params() const override { return view_; }
@@ -103,7 +107,7 @@ class Context final : public ComputeContext {
     auto v = inputs(port);
     return v.empty() ? nullptr : v.front();
   }
-  std::vector<ValuePtr> inputs(const std::string& port) const override {
+  std::vector<ValuePtr> inputs(const std::string& port, bool materialize) const {
     std::vector<ValuePtr> out;
     const size_t* index = self_.sources;
     for (auto& [p, srcs] : self_.node->inputs) {
@@ -114,11 +118,20 @@ class Context final : public ComputeContext {
       for (const Source& s : srcs) {
         auto& src = *all_[*index++];
         auto it = src.values.find(s.port);
-        out.push_back(it == src.values.end() ? nullptr : it->second);
+        ValuePtr v = it == src.values.end() ? nullptr : it->second;
+        if (materialize)
+          if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) v = lazy->materialize();
+        out.push_back(std::move(v));
       }
     }
     return out;
   }
+  std::vector<ValuePtr> inputs(const std::string& port) const override { return inputs(port, true); }
+  ValuePtr input_lazy(const std::string& port) const override {
+    auto v = inputs(port, false);
+    return v.empty() ? nullptr : v.front();
+  }
+  uint64_t memory_budget() const override { return max_memory_; }
   void set_output(const std::string& port, ValuePtr value) override {
     bool known = false;
     for (auto& o : self_.node->type->spec.outputs) known |= o.name == port;
@@ -140,6 +153,7 @@ class Context final : public ComputeContext {
       throw NodeError(param, fmt::format("{}x{} = {:.0f} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
                                          "at {} channels); raise it with --max-pixels",
                                          w, h, pixels, opt_.max_image_pixels, bytes / gib, c));
+    check_memory(param, bytes, fmt::format("a {}x{}x{} float image", w, h, c), "'" + param + "'");
     if (bytes > double(memory_budget_))
       throw NodeError(param, fmt::format("{}x{}x{} float image needs {}, more than the memory budget for cached "
                                          "values ({})",
@@ -156,6 +170,7 @@ class Context final : public ComputeContext {
   const ResolvedGraph& graph_;
   const std::atomic<bool>& abort_;
   uint64_t memory_budget_;  // of the in-memory cache: no single value may be larger
+  uint64_t max_memory_;     // --max-memory
   ParamView view_;
 };
 
@@ -183,6 +198,17 @@ ValuePtr EvalResult::value(const std::string& node, const std::string& port) con
   }
   auto p = it->second.find(*want);
   return p == it->second.end() ? nullptr : p->second;
+}
+
+uint64_t default_max_memory() {
+  uint64_t physical = uint64_t(::sysconf(_SC_PHYS_PAGES)) * uint64_t(::sysconf(_SC_PAGE_SIZE));
+  // A container's limit (cgroup v2) is what the kernel enforces, when lower.
+  if (std::FILE* f = std::fopen("/sys/fs/cgroup/memory.max", "r")) {
+    unsigned long long limit = 0;
+    if (std::fscanf(f, "%llu", &limit) == 1 && limit > 0 && limit < physical) physical = limit;
+    std::fclose(f);
+  }
+  return physical / 4 * 3;
 }
 
 Evaluator::Evaluator(CacheOptions cache) : cache_(std::make_unique<Cache>(std::move(cache))) {}
@@ -430,6 +456,18 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               ComputeError(n.node->id, e.param(), format_node_error(g, n.node->id, e.param(), e.what())));
         abort = true;
         return;
+      } catch (const std::bad_alloc&) {
+        // Nodes estimate what they allocate against --max-memory first; this is what slipped past.
+        std::lock_guard lock(error_mutex);
+        if (!first_error)
+          first_error = std::make_exception_ptr(ComputeError(
+              n.node->id, "",
+              format_node_error(g, n.node->id, "",
+                                fmt::format("{} ran out of memory (an allocation was refused by the system); "
+                                            "lower the params that size its work, or free memory",
+                                            spec.type))));
+        abort = true;
+        return;
       } catch (const std::exception& e) {
         std::lock_guard lock(error_mutex);
         if (!first_error)
@@ -473,6 +511,20 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
     }
     result.nodes.push_back(std::move(s));
     if (n->is_output && !opt.dry_run) {
+      // Hosts get values, not the promise of one.
+      for (auto& [port, v] : n->values)
+        if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
+          try {
+            v = lazy->materialize();
+          } catch (const NodeError& e) {
+            throw ComputeError(n->node->id, e.param(), format_node_error(g, n->node->id, e.param(), e.what()));
+          } catch (const std::bad_alloc&) {
+            throw ComputeError(n->node->id, "",
+                               format_node_error(g, n->node->id, "",
+                                                 fmt::format("{} ran out of memory producing '{}'",
+                                                             n->node->type->spec.type, port)));
+          }
+        }
       result.values[n->node->id] = n->values;
       result.main_port[n->node->id] = n->node->type->spec.outputs.front().name;
     }

@@ -53,6 +53,25 @@ std::vector<std::string> ParamView::get_strings(const std::string& name) const {
   return out;
 }
 
+std::string format_bytes(double b) {
+  const double kib = 1024.0, mib = kib * 1024.0, gib = mib * 1024.0;
+  if (b >= gib) return fmt::format("{:.1f} GiB", b / gib);
+  if (b >= mib) return fmt::format("{:.1f} MiB", b / mib);
+  return fmt::format("{:.1f} KiB", b / kib);
+}
+
+void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type, const std::string& param,
+                         const std::string& what, const std::string& lower) {
+  if (!(bytes > double(budget))) return;
+  throw NodeError(param, fmt::format("{} would need {} for {}; lower {}, or raise --max-memory (budget {})",
+                                     node_type, format_bytes(bytes), what, lower, format_bytes(double(budget))));
+}
+
+void ComputeContext::check_memory(const std::string& param, double bytes, const std::string& what,
+                                  const std::string& lower) const {
+  check_memory_budget(memory_budget(), bytes, params().spec().type, param, what, lower);
+}
+
 bool Number::serialize(std::ostream& out) const {
   io::write_f64(out, value);
   return true;

@@ -1,17 +1,21 @@
 #include "image/histogram.h"
 
+#include <fmt/format.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <istream>
 #include <limits>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 
 #include "image/buffer.h"
 #include "image/parallel.h"
+#include "texgraph/node.h"
 
 namespace texgraph::imaging {
 
@@ -25,6 +29,19 @@ constexpr size_t kChunk = size_t(1) << 16;  // contacts per counting chunk
 constexpr int kBandRows = 64;               // rows per accumulation band
 constexpr int kMaxTiles = 1000;             // u in [0,10) x v in [0,100)
 constexpr uint32_t kDropped = 0xffffffffu;
+constexpr int kFixedBits = 48;  // FixedSum unit: 2^-48
+
+// A contribution rounded to the nearest multiple of 2^-48 (ties to even): a function of the value
+// alone, so sums of these are exact and the same in any order. Weights of 2^14 and more take the
+// wider path, rounded to multiples of 2^-16 (relative error still below 2^-30).
+inline FixedSum to_fixed(double w) {
+  const double scaled = std::ldexp(w, kFixedBits);
+  if (std::abs(scaled) < 0x1p62) return FixedSum(std::llrint(scaled));
+  const double coarse = std::clamp(std::ldexp(w, kFixedBits - 32), -0x1p62, 0x1p62);
+  return FixedSum(std::llrint(coarse)) * (FixedSum(1) << 32);
+}
+
+inline float from_fixed(FixedSum s) { return float(std::ldexp(double(s), -kFixedBits)); }
 
 // Coordinates are checked non-negative first, so int() truncation is floor() (without a libm call).
 inline bool tile_of(double u, double v, int& tu, int& tv) {
@@ -123,28 +140,29 @@ class Binner {
     return f;
   }
 
-  // Adds contact i's contributions to the rows [y0, y1) of tile images img (1 ch) and dir (2 ch, or null).
+  // Adds contact i's contributions to the rows [y0, y1) of tile sums img (1 ch) and dir (2 ch, or null).
   // `key`: the nearest texel if already known (kDropped otherwise).
-  void splat(size_t i, uint32_t key, float* img, float* dir, int y0, int y1) const {
+  void splat(size_t i, uint32_t key, FixedSum* img, FixedSum* dir, int y0, int y1) const {
     double w = weights_ ? double(weights_[i]) : 1.0;
     if (!std::isfinite(w) || w == 0.0) return;
-    float c2 = 0.f, s2 = 0.f;
+    double c2 = 0.0, s2 = 0.0;
+    bool has_dir = false;
     if (use_dir_) {
       const double dx = c_.direction[i].x, dy = c_.direction[i].y;
       const double len2 = dx * dx + dy * dy;
       if (len2 > 0.0 && std::isfinite(len2)) {
-        c2 = float((dx * dx - dy * dy) / len2);
-        s2 = float(2.0 * dx * dy / len2);
+        c2 = (dx * dx - dy * dy) / len2;
+        s2 = 2.0 * dx * dy / len2;
+        has_dir = true;
       }
     }
     auto add = [&](int x, int y, double wt) {
       if (y < y0 || y >= y1 || wt == 0.0) return;
       const size_t k = size_t(y) * size_t(W_) + size_t(x);
-      const float fw = float(wt);
-      img[k] += fw;
-      if (dir) {
-        dir[2 * k] += fw * c2;
-        dir[2 * k + 1] += fw * s2;
+      img[k] += to_fixed(wt);
+      if (dir && has_dir) {
+        dir[2 * k] += to_fixed(wt * c2);
+        dir[2 * k + 1] += to_fixed(wt * s2);
       }
     };
     if (key != kDropped) {
@@ -226,76 +244,103 @@ bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y
   return true;
 }
 
-HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threads) {
+HistogramAccumulator::HistogramAccumulator(const HistogramParams& p, uint64_t memory_budget)
+    : params_(p), memory_budget_(memory_budget) {
+  if (p.width <= 0 || p.height <= 0) throw std::invalid_argument("resolution must be positive");
+  if (uint64_t(p.width) * uint64_t(p.height) >= uint64_t(kDropped))
+    throw std::invalid_argument("resolution too large");
+  slot_of_.fill(-1);
+  slot(0);  // tile 1001 is always in the result
+}
+
+size_t HistogramAccumulator::tile_bytes() const {
+  const size_t texels = size_t(params_.width) * size_t(params_.height);
+  // The sums, and the float images result() makes from them.
+  return texels * (sizeof(FixedSum) + sizeof(float)) * (params_.direction ? 3 : 1);
+}
+
+int HistogramAccumulator::slot(int tile_index) {
+  int& s = slot_of_[size_t(tile_index)];
+  if (s >= 0) return s;
+  const double need = double(tiles_.size() + 1) * double(tile_bytes());
+  check_memory_budget(memory_budget_, need, "histogram", "resolution",
+                      fmt::format("{} UDIM tile(s) at resolution {}x{}", tiles_.size() + 1, params_.width,
+                                  params_.height),
+                      "'resolution'");
+  Tile t;
+  t.udim = 1001 + tile_index;
+  const size_t texels = size_t(params_.width) * size_t(params_.height);
+  reserve_large(t.sum, texels), t.sum.resize(texels);
+  if (params_.direction) reserve_large(t.dir, 2 * texels), t.dir.resize(2 * texels);
+  tiles_.push_back(std::move(t));
+  s = int(tiles_.size()) - 1;
+  return s;
+}
+
+void HistogramAccumulator::add(const Contacts& c, size_t first, int threads) {
+  const HistogramParams& p = params_;
   const int W = p.width, H = p.height;
-  if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
-  if (uint64_t(W) * uint64_t(H) >= uint64_t(kDropped)) throw std::invalid_argument("resolution too large");
   const size_t n = c.size();
+  if (first >= n) return;
+  const size_t m = n - first;  // contacts added; index i of this call is contact first + i
   if (n >= size_t(std::numeric_limits<uint32_t>::max()))
-    throw std::invalid_argument("too many contacts for one histogram (" + std::to_string(n) + ")");
+    throw std::invalid_argument("too many contacts in one chunk (" + std::to_string(n) + ")");
   if (p.weight != HistWeight::Count) {
     const auto& w = p.weight == HistWeight::Depth ? c.depth : c.wear;
     if (w.size() != n)
       throw std::invalid_argument(std::string("contacts carry no ") +
                                   (p.weight == HistWeight::Depth ? "depth" : "wear") + " values");
   }
-  std::array<int, kMaxTiles> slot_of;
-  slot_of.fill(-1);
-  const Binner binner(c, p, slot_of);
+  const Binner binner(c, p, slot_of_);
   // Nearest splatting touches one texel: find it once and keep it.
   const bool keyed = p.splat == Splat::Nearest || (p.splat == Splat::Segment && c.previous.size() != n);
   std::vector<uint32_t> keys;
-  if (keyed) reserve_large(keys, n), keys.resize(n);
+  if (keyed) reserve_large(keys, m), keys.resize(m);
 
   // Pass 1: which tiles are present, how many contacts are dropped (and the nearest texels).
-  const size_t nchunks = chunk_count(n, kChunk);
+  const size_t nchunks = chunk_count(m, kChunk);
   std::vector<std::array<uint8_t, kMaxTiles>> seen(nchunks);
   std::vector<size_t> dropped(nchunks, 0);
-  parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+  parallel_chunks(m, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
     auto& sn = seen[ci];
     sn.fill(0);
-    for (size_t i = lo; i < hi; ++i) {
+    for (size_t k = lo; k < hi; ++k) {
+      const size_t i = first + k;
       int tu, tv;
       if (tile_of(c.uv[i].x, c.uv[i].y, tu, tv)) {
         sn[size_t(tu + 10 * tv)] = 1;
         if (keyed) {
-          int slot;
-          keys[i] = binner.nearest_key(i, slot);
+          int unused;
+          keys[k] = binner.nearest_key(i, unused);
         }
       } else {
         ++dropped[ci];
-        if (keyed) keys[i] = kDropped;
+        if (keyed) keys[k] = kDropped;
       }
     }
   });
-  HistogramResult res;
   {
     std::array<uint8_t, kMaxTiles> any{};
-    any[0] = 1;
     for (size_t ci = 0; ci < nchunks; ++ci) {
       for (size_t t = 0; t < size_t(kMaxTiles); ++t) any[t] |= seen[ci][t];
-      res.dropped += dropped[ci];
+      dropped_ += dropped[ci];
     }
-    int slots = 0;
     for (int t = 0; t < kMaxTiles; ++t)
-      if (any[size_t(t)]) {
-        slot_of[size_t(t)] = slots++;
-        res.image.push_back({1001 + t, make_buffer(W, H, 1)});
-        if (p.direction) res.direction.push_back({1001 + t, make_buffer(W, H, 2)});
-      }
+      if (any[size_t(t)]) slot(t);
   }
   seen.clear();
+  auto sums = [&](size_t s) { return tiles_[s].sum.data(); };
+  auto dirs = [&](size_t s) { return p.direction ? tiles_[s].dir.data() : nullptr; };
 
-  // Nearest splatting, one tile: tasks own groups of rows and scan the keys in contact order, adding the
-  // contacts that fall in their rows (no sorting, no index lists). Groups are balanced by contact count;
-  // the grouping does not change any texel's order of additions.
-  if (keyed && res.image.size() == 1) {
+  // Nearest splatting, one tile: tasks own groups of rows and scan the keys, adding the contacts that fall
+  // in their rows (no sorting, no index lists). Groups are balanced by contact count.
+  if (keyed && tiles_.size() == 1) {
     const int nb = (H + kBandRows - 1) / kBandRows;
     std::vector<std::vector<uint32_t>> part(nchunks);
-    parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+    parallel_chunks(m, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
       std::vector<uint32_t> cnt(static_cast<size_t>(nb), 0);
-      for (size_t i = lo; i < hi; ++i)
-        if (keys[i] != kDropped) ++cnt[keys[i] / uint32_t(W) / kBandRows];
+      for (size_t k = lo; k < hi; ++k)
+        if (keys[k] != kDropped) ++cnt[keys[k] / uint32_t(W) / kBandRows];
       part[ci] = std::move(cnt);
     });
     std::vector<uint64_t> per_band(static_cast<size_t>(nb), 0);
@@ -313,33 +358,34 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
         first_row.push_back((b + 1) * kBandRows);
     }
     first_row.push_back(H);
-    float* img = res.image[0].buffer.pixels.data();
-    float* dir = p.direction ? res.direction[0].buffer.pixels.data() : nullptr;
+    FixedSum* img = sums(0);
+    FixedSum* dir = dirs(0);
     parallel_ranges(0, int64_t(first_row.size()) - 1, threads, 1, [&](int64_t g0, int64_t g1) {
       for (int64_t g = g0; g < g1; ++g) {
         const uint32_t lo = uint32_t(first_row[size_t(g)]) * uint32_t(W),
                        hi = uint32_t(first_row[size_t(g) + 1]) * uint32_t(W);
         if (lo == hi) continue;
-        for (size_t i = 0; i < n; ++i) {
-          const uint32_t k = keys[i];
-          if (k >= lo && k < hi) binner.splat(i, k, img, dir, 0, H);
+        for (size_t k = 0; k < m; ++k) {
+          const uint32_t key = keys[k];
+          if (key >= lo && key < hi) binner.splat(first + k, key, img, dir, 0, H);
         }
       }
     });
-    return res;
+    return;
   }
 
-  // Pass 2: a stable counting sort of contact indices into (tile, row band) buckets, so each band is
-  // accumulated by one task in contact order.
+  // Pass 2: a counting sort of contact indices into (tile, row band) buckets, so each band is
+  // accumulated by one task.
   const int bands_per_tile = (H + kBandRows - 1) / kBandRows;
-  const size_t nbands = res.image.size() * size_t(bands_per_tile);
-  // Bands [b0, b1] of contact i (global band ids), false if dropped.
-  auto bands_of = [&](size_t i, size_t& b0, size_t& b1) {
+  const size_t nbands = tiles_.size() * size_t(bands_per_tile);
+  // Bands [b0, b1] of contact k (global band ids), false if dropped.
+  auto bands_of = [&](size_t k, size_t& b0, size_t& b1) {
+    const size_t i = first + k;
     int tu, tv;
     if (!tile_of(c.uv[i].x, c.uv[i].y, tu, tv)) return false;
-    const size_t base = size_t(slot_of[size_t(tu + 10 * tv)]) * size_t(bands_per_tile);
+    const size_t base = size_t(slot_of_[size_t(tu + 10 * tv)]) * size_t(bands_per_tile);
     if (keyed) {
-      b0 = b1 = base + size_t(keys[i] / uint32_t(W)) / kBandRows;
+      b0 = b1 = base + size_t(keys[k] / uint32_t(W)) / kBandRows;
       return true;
     }
     const Footprint f = binner.footprint(i);
@@ -348,14 +394,13 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
     return true;
   };
   std::vector<uint32_t> counts(nchunks * nbands, 0);  // [chunk][band]
-  parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+  parallel_chunks(m, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
     uint32_t* cnt = counts.data() + ci * nbands;
     size_t b0, b1;
-    for (size_t i = lo; i < hi; ++i)
-      if (bands_of(i, b0, b1))
+    for (size_t k = lo; k < hi; ++k)
+      if (bands_of(k, b0, b1))
         for (size_t b = b0; b <= b1; ++b) ++cnt[b];
   });
-  // offsets[chunk][band]: band-major, then chunk order, so each band's list is in contact order.
   std::vector<size_t> band_begin(nbands + 1, 0);
   std::vector<size_t> offsets(nchunks * nbands, 0);
   {
@@ -372,12 +417,12 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
   std::vector<uint32_t> entries;
   reserve_large(entries, band_begin[nbands]);
   entries.resize(band_begin[nbands]);
-  parallel_chunks(n, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
+  parallel_chunks(m, kChunk, threads, [&](size_t ci, size_t lo, size_t hi) {
     size_t* off = offsets.data() + ci * nbands;
     size_t b0, b1;
-    for (size_t i = lo; i < hi; ++i)
-      if (bands_of(i, b0, b1))
-        for (size_t b = b0; b <= b1; ++b) entries[off[b]++] = uint32_t(i);
+    for (size_t k = lo; k < hi; ++k)
+      if (bands_of(k, b0, b1))
+        for (size_t b = b0; b <= b1; ++b) entries[off[b]++] = uint32_t(k);
   });
   counts.clear();
   offsets.clear();
@@ -385,18 +430,106 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
   // Pass 3: accumulate band by band.
   parallel_ranges(0, int64_t(nbands), threads, 1, [&](int64_t b0, int64_t b1) {
     for (int64_t b = b0; b < b1; ++b) {
-      const size_t slot = size_t(b) / size_t(bands_per_tile);
+      const size_t s = size_t(b) / size_t(bands_per_tile);
       const int band = int(size_t(b) % size_t(bands_per_tile));
       const int y0 = band * kBandRows, y1 = std::min(H, y0 + kBandRows);
-      float* img = res.image[slot].buffer.pixels.data();
-      float* dir = p.direction ? res.direction[slot].buffer.pixels.data() : nullptr;
+      FixedSum* img = sums(s);
+      FixedSum* dir = dirs(s);
       for (size_t e = band_begin[size_t(b)]; e < band_begin[size_t(b) + 1]; ++e) {
-        const uint32_t i = entries[e];
-        binner.splat(i, keyed ? keys[i] : kDropped, img, dir, y0, y1);
+        const uint32_t k = entries[e];
+        binner.splat(first + k, keyed ? keys[k] : kDropped, img, dir, y0, y1);
       }
     }
   });
+}
+
+void HistogramAccumulator::merge(const HistogramAccumulator& o) {
+  const HistogramParams &a = params_, &b = o.params_;
+  if (a.width != b.width || a.height != b.height || a.weight != b.weight || a.splat != b.splat ||
+      a.direction != b.direction)
+    throw std::invalid_argument("histogram accumulations with different params cannot be merged");
+  for (const Tile& t : o.tiles_) {
+    Tile& mine = tiles_[size_t(slot(t.udim - 1001))];
+    for (size_t k = 0; k < t.sum.size(); ++k) mine.sum[k] += t.sum[k];
+    for (size_t k = 0; k < t.dir.size(); ++k) mine.dir[k] += t.dir[k];
+  }
+  dropped_ += o.dropped_;
+}
+
+HistogramResult HistogramAccumulator::result(int threads) const {
+  HistogramResult res;
+  res.dropped = dropped_;
+  std::vector<const Tile*> order;
+  for (const Tile& t : tiles_) order.push_back(&t);
+  std::sort(order.begin(), order.end(), [](const Tile* x, const Tile* y) { return x->udim < y->udim; });
+  const int W = params_.width, H = params_.height;
+  for (const Tile* t : order) {
+    res.image.push_back({t->udim, make_buffer(W, H, 1)});
+    if (params_.direction) res.direction.push_back({t->udim, make_buffer(W, H, 2)});
+  }
+  const size_t texels = size_t(W) * size_t(H);
+  for (size_t s = 0; s < order.size(); ++s) {
+    float* img = res.image[s].buffer.pixels.data();
+    float* dir = params_.direction ? res.direction[s].buffer.pixels.data() : nullptr;
+    const Tile& t = *order[s];
+    parallel_chunks(texels, kChunk, threads, [&](size_t, size_t lo, size_t hi) {
+      for (size_t k = lo; k < hi; ++k) img[k] = from_fixed(t.sum[k]);
+      if (dir)
+        for (size_t k = 2 * lo; k < 2 * hi; ++k) dir[k] = from_fixed(t.dir[k]);
+    });
+  }
   return res;
+}
+
+namespace {
+constexpr uint64_t kAccumulatorMagic = 0x31434341'54534948ull;  // "HISTACC1"
+}
+
+void HistogramAccumulator::serialize(std::ostream& out) const {
+  io::write_u64(out, kAccumulatorMagic);
+  io::write_u64(out, uint64_t(params_.width)), io::write_u64(out, uint64_t(params_.height));
+  io::write_u64(out, uint64_t(params_.weight)), io::write_u64(out, uint64_t(params_.splat));
+  io::write_u64(out, params_.direction ? 1 : 0);
+  io::write_u64(out, dropped_);
+  io::write_u64(out, tiles_.size());
+  for (const Tile& t : tiles_) {
+    io::write_u64(out, uint64_t(t.udim));
+    io::write_pod_vector(out, t.sum);
+    io::write_pod_vector(out, t.dir);
+  }
+}
+
+HistogramAccumulator HistogramAccumulator::read(std::istream& in, uint64_t memory_budget) {
+  if (io::read_u64(in) != kAccumulatorMagic) throw std::runtime_error("not a histogram accumulation");
+  HistogramParams p;
+  const uint64_t w = io::read_u64(in), h = io::read_u64(in), weight = io::read_u64(in),
+                 splat = io::read_u64(in), direction = io::read_u64(in);
+  if (w == 0 || h == 0 || w > 65536 || h > 65536 || weight > 2 || splat > 2 || direction > 1)
+    throw std::runtime_error("malformed histogram accumulation header");
+  p.width = int(w), p.height = int(h), p.weight = HistWeight(weight), p.splat = Splat(splat);
+  p.direction = direction == 1;
+  HistogramAccumulator acc(p, memory_budget);
+  acc.dropped_ = io::read_u64(in);
+  const uint64_t tiles = io::read_u64(in);
+  if (tiles > uint64_t(kMaxTiles)) throw std::runtime_error("malformed histogram accumulation: tile count");
+  const size_t texels = size_t(w) * size_t(h);
+  for (uint64_t k = 0; k < tiles; ++k) {
+    const uint64_t udim = io::read_u64(in);
+    if (udim < 1001 || udim >= 1001 + uint64_t(kMaxTiles))
+      throw std::runtime_error("malformed histogram accumulation: UDIM tile");
+    Tile& t = acc.tiles_[size_t(acc.slot(int(udim) - 1001))];
+    io::read_pod_vector(in, t.sum, texels);
+    io::read_pod_vector(in, t.dir, 2 * texels);
+    if (t.sum.size() != texels || t.dir.size() != (p.direction ? 2 * texels : 0))
+      throw std::runtime_error("malformed histogram accumulation: tile size");
+  }
+  return acc;
+}
+
+HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threads) {
+  HistogramAccumulator acc(p);
+  acc.add(c, 0, threads);
+  return acc.result(threads);
 }
 
 }  // namespace texgraph::imaging

@@ -5,9 +5,16 @@
 // v in [1-(y+1)/H, 1-y/H) of its tile; a contact at (u, v) belongs to tile 1001 + floor(u) + 10 floor(v).
 // Contacts with u outside [0, 10), v outside [0, 100) or NaN coordinates are dropped (and counted).
 //
-// Determinism: every texel accumulates its contributions in contact order (each row band is owned by
-// one task), so results are identical for any thread count and equal a plain serial loop.
+// Exact accumulation: each contribution is rounded once to a fixed-point number (a multiple of 2^-48)
+// and the sums are 128-bit integers, converted to float at the end. Integer sums do not depend on the
+// order of additions, so the result is the same for any thread count, any chunking of the contacts and
+// any split of them into parts accumulated apart and merged (what a frame range split across processes
+// or machines stands on). Counts are exact; a sum of fractional weights is the exact sum of the rounded
+// contributions, rounded to float once.
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <iosfwd>
 #include <vector>
 
 #include "texgraph/contacts.h"
@@ -44,7 +51,50 @@ struct HistogramResult {
 // (representable) lands in texel x.
 bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y);
 
-// Throws std::invalid_argument if a weight array is missing or the resolution is not positive.
+__extension__ typedef __int128 FixedSum;  // a sum of contributions in units of 2^-48
+
+// A histogram being accumulated: contacts go in chunk by chunk (memory is the tiles', whatever the
+// number of contacts), accumulations of different contacts merge exactly.
+class HistogramAccumulator {
+ public:
+  // Throws std::invalid_argument if the resolution is not positive. `memory_budget`: bytes the tiles
+  // may take; a tile that would exceed it is refused before allocation (NodeError("resolution") naming
+  // the estimate, see check_memory_budget).
+  explicit HistogramAccumulator(const HistogramParams& params, uint64_t memory_budget = UINT64_MAX);
+  // Adds contacts [first, size): the entries before `first` only start strokes for Splat::Segment
+  // (Contacts::previous may point at them), they add nothing themselves. Throws std::invalid_argument if
+  // a weight array is missing.
+  void add(const Contacts& contacts, size_t first = 0, int threads = 0);
+  // Adds the sums of another accumulation with the same params (std::invalid_argument otherwise).
+  void merge(const HistogramAccumulator& other);
+  HistogramResult result(int threads = 0) const;
+
+  const HistogramParams& params() const { return params_; }
+  size_t dropped() const { return dropped_; }
+  // Bytes the tiles take (and one more tile would add: tile_bytes()).
+  size_t byte_size() const { return tiles_.size() * tile_bytes(); }
+  size_t tile_bytes() const;
+  // Binary form of the sums (a partial result another process can merge); read() throws
+  // std::runtime_error on malformed data.
+  void serialize(std::ostream& out) const;
+  static HistogramAccumulator read(std::istream& in, uint64_t memory_budget = UINT64_MAX);
+
+ private:
+  struct Tile {
+    int udim = 1001;
+    std::vector<FixedSum> sum;  // W x H
+    std::vector<FixedSum> dir;  // W x H x 2, empty without direction
+  };
+  int slot(int tile_index);  // adds the tile if new
+  HistogramParams params_;
+  uint64_t memory_budget_;
+  std::vector<Tile> tiles_;        // in the order they were first seen
+  std::array<int, 1000> slot_of_;  // tile index (u + 10 v) -> position in tiles_, or -1
+  size_t dropped_ = 0;
+};
+
+// One accumulation of all of `contacts`. Throws std::invalid_argument if a weight array is missing or
+// the resolution is not positive.
 HistogramResult histogram(const Contacts& contacts, const HistogramParams& params, int threads = 0);
 
 }  // namespace texgraph::imaging

@@ -12,7 +12,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram";
-  s.version = 2;  // 2: segments longer than 0.8 UV (island wraps) are splatted as dots
+  s.version = 3;  // 3: exact fixed-point sums (order-independent, mergeable)
   s.doc =
       "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum of "
       "a per-contact weight. Texel (x, y), row 0 at the top, covers u in [x/W, (x+1)/W) and "
@@ -51,15 +51,30 @@ NodeSpec spec() {
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
-  auto contacts = ctx.input_as<Contacts>("contacts");
-  if (!contacts) throw NodeError("contacts", "expects contacts");
+  const ValuePtr input = ctx.input_lazy("contacts");
+  const auto stream = std::dynamic_pointer_cast<const ContactStream>(input);
+  const auto contacts = std::dynamic_pointer_cast<const Contacts>(input);
+  if (!stream && !contacts) throw NodeError("contacts", "expects contacts");
   HistogramParams hp;
   std::tie(hp.width, hp.height) = resolution_param(ctx, "resolution", 3);
   const std::string w = p.get_string("weight"), sp = p.get_string("splat");
   hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
   hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;
   ctx.progress(0.0);
-  HistogramResult r = blame("weight", [&] { return histogram(*contacts, hp); });
+  // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
+  HistogramResult r = blame("weight", [&] {
+    HistogramAccumulator acc(hp, ctx.memory_budget());
+    if (stream)
+      stream->stream(
+          0, stream->time_count(), [&](const Contacts& chunk, size_t first) { acc.add(chunk, first); },
+          [&](double f) {
+            ctx.check_cancelled();
+            ctx.progress(0.95 * f);
+          });
+    else
+      acc.add(*contacts);
+    return acc.result();
+  });
   ctx.check_cancelled();
   auto image = std::make_shared<Image>();
   auto direction = std::make_shared<Image>();

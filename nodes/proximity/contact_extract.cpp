@@ -28,14 +28,45 @@ namespace {
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr size_t kBlock = size_t(1) << 16;
 
-struct FilterJob {
+class FilterSource final : public ChunkSource {
+ public:
+  FilterSource(std::shared_ptr<const Samples> owner, const ProximitySettings& settings, ScratcheeSetup setup)
+      : owner_(std::move(owner)),
+        samples(*owner_),
+        cfg(settings),
+        setup_(std::move(setup)),
+        scratchees(setup_.scratchees),
+        island(setup_.layout->island) {
+    penetration = effective_penetration(cfg);
+    radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
+    for (size_t p = 0; p < samples.pair_count(); ++p) queries_per_time += samples.point_count(p);
+    chunk_times = cfg.chunk_times > 0 ? cfg.chunk_times : auto_chunk_times(queries_per_time);
+    chunks_in_flight = cfg.chunks_in_flight;
+    ChunkSource::island = &island;
+    memory.budget = cfg.memory_budget;
+    memory.node_type = "proximity.filter";
+  }
+  size_t time_count() const override { return samples.times().size(); }
+  float threshold() const override { return cfg.threshold; }
+  void compute(size_t t0, size_t t1, ChunkContacts& out) const override { run(t0, t1, out); }
+  const std::shared_ptr<UvLayout>& layout() const { return setup_.layout; }
+
+ private:
+  std::shared_ptr<const Samples> owner_;  // may be null: the caller keeps `samples` alive
+
+ public:
   const Samples& samples;
-  const ProximitySettings& cfg;
+  const ProximitySettings cfg;
+
+ private:
+  ScratcheeSetup setup_;
+
+ public:
   const PairScratchees& scratchees;
   const std::vector<uint32_t>& island;
-  float penetration;
-  float radius;
-  size_t queries_per_time;  // scratcher points of every pair
+  float penetration = 0;
+  float radius = 0;
+  size_t queries_per_time = 0;  // scratcher points of every pair
 
   // Contacts of points [first, first + pos.size()) of pair p at one time, appended to c in point order.
   // Queries go in spatial order, so neighbours share BVH nodes and triangles in cache; points and
@@ -139,31 +170,44 @@ struct FilterJob {
 
 }  // namespace
 
+namespace {
+
+std::shared_ptr<FilterSource> make_filter_source(const Samples& samples, std::shared_ptr<const Samples> owner,
+                                                 const ProximitySettings& cfg) {
+  validate(cfg);
+  return std::make_shared<FilterSource>(std::move(owner), cfg, make_scratchee_setup(samples));
+}
+
+}  // namespace
+
 ProximityResult filter_contacts(const Samples& samples, const ProximitySettings& cfg,
                                 const ProgressFn& progress) {
   validate(cfg);
   ProximityResult result;
-  result.contacts = std::make_shared<Contacts>();
-  result.contacts->threshold = cfg.threshold;
   if (samples.pair_count() == 0) {
+    result.contacts = std::make_shared<Contacts>();
+    result.contacts->threshold = cfg.threshold;
     result.layout = std::make_shared<UvLayout>();
     return result;
   }
-  ScratcheeSetup setup = make_scratchee_setup(samples);
-  const PairScratchees& scratchees = setup.scratchees;
-  result.layout = std::move(setup.layout);
+  auto source = make_filter_source(samples, nullptr, cfg);
+  result.layout = source->layout();
+  result.contacts = collect_contacts(*source, progress);
+  return result;
+}
 
-  const float penetration = effective_penetration(cfg);
-  const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
-  size_t queries_per_time = 0;
-  for (size_t p = 0; p < samples.pair_count(); ++p) queries_per_time += samples.point_count(p);
-  FilterJob job{samples, cfg, scratchees, result.layout->island, penetration, radius, queries_per_time};
-  const size_t chunk_times = cfg.chunk_times > 0 ? cfg.chunk_times : auto_chunk_times(queries_per_time);
-  ChunkMerger merge(*result.contacts, &result.layout->island, samples.times().size());
-  stream_time_chunks(
-      samples.times().size(), chunk_times, cfg.chunks_in_flight,
-      [&](size_t t0, size_t t1, ChunkContacts& c) { job.run(t0, t1, c); },
-      [&](ChunkContacts& c) { merge(c); }, progress);
+StreamResult filter_contact_stream(std::shared_ptr<const Samples> samples, const ProximitySettings& cfg) {
+  validate(cfg);
+  StreamResult result;
+  if (samples->pair_count() == 0) {
+    result.contacts = std::make_shared<EmptyStream>(cfg.threshold, samples->times().size());
+    result.layout = std::make_shared<UvLayout>();
+    return result;
+  }
+  const Samples& s = *samples;
+  auto source = make_filter_source(s, std::move(samples), cfg);
+  result.layout = source->layout();
+  result.contacts = std::make_shared<SourceStream>(std::move(source));
   return result;
 }
 

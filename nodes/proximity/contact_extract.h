@@ -35,6 +35,7 @@ struct ProximitySettings {
   float penetration = -1.f;     // scene units; < 0 means half the threshold
   size_t chunk_times = 0;       // sampled times per parallel task; 0: about 64k queries per task
   size_t chunks_in_flight = 0;  // chunks computed ahead of the in-order merge (memory); 0: 2 x threads + 2
+  uint64_t memory_budget = UINT64_MAX;  // a whole contact list projected to need more is refused
 };
 
 // The penetration tolerance in use (resolves the "half the threshold" default).
@@ -52,5 +53,13 @@ struct ProximityResult {
 // scratchers land in one UV layout.
 ProximityResult filter_contacts(const Samples& samples, const ProximitySettings& settings,
                                 const ProgressFn& progress = {});
+
+// The same contacts as a stream (time_chunks.h): checked and prepared now (scratchee models, layout),
+// computed when consumed. Keeps `samples` alive.
+struct StreamResult {
+  std::shared_ptr<const ContactStream> contacts;
+  std::shared_ptr<UvLayout> layout;
+};
+StreamResult filter_contact_stream(std::shared_ptr<const Samples> samples, const ProximitySettings& settings);
 
 }  // namespace texgraph::proximity

@@ -21,7 +21,7 @@ PortSpec port(std::string name, std::string type, std::string doc) {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.filter";
-  s.version = 2;  // 2: spatial query order, prepared-triangle kernel (contacts move by rounding)
+  s.version = 3;  // 3: contacts as a stream (computed by their consumers)
   s.doc =
       "For every sampled scratcher point at every sampled time, the closest point on the scratchee's surface "
       "(Embree BVH, queries bounded by the threshold); kept when its distance is within the threshold "
@@ -64,12 +64,12 @@ void compute(ComputeContext& ctx) {
   cfg.normal = p.get_string("normal") == "shading" ? proximity::NormalSource::Shading
                                                    : proximity::NormalSource::Geometric;
   cfg.penetration = float(p.get_float("penetration"));
-  auto result = proximity::filter_contacts(*samples, cfg, [&](double f) {
-    ctx.check_cancelled();
-    ctx.progress(f);
-  });
+  cfg.memory_budget = ctx.memory_budget();
+  // Checked and prepared here; the contacts are computed as consumers stream (histogram) or read them.
+  auto result = proximity::filter_contact_stream(samples, cfg);
   ctx.set_output("contacts", result.contacts);
   ctx.set_output("layout", result.layout);
+  ctx.progress(1.0);
 }
 
 }  // namespace

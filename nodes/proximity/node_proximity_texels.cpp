@@ -21,7 +21,7 @@ PortSpec port(std::string name, std::string type, std::string doc) {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.texels";
-  s.version = 2;  // 2: the prepared-triangle kernel moves contacts by float rounding
+  s.version = 3;  // 3: contacts as a stream (computed by their consumers)
   s.doc =
       "Texel-space proximity (how Blender's Dynamic Paint bakes): each texel of the scratchee's UV layout "
       "whose "
@@ -75,12 +75,12 @@ void compute(ComputeContext& ctx) {
   cfg.normal = p.get_string("normal") == "shading" ? proximity::NormalSource::Shading
                                                    : proximity::NormalSource::Geometric;
   cfg.penetration = float(p.get_float("penetration"));
-  auto result = proximity::bake_texel_contacts(*samples, cfg, [&](double f) {
-    ctx.check_cancelled();
-    ctx.progress(f);
-  });
+  cfg.memory_budget = ctx.memory_budget();
+  // Checked and rasterized here; the contacts are computed as consumers stream (histogram) or read them.
+  auto result = proximity::texel_contact_stream(samples, cfg);
   ctx.set_output("contacts", result.contacts);
   ctx.set_output("layout", result.layout);
+  ctx.progress(1.0);
 }
 
 }  // namespace

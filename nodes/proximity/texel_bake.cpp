@@ -1,5 +1,7 @@
 #include "proximity/texel_bake.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -256,37 +258,88 @@ struct TexelJob {
   }
 };
 
-}  // namespace
 
-ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& cfg,
-                                    const ProgressFn& progress) {
+class TexelSource final : public ChunkSource {
+ public:
+  TexelSource(std::shared_ptr<const Samples> owner, const Samples& samples, const TexelSettings& cfg,
+              ScratcheeSetup setup, TexelSet texels, std::vector<std::vector<Box>> ref_boxes, float penetration,
+              float radius)
+      : owner_(std::move(owner)),
+        cfg_(cfg),
+        setup_(std::move(setup)),
+        texels_(std::move(texels)),
+        ref_boxes_(std::move(ref_boxes)),
+        job_{samples, cfg_, setup_.scratchees, texels_, ref_boxes_, penetration, radius},
+        time_count_(samples.times().size()) {
+    // About 64k texel queries per chunk: a chunk of a megatexel map is one sampled time, so the chunks
+    // in flight hold a few times' contacts, never the whole bake's.
+    chunk_times = cfg.chunk_times > 0 ? cfg.chunk_times : auto_chunk_times(texels_.texels.size());
+    chunks_in_flight = cfg.chunks_in_flight;
+    memory.budget = cfg.memory_budget;
+    memory.node_type = "proximity.texels";
+    memory.lower = "'threshold', 'resolution' or the sampled frames";
+  }
+  size_t time_count() const override { return time_count_; }
+  float threshold() const override { return cfg_.threshold; }
+  void compute(size_t t0, size_t t1, ChunkContacts& out) const override { job_.run(t0, t1, out); }
+  const std::shared_ptr<UvLayout>& layout() const { return setup_.layout; }
+
+ private:
+  std::shared_ptr<const Samples> owner_;
+  TexelSettings cfg_;
+  ScratcheeSetup setup_;
+  TexelSet texels_;
+  std::vector<std::vector<Box>> ref_boxes_;
+  TexelJob job_;
+  size_t time_count_;
+};
+
+// Null when there is nothing to test (no pairs); the layout is then empty.
+std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shared_ptr<const Samples> owner,
+                                               const TexelSettings& cfg) {
   ProximitySettings base;
   base.threshold = cfg.threshold, base.penetration = cfg.penetration;
   validate(base);
   if (cfg.width < 1 || cfg.height < 1 || cfg.width > 65535 || cfg.height > 65535)
     throw NodeError("resolution", "must be between 1 and 65535 texels on each side");
-  ProximityResult result;
-  result.contacts = std::make_shared<Contacts>();
-  result.contacts->threshold = cfg.threshold;
-  if (samples.pair_count() == 0) {
-    result.layout = std::make_shared<UvLayout>();
-    return result;
-  }
+  if (samples.pair_count() == 0) return nullptr;
   if (!samples.has_scratcher_surface())
     throw NodeError(
         "samples",
         "proximity.texels needs the scratcher's surface (triangles), which this samples value does "
         "not provide (Samples::has_scratcher_surface)");
+  // The texel list is at most one entry per texel of each UDIM tile the layout spans.
+  {
+    const TriMesh& mesh = samples.scratchee_mesh(0);
+    const int set = samples.scratchee_uv_set(0);
+    std::vector<char> tiles(1000, 0);
+    size_t tile_count = 0;
+    const auto* uvs = set >= 0 && size_t(set) < mesh.uv_sets.size() ? &mesh.uv_sets[size_t(set)] : nullptr;
+    if (uvs)
+      for (const glm::uvec3& t : mesh.triangles) {
+        if (t.x >= uvs->size() || t.y >= uvs->size() || t.z >= uvs->size()) continue;  // checked later
+        const glm::vec2 c = ((*uvs)[t.x] + (*uvs)[t.y] + (*uvs)[t.z]) / 3.f;
+        const int tu = int(std::floor(c.x)), tv = int(std::floor(c.y));
+        if (tu < 0 || tu >= 10 || tv < 0 || tv >= 100) continue;
+        char& seen = tiles[size_t(tu + 10 * tv)];
+        tile_count += seen == 0;
+        seen = 1;
+      }
+    tile_count = std::max<size_t>(tile_count, 1);
+    const double bytes = double(tile_count) * double(cfg.width) * double(cfg.height) * double(sizeof(Texel));
+    check_memory_budget(cfg.memory_budget, bytes, "proximity.texels", "resolution",
+                        fmt::format("the texels of resolution {}x{} x {} UDIM tile(s)", cfg.width, cfg.height,
+                                    tile_count),
+                        "'resolution'");
+  }
   ScratcheeSetup setup = make_scratchee_setup(samples);
   const PairScratchees& scratchees = setup.scratchees;
   const ScratcheeModel& first = *scratchees.models[0];
-  result.layout = std::move(setup.layout);
   for (const auto& m : scratchees.models)
     if (m->mesh().triangles.size() != first.mesh().triangles.size())
       throw NodeError("samples", "pairs give the scratchee '" + samples.pair(0).scratchee +
                                      "' with different triangle counts");
-  const TexelSet texels =
-      rasterize_texels(result.layout->uv, result.layout->triangles, cfg.width, cfg.height);
+  TexelSet texels = rasterize_texels(setup.layout->uv, setup.layout->triangles, cfg.width, cfg.height);
 
   std::vector<std::vector<Box>> ref_boxes(scratchees.models.size());
   for (size_t m = 0; m < scratchees.models.size(); ++m)
@@ -296,12 +349,38 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
 
   const float penetration = effective_penetration(base);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
-  TexelJob job{samples, cfg, scratchees, texels, ref_boxes, penetration, radius};
-  ChunkMerger merge(*result.contacts, nullptr, samples.times().size());
-  stream_time_chunks(
-      samples.times().size(), cfg.chunk_times, cfg.chunks_in_flight,
-      [&](size_t t0, size_t t1, ChunkContacts& c) { job.run(t0, t1, c); },
-      [&](ChunkContacts& c) { merge(c); }, progress);
+  return std::make_shared<TexelSource>(std::move(owner), samples, cfg, std::move(setup), std::move(texels),
+                                       std::move(ref_boxes), penetration, radius);
+}
+
+}  // namespace
+
+ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& cfg,
+                                    const ProgressFn& progress) {
+  ProximityResult result;
+  auto source = make_texel_source(samples, nullptr, cfg);
+  if (!source) {
+    result.contacts = std::make_shared<Contacts>();
+    result.contacts->threshold = cfg.threshold;
+    result.layout = std::make_shared<UvLayout>();
+    return result;
+  }
+  result.layout = source->layout();
+  result.contacts = collect_contacts(*source, progress);
+  return result;
+}
+
+StreamResult texel_contact_stream(std::shared_ptr<const Samples> samples, const TexelSettings& cfg) {
+  StreamResult result;
+  const Samples& s = *samples;
+  auto source = make_texel_source(s, std::move(samples), cfg);
+  if (!source) {
+    result.contacts = std::make_shared<EmptyStream>(cfg.threshold, s.times().size());
+    result.layout = std::make_shared<UvLayout>();
+    return result;
+  }
+  result.layout = source->layout();
+  result.contacts = std::make_shared<SourceStream>(std::move(source));
   return result;
 }
 

@@ -33,11 +33,14 @@ struct TexelSettings {
   Side side = Side::Outer;
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;  // < 0: half the threshold
-  size_t chunk_times = 8;
+  size_t chunk_times = 0;       // 0: about 64k texel queries per chunk
   size_t chunks_in_flight = 0;  // as ProximitySettings
+  uint64_t memory_budget = UINT64_MAX;  // texel list or whole contact list projected above it: refused
 };
 
 ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& settings,
                                     const ProgressFn& progress = {});
+// The same contacts as a stream (see filter_contact_stream).
+StreamResult texel_contact_stream(std::shared_ptr<const Samples> samples, const TexelSettings& settings);
 
 }  // namespace texgraph::proximity

@@ -1,6 +1,7 @@
 #include "proximity/time_chunks.h"
 
 #include <sys/mman.h>
+#include <fmt/format.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 
@@ -46,11 +47,12 @@ void ChunkContacts::clear() {
   records.clear();
 }
 
-void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_flight,
+void stream_time_chunks(size_t t_begin, size_t t_end, size_t chunk_times, size_t chunks_in_flight,
                         const std::function<void(size_t, size_t, ChunkContacts&)>& compute,
                         const std::function<void(ChunkContacts&)>& merge, const ProgressFn& progress) {
   chunk_times = std::max<size_t>(chunk_times, 1);
-  const size_t chunks = (time_count + chunk_times - 1) / chunk_times;
+  const size_t span = t_end > t_begin ? t_end - t_begin : 0;
+  const size_t chunks = (span + chunk_times - 1) / chunk_times;
   if (chunks == 0) return;
   if (chunks_in_flight == 0) chunks_in_flight = 2 * size_t(tbb::this_task_arena::max_concurrency()) + 2;
   // Buffers go back to the pool after merging, so their pages are reused by later chunks. They are owned
@@ -81,13 +83,13 @@ void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chunks_in_
           }
         }
         buf->clear();
-        const size_t t0 = c * chunk_times;
-        const size_t t1 = std::min(time_count, t0 + chunk_times);
+        const size_t t0 = t_begin + c * chunk_times;
+        const size_t t1 = std::min(t_end, t0 + chunk_times);
         compute(t0, t1, *buf);
         buf->first_time = t0;
         return buf;
       }) & tbb::make_filter<ChunkContacts*, void>(tbb::filter_mode::serial_in_order, [&](ChunkContacts* buf) {
-        const size_t done = buf->first_time / chunk_times + 1;
+        const size_t done = (buf->first_time - t_begin) / chunk_times + 1;
         merge(*buf);
         {
           std::lock_guard lock(pool_mutex);
@@ -168,6 +170,14 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
     const size_t times_done = chunk.first_time + chunk.run_begin.size() - 1;
     const double per_time = double(need) / double(std::max<size_t>(times_done, 1));
     const size_t projected = size_t(per_time * double(time_count_) * 1.5) + 1024;
+    constexpr double kBytesPerContact = sizeof(glm::vec2) * 2 + sizeof(glm::vec3) + sizeof(float) * 5 +
+                                        sizeof(uint32_t) * 3 + sizeof(int32_t);
+    const double expected = per_time * double(time_count_);
+    check_memory_budget(memory_.budget, expected * kBytesPerContact, memory_.node_type, memory_.param,
+                        fmt::format("about {:.3g} contacts (projected from {:.3g} per sampled time over {} "
+                                    "times)",
+                                    expected, per_time, time_count_),
+                        memory_.lower);
     out_.reserve(std::max({2 * need, projected, 2 * out_.uv.capacity()}));
   }
   populate_tail(out_, n);
@@ -188,6 +198,89 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
   last_begin_ = base + chunk.run_begin[runs - 1];
   last_end_ = base + chunk.run_begin[runs];
   last_time_ = chunk.first_time + runs - 1;
+}
+
+std::shared_ptr<Contacts> collect_contacts(const ChunkSource& source, const ProgressFn& progress) {
+  auto out = std::make_shared<Contacts>();
+  out->threshold = source.threshold();
+  ChunkMerger merge(*out, source.island, source.time_count(), source.memory);
+  stream_time_chunks(
+      0, source.time_count(), source.chunk_times, source.chunks_in_flight,
+      [&](size_t t0, size_t t1, ChunkContacts& c) { source.compute(t0, t1, c); },
+      [&](ChunkContacts& c) { merge(c); }, progress);
+  return out;
+}
+
+namespace {
+
+void append_records(Contacts& c, const ContactRecord* r, size_t n) {
+  const size_t base = c.size();
+  c.resize(base + n);
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = base + k;
+    c.uv[i] = r[k].uv, c.position[i] = r[k].position, c.triangle[i] = r[k].triangle;
+    c.distance[i] = r[k].distance, c.time[i] = r[k].time, c.point_id[i] = r[k].point_id;
+    c.pair[i] = r[k].pair, c.depth[i] = r[k].depth, c.wear[i] = r[k].wear, c.direction[i] = r[k].direction;
+    c.previous[i] = r[k].previous < 0 ? -1 : r[k].previous + int32_t(base);
+  }
+}
+
+// Copies entries [b, e) of `from` to `to` (cleared), without their links: they only start strokes.
+void copy_run(const Contacts& from, size_t b, size_t e, Contacts& to) {
+  to.resize(0);
+  to.resize(e - b);
+  std::copy(from.uv.begin() + std::ptrdiff_t(b), from.uv.begin() + std::ptrdiff_t(e), to.uv.begin());
+  std::copy(from.position.begin() + std::ptrdiff_t(b), from.position.begin() + std::ptrdiff_t(e),
+            to.position.begin());
+  std::copy(from.triangle.begin() + std::ptrdiff_t(b), from.triangle.begin() + std::ptrdiff_t(e),
+            to.triangle.begin());
+  std::copy(from.distance.begin() + std::ptrdiff_t(b), from.distance.begin() + std::ptrdiff_t(e),
+            to.distance.begin());
+  std::copy(from.time.begin() + std::ptrdiff_t(b), from.time.begin() + std::ptrdiff_t(e), to.time.begin());
+  std::copy(from.point_id.begin() + std::ptrdiff_t(b), from.point_id.begin() + std::ptrdiff_t(e),
+            to.point_id.begin());
+  std::copy(from.pair.begin() + std::ptrdiff_t(b), from.pair.begin() + std::ptrdiff_t(e), to.pair.begin());
+  std::copy(from.depth.begin() + std::ptrdiff_t(b), from.depth.begin() + std::ptrdiff_t(e), to.depth.begin());
+  std::copy(from.wear.begin() + std::ptrdiff_t(b), from.wear.begin() + std::ptrdiff_t(e), to.wear.begin());
+  std::copy(from.direction.begin() + std::ptrdiff_t(b), from.direction.begin() + std::ptrdiff_t(e),
+            to.direction.begin());
+  std::fill(to.previous.begin(), to.previous.end(), -1);
+}
+
+}  // namespace
+
+void stream_contacts(const ChunkSource& source, size_t t_begin, size_t t_end, const ContactStream::Sink& sink,
+                     const ProgressFn& progress) {
+  t_end = std::min(t_end, source.time_count());
+  if (t_begin >= t_end) return;
+  // With strokes, the time before t_begin is computed too: its contacts start the strokes of t_begin.
+  const size_t first_time = source.island && t_begin > 0 ? t_begin - 1 : t_begin;
+  Contacts chunk, before;  // reused: their pages stay mapped from chunk to chunk
+  chunk.threshold = before.threshold = source.threshold();
+  size_t before_time = SIZE_MAX;  // the sampled time of `before`'s contacts
+  stream_time_chunks(
+      first_time, t_end, source.chunk_times, source.chunks_in_flight,
+      [&](size_t t0, size_t t1, ChunkContacts& c) { source.compute(t0, t1, c); },
+      [&](ChunkContacts& c) {
+        const size_t runs = c.run_begin.size() - 1;
+        if (runs == 0) return;
+        const bool linked = source.island && before_time != SIZE_MAX && before_time + 1 == c.first_time;
+        const size_t carried = linked ? before.size() : 0;
+        chunk.resize(0);
+        if (carried > 0) chunk.append(before);
+        append_records(chunk, c.records.data(), c.size());
+        if (linked)
+          link_runs(chunk, 0, carried, carried + c.run_begin[0], carried + c.run_begin[1], *source.island);
+        // Times before t_begin are context only.
+        const size_t context_runs = c.first_time < t_begin ? std::min(runs, t_begin - c.first_time) : 0;
+        const size_t first = carried + c.run_begin[context_runs];
+        if (first < chunk.size()) sink(chunk, first);
+        if (source.island) {
+          copy_run(chunk, carried + c.run_begin[runs - 1], carried + c.run_begin[runs], before);
+          before_time = c.first_time + runs - 1;
+        }
+      },
+      progress);
 }
 
 }  // namespace texgraph::proximity

@@ -9,4 +9,5 @@ texgraph_add_test(proximity_tests
     filter_behaviour_test.cpp
     texel_test.cpp
     node_test.cpp
-  LIBS texgraph_nodes_proximity embree)
+    mergeable_test.cpp
+  LIBS texgraph_nodes_proximity texgraph_nodes_image embree)

@@ -90,9 +90,10 @@ TEST(ProximityNodes, FilterComputesContactsAndLayout) {
   const NodeType* t = find_node_type("proximity.filter");
   FakeContext ctx(*t, {{"threshold", 1.0}}, plate_samples());
   t->compute(ctx);
-  auto c = std::dynamic_pointer_cast<const Contacts>(ctx.outputs["contacts"]);
+  auto stream = std::dynamic_pointer_cast<const ContactStream>(ctx.outputs["contacts"]);
   auto l = std::dynamic_pointer_cast<const UvLayout>(ctx.outputs["layout"]);
-  ASSERT_TRUE(c && l);
+  ASSERT_TRUE(stream && l);
+  auto c = stream->contacts();
   EXPECT_EQ(c->size(), 3u * 2u);  // points 0 and 2 at every time (distances 0.5, 0.9)
   EXPECT_EQ(c->threshold, 1.f);
   EXPECT_EQ(l->triangles.size(), 8u);
@@ -103,8 +104,9 @@ TEST(ProximityNodes, TexelsComputesContactsAndLayout) {
   const NodeType* t = find_node_type("proximity.texels");
   FakeContext ctx(*t, {{"threshold", 1.0}, {"resolution", {16, 16}}}, plate_samples());
   t->compute(ctx);
-  auto c = std::dynamic_pointer_cast<const Contacts>(ctx.outputs["contacts"]);
-  ASSERT_TRUE(c && ctx.outputs["layout"]);
+  auto stream = std::dynamic_pointer_cast<const ContactStream>(ctx.outputs["contacts"]);
+  ASSERT_TRUE(stream && ctx.outputs["layout"]);
+  auto c = stream->contacts();
   EXPECT_GT(c->size(), 0u);
 }
 

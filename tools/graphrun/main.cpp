@@ -105,6 +105,11 @@ int main(int argc, char** argv) {
   app.add_flag("--dot", dot, "print the graph in Graphviz dot and exit");
   app.add_flag("--allow-outside-out", allow_outside, "let the graph write outside --out");
   app.add_option("--max-pixels", max_pixels, "ceiling on pixels per image, checked before allocation");
+  uint64_t max_memory = 0;
+  app.add_option("--max-memory", max_memory,
+                 "SIZE (8G, 512M, bytes): most a node may allocate, checked before allocation (default 3/4 "
+                 "of physical memory)")
+      ->transform(CLI::AsSizeValue(false));
   app.add_option("--only", only, "evaluate these nodes instead of the graph's outputs");
   app.add_option("--wedge", wedges, "NAME=V1,V2,... run the graph for every combination (repeatable)");
   app.add_option("--wedge-image", wedge_image, "file of each wedge variant to tile into the contact sheet");
@@ -199,6 +204,7 @@ int main(int argc, char** argv) {
     opt.threads = threads;
     opt.cancel = &g_cancel;
     opt.max_image_pixels = max_pixels;
+    opt.max_memory_bytes = max_memory;
     opt.dry_run = dry_run;
     opt.progress = [&](const std::string& node, double f) { progress.update(node, f); };
 
@@ -246,6 +252,9 @@ int main(int argc, char** argv) {
   } catch (const texgraph::CancelledError&) {
     std::fprintf(stderr, "graphrun: interrupted; earlier outputs and the cache are intact\n");
     return kExitInterrupted;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "graphrun: error: out of memory outside any node; lower --max-memory or free memory\n");
+    return kExitNodeFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "graphrun: error: %s\n", e.what());
     return kExitNodeFailed;

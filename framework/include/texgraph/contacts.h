@@ -2,6 +2,9 @@
 // Contacts: where the scratcher came within the threshold of the scratchee, in the scratchee's
 // UV space. Structure of arrays so histogramming and serialization stream through memory.
 #include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
@@ -41,6 +44,41 @@ class Contacts final : public Value {
   bool serialize(std::ostream& out) const override;
   std::string summary() const override;
   static ValuePtr read(std::istream& in);
+};
+
+// Contacts produced on demand, a chunk of sampled times at a time, in the order of the Contacts they
+// stand for: a consumer that only sums them (a histogram) holds one chunk, never all of them, and a
+// consumer that needs the whole list gets it from materialize() (what ComputeContext::input() hands
+// nodes). Not written to the disk cache: what is cached is what consumers make of it.
+class ContactStream : public LazyValue {
+ public:
+  // chunk: the contacts of a run of sampled times, self-contained (Contacts::previous indexes the
+  // chunk). Entries [first, size) are the chunk's; entries before `first` are the sampled time just
+  // before it, there only so strokes can start there (previous may point at them): consumers skip them.
+  using Sink = std::function<void(const Contacts& chunk, size_t first)>;
+  using Progress = std::function<void(double)>;  // may throw to cancel
+
+  std::string type_name() const override { return "contacts"; }
+  bool serialize(std::ostream&) const override { return false; }
+  size_t byte_size() const override;
+  std::string summary() const override;
+  ValuePtr materialize() const override;
+  std::shared_ptr<const Contacts> contacts() const;  // materialize(), typed
+
+  // Sampled times the stream covers.
+  virtual size_t time_count() const = 0;
+  virtual float threshold() const = 0;
+  // Calls sink with the contacts of sampled times [t_begin, t_end), in time order, one chunk per call,
+  // from this thread. The contacts are those materialize() gives for these times, with the same values.
+  virtual void stream(size_t t_begin, size_t t_end, const Sink& sink, const Progress& progress = {}) const = 0;
+
+ protected:
+  // All contacts at once.
+  virtual std::shared_ptr<const Contacts> compute_all() const = 0;
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::shared_ptr<const Contacts> all_;
 };
 
 // UDIM tile of a UV coordinate: 1001 + floor(u) + 10 * floor(v). u in [0,1) is tile column 0.

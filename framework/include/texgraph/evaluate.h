@@ -59,7 +59,13 @@ struct EvalOptions {
   const CancelToken* cancel = nullptr;
   int64_t max_image_pixels = int64_t(1) << 28;  // ceiling checked before allocation (256 Mpixel)
   bool dry_run = false;                         // plan only: stats say what would be a hit
+  // Ceiling on what one node may allocate for its working set, checked by nodes before they allocate
+  // (they refuse with a NodeError naming the params that drive the size). 0: default_max_memory().
+  uint64_t max_memory_bytes = 0;
 };
+
+// Three quarters of physical memory (or of the cgroup's limit, when lower).
+uint64_t default_max_memory();
 
 class Cache;
 

@@ -5,6 +5,7 @@
 //   static NodeSpec spec() { ... }   // declaration
 //   compute(ComputeContext&)         // a thin adapter that calls a pure, unit-tested function
 //   TEXGRAPH_REGISTER_NODE(spec(), compute);
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -150,6 +151,14 @@ class ComputeContext {
                                 int64_t channels) const = 0;
   // Where relative OutputPath params were resolved against (the --out folder).
   virtual const std::filesystem::path& out_dir() const = 0;
+  // The value on an input port as its producer made it: a LazyValue is not materialized (see value.h).
+  virtual ValuePtr input_lazy(const std::string& port) const { return input(port); }
+  // Bytes a node may allocate for one value or working set (--max-memory); nodes compare their estimate
+  // with it before allocating, through check_memory().
+  virtual uint64_t memory_budget() const { return UINT64_MAX; }
+  // Throws NodeError(param) when `bytes` exceeds memory_budget(); see check_memory_budget.
+  void check_memory(const std::string& param, double bytes, const std::string& what,
+                    const std::string& lower) const;
   const std::string& node_id() const { return params().node_id(); }
 
   template <class T>
@@ -190,6 +199,15 @@ class WrittenFiles final : public Value {
 
 // Size and modification time of a file as it is now (size 0, mtime 0 if it does not exist).
 WrittenFiles::File fingerprint_file(const std::string& path);
+
+// Refuses a working set larger than the budget before it is allocated: throws NodeError(param,
+// "<node_type> would need 11.6 GiB for <what>; lower <lower>, or raise --max-memory (budget 8.0 GiB)").
+// `what` names the params that drive the size with their values ("resolution 2048x2048 x 256 frames"),
+// `lower` the params to lower ("'resolution' or 'frames'").
+void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type, const std::string& param,
+                         const std::string& what, const std::string& lower);
+// "11.6 GiB", "512.0 MiB", "12.0 KiB".
+std::string format_bytes(double bytes);
 
 void register_node_type(NodeSpec spec, ComputeFn fn);
 

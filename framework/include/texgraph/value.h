@@ -27,6 +27,16 @@ class Value {
 
 using ValuePtr = std::shared_ptr<const Value>;
 
+// A value that stands for another one it can produce on demand (a stream of contacts that consumers
+// which only sum them read chunk by chunk). ComputeContext::input() hands nodes the produced value,
+// so a node that does not know the lazy form never sees it; ComputeContext::input_lazy() gives the
+// lazy value itself to nodes that can consume it without producing it whole.
+class LazyValue : public Value {
+ public:
+  // The value this one stands for; computed on first use and kept (thread-safe).
+  virtual ValuePtr materialize() const = 0;
+};
+
 // Reads a value written by serialize(); throws std::runtime_error on malformed data.
 using ValueReader = std::function<ValuePtr(std::istream& in)>;
 

@@ -1,0 +1,192 @@
+// Contact streams summed into histograms: the sums over any split of the sampled times, merged, are the
+// bytes of one pass; a streamed histogram is the histogram of the materialized list; both match a
+// brute-force per-texel reference.
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "image/histogram.h"
+#include "proximity/contact_extract.h"
+#include "proximity/texel_bake.h"
+#include "test_meshes.h"
+#include "test_samples.h"
+
+namespace texgraph {
+namespace {
+
+using imaging::HistogramAccumulator;
+using imaging::HistogramParams;
+using imaging::HistogramResult;
+using imaging::HistWeight;
+using imaging::Splat;
+
+// A 1 x 1 x 4 prism swinging over a 20 x 20 plate whose UVs span four UDIM tiles (1001, 1002, 1011,
+// 1012), its end 0.3 above the plate: arcs of contacts that cross tiles, with strokes and wear.
+std::shared_ptr<test::TestSamples> swinging_prism(size_t frames) {
+  auto s = std::make_shared<test::TestSamples>();
+  s->scratchee = test::grid_plate(20, 20, 20.f, 20.f, 0.f, {0, 0}, {2, 2}, -10.f, -10.f);
+  s->set_times(frames, 24.0);
+  const TriMesh prism = test::box_lattice(6, 6, 16, {-0.5f, -0.5f, -4.f}, {0.5f, 0.5f, 0.f});
+  s->scratcher_tris = prism.triangles;
+  const glm::dvec3 pivot(0.3, 0.2, 4.3);
+  for (size_t f = 0; f < frames; ++f) {
+    const double t = s->time_list[f];
+    const double th = 0.9 * std::sin(2.0 * t), om = 1.8 * std::cos(2.0 * t);
+    const glm::dmat4 rot = glm::rotate(glm::dmat4(1.0), th, glm::dvec3(0.3, 1, 0));
+    std::vector<glm::vec3> p(prism.positions.size()), v(p.size());
+    for (size_t i = 0; i < p.size(); ++i) {
+      const glm::dvec3 r = glm::dvec3(rot * glm::dvec4(glm::dvec3(prism.positions[i]), 1.0));
+      p[i] = glm::vec3(pivot + r);
+      v[i] = glm::vec3(glm::cross(om * glm::normalize(glm::dvec3(0.3, 1, 0)), r));
+    }
+    s->points.push_back(std::move(p));
+    s->velocities.push_back(std::move(v));
+  }
+  return s;
+}
+
+std::string bytes_of(const HistogramResult& r) {
+  std::string out;
+  for (const auto* tiles : {&r.image, &r.direction})
+    for (const ImageTile& t : *tiles) {
+      out += std::to_string(t.udim) + ":";
+      out.append(reinterpret_cast<const char*>(t.buffer.pixels.data()), t.buffer.pixels.size() * sizeof(float));
+    }
+  return out + "dropped " + std::to_string(r.dropped);
+}
+
+HistogramAccumulator accumulate(const ContactStream& s, const HistogramParams& p, size_t t0, size_t t1) {
+  HistogramAccumulator acc(p);
+  s.stream(t0, t1, [&](const Contacts& chunk, size_t first) { acc.add(chunk, first); });
+  return acc;
+}
+
+// Sums over `parts` consecutive ranges of the times, each through its binary form (as another process
+// would hand it over), merged in range order.
+std::string split_bytes(const ContactStream& s, const HistogramParams& p, size_t parts) {
+  const size_t n = s.time_count();
+  HistogramAccumulator total(p);
+  for (size_t k = 0; k < parts; ++k) {
+    const size_t t0 = n * k / parts, t1 = n * (k + 1) / parts;
+    std::stringstream wire;
+    accumulate(s, p, t0, t1).serialize(wire);
+    total.merge(HistogramAccumulator::read(wire));
+  }
+  return bytes_of(total.result());
+}
+
+std::vector<HistogramParams> all_params() {
+  std::vector<HistogramParams> out;
+  for (HistWeight w : {HistWeight::Count, HistWeight::Depth, HistWeight::Wear})
+    for (Splat s : {Splat::Nearest, Splat::Bilinear, Splat::Segment}) {
+      HistogramParams p;
+      p.width = 48, p.height = 40, p.weight = w, p.splat = s;
+      out.push_back(p);
+    }
+  return out;
+}
+
+TEST(MergeableSums, FilterSplitsInto1237PartsMergeToTheBytesOfOnePass) {
+  auto samples = swinging_prism(45);
+  proximity::ProximitySettings cfg;
+  cfg.threshold = 1.0f;
+  cfg.chunk_times = 4;  // chunk edges fall inside the parts and between them
+  auto stream = proximity::filter_contact_stream(samples, cfg).contacts;
+  auto all = stream->contacts();
+  ASSERT_GT(all->size(), 1000u);
+  size_t linked = 0;
+  for (int32_t p : all->previous) linked += p >= 0;
+  ASSERT_GT(linked, 500u) << "the test needs strokes crossing the split points";
+  for (const HistogramParams& p : all_params()) {
+    SCOPED_TRACE(testing::Message() << "weight " << int(p.weight) << " splat " << int(p.splat));
+    const std::string one = bytes_of(accumulate(*stream, p, 0, stream->time_count()).result());
+    EXPECT_EQ(bytes_of(imaging::histogram(*all, p)), one) << "streamed != materialized";
+    for (size_t parts : {1, 2, 3, 7}) EXPECT_EQ(split_bytes(*stream, p, parts), one) << parts << " parts";
+  }
+}
+
+TEST(MergeableSums, TexelSplitsMergeToTheBytesOfOnePass) {
+  auto samples = swinging_prism(20);
+  proximity::TexelSettings cfg;
+  cfg.threshold = 1.0f, cfg.width = 48, cfg.height = 40;
+  auto stream = proximity::texel_contact_stream(samples, cfg).contacts;
+  ASSERT_GT(stream->contacts()->size(), 500u);
+  for (const HistogramParams& p : all_params()) {
+    if (p.splat == Splat::Segment) continue;  // texel contacts have no strokes: as nearest
+    const std::string one = bytes_of(imaging::histogram(*stream->contacts(), p));
+    for (size_t parts : {1, 2, 3, 7}) EXPECT_EQ(split_bytes(*stream, p, parts), one) << parts << " parts";
+  }
+}
+
+TEST(MergeableSums, SameBytesOnOneAndTwoThreads) {
+  auto samples = swinging_prism(45);
+  proximity::ProximitySettings cfg;
+  cfg.threshold = 1.0f;
+  HistogramParams p;
+  p.width = 64, p.height = 64, p.weight = HistWeight::Wear, p.splat = Splat::Segment;
+  std::string bytes[2];
+  for (int threads : {1, 2}) {
+    tbb::task_arena arena(threads);
+    arena.execute([&] {
+      auto stream = proximity::filter_contact_stream(samples, cfg).contacts;
+      bytes[threads - 1] = bytes_of(accumulate(*stream, p, 0, stream->time_count()).result());
+    });
+  }
+  EXPECT_EQ(bytes[0], bytes[1]);
+}
+
+// Brute force: each contact's texel by the texel convention (row 0 at the top), summed in long double.
+TEST(MergeableSums, StreamedSumsMatchABruteForcePerTexelReference) {
+  auto samples = swinging_prism(45);
+  proximity::ProximitySettings cfg;
+  cfg.threshold = 1.0f;
+  auto stream = proximity::filter_contact_stream(samples, cfg).contacts;
+  auto all = stream->contacts();
+  for (HistWeight w : {HistWeight::Count, HistWeight::Wear}) {
+    HistogramParams p;
+    p.width = 48, p.height = 40, p.weight = w, p.splat = Splat::Nearest;
+    std::map<std::tuple<int, int, int>, long double> ref;
+    for (size_t i = 0; i < all->size(); ++i) {
+      const double u = all->uv[i].x, v = all->uv[i].y;
+      const int tu = int(std::floor(u)), tv = int(std::floor(v));
+      const int x = std::min(int((u - tu) * p.width), p.width - 1);
+      const int y = p.height - 1 - std::min(int((v - tv) * p.height), p.height - 1);
+      ref[{1001 + tu + 10 * tv, x, y}] += w == HistWeight::Count ? 1.0L : (long double)all->wear[i];
+    }
+    const HistogramResult r = accumulate(*stream, p, 0, stream->time_count()).result();
+    size_t nonzero = 0;
+    for (const ImageTile& t : r.image)
+      for (int y = 0; y < p.height; ++y)
+        for (int x = 0; x < p.width; ++x) {
+          const float got = t.buffer.pixels[size_t(y) * size_t(p.width) + size_t(x)];
+          auto it = ref.find({t.udim, x, y});
+          const long double want = it == ref.end() ? 0.0L : it->second;
+          nonzero += got != 0.f;
+          if (w == HistWeight::Count)
+            EXPECT_EQ(double(got), double(want)) << t.udim << " " << x << "," << y;
+          else
+            EXPECT_NEAR(double(got), double(want), 1e-6 * double(want) + 1e-12) << t.udim << " " << x << "," << y;
+        }
+    EXPECT_EQ(nonzero, ref.size());
+    EXPECT_GE(r.image.size(), 2u) << "contacts should span several UDIM tiles";
+  }
+}
+
+TEST(MergeableSums, AccumulationsWithDifferentParamsDoNotMerge) {
+  HistogramParams a, b;
+  a.width = b.width = 8, a.height = b.height = 8;
+  b.weight = HistWeight::Wear;
+  HistogramAccumulator x(a), y(b);
+  EXPECT_THROW(x.merge(y), std::invalid_argument);
+  std::stringstream bad("not an accumulation at all");
+  EXPECT_THROW(HistogramAccumulator::read(bad), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace texgraph
