@@ -34,14 +34,17 @@ constexpr int kFixedBits = 48;  // FixedSum unit: 2^-48
 // A contribution rounded to the nearest multiple of 2^-48 (ties to even): a function of the value
 // alone, so sums of these are exact and the same in any order. Weights of 2^14 and more take the
 // wider path, rounded to multiples of 2^-16 (relative error still below 2^-30).
+// (Scaling by a power of two is exact: a multiply, not ldexp, which is a libm call.)
+constexpr double kFixedScale = 0x1p48, kFixedUnit = 0x1p-48;
+static_assert(kFixedScale == double(uint64_t(1) << kFixedBits));
 inline FixedSum to_fixed(double w) {
-  const double scaled = std::ldexp(w, kFixedBits);
+  const double scaled = w * kFixedScale;
   if (std::abs(scaled) < 0x1p62) return FixedSum(std::llrint(scaled));
-  const double coarse = std::clamp(std::ldexp(w, kFixedBits - 32), -0x1p62, 0x1p62);
+  const double coarse = std::clamp(w * (kFixedScale * 0x1p-32), -0x1p62, 0x1p62);
   return FixedSum(std::llrint(coarse)) * (FixedSum(1) << 32);
 }
 
-inline float from_fixed(FixedSum s) { return float(std::ldexp(double(s), -kFixedBits)); }
+inline float from_fixed(FixedSum s) { return float(double(s) * kFixedUnit); }
 
 // Coordinates are checked non-negative first, so int() truncation is floor() (without a libm call).
 inline bool tile_of(double u, double v, int& tu, int& tv) {

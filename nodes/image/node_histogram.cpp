@@ -45,6 +45,9 @@ NodeSpec spec() {
        {},
        {},
        {"nearest", "bilinear", "segment"}},
+      {"direction", ParamType::Bool, true,
+       "also sum the 'direction' map (two more channels: three times the memory); false leaves "
+       "'direction' without tiles"},
   };
   return s;
 }
@@ -60,6 +63,7 @@ void compute(ComputeContext& ctx) {
   const std::string w = p.get_string("weight"), sp = p.get_string("splat");
   hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
   hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;
+  hp.direction = p.get_bool("direction");
   ctx.progress(0.0);
   // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
   HistogramResult r = blame("weight", [&] {

@@ -30,9 +30,10 @@ constexpr size_t kBlock = size_t(1) << 16;
 
 class FilterSource final : public ChunkSource {
  public:
-  FilterSource(std::shared_ptr<const Samples> owner, const ProximitySettings& settings, ScratcheeSetup setup)
+  FilterSource(const Samples& s, std::shared_ptr<const Samples> owner, const ProximitySettings& settings,
+               ScratcheeSetup setup)
       : owner_(std::move(owner)),
-        samples(*owner_),
+        samples(s),
         cfg(settings),
         setup_(std::move(setup)),
         scratchees(setup_.scratchees),
@@ -175,7 +176,7 @@ namespace {
 std::shared_ptr<FilterSource> make_filter_source(const Samples& samples, std::shared_ptr<const Samples> owner,
                                                  const ProximitySettings& cfg) {
   validate(cfg);
-  return std::make_shared<FilterSource>(std::move(owner), cfg, make_scratchee_setup(samples));
+  return std::make_shared<FilterSource>(samples, std::move(owner), cfg, make_scratchee_setup(samples));
 }
 
 }  // namespace

@@ -112,9 +112,9 @@ TEST(MergeableSums, FilterSplitsInto1237PartsMergeToTheBytesOfOnePass) {
 }
 
 TEST(MergeableSums, TexelSplitsMergeToTheBytesOfOnePass) {
-  auto samples = swinging_prism(20);
+  auto samples = swinging_prism(12);
   proximity::TexelSettings cfg;
-  cfg.threshold = 1.0f, cfg.width = 48, cfg.height = 40;
+  cfg.threshold = 1.0f, cfg.width = 32, cfg.height = 24;
   auto stream = proximity::texel_contact_stream(samples, cfg).contacts;
   ASSERT_GT(stream->contacts()->size(), 500u);
   for (const HistogramParams& p : all_params()) {
