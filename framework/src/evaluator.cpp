@@ -6,12 +6,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
-
 #include <unistd.h>
 
 #include <atomic>
-#include <cstdio>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <set>
@@ -94,8 +93,8 @@ struct NodeState {
 
 class Context final : public ComputeContext {
  public:
-  Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt,
-          const ResolvedGraph& g, const std::atomic<bool>& abort, uint64_t memory_budget)
+  Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt, const ResolvedGraph& g,
+          const std::atomic<bool>& abort, uint64_t memory_budget)
       : self_(self),
         all_(all),
         opt_(opt),
@@ -547,7 +546,8 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
           try {
             v = lazy->materialize();
           } catch (const NodeError& e) {
-            throw ComputeError(n->node->id, e.param(), format_node_error(g, n->node->id, e.param(), e.what()));
+            throw ComputeError(n->node->id, e.param(),
+                               format_node_error(g, n->node->id, e.param(), e.what()));
           } catch (const std::bad_alloc&) {
             throw ComputeError(n->node->id, "",
                                format_node_error(g, n->node->id, "",

@@ -60,11 +60,12 @@ std::string format_bytes(double b) {
   return fmt::format("{:.1f} KiB", b / kib);
 }
 
-void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type, const std::string& param,
-                         const std::string& what, const std::string& lower) {
+void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type,
+                         const std::string& param, const std::string& what, const std::string& lower) {
   if (!(bytes > double(budget))) return;
-  throw NodeError(param, fmt::format("{} would need {} for {}; lower {}, or raise --max-memory (budget {})",
-                                     node_type, format_bytes(bytes), what, lower, format_bytes(double(budget))));
+  throw NodeError(
+      param, fmt::format("{} would need {} for {}; lower {}, or raise --max-memory (budget {})", node_type,
+                         format_bytes(bytes), what, lower, format_bytes(double(budget))));
 }
 
 void ComputeContext::check_memory(const std::string& param, double bytes, const std::string& what,

@@ -266,10 +266,10 @@ int HistogramAccumulator::slot(int tile_index) {
   int& s = slot_of_[size_t(tile_index)];
   if (s >= 0) return s;
   const double need = double(tiles_.size() + 1) * double(tile_bytes());
-  check_memory_budget(memory_budget_, need, "histogram", "resolution",
-                      fmt::format("{} UDIM tile(s) at resolution {}x{}", tiles_.size() + 1, params_.width,
-                                  params_.height),
-                      "'resolution'");
+  check_memory_budget(
+      memory_budget_, need, "histogram", "resolution",
+      fmt::format("{} UDIM tile(s) at resolution {}x{}", tiles_.size() + 1, params_.width, params_.height),
+      "'resolution'");
   Tile t;
   t.udim = 1001 + tile_index;
   const size_t texels = size_t(params_.width) * size_t(params_.height);

@@ -258,12 +258,11 @@ struct TexelJob {
   }
 };
 
-
 class TexelSource final : public ChunkSource {
  public:
   TexelSource(std::shared_ptr<const Samples> owner, const Samples& samples, const TexelSettings& cfg,
-              ScratcheeSetup setup, TexelSet texels, std::vector<std::vector<Box>> ref_boxes, float penetration,
-              float radius)
+              ScratcheeSetup setup, TexelSet texels, std::vector<std::vector<Box>> ref_boxes,
+              float penetration, float radius)
       : owner_(std::move(owner)),
         cfg_(cfg),
         setup_(std::move(setup)),
@@ -327,10 +326,10 @@ std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shar
       }
     tile_count = std::max<size_t>(tile_count, 1);
     const double bytes = double(tile_count) * double(cfg.width) * double(cfg.height) * double(sizeof(Texel));
-    check_memory_budget(cfg.memory_budget, bytes, "proximity.texels", "resolution",
-                        fmt::format("the texels of resolution {}x{} x {} UDIM tile(s)", cfg.width, cfg.height,
-                                    tile_count),
-                        "'resolution'");
+    check_memory_budget(
+        cfg.memory_budget, bytes, "proximity.texels", "resolution",
+        fmt::format("the texels of resolution {}x{} x {} UDIM tile(s)", cfg.width, cfg.height, tile_count),
+        "'resolution'");
   }
   ScratcheeSetup setup = make_scratchee_setup(samples);
   const PairScratchees& scratchees = setup.scratchees;

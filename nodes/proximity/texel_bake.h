@@ -33,7 +33,7 @@ struct TexelSettings {
   Side side = Side::Outer;
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;  // < 0: half the threshold
-  size_t chunk_times = 0;       // 0: about 64k texel queries per chunk
+  size_t chunk_times = 0;    // 0: about 64k texel queries per chunk
   size_t chunks_in_flight = 0;  // as ProximitySettings
   uint64_t memory_budget = UINT64_MAX;  // texel list or whole contact list projected above it: refused
 };

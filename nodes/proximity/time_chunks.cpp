@@ -1,7 +1,7 @@
 #include "proximity/time_chunks.h"
 
-#include <sys/mman.h>
 #include <fmt/format.h>
+#include <sys/mman.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
 

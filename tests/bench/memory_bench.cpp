@@ -30,8 +30,8 @@
 
 #include "image/histogram.h"
 #include "proximity/contact_extract.h"
-#include "scene_files.h"
 #include "proximity/texel_bake.h"
+#include "scene_files.h"
 #include "test_meshes.h"
 #include "test_samples.h"
 #include "texgraph/texgraph.h"
@@ -117,9 +117,11 @@ std::string thesis_gltf(const std::string& folder) {
   const int plate_mesh = b.add_mesh("plate", pp, pt, pi), arm_mesh = b.add_mesh("arm", ap, at, ai);
   const int plate_node = b.add_node({{"name", "plate"}, {"mesh", plate_mesh}}, false);
   const int arm_node = b.add_node({{"name", "arm"}, {"mesh", arm_mesh}}, false);
-  const int pivot = b.add_node({{"name", "pivot"}, {"translation", {0, 0, 5}}, {"children", {arm_node}}}, false);
-  b.add_node({{"name", "root"}, {"rotation", {-0.70710678, 0, 0, 0.70710678}}, {"children", {plate_node, pivot}}},
-             true);
+  const int pivot =
+      b.add_node({{"name", "pivot"}, {"translation", {0, 0, 5}}, {"children", {arm_node}}}, false);
+  b.add_node(
+      {{"name", "root"}, {"rotation", {-0.70710678, 0, 0, 0.70710678}}, {"children", {plate_node, pivot}}},
+      true);
   std::vector<float> times, quats;
   for (int f = 0; f <= 257; ++f) {
     const double t = f / 24.0, a = swing(t);
@@ -127,9 +129,10 @@ std::string thesis_gltf(const std::string& folder) {
     quats.insert(quats.end(), {0.f, float(std::sin(a / 2)), 0.f, float(std::cos(a / 2))});
   }
   const int in = b.add_floats(times, 1), out = b.add_floats(quats, 4);
-  b.doc["animations"] = json::array({{{"name", "swing"},
-                                       {"samplers", {{{"input", in}, {"output", out}, {"interpolation", "LINEAR"}}}},
-                                       {"channels", {{{"sampler", 0}, {"target", {{"node", pivot}, {"path", "rotation"}}}}}}}});
+  b.doc["animations"] =
+      json::array({{{"name", "swing"},
+                    {"samplers", {{{"input", in}, {"output", out}, {"interpolation", "LINEAR"}}}},
+                    {"channels", {{{"sampler", 0}, {"target", {{"node", pivot}, {"path", "rotation"}}}}}}}});
   const std::string path = folder + "/thesis.gltf";
   std::ofstream(path) << b.gltf_text();
   return path;
@@ -154,9 +157,12 @@ void BM_ThesisGraph(benchmark::State& state) {
                      {{"scene", {{"type", "scene.load"}, {"params", {{"source", file}}}}},
                       {"sample", {{"type", "animation.sample"}, {"inputs", {{"scene", "scene"}}}}},
                       {"contacts",
-                       {{"type", "proximity.filter"}, {"inputs", {{"samples", "sample"}}}, {"params", {{"threshold", 1.5}}}}}}},
+                       {{"type", "proximity.filter"},
+                        {"inputs", {{"samples", "sample"}}},
+                        {"params", {{"threshold", 1.5}}}}}}},
                     {"outputs", {"contacts"}}};
-  const ResolvedGraph g = Graph::load_string(doc.dump(), dir.path(), "thesis.json").resolve(dir.path() / "out");
+  const ResolvedGraph g =
+      Graph::load_string(doc.dump(), dir.path(), "thesis.json").resolve(dir.path() / "out");
   EvalOptions opt;
   opt.threads = int(state.range(0));
   size_t contacts = 0;
@@ -246,8 +252,8 @@ void texel_bench(benchmark::State& state, bool streamed) {
   for (auto _ : state) contacts = texel_run(s, threshold, res, streamed);
   state.counters["contacts"] = double(contacts);
   if (state.range(2))
-    state.counters["peak_rss_MB"] = child_peak_mb("texel " + std::to_string(threshold) + " " + std::to_string(res) +
-                                                  " " + (streamed ? "1" : "0"));
+    state.counters["peak_rss_MB"] = child_peak_mb("texel " + std::to_string(threshold) + " " +
+                                                  std::to_string(res) + " " + (streamed ? "1" : "0"));
 }
 void BM_TexelStreamed(benchmark::State& state) { texel_bench(state, true); }
 void BM_TexelMaterialized(benchmark::State& state) { texel_bench(state, false); }
@@ -262,13 +268,27 @@ void BM_SurfaceFrames(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_TexelStreamed)->Args({10, 1024, 1})->Args({20, 1024, 1})->Args({20, 4096, 1})
-    ->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TexelMaterialized)->Args({10, 1024, 1})->Args({20, 1024, 1})
-    ->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelStreamed)
+    ->Args({10, 1024, 1})
+    ->Args({20, 1024, 1})
+    ->Args({20, 4096, 1})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelMaterialized)
+    ->Args({10, 1024, 1})
+    ->Args({20, 1024, 1})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThesisBare)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ThesisGraph)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SurfaceFrames)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(1)->UseRealTime()
+BENCHMARK(BM_SurfaceFrames)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Iterations(1)
+    ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {

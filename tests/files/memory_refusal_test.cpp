@@ -40,7 +40,8 @@ TEST(MemoryRefusal, TexelBakeAboveTheBudgetIsRefusedNamingResolution) {
                       out.string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   expect_has(r.output, "node 'contacts' param 'resolution'");
-  expect_has(r.output, "proximity.texels would need 112.0 MiB for the texels of resolution 2048x2048 x 1 UDIM tile(s)");
+  expect_has(r.output,
+             "proximity.texels would need 112.0 MiB for the texels of resolution 2048x2048 x 1 UDIM tile(s)");
   expect_has(r.output, "lower 'resolution', or raise --max-memory (budget 100.0 MiB)");
   EXPECT_EQ(error_lines(r.output), 1u) << r.output;
   EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;

@@ -56,7 +56,8 @@ std::string bytes_of(const HistogramResult& r) {
   for (const auto* tiles : {&r.image, &r.direction})
     for (const ImageTile& t : *tiles) {
       out += std::to_string(t.udim) + ":";
-      out.append(reinterpret_cast<const char*>(t.buffer.pixels.data()), t.buffer.pixels.size() * sizeof(float));
+      out.append(reinterpret_cast<const char*>(t.buffer.pixels.data()),
+                 t.buffer.pixels.size() * sizeof(float));
     }
   return out + "dropped " + std::to_string(r.dropped);
 }
@@ -171,7 +172,8 @@ TEST(MergeableSums, StreamedSumsMatchABruteForcePerTexelReference) {
           if (w == HistWeight::Count)
             EXPECT_EQ(double(got), double(want)) << t.udim << " " << x << "," << y;
           else
-            EXPECT_NEAR(double(got), double(want), 1e-6 * double(want) + 1e-12) << t.udim << " " << x << "," << y;
+            EXPECT_NEAR(double(got), double(want), 1e-6 * double(want) + 1e-12)
+                << t.udim << " " << x << "," << y;
         }
     EXPECT_EQ(nonzero, ref.size());
     EXPECT_GE(r.image.size(), 2u) << "contacts should span several UDIM tiles";

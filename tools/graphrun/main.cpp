@@ -262,7 +262,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "graphrun: interrupted; earlier outputs and the cache are intact\n");
     return kExitInterrupted;
   } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "graphrun: error: out of memory outside any node; lower --max-memory or free memory\n");
+    std::fprintf(stderr,
+                 "graphrun: error: out of memory outside any node; lower --max-memory or free memory\n");
     return kExitNodeFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "graphrun: error: %s\n", e.what());

@@ -3,10 +3,10 @@
 // UV space. Structure of arrays so histogramming and serialization stream through memory.
 #include <cstdint>
 #include <functional>
-#include <memory>
-#include <mutex>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -70,7 +70,8 @@ class ContactStream : public LazyValue {
   virtual float threshold() const = 0;
   // Calls sink with the contacts of sampled times [t_begin, t_end), in time order, one chunk per call,
   // from this thread. The contacts are those materialize() gives for these times, with the same values.
-  virtual void stream(size_t t_begin, size_t t_end, const Sink& sink, const Progress& progress = {}) const = 0;
+  virtual void stream(size_t t_begin, size_t t_end, const Sink& sink,
+                      const Progress& progress = {}) const = 0;
 
  protected:
   // All contacts at once.

@@ -208,8 +208,8 @@ WrittenFiles::File fingerprint_file(const std::string& path);
 // "<node_type> would need 11.6 GiB for <what>; lower <lower>, or raise --max-memory (budget 8.0 GiB)").
 // `what` names the params that drive the size with their values ("resolution 2048x2048 x 256 frames"),
 // `lower` the params to lower ("'resolution' or 'frames'").
-void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type, const std::string& param,
-                         const std::string& what, const std::string& lower);
+void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type,
+                         const std::string& param, const std::string& what, const std::string& lower);
 // "11.6 GiB", "512.0 MiB", "12.0 KiB".
 std::string format_bytes(double bytes);
 
