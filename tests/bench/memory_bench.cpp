@@ -6,16 +6,17 @@
 //   BM_TexelStreamed      streamed into the histogram (what the graph does now)
 //   BM_TexelMaterialized  the contact list made whole, then the histogram (the path before)
 // Time in-process (2 threads); peak RSS of one run in a child process (`bench_memory --child ...`,
-// VmHWM), so one case's pages never count against another's.
+// VmHWM), so one case's pages never count against another's. BM_TexelStreamedChild: 4096 x 4096 at
+// threshold 2, one run in a child (wall time and peak RSS).
 //
 // The thesis' case (a 226-vertex prism swinging over a 20 x 20 plate, 256 frames, threshold 1.5) from a
 // glTF file to contacts through the graph (scene.load, animation.sample, proximity.filter; a fresh
 // evaluator each time, no disk cache), BM_ThesisGraph, against the same motion from in-memory samples
 // straight into filter_contacts, BM_ThesisBare (bench_proximity's BM_ThesisCase).
 //
-// Surface sampling: BM_SurfaceFrames runs graphs/scratch_default.json with sampling=surface for 10^3,
-// 10^4 and 10^5 frames (the built-in pendulum) up to the histogram, each in a child: peak RSS should not
-// grow with the frames.
+// Surface sampling: BM_SurfaceFrames runs graphs/scratch_default.json with sampling=surface (density 16) for
+// 10^3, 10^4 and 10^5 frames (the built-in pendulum) up to the histogram, each in a child: peak RSS should
+// not grow with the frames.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
@@ -183,6 +184,7 @@ void BM_ThesisGraph(benchmark::State& state) {
 imaging::HistogramParams hist_params(int res) {
   imaging::HistogramParams p;
   p.width = p.height = res;
+  p.direction = false;  // as graphs/scratch_texels.json's histogram
   return p;
 }
 
@@ -211,6 +213,7 @@ size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, i
 void surface_run(size_t frames) {
   Graph g = Graph::load_file(find_graph_file("scratch_default.json"));
   g.set_assignment("sample.sampling=surface");
+  g.set_assignment("sample.density=16");  // 800 points: 10^5 frames in about a minute
   g.set_assignment("frames=[1," + std::to_string(frames) + "]");
   g.set_outputs({"hist"});
   CacheOptions cache;
@@ -256,6 +259,14 @@ void texel_bench(benchmark::State& state, bool streamed) {
                                                   std::to_string(res) + " " + (streamed ? "1" : "0"));
 }
 void BM_TexelStreamed(benchmark::State& state) { texel_bench(state, true); }
+// Args: threshold x 10, resolution. One streamed run in a child: its wall time and peak RSS.
+void BM_TexelStreamedChild(benchmark::State& state) {
+  double mb = 0;
+  for (auto _ : state)
+    mb = child_peak_mb("texel " + std::to_string(float(state.range(0)) / 10.f) + " " +
+                       std::to_string(state.range(1)) + " 1");
+  state.counters["peak_rss_MB"] = mb;
+}
 void BM_TexelMaterialized(benchmark::State& state) { texel_bench(state, false); }
 
 // Arg: frames. Time of one run in the child; peak RSS of the child.
@@ -271,8 +282,12 @@ void BM_SurfaceFrames(benchmark::State& state) {
 BENCHMARK(BM_TexelStreamed)
     ->Args({10, 1024, 1})
     ->Args({20, 1024, 1})
-    ->Args({20, 4096, 1})
     ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelStreamedChild)
+    ->Args({20, 4096})
+    ->Iterations(1)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TexelMaterialized)
