@@ -1,6 +1,7 @@
 #include "proximity/texel_bake.h"
 
 #include <fmt/format.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
@@ -273,7 +274,9 @@ class TexelSource final : public ChunkSource {
     // About 64k texel queries per chunk: a chunk of a megatexel map is one sampled time, so the chunks
     // in flight hold a few times' contacts, never the whole bake's.
     chunk_times = cfg.chunk_times > 0 ? cfg.chunk_times : auto_chunk_times(texels_.texels.size());
-    chunks_in_flight = cfg.chunks_in_flight;
+    // A megatexel time's contacts are megabytes: one chunk per thread plus the one being merged.
+    chunks_in_flight = cfg.chunks_in_flight > 0 ? cfg.chunks_in_flight
+                                                : size_t(tbb::this_task_arena::max_concurrency()) + 1;
     memory.budget = cfg.memory_budget;
     memory.node_type = "proximity.texels";
     memory.lower = "'threshold', 'resolution' or the sampled frames";
