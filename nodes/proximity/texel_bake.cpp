@@ -275,8 +275,8 @@ class TexelSource final : public ChunkSource {
     // in flight hold a few times' contacts, never the whole bake's.
     chunk_times = cfg.chunk_times > 0 ? cfg.chunk_times : auto_chunk_times(texels_.texels.size());
     // A megatexel time's contacts are megabytes: one chunk per thread plus the one being merged.
-    chunks_in_flight = cfg.chunks_in_flight > 0 ? cfg.chunks_in_flight
-                                                : size_t(tbb::this_task_arena::max_concurrency()) + 1;
+    chunks_in_flight =
+        cfg.chunks_in_flight > 0 ? cfg.chunks_in_flight : size_t(tbb::this_task_arena::max_concurrency()) + 1;
     memory.budget = cfg.memory_budget;
     memory.node_type = "proximity.texels";
     memory.lower = "'threshold', 'resolution' or the sampled frames";
