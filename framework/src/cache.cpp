@@ -88,6 +88,15 @@ void Cache::memory_clear() {
   memory_bytes_ = 0;
 }
 
+void Cache::memory_erase(const Hash128& key) {
+  std::lock_guard lock(mutex_);
+  auto it = index_.find(key);
+  if (it == index_.end()) return;
+  memory_bytes_ -= it->second->bytes;
+  lru_.erase(it->second);
+  index_.erase(it);
+}
+
 uint64_t Cache::memory_bytes() const {
   std::lock_guard lock(mutex_);
   return memory_bytes_;

@@ -94,13 +94,14 @@ struct NodeState {
 class Context final : public ComputeContext {
  public:
   Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt, const ResolvedGraph& g,
-          const std::atomic<bool>& abort, uint64_t memory_budget)
+          const std::atomic<bool>& abort, Cache& cache)
       : self_(self),
         all_(all),
         opt_(opt),
         graph_(g),
         abort_(abort),
-        memory_budget_(memory_budget),
+        cache_(cache),
+        memory_budget_(cache.options().memory_budget_bytes),
         max_memory_(opt.max_memory_bytes > 0 ? opt.max_memory_bytes : default_max_memory()),
         view_(self.node->params, self.node->type->spec, self.node->id) {}
 
@@ -122,7 +123,7 @@ class Context final : public ComputeContext {
         auto it = src.values.find(s.port);
         ValuePtr v = it == src.values.end() ? nullptr : it->second;
         if (materialize)
-          if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) v = lazy->materialize();
+          if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) v = produce(*lazy, src, s.port);
         out.push_back(std::move(v));
       }
     }
@@ -134,6 +135,18 @@ class Context final : public ComputeContext {
     return v.empty() ? nullptr : v.front();
   }
   uint64_t memory_budget() const override { return max_memory_; }
+  // A lazy value that failed to produce (a refusal under this evaluation's --max-memory, say) leaves
+  // the memory cache, so a later evaluation with other options makes it afresh.
+  ValuePtr produce(const LazyValue& lazy, const NodeState& src, const std::string& port) const {
+    try {
+      return lazy.materialize();
+    } catch (...) {
+      const auto& outs = src.node->type->spec.outputs;
+      for (size_t p = 0; p < outs.size(); ++p)
+        if (outs[p].name == port) cache_.memory_erase(src.port_keys[p]);
+      throw;
+    }
+  }
   void set_output(const std::string& port, ValuePtr value) override {
     bool known = false;
     for (auto& o : self_.node->type->spec.outputs) known |= o.name == port;
@@ -175,6 +188,7 @@ class Context final : public ComputeContext {
   const EvalOptions& opt_;
   const ResolvedGraph& graph_;
   const std::atomic<bool>& abort_;
+  Cache& cache_;
   uint64_t memory_budget_;  // of the in-memory cache: no single value may be larger
   uint64_t max_memory_;     // --max-memory
   ParamView view_;
@@ -449,7 +463,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               std::filesystem::create_directories(
                   std::filesystem::path(n.node->params[p.name].get<std::string>()).parent_path());
         }
-        Context ctx(n, nodes, opt, g, abort, cache.options().memory_budget_bytes);
+        Context ctx(n, nodes, opt, g, abort, cache);
         type.compute(ctx);
         for (auto& o : spec.outputs)
           if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
@@ -544,7 +558,14 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       for (auto& [port, v] : n->values)
         if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
           try {
-            v = lazy->materialize();
+            try {
+              v = lazy->materialize();
+            } catch (...) {  // made afresh by a later evaluation (see Context::produce)
+              auto& outs = n->node->type->spec.outputs;
+              for (size_t p = 0; p < outs.size(); ++p)
+                if (outs[p].name == port) cache.memory_erase(n->port_keys[p]);
+              throw;
+            }
           } catch (const NodeError& e) {
             throw ComputeError(n->node->id, e.param(),
                                format_node_error(g, n->node->id, e.param(), e.what()));

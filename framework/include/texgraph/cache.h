@@ -21,6 +21,7 @@ class Cache {
   ValuePtr memory_get(const Hash128& key);
   void memory_put(const Hash128& key, ValuePtr value);
   void memory_clear();
+  void memory_erase(const Hash128& key);
   uint64_t memory_bytes() const;
 
   bool disk_enabled() const { return options_.use_disk; }
