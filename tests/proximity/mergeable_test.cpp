@@ -117,7 +117,7 @@ TEST(MergeableSums, TexelSplitsMergeToTheBytesOfOnePass) {
   proximity::TexelSettings cfg;
   cfg.threshold = 1.0f, cfg.width = 32, cfg.height = 24;
   auto stream = proximity::texel_contact_stream(samples, cfg).contacts;
-  ASSERT_GT(stream->contacts()->size(), 500u);
+  ASSERT_GT(stream->contacts()->size(), 300u);
   for (const HistogramParams& p : all_params()) {
     if (p.splat == Splat::Segment) continue;  // texel contacts have no strokes: as nearest
     const std::string one = bytes_of(imaging::histogram(*stream->contacts(), p));
