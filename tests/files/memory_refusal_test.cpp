@@ -98,7 +98,7 @@ TEST(MemoryRefusal, MaxMemoryFlagTakesSizesWithUnits) {
   TempDir dir("memory-flag");
   const CommandResult r = run_graphrun(dir.path(), "scratch_default.json --dry-run --max-memory 12X");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  const CommandResult ok = run_graphrun(dir.path(), "scratch_default.json --dry-run --max-memory 1.5G");
+  const CommandResult ok = run_graphrun(dir.path(), "scratch_default.json --dry-run --max-memory 1536M");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
 }
 

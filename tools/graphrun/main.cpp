@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
   app.add_flag("--dot", dot, "print the graph in Graphviz dot and exit");
   app.add_flag("--allow-outside-out", allow_outside, "let the graph write outside --out");
   app.add_option("--max-pixels", max_pixels, "ceiling on pixels per image, checked before allocation");
-  double max_memory = 0;  // bytes; a double so that "1.5G" parses
+  uint64_t max_memory = 0;
   app.add_option("--max-memory", max_memory,
                  "SIZE (8G, 512M, bytes): most a node may allocate, checked before allocation (default 3/4 "
                  "of physical memory)")
@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
     opt.threads = threads;
     opt.cancel = &g_cancel;
     opt.max_image_pixels = max_pixels;
-    opt.max_memory_bytes = max_memory > 0 ? uint64_t(max_memory) : 0;
+    opt.max_memory_bytes = max_memory;
     opt.dry_run = dry_run;
     opt.progress = [&](const std::string& node, double f) { progress.update(node, f); };
 
