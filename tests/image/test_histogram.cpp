@@ -188,6 +188,16 @@ TEST(Histogram, DirectionMapIsAxial) {
   EXPECT_EQ(r.image[0].buffer.at(1, 1), 1.f);  // a contact without direction still counts in the image
 }
 
+// The specified sums: each contribution rounded to the nearest multiple of 2^-48, summed exactly,
+// rounded to float once (written here from that statement, not with the histogram's code).
+__extension__ typedef __int128 ExactSum;
+ExactSum exact(double w) { return ExactSum(std::llrint(w * 0x1p48)); }
+std::vector<float> floats_of(const std::vector<ExactSum>& s) {
+  std::vector<float> out(s.size());
+  for (size_t k = 0; k < s.size(); ++k) out[k] = float(double(s[k]) * 0x1p-48);
+  return out;
+}
+
 TEST(Histogram, MatchesSerialReferenceForAnyThreadCount) {
   // Random strokes with depth weights: every splat mode gives the same bytes on 1 and 2 threads, and
   // nearest equals a serial loop written with the ceil form of the row formula.
@@ -204,12 +214,12 @@ TEST(Histogram, MatchesSerialReferenceForAnyThreadCount) {
     c.previous[i] = (i % 17 == 0) ? -1 : int32_t(i - 1);
   }
   const int W = 300, H = 200;
-  ImageBuffer ref(W, H, 1);
+  std::vector<ExactSum> ref(size_t(W) * size_t(H), 0);
   for (size_t i = 0; i < n; ++i) {
     if (c.uv[i].x >= 1.f) continue;
     const int x = int(std::floor(double(c.uv[i].x) * W));
     const int y = int(std::ceil((1.0 - double(c.uv[i].y)) * H)) - 1;
-    ref.at(x, y) += c.depth[i];
+    ref[size_t(y) * size_t(W) + size_t(x)] += exact(c.depth[i]);
   }
   for (Splat s : {Splat::Nearest, Splat::Bilinear, Splat::Segment}) {
     auto p = params(W, H, s);
@@ -221,7 +231,7 @@ TEST(Histogram, MatchesSerialReferenceForAnyThreadCount) {
       EXPECT_EQ(a.direction[t].buffer.pixels, b.direction[t].buffer.pixels);
     }
     if (s == Splat::Nearest) {
-      EXPECT_EQ(a.image[0].buffer.pixels, ref.pixels);
+      EXPECT_EQ(a.image[0].buffer.pixels, floats_of(ref));
     }
     double sum_w = 0, sum_img = 0;
     for (size_t i = 0; i < n; ++i) sum_w += c.depth[i];
@@ -232,7 +242,7 @@ TEST(Histogram, MatchesSerialReferenceForAnyThreadCount) {
 
 TEST(Histogram, SingleTileNearestPathMatchesSerialReference) {
   // One tile and nearest splatting take the path without sorting: same bytes for 1, 2 and 3 threads,
-  // equal to a serial float loop in contact order, for the image and the direction map.
+  // equal to a serial loop of the specified exact sums, for the image and the direction map.
   std::mt19937 rng(9);
   std::uniform_real_distribution<float> u(0.f, 1.f);
   Contacts c;
@@ -246,21 +256,22 @@ TEST(Histogram, SingleTileNearestPathMatchesSerialReference) {
     c.direction[i] = {std::cos(a), std::sin(a)};
   }
   const int W = 257, H = 129;
-  ImageBuffer ref(W, H, 1), rdir(W, H, 2);
+  std::vector<ExactSum> ref(size_t(W) * size_t(H), 0), rdir(2 * size_t(W) * size_t(H), 0);
   for (size_t i = 0; i < n; ++i) {
     const int x = int(std::floor(double(c.uv[i].x) * W));
     const int y = int(std::ceil((1.0 - double(c.uv[i].y)) * H)) - 1;
     const double dx = c.direction[i].x, dy = c.direction[i].y, l2 = dx * dx + dy * dy;
-    ref.at(x, y) += c.depth[i];
-    rdir.at(x, y, 0) += c.depth[i] * float((dx * dx - dy * dy) / l2);
-    rdir.at(x, y, 1) += c.depth[i] * float(2 * dx * dy / l2);
+    const size_t k = size_t(y) * size_t(W) + size_t(x);
+    ref[k] += exact(c.depth[i]);
+    rdir[2 * k] += exact(double(c.depth[i]) * ((dx * dx - dy * dy) / l2));
+    rdir[2 * k + 1] += exact(double(c.depth[i]) * (2 * dx * dy / l2));
   }
   auto p = params(W, H);
   p.weight = HistWeight::Depth;
   for (int threads : {1, 2, 3}) {
     const auto r = histogram(c, p, threads);
     ASSERT_EQ(r.image.size(), 1u);
-    EXPECT_EQ(r.image[0].buffer.pixels, ref.pixels) << threads;
-    EXPECT_EQ(r.direction[0].buffer.pixels, rdir.pixels) << threads;
+    EXPECT_EQ(r.image[0].buffer.pixels, floats_of(ref)) << threads;
+    EXPECT_EQ(r.direction[0].buffer.pixels, floats_of(rdir)) << threads;
   }
 }
