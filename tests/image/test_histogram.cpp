@@ -192,8 +192,8 @@ TEST(Histogram, DirectionMapIsAxial) {
 // rounded to float once (written here from that statement, not with the histogram's code).
 __extension__ typedef __int128 ExactSum;
 ExactSum exact(double w) { return ExactSum(std::llrint(w * 0x1p48)); }
-std::vector<float> floats_of(const std::vector<ExactSum>& s) {
-  std::vector<float> out(s.size());
+HugePageVector<float> floats_of(const std::vector<ExactSum>& s) {
+  HugePageVector<float> out(s.size());
   for (size_t k = 0; k < s.size(); ++k) out[k] = float(double(s[k]) * 0x1p-48);
   return out;
 }
