@@ -6,9 +6,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <set>
@@ -91,14 +93,16 @@ struct NodeState {
 
 class Context final : public ComputeContext {
  public:
-  Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt,
-          const ResolvedGraph& g, const std::atomic<bool>& abort, uint64_t memory_budget)
+  Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt, const ResolvedGraph& g,
+          const std::atomic<bool>& abort, Cache& cache)
       : self_(self),
         all_(all),
         opt_(opt),
         graph_(g),
         abort_(abort),
-        memory_budget_(memory_budget),
+        cache_(cache),
+        memory_budget_(cache.options().memory_budget_bytes),
+        max_memory_(opt.max_memory_bytes > 0 ? opt.max_memory_bytes : default_max_memory()),
         view_(self.node->params, self.node->type->spec, self.node->id) {}
 
   const ParamView& params() const override { return view_; }
@@ -106,7 +110,7 @@ class Context final : public ComputeContext {
     auto v = inputs(port);
     return v.empty() ? nullptr : v.front();
   }
-  std::vector<ValuePtr> inputs(const std::string& port) const override {
+  std::vector<ValuePtr> inputs(const std::string& port, bool materialize) const {
     std::vector<ValuePtr> out;
     const size_t* index = self_.sources;
     for (auto& [p, srcs] : self_.node->inputs) {
@@ -117,10 +121,31 @@ class Context final : public ComputeContext {
       for (const Source& s : srcs) {
         auto& src = *all_[*index++];
         auto it = src.values.find(s.port);
-        out.push_back(it == src.values.end() ? nullptr : it->second);
+        ValuePtr v = it == src.values.end() ? nullptr : it->second;
+        if (materialize)
+          if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) v = produce(*lazy, src, s.port);
+        out.push_back(std::move(v));
       }
     }
     return out;
+  }
+  std::vector<ValuePtr> inputs(const std::string& port) const override { return inputs(port, true); }
+  ValuePtr input_lazy(const std::string& port) const override {
+    auto v = inputs(port, false);
+    return v.empty() ? nullptr : v.front();
+  }
+  uint64_t memory_budget() const override { return max_memory_; }
+  // A lazy value that failed to produce (a refusal under this evaluation's --max-memory, say) leaves
+  // the memory cache, so a later evaluation with other options makes it afresh.
+  ValuePtr produce(const LazyValue& lazy, const NodeState& src, const std::string& port) const {
+    try {
+      return lazy.materialize();
+    } catch (...) {
+      const auto& outs = src.node->type->spec.outputs;
+      for (size_t p = 0; p < outs.size(); ++p)
+        if (outs[p].name == port) cache_.memory_erase(src.port_keys[p]);
+      throw;
+    }
   }
   void set_output(const std::string& port, ValuePtr value) override {
     bool known = false;
@@ -146,6 +171,7 @@ class Context final : public ComputeContext {
       throw NodeError(param, fmt::format("{}x{} = {:.0f} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
                                          "at {} channels); raise it with --max-pixels",
                                          w, h, pixels, opt_.max_image_pixels, bytes / gib, c));
+    check_memory(param, bytes, fmt::format("a {}x{}x{} float image", w, h, c), "'" + param + "'");
     if (bytes > double(memory_budget_))
       throw NodeError(param, fmt::format("{}x{}x{} float image needs {}, more than the memory budget for cached "
                                          "values ({})",
@@ -162,7 +188,9 @@ class Context final : public ComputeContext {
   const EvalOptions& opt_;
   const ResolvedGraph& graph_;
   const std::atomic<bool>& abort_;
+  Cache& cache_;
   uint64_t memory_budget_;  // of the in-memory cache: no single value may be larger
+  uint64_t max_memory_;     // --max-memory
   ParamView view_;
 };
 
@@ -190,6 +218,17 @@ ValuePtr EvalResult::value(const std::string& node, const std::string& port) con
   }
   auto p = it->second.find(*want);
   return p == it->second.end() ? nullptr : p->second;
+}
+
+uint64_t default_max_memory() {
+  uint64_t physical = uint64_t(::sysconf(_SC_PHYS_PAGES)) * uint64_t(::sysconf(_SC_PAGE_SIZE));
+  // A container's limit (cgroup v2) is what the kernel enforces, when lower.
+  if (std::FILE* f = std::fopen("/sys/fs/cgroup/memory.max", "r")) {
+    unsigned long long limit = 0;
+    if (std::fscanf(f, "%llu", &limit) == 1 && limit > 0 && limit < physical) physical = limit;
+    std::fclose(f);
+  }
+  return physical / 4 * 3;
 }
 
 Evaluator::Evaluator(CacheOptions cache) : cache_(std::make_unique<Cache>(std::move(cache))) {}
@@ -424,7 +463,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               std::filesystem::create_directories(
                   std::filesystem::path(n.node->params[p.name].get<std::string>()).parent_path());
         }
-        Context ctx(n, nodes, opt, g, abort, cache.options().memory_budget_bytes);
+        Context ctx(n, nodes, opt, g, abort, cache);
         type.compute(ctx);
         for (auto& o : spec.outputs)
           if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
@@ -457,6 +496,18 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         if (!first_error)
           first_error = std::make_exception_ptr(
               ComputeError(n.node->id, e.param(), format_node_error(g, n.node->id, e.param(), e.what())));
+        abort = true;
+        return;
+      } catch (const std::bad_alloc&) {
+        // Nodes estimate what they allocate against --max-memory first; this is what slipped past.
+        std::lock_guard lock(error_mutex);
+        if (!first_error)
+          first_error = std::make_exception_ptr(ComputeError(
+              n.node->id, "",
+              format_node_error(g, n.node->id, "",
+                                fmt::format("{} ran out of memory (an allocation was refused by the system); "
+                                            "lower the params that size its work, or free memory",
+                                            spec.type))));
         abort = true;
         return;
       } catch (const std::exception& e) {
@@ -503,6 +554,28 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
     result.nodes.push_back(std::move(s));
     append_new(result.warnings, n->warnings);
     if (n->is_output && !opt.dry_run) {
+      // Hosts get values, not the promise of one.
+      for (auto& [port, v] : n->values)
+        if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
+          try {
+            try {
+              v = lazy->materialize();
+            } catch (...) {  // made afresh by a later evaluation (see Context::produce)
+              auto& outs = n->node->type->spec.outputs;
+              for (size_t p = 0; p < outs.size(); ++p)
+                if (outs[p].name == port) cache.memory_erase(n->port_keys[p]);
+              throw;
+            }
+          } catch (const NodeError& e) {
+            throw ComputeError(n->node->id, e.param(),
+                               format_node_error(g, n->node->id, e.param(), e.what()));
+          } catch (const std::bad_alloc&) {
+            throw ComputeError(n->node->id, "",
+                               format_node_error(g, n->node->id, "",
+                                                 fmt::format("{} ran out of memory producing '{}'",
+                                                             n->node->type->spec.type, port)));
+          }
+        }
       result.values[n->node->id] = n->values;
       result.main_port[n->node->id] = n->node->type->spec.outputs.front().name;
     }
