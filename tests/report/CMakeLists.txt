@@ -11,7 +11,7 @@ add_test(NAME report_page_chromium
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_page_test.sh $<TARGET_FILE:graphrun>
           ${CMAKE_CURRENT_BINARY_DIR}/report_page.png ${PROJECT_SOURCE_DIR}/../shared)
 # playwright-core: tools/install-test-deps.sh puts it under build/npm of the source tree.
-set_tests_properties(report_page_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "chromium;slow"
+set_tests_properties(report_page_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "chromium;slow;asan_slow"
   ENVIRONMENT "NODE_PATH=${PROJECT_SOURCE_DIR}/build/npm/node_modules:/usr/local/lib/node_modules:/usr/lib/node_modules")
 
 add_test(NAME watch_mode COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/watch_test.py $<TARGET_FILE:graphrun>)
