@@ -191,6 +191,9 @@ class BakeJob:
         mat = material.ensure_material(self.scratchee)
         material.apply(mat, self.uv_map, made)
         self.images = made
+        # The runtime's own warnings (nodes say when a result is probably not what was meant).
+        for w in getattr(self.result, "warnings", ()):
+            self.warnings.append(f"{w['node']} ({w['type']}): {w['message']}")
         self.contacts = self.contact_count()
         if self.contacts == 0:
             reader = self.session.reader
