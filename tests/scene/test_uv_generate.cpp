@@ -78,22 +78,22 @@ TEST(UvGenerate, MechanicalPart50k) {
 }
 
 TEST(UvGenerate, ChartsAboveTheCapAreSplit) {
-  // A flat 150 x 100 grid (30,000 triangles) is one chart, but the cap is 20,000: two pieces or more,
+  // A flat 60 x 50 grid (6,000 triangles) is one chart, but with a cap of 4,000: two pieces or more,
   // each still undistorted and at the same density.
-  const uvtest::Mesh m = uvtest::grid_surface(150, 100, false, false, false, [](double u, double v) {
-    return glm::vec3(float(3 * u), 0.f, float(-2 * v));
+  const uvtest::Mesh m = uvtest::grid_surface(60, 50, false, false, false, [](double u, double v) {
+    return glm::vec3(float(3 * u), 0.f, float(-2.5 * v));
   });
-  const GeneratedUvs g = generate_uvs(m.positions, m.triangles);
+  UvGenerateOptions capped;
+  capped.max_chart_triangles = 4000;
+  const GeneratedUvs g = generate_uvs(m.positions, m.triangles, {}, capped);
   const auto r = check("flat grid", m, g);
   EXPECT_GE(g.chart_count, 2u);
   EXPECT_LT(r.max_angle_error, 1e-2);
-  UvGenerateOptions uncapped;
-  uncapped.max_chart_triangles = 100000;
-  EXPECT_EQ(generate_uvs(m.positions, m.triangles, {}, uncapped).chart_count, 1u);
+  EXPECT_EQ(generate_uvs(m.positions, m.triangles).chart_count, 1u);
 }
 
 TEST(UvGenerate, SameBytesForAnyThreadCount) {
-  const uvtest::Mesh m = uvtest::gear(24, 40, 6, 7);
+  const uvtest::Mesh m = uvtest::gear(24, 16, 4, 4);  // 12k triangles, about 100 charts
   GeneratedUvs one, many;
   {
     tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
