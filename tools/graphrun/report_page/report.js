@@ -211,6 +211,9 @@
       if (useHeat && !heatTexture) heatTexture = await viewer.createTexture(window.TEXGRAPH_HEAT_TEXTURE);
       let swapped = 0;
       for (const m of viewer.model.materials) {
+        // Materials only a KHR_materials_variants look uses (the file's own heat-map variant) are loaded on
+        // demand and not shown: the toggle changes what is on screen.
+        if (m.isLoaded === false) continue;
         const slot = m.pbrMetallicRoughness.baseColorTexture;
         if (!originals.has(m)) originals.set(m, slot.texture);
         if (!originals.get(m)) continue;  // an untextured part (the scratcher) keeps its colour
