@@ -6,6 +6,7 @@ texgraph_node_family(proximity
     scratchee_model.cpp
     time_chunks.cpp
     contact_extract.cpp
+    contact_warnings.cpp
     texel_raster.cpp
     texel_bake.cpp
     node_proximity_filter.cpp

@@ -75,6 +75,7 @@ struct FilterJob {
       const glm::vec2 uv = frame.uv_at(hit.b1, hit.b2);
       const glm::vec3 v_rel = vel[i] - cur.velocity(hit.triangle, hit.b1, hit.b2, hit.point);
       const glm::vec3 v_tan = tangential(v_rel, gn);
+      if (cfg.min_speed > 0.f && !(glm::length(v_tan) >= cfg.min_speed)) continue;
       const float depth = cfg.threshold - d;
       if (scatter) slot[i] = uint32_t(visited.size());
       out_records.push_back({uv, hit.point, hit.triangle, d, time, first + i, p, depth,

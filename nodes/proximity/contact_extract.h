@@ -33,6 +33,7 @@ struct ProximitySettings {
   Side side = Side::Outer;
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;     // scene units; < 0 means half the threshold
+  float min_speed = 0.f;        // tangential relative speed (units/s) below which nothing is kept
   size_t chunk_times = 0;       // sampled times per parallel task; 0: about 64k queries per task
   size_t chunks_in_flight = 0;  // chunks computed ahead of the in-order merge (memory); 0: 2 x threads + 2
 };

@@ -1,6 +1,8 @@
 // proximity.filter: closest points on the scratchee within the threshold, as contacts in its UV
 // space (thin adapter over contact_extract.h, where side, weights and strokes are documented).
 #include "proximity/contact_extract.h"
+#include "proximity/contact_warnings.h"
+#include "scene/node_warning.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -21,7 +23,7 @@ PortSpec port(std::string name, std::string type, std::string doc) {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.filter";
-  s.version = 2;  // 2: spatial query order, prepared-triangle kernel (contacts move by rounding)
+  s.version = 3;  // 3: min_speed, threshold with a unit
   s.doc =
       "For every sampled scratcher point at every sampled time, the closest point on the scratchee's surface "
       "(Embree BVH, queries bounded by the threshold); kept when its distance is within the threshold "
@@ -34,9 +36,9 @@ NodeSpec spec() {
   s.inputs = {port("samples", "samples", "animation.sample's scratcher points and scratchee surface")};
   s.outputs = {port("contacts", "contacts", "kept contacts, ordered by time, pair, scratcher point"),
                port("layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids")};
-  ParamSpec threshold =
-      param("threshold", ParamType::Float, 1.5, "max scratcher-to-surface distance, scene units");
-  threshold.min = 0;
+  ParamSpec threshold = param("threshold", ParamType::Json, 1.5,
+                              "max scratcher-to-surface distance: scene units, or a length with a unit "
+                              "(\"2mm\", \"0.5cm\") in the unit the scene file declares");
   ParamSpec side =
       param("side", ParamType::Enum, "outer",
             "'outer': only points on the outer side of the surface they are closest to, or inside it by at "
@@ -50,7 +52,12 @@ NodeSpec spec() {
       param("penetration", ParamType::Float, -1.0,
             "side 'outer': how far inside the surface a point may be and still count, scene units; "
             "negative means half the threshold");
-  s.params = {threshold, side, normal, penetration};
+  ParamSpec min_speed =
+      param("min_speed", ParamType::Float, -1.0,
+            "relative sliding speed (scene units per second) below which a contact is not a "
+            "scratch; 0 keeps every contact (the thesis); negative: 1% of the threshold per "
+            "second, which drops parts moving rigidly together");
+  s.params = {threshold, side, normal, penetration, min_speed};
   return s;
 }
 
@@ -59,7 +66,9 @@ void compute(ComputeContext& ctx) {
   auto samples = ctx.input_as<Samples>("samples");
   if (!samples) throw NodeError("the 'samples' input is not a samples value");
   proximity::ProximitySettings cfg;
-  cfg.threshold = float(p.get_float("threshold"));
+  const double threshold = proximity::threshold_in_scene_units(p.raw("threshold"), *samples);
+  cfg.threshold = float(threshold);
+  cfg.min_speed = proximity::effective_min_speed(p.get_float("min_speed"), threshold);
   cfg.side = p.get_string("side") == "both" ? proximity::Side::Both : proximity::Side::Outer;
   cfg.normal = p.get_string("normal") == "shading" ? proximity::NormalSource::Shading
                                                    : proximity::NormalSource::Geometric;
@@ -68,6 +77,9 @@ void compute(ComputeContext& ctx) {
     ctx.check_cancelled();
     ctx.progress(f);
   });
+  for (const auto& w :
+       proximity::contact_warnings(*samples, threshold, cfg.min_speed, *result.contacts, true))
+    node_warning(ctx, w);
   ctx.set_output("contacts", result.contacts);
   ctx.set_output("layout", result.layout);
 }

@@ -1,6 +1,8 @@
 // proximity.texels: every texel of the scratchee's UV layout tested against the scratcher's surface
 // at every sampled time (thin adapter over texel_bake.h, which documents culling, side and fields).
+#include "proximity/contact_warnings.h"
 #include "proximity/texel_bake.h"
+#include "scene/node_warning.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -21,7 +23,7 @@ PortSpec port(std::string name, std::string type, std::string doc) {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "proximity.texels";
-  s.version = 2;  // 2: the prepared-triangle kernel moves contacts by float rounding
+  s.version = 3;  // 3: min_speed, threshold with a unit
   s.doc =
       "Texel-space proximity (how Blender's Dynamic Paint bakes): each texel of the scratchee's UV layout "
       "whose "
@@ -35,9 +37,9 @@ NodeSpec spec() {
   s.inputs = {port("samples", "samples", "animation.sample's scratcher and scratchee")};
   s.outputs = {port("contacts", "contacts", "one contact per texel and sampled time within the threshold"),
                port("layout", "uvlayout", "the scratchee's UVs, triangles and UV island ids")};
-  ParamSpec threshold =
-      param("threshold", ParamType::Float, 1.5, "max texel-to-scratcher distance, scene units");
-  threshold.min = 0;
+  ParamSpec threshold = param("threshold", ParamType::Json, 1.5,
+                              "max texel-to-scratcher distance: scene units, or a length with a unit "
+                              "(\"2mm\", \"0.5cm\") in the unit the scene file declares");
   ParamSpec resolution = param("resolution", ParamType::IntPair, json::array({1024, 1024}),
                                "[width, height] of the texel grid per UDIM tile");
   resolution.min = 1;
@@ -56,7 +58,11 @@ NodeSpec spec() {
       param("penetration", ParamType::Float, -1.0,
             "side 'outer': how far inside the surface the scratcher may be and still count, scene "
             "units; negative means half the threshold");
-  s.params = {threshold, resolution, side, normal, penetration};
+  ParamSpec min_speed =
+      param("min_speed", ParamType::Float, -1.0,
+            "relative sliding speed (scene units per second) below which a contact is not a "
+            "scratch; 0 keeps every contact; negative: 1% of the threshold per second");
+  s.params = {threshold, resolution, side, normal, penetration, min_speed};
   return s;
 }
 
@@ -65,7 +71,9 @@ void compute(ComputeContext& ctx) {
   auto samples = ctx.input_as<Samples>("samples");
   if (!samples) throw NodeError("the 'samples' input is not a samples value");
   proximity::TexelSettings cfg;
-  cfg.threshold = float(p.get_float("threshold"));
+  const double threshold = proximity::threshold_in_scene_units(p.raw("threshold"), *samples);
+  cfg.threshold = float(threshold);
+  cfg.min_speed = proximity::effective_min_speed(p.get_float("min_speed"), threshold);
   const auto [w, h] = p.get_int_pair("resolution");
   if (w < 1 || h < 1 || w > 65535 || h > 65535)
     throw NodeError("resolution", "must be between 1 and 65535 texels on each side");
@@ -79,6 +87,9 @@ void compute(ComputeContext& ctx) {
     ctx.check_cancelled();
     ctx.progress(f);
   });
+  for (const auto& w :
+       proximity::contact_warnings(*samples, threshold, cfg.min_speed, *result.contacts, false))
+    node_warning(ctx, w);
   ctx.set_output("contacts", result.contacts);
   ctx.set_output("layout", result.layout);
 }

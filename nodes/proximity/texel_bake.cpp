@@ -215,6 +215,7 @@ struct TexelJob {
         if (cfg.side == Side::Outer && d < 0.f && blocked(cur, x_world, s_world, dist)) continue;
         const glm::vec3 v_rel = sc.velocity(h) - cur.velocity(gr.triangle, tx.b1, tx.b2, x_world);
         const glm::vec3 v_tan = tangential(v_rel, gn);
+        if (cfg.min_speed > 0.f && !(glm::length(v_tan) >= cfg.min_speed)) continue;
         const float depth = cfg.threshold - d;
         c.push_back({tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth,
                      depth * glm::length(v_tan) * dt, uv_direction(jac, v_rel, v_tan), -1});

@@ -33,6 +33,7 @@ struct TexelSettings {
   Side side = Side::Outer;
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;  // < 0: half the threshold
+  float min_speed = 0.f;     // tangential relative speed (units/s) below which nothing is kept
   size_t chunk_times = 8;
   size_t chunks_in_flight = 0;  // as ProximitySettings
 };

@@ -14,6 +14,8 @@ texgraph_node_family(scene SOURCES
   obj_sequence.cpp
   scene_load.cpp
   name_match.cpp
+  part_select.cpp
+  length_units.cpp
   surface_sampling.cpp
   lazy_samples.cpp
   node_scene_load.cpp

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 #include "scene/collada_check.h"
 #include "scene/gltf_animation.h"
@@ -77,6 +78,12 @@ struct Builder {
   void add_mesh(const aiMesh* am) {
     SceneMesh m;
     m.name = am->mName.C_Str();
+    if (am->mMaterialIndex < ai->mNumMaterials)
+      m.material = ai->mMaterials[am->mMaterialIndex]->GetName().C_Str();
+    // FBX and Collada meshes split by material arrive as consecutive meshes of one name.
+    m.source_mesh = m.name;
+    if (!scene.meshes.empty() && scene.meshes.back().name == m.name)
+      m.primitive = scene.meshes.back().primitive + 1;
     const unsigned nv = am->mNumVertices;
     m.positions.resize(nv);
     for (unsigned v = 0; v < nv; ++v)
@@ -232,6 +239,42 @@ double metadata_fps(const aiScene* ai) {
   return 0;
 }
 
+// glTF primitives as the file names them: Assimp's mesh k is primitive p of glTF mesh i in file order
+// (checked by the total count; otherwise the importer's names stay).
+void name_gltf_parts(const GltfDocument& doc, Scene& scene) {
+  size_t total = 0;
+  for (const auto& prims : doc.primitive_materials) total += prims.size();
+  if (total != scene.meshes.size()) return;
+  size_t k = 0;
+  for (size_t i = 0; i < doc.mesh_names.size(); ++i)
+    for (size_t p = 0; p < doc.primitive_materials[i].size(); ++p, ++k) {
+      scene.meshes[k].source_mesh = doc.mesh_names[i];
+      scene.meshes[k].primitive = uint32_t(p);
+      scene.meshes[k].material = doc.primitive_materials[i][p];
+    }
+}
+
+// FBX: UnitScaleFactor is centimetres per unit (Assimp leaves the geometry in file units). Collada:
+// Assimp scales the root by <unit meter>, so the imported scene is in metres. OBJ declares nothing.
+void declared_unit(const aiScene* ai, const std::string& ext, Scene& scene) {
+  if (ext == ".fbx") {
+    double cm = 0;
+    float cm_f = 0;
+    if (ai->mMetaData && !ai->mMetaData->Get("UnitScaleFactor", cm) &&
+        ai->mMetaData->Get("UnitScaleFactor", cm_f))
+      cm = cm_f;
+    if (cm > 0 && std::isfinite(cm)) {
+      scene.metres_per_unit = cm * 0.01;
+      std::ostringstream s;
+      s << "FBX: UnitScaleFactor " << cm << " (" << cm << " cm per unit)";
+      scene.unit_source = s.str();
+    }
+  } else if (ext == ".dae") {
+    scene.metres_per_unit = 1.0;
+    scene.unit_source = "Collada: <unit> applied by the importer (metres)";
+  }
+}
+
 }  // namespace
 
 std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptions& options) {
@@ -265,7 +308,7 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   // glTF is already indexed: keeping its vertex order lets vertex ids match the file. FBX, Collada
   // and OBJ arrive with one vertex per face corner; joining makes vertices surface points again.
   if (!gltf) flags |= aiProcess_JoinIdenticalVertices;
-  if (gltf) check_gltf_layout(file);                   // before Assimp, which trusts the file's offsets
+  if (gltf) check_gltf_layout(file);              // before Assimp, which trusts the file's offsets
   if (ext == ".dae") check_collada_layout(file);  // before Assimp's Collada parser
   const aiScene* ai = importer.ReadFile(file.string(), flags);
   if (!ai || !ai->mRootNode)
@@ -277,12 +320,20 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   Builder b{ai, *scene, {}};
   b.add_nodes(ai->mRootNode, -1);
   for (unsigned m = 0; m < ai->mNumMeshes; ++m) b.add_mesh(ai->mMeshes[m]);
+  double file_fps = 0;
   if (gltf) {
-    apply_gltf_animations(read_gltf_document(file), *scene);
+    const GltfDocument doc = read_gltf_document(file);
+    apply_gltf_animations(doc, *scene);
+    name_gltf_parts(doc, *scene);
+    file_fps = scene->key_frame_rate();
+    scene->metres_per_unit = 1.0;
+    scene->unit_source = "glTF: metres";
   } else {
     b.add_animations();
+    file_fps = ext == ".fbx" ? metadata_fps(ai) : 0;
+    if (file_fps == 0) file_fps = scene->key_frame_rate();
+    declared_unit(ai, ext, *scene);
   }
-  const double file_fps = metadata_fps(ai);
   scene->fps_from_file = file_fps > 0;
   scene->fps = options.fps > 0 ? options.fps : (file_fps > 0 ? file_fps : 24.0);
   validate_scene(*scene, "source");

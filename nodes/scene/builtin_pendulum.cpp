@@ -131,6 +131,8 @@ std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& p, const Pendul
   scene->nodes[2].parent = 1;
   scene->time_begin = 0;
   scene->time_end = last / p.fps;
+  scene->range_first = 1;
+  scene->range_last = p.frame_count;
   return scene;
 }
 

@@ -95,6 +95,8 @@ std::shared_ptr<Scene> make_robot_scene(const RobotParams& p, const RobotGeometr
   }
   scene->nodes = {body, turret, upper, arm};
   scene->time_end = (p.frame_count + 1) / p.fps;
+  scene->range_first = 1;
+  scene->range_last = p.frame_count;
   return scene;
 }
 

@@ -1,5 +1,6 @@
 #include "scene/gltf_animation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -402,6 +403,23 @@ GltfDocument read_gltf_document(const fs::path& file) {
       if (b.contains("uri") && b["uri"].get<std::string>().rfind("data:", 0) != 0)
         out.external_files.push_back(
             (file.parent_path() / percent_decode(b["uri"].get<std::string>())).string());
+
+    const json& materials = d.gltf.value("materials", json::array());
+    auto material_name = [&](const json& prim) -> std::string {
+      if (!prim.contains("material")) return "";
+      const size_t mi = prim["material"].get<size_t>();
+      if (mi >= materials.size()) fail(file, "primitive material index out of range");
+      const std::string name = materials[mi].value("name", std::string());
+      return name.empty() ? "materials[" + std::to_string(mi) + "]" : name;
+    };
+    const json& meshes = d.gltf.value("meshes", json::array());
+    for (size_t mi = 0; mi < meshes.size(); ++mi) {
+      const std::string name = meshes[mi].value("name", std::string());
+      out.mesh_names.push_back(name.empty() ? "meshes[" + std::to_string(mi) + "]" : name);
+      out.primitive_materials.emplace_back();
+      for (const auto& prim : meshes[mi].value("primitives", json::array()))
+        out.primitive_materials.back().push_back(material_name(prim));
+    }
 
     AccessorReader reader(file, d);
     const json& anims = d.gltf.value("animations", json::array());

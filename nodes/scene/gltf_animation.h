@@ -33,6 +33,10 @@ struct GltfDocument {
   std::vector<int> scene_roots;  // root nodes of the default scene
   std::vector<GltfChannel> channels;
   std::vector<std::string> external_files;  // buffers referenced by URI (for cache keys)
+  // Meshes as the file lists them: name ("meshes[i]" if unnamed) and each primitive's material name
+  // ("materials[i]" if unnamed, "" for none). Assimp makes one mesh per primitive, in this order.
+  std::vector<std::string> mesh_names;
+  std::vector<std::vector<std::string>> primitive_materials;
 };
 
 // Checks that every buffer view and accessor lies inside its data (Assimp does not, and reads past its

@@ -10,15 +10,17 @@
 
 #include "scene/animation_eval.h"
 #include "scene/name_match.h"
+#include "scene/part_select.h"
 #include "texgraph/hash.h"
 #include "texgraph/node.h"
 
 namespace texgraph::scene {
 
 struct LazySamples::Object {
-  uint32_t node = 0;
+  uint32_t node = 0;  // the node that places every part when rigid
   std::string name;
   std::vector<MeshInstance> parts;
+  std::vector<std::vector<glm::uvec3>> triangles;  // per part: the triangles the selector picked
   bool rigid = true;
   // As a scratcher.
   bool has_points = false;
@@ -52,7 +54,8 @@ std::string frame_text(double f) {
 
 // The object's vertices as distinct surface points: vertices split at UV or normal seams (and
 // glTF/FBX vertices duplicated per face) count once, like the DCC's own vertices in the thesis.
-std::vector<SurfacePoint> distinct_vertices(const Scene& scene, const std::vector<MeshInstance>& parts) {
+std::vector<SurfacePoint> distinct_vertices(const Scene& scene, const std::vector<MeshInstance>& parts,
+                                            const std::vector<std::vector<glm::uvec3>>& triangles) {
   std::vector<SurfacePoint> out;
   struct KeyHash {
     size_t operator()(const Hash128& h) const { return size_t(h.lo ^ (h.hi * 0x9E3779B97F4A7C15ull)); }
@@ -61,7 +64,12 @@ std::vector<SurfacePoint> distinct_vertices(const Scene& scene, const std::vecto
   for (uint32_t part = 0; part < parts.size(); ++part) {
     const SceneMesh& m = scene.meshes[parts[part].mesh()];
     const auto& rest = parts[part].rest_positions();
+    // A part that is some of a mesh's triangles samples only their vertices.
+    std::vector<bool> used(m.positions.size(), triangles[part].size() == m.triangles.size());
+    for (const auto& t : triangles[part])
+      for (int c = 0; c < 3; ++c) used[t[c]] = true;
     for (uint32_t v = 0; v < m.positions.size(); ++v) {
+      if (!used[v]) continue;
       Hasher h;
       if (!m.point_ids.empty()) {
         h.u64(1).u64(parts[part].mesh()).u64(m.point_ids[v]);
@@ -112,81 +120,130 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
 }  // namespace
 
 void check_settings(const SampleSettings& s) {
-  if (s.first_frame > s.last_frame)
+  if (!s.frames_auto && s.first_frame > s.last_frame)
     throw NodeError("frames", "reversed frame range [" + std::to_string(s.first_frame) + ", " +
                                   std::to_string(s.last_frame) +
                                   "]: the first frame must not be after the last");
   if (s.substeps < 1) throw NodeError("substeps", "must be at least 1");
   if (!std::isfinite(s.fps) || s.fps < 0) throw NodeError("fps", "must be >= 0 (0 = the scene's frame rate)");
   const double span = double(s.last_frame) - double(s.first_frame) + 1.0;
-  if (span * double(s.substeps) > double(kMaxSampleTimes))
+  if (!s.frames_auto && span * double(s.substeps) > double(kMaxSampleTimes))
     throw NodeError("frames", "frames x substeps = " + frame_text(span * double(s.substeps)) +
                                   " sampled times (limit " + std::to_string(kMaxSampleTimes) + ")");
-  if (s.sampling == SamplingMode::Surface && (!std::isfinite(s.density) || !(s.density > 0)))
+  if (s.sampling == SamplingMode::Surface && s.threshold.value < 0 &&
+      (!std::isfinite(s.density) || !(s.density > 0)))
     throw NodeError("density", "must be a positive number of points per square unit");
+  if (!std::isfinite(s.spacing) || !(s.spacing > 0))
+    throw NodeError("spacing", "must be a positive fraction of the threshold");
 }
 
 std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const SampleSettings& s) {
   if (!scene_ptr) throw NodeError("scene", "no scene");
   const Scene& scene = *scene_ptr;
   check_settings(s);
-  const double span = double(s.last_frame) - double(s.first_frame) + 1.0;
 
   std::shared_ptr<LazySamples> out(new LazySamples());
   out->scene_ = scene_ptr;
   out->settings_ = s;
   out->fps_ = s.fps > 0 ? s.fps : scene.fps;
   if (!(out->fps_ > 0)) throw NodeError("fps", "the scene has no usable frame rate; set fps");
+  // The animation's own frames at the rate in use.
+  const bool animated = scene.time_end > scene.time_begin;
+  Scene timing;
+  timing.fps = out->fps_;
+  timing.time_begin = scene.time_begin, timing.time_end = scene.time_end;
+  timing.range_first = scene.range_first, timing.range_last = scene.range_last;
+  const auto own = timing.frame_range();
+  std::tie(out->first_, out->last_) = s.frames_auto ? own : std::make_pair(s.first_frame, s.last_frame);
+  const double span = double(out->last_) - double(out->first_) + 1.0;
+  if (span * double(s.substeps) > double(kMaxSampleTimes))
+    throw NodeError("frames", "frames x substeps = " + frame_text(span * double(s.substeps)) +
+                                  " sampled times (limit " + std::to_string(kMaxSampleTimes) + ")");
+  const std::string rate = frame_text(out->fps_) + " fps" +
+                           (s.fps > 0             ? " (set)"
+                            : scene.fps_from_file ? " (the file's)"
+                                                  : " (assumed: the file states none)");
+  if (!animated) {
+    out->warnings_.push_back("the scene has no animation: every sampled frame shows the same pose");
+  } else if (out->first_ < own.first || out->last_ > own.second) {
+    const int64_t before = std::max<int64_t>(0, std::min(own.first, out->last_ + 1) - out->first_);
+    const int64_t after = std::max<int64_t>(0, out->last_ - std::max(own.second, out->first_ - 1));
+    std::string w = "frames [" + std::to_string(out->first_) + ", " + std::to_string(out->last_) +
+                    "] go outside the animation's own range [" + std::to_string(own.first) + ", " +
+                    std::to_string(own.second) + "] at " + rate + ": ";
+    if (before) w += std::to_string(before) + " frame(s) before it hold the first pose";
+    if (before && after) w += " and ";
+    if (after) w += std::to_string(after) + " frame(s) after it hold the last pose";
+    w += ", piling contacts onto the texels under a still pose";
+    out->warnings_.push_back(w);
+  }
+  if (out->first_ < 0 && !(animated && out->first_ >= own.first))
+    out->warnings_.push_back("frames start at " + std::to_string(out->first_) +
+                             ": negative frame numbers are before time 0");
   const size_t n_times = size_t(span) * size_t(s.substeps);
   out->times_.resize(n_times);
   out->frames_.resize(n_times);
   for (size_t i = 0; i < n_times; ++i) {
-    const double f = double(s.first_frame) + double(i / size_t(s.substeps)) +
+    const double f = double(out->first_) + double(i / size_t(s.substeps)) +
                      double(i % size_t(s.substeps)) / double(s.substeps);
     out->frames_[i] = f;
     out->times_[i] = f / out->fps_;
   }
 
-  // Pairs of node indices.
-  std::vector<std::pair<uint32_t, uint32_t>> node_pairs;
-  auto add_product = [&](const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
-    for (uint32_t x : a)
-      for (uint32_t y : b)
+  // Pairs of parts, by name (a part cannot scratch itself).
+  std::vector<ScenePart> parts;
+  std::vector<std::pair<size_t, size_t>> part_pairs;
+  auto index_of = [&](ScenePart&& part) {
+    for (size_t i = 0; i < parts.size(); ++i)
+      if (parts[i].name == part.name) return i;
+    parts.push_back(std::move(part));
+    return parts.size() - 1;
+  };
+  auto add_product = [&](std::vector<ScenePart> a, std::vector<ScenePart> b) {
+    std::vector<size_t> ia, ib;
+    for (auto& p : a) ia.push_back(index_of(std::move(p)));
+    for (auto& p : b) ib.push_back(index_of(std::move(p)));
+    for (size_t x : ia)
+      for (size_t y : ib)
         if (x != y &&
-            std::find(node_pairs.begin(), node_pairs.end(), std::make_pair(x, y)) == node_pairs.end())
-          node_pairs.emplace_back(x, y);
+            std::find(part_pairs.begin(), part_pairs.end(), std::make_pair(x, y)) == part_pairs.end())
+          part_pairs.emplace_back(x, y);
   };
   if (!s.pairs.empty()) {
     for (const auto& p : s.pairs) {
       const size_t gt = p.find('>');
       if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
         throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
-      add_product(match_objects(scene, {p.substr(0, gt)}, "pairs"),
-                  match_objects(scene, {p.substr(gt + 1)}, "pairs"));
+      add_product(select_parts(scene, {p.substr(0, gt)}, "pairs"),
+                  select_parts(scene, {p.substr(gt + 1)}, "pairs"));
     }
   } else {
-    add_product(match_objects(scene, s.scratcher, "scratcher"),
-                match_objects(scene, s.scratchee, "scratchee"));
+    add_product(select_parts(scene, s.scratcher, "scratcher"), select_parts(scene, s.scratchee, "scratchee"));
   }
-  if (node_pairs.empty())
+  if (part_pairs.empty())
     throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
 
-  std::map<uint32_t, size_t> object_of;
-  auto object = [&](uint32_t node) -> Object& {
-    auto it = object_of.find(node);
-    if (it != object_of.end()) return *out->objects_[it->second];
+  std::map<size_t, size_t> object_of;
+  auto object = [&](size_t index) {
+    if (object_of.count(index)) return;
+    const ScenePart& sp = parts[index];
     auto o = std::make_shared<Object>();
-    o->node = node;
-    o->name = scene.nodes[node].name;
-    for (uint32_t m : scene.nodes[node].meshes) {
-      o->parts.emplace_back(scene, node, m);
-      o->rigid = o->rigid && o->parts.back().rigid();
+    o->name = sp.name;
+    o->node = sp.pieces.empty() ? 0 : sp.pieces[0].node;
+    for (const auto& piece : sp.pieces) {
+      o->parts.emplace_back(scene, piece.node, piece.mesh);
+      o->rigid = o->rigid && o->parts.back().rigid() && piece.node == o->node;
+      const auto& all = scene.meshes[piece.mesh].triangles;
+      o->triangles.emplace_back();
+      if (piece.all)
+        o->triangles.back() = all;
+      else
+        for (uint32_t t : piece.triangles) o->triangles.back().push_back(all[t]);
     }
-    object_of[node] = out->objects_.size();
+    object_of[index] = out->objects_.size();
     out->objects_.push_back(o);
-    return *o;
   };
-  for (auto [a, b] : node_pairs) {
+  for (auto [a, b] : part_pairs) {
     object(a);
     object(b);
     out->pairs_.push_back({object_of[a], object_of[b]});
@@ -194,11 +251,11 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
 
   // Transforms must be finite at every sampled time for every node the pairs depend on.
   std::vector<uint32_t> watched;
-  for (const auto& o : out->objects_) {
-    watched.push_back(o->node);
-    for (const auto& part : o->parts)
+  for (const auto& o : out->objects_)
+    for (const auto& part : o->parts) {
+      watched.push_back(part.node());
       for (const auto& b : scene.meshes[part.mesh()].bones) watched.push_back(b.node);
-  }
+    }
   std::sort(watched.begin(), watched.end());
   watched.erase(std::unique(watched.begin(), watched.end()), watched.end());
   bool any_animated = false;
@@ -221,7 +278,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
     if (!scratcher.has_points) {
       scratcher.has_points = true;
       if (s.sampling == SamplingMode::Vertices) {
-        scratcher.points = distinct_vertices(scene, scratcher.parts);
+        scratcher.points = distinct_vertices(scene, scratcher.parts, scratcher.triangles);
       } else {
         // Areas in world space at the first sampled time, so the density is per square scene unit.
         PoseRate pose;
@@ -229,26 +286,31 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         std::vector<AreaTriangle> tris;
         double area = 0;
         for (uint32_t part = 0; part < scratcher.parts.size(); ++part) {
-          const SceneMesh& m = scene.meshes[scratcher.parts[part].mesh()];
-          std::vector<glm::dvec3> world(m.positions.size());
+          std::vector<glm::dvec3> world(scratcher.parts[part].vertex_count());
           scratcher.parts[part].evaluate(pose, nullptr, 0, world.data(), nullptr);
-          for (const auto& t : m.triangles) {
+          for (const auto& t : scratcher.triangles[part]) {
             const double a = 0.5 * glm::length(glm::cross(world[t.y] - world[t.x], world[t.z] - world[t.x]));
             tris.push_back({part, t, a});
             area += a;
           }
         }
-        const size_t count = surface_point_count(area, s.density);
+        double density = s.density;
+        if (s.threshold.value >= 0) {
+          const double spacing = s.spacing * to_scene_units(s.threshold, scene.metres_per_unit, "threshold");
+          if (!(spacing > 0)) throw NodeError("threshold", "must be positive to space surface points by it");
+          density = 1.0 / (spacing * spacing);
+        }
+        const size_t count = surface_point_count(area, density);
         if (count == 0)
           throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no surface area to sample");
         if (count > kMaxSurfacePoints)
-          throw NodeError("density", "density " + frame_text(s.density) + " over " + frame_text(area) +
+          throw NodeError("density", "density " + frame_text(density) + " over " + frame_text(area) +
                                          " square units gives " + std::to_string(count) + " points (limit " +
                                          std::to_string(kMaxSurfacePoints) + ")");
         scratcher.points = sample_surface(tris, count, s.seed);
       }
       for (uint32_t part = 0, base = 0; part < scratcher.parts.size(); ++part) {
-        for (const auto& t : scene.meshes[scratcher.parts[part].mesh()].triangles)
+        for (const auto& t : scratcher.triangles[part])
           scratcher.surface_triangles.push_back(t + glm::uvec3(base));
         base += uint32_t(scratcher.parts[part].vertex_count());
       }
@@ -295,7 +357,8 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
           std::vector<std::string>(scene.meshes[scratchee.parts[0].mesh()].uv_set_names.begin(),
                                    scene.meshes[scratchee.parts[0].mesh()].uv_set_names.begin() + long(n_uv));
       tm.texture_uv_set = scene.meshes[scratchee.parts[0].mesh()].texture_uv_set;
-      for (const auto& part : scratchee.parts) {
+      for (size_t pi = 0; pi < scratchee.parts.size(); ++pi) {
+        const MeshInstance& part = scratchee.parts[pi];
         const SceneMesh& m = scene.meshes[part.mesh()];
         const uint32_t base = uint32_t(tm.positions.size());
         scratchee.vertex_offset.push_back(base);
@@ -309,7 +372,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
           tm.normals.insert(tm.normals.end(), m.normals.begin(), m.normals.end());
         for (size_t k = 0; k < n_uv; ++k)
           tm.uv_sets[k].insert(tm.uv_sets[k].end(), m.uv_sets[k].begin(), m.uv_sets[k].end());
-        for (const auto& t : m.triangles) tm.triangles.push_back(t + glm::uvec3(base));
+        for (const auto& t : scratchee.triangles[pi]) tm.triangles.push_back(t + glm::uvec3(base));
       }
       if (tm.normals.size() != tm.positions.size())
         tm.normals.clear();  // some part had none: use geometric ones
@@ -453,7 +516,7 @@ std::string LazySamples::summary() const {
 // ---- serialization: the settings, then the scene ----------------------------------------------
 
 namespace {
-constexpr uint64_t kSamplesMagic = 0x31534d5353475854ull;  // "TXGSSMS1"
+constexpr uint64_t kSamplesMagic = 0x32534d5353475854ull;  // "TXGSSMS2"
 void write_list(std::ostream& o, const std::vector<std::string>& v) {
   io::write_u64(o, v.size());
   for (const auto& s : v) io::write_string(o, s);
@@ -472,6 +535,7 @@ bool LazySamples::serialize(std::ostream& o) const {
   write_list(o, settings_.scratcher);
   write_list(o, settings_.scratchee);
   write_list(o, settings_.pairs);
+  io::write_u64(o, settings_.frames_auto ? 1 : 0);
   io::write_u64(o, uint64_t(settings_.first_frame));
   io::write_u64(o, uint64_t(settings_.last_frame));
   io::write_u64(o, uint64_t(settings_.substeps));
@@ -480,6 +544,10 @@ bool LazySamples::serialize(std::ostream& o) const {
   io::write_f64(o, settings_.density);
   io::write_u64(o, settings_.seed);
   io::write_string(o, settings_.uv_set);
+  io::write_f64(o, settings_.threshold.value);
+  io::write_f64(o, settings_.threshold.metres);
+  io::write_string(o, settings_.threshold.unit);
+  io::write_f64(o, settings_.spacing);
   return scene_->serialize(o);
 }
 
@@ -489,6 +557,7 @@ ValuePtr LazySamples::read(std::istream& i) {
   s.scratcher = read_list(i);
   s.scratchee = read_list(i);
   s.pairs = read_list(i);
+  s.frames_auto = io::read_u64(i) != 0;
   s.first_frame = int64_t(io::read_u64(i));
   s.last_frame = int64_t(io::read_u64(i));
   s.substeps = int64_t(io::read_u64(i));
@@ -499,6 +568,10 @@ ValuePtr LazySamples::read(std::istream& i) {
   s.density = io::read_f64(i);
   s.seed = io::read_u64(i);
   s.uv_set = io::read_string(i);
+  s.threshold.value = io::read_f64(i);
+  s.threshold.metres = io::read_f64(i);
+  s.threshold.unit = io::read_string(i);
+  s.spacing = io::read_f64(i);
   auto scene = std::static_pointer_cast<const Scene>(Scene::read(i));
   try {
     return create(scene, s);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/length_units.h"
 #include "scene/samples.h"
 #include "scene/scene_model.h"
 #include "scene/skinning.h"
@@ -28,11 +29,16 @@ struct SampleSettings {
   // Explicit pairs "SCRATCHER>SCRATCHEE" (each side a name or glob); when non-empty they replace
   // the scratcher x scratchee product.
   std::vector<std::string> pairs;
-  int64_t first_frame = 1, last_frame = 256;  // inclusive, the scene's frame numbers
+  bool frames_auto = false;                   // the animation's own range (Scene::frame_range)
+  int64_t first_frame = 1, last_frame = 256;  // inclusive, the scene's frame numbers (when not auto)
   int64_t substeps = 1;                       // samples per frame: frame + k / substeps, k < substeps
   double fps = 0;                             // 0: the scene's
   SamplingMode sampling = SamplingMode::Vertices;
   double density = 16.0;  // surface points per square scene unit (world area at the first sample)
+  // When set (not negative), surface points are spread for this proximity threshold instead: about
+  // one point per (spacing x threshold)^2 of area.
+  Length threshold{-1, 0, ""};
+  double spacing = 0.0625;
   uint64_t seed = 0;
   std::string uv_set = "auto";  // "auto" (the set the base colour texture uses), an index or a name
 };
@@ -76,6 +82,12 @@ class LazySamples final : public Samples {
   const Scene& scene() const { return *scene_; }
   const SampleSettings& settings() const { return settings_; }
   double fps() const { return fps_; }
+  // The frame range sampled (settings' or the animation's own).
+  std::pair<int64_t, int64_t> frame_range() const { return {first_, last_}; }
+  // Results that are probably not what was meant (frames outside the animation, ...), for the node to
+  // report as warnings.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  double metres_per_unit() const override { return scene_->metres_per_unit; }
   // Scratcher sample points of pair p as (mesh part, vertices, barycentric weights), for tests.
   const std::vector<SurfacePoint>& sample_definitions(size_t p) const;
 
@@ -86,6 +98,8 @@ class LazySamples final : public Samples {
   ScenePtr scene_;
   SampleSettings settings_;
   double fps_ = 24;
+  int64_t first_ = 0, last_ = 0;
+  std::vector<std::string> warnings_;
   std::vector<double> times_, frames_;
   std::vector<std::shared_ptr<Object>> objects_;
   struct PairRef {

@@ -1,6 +1,7 @@
 // animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
 // over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
 #include "scene/lazy_samples.h"
+#include "scene/node_warning.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -11,28 +12,32 @@ scene::SampleSettings settings_from(const ParamView& p);
 NodeSpec spec() {
   NodeSpec s;
   s.type = "animation.sample";
-  s.version = 2;  // 2: uv_set "auto"
+  s.version = 3;  // 3: part selectors, frames "auto", surface spacing from the threshold
   s.doc =
       "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
-      "time, and "
-      "the scratchee's surface at that time. Objects are picked by name or glob, Maya namespaces ignored; "
-      "every "
-      "scratcher is paired with every scratchee unless 'pairs' lists them. Times are frame / fps for frames "
-      "first..last "
-      "(inclusive) with 'substeps' samples per frame. Points are the scratcher's distinct vertices (the "
-      "thesis) or "
-      "points spread uniformly over its surface ('surface', 'density' per square unit, deterministic for "
-      "'seed'). "
+      "time, and the scratchee's surface at that time. Parts are picked by selectors: a node name or glob "
+      "(Maya namespaces ignored), material:NAME, mesh:NAME, primitive:MESH/INDEX or joint:NAME (the "
+      "triangles skinned mostly to that joint), each with globs; a name spelled exactly as in the scene "
+      "matches only itself. Every scratcher is paired with every scratchee unless 'pairs' lists them. "
+      "Times are frame / fps for frames first..last (inclusive; default the animation's own range) with "
+      "'substeps' samples per frame. Points are the scratcher's distinct vertices (the thesis) or points "
+      "spread uniformly over its surface ('surface': spaced at 'spacing' x 'threshold' when a threshold is "
+      "given, else 'density' per square unit; deterministic for 'seed'). "
       "Velocities are central differences over 1 ms carried through the transform/skin/morph chain.";
   s.inputs = {{"scene", "scene", "the scene"}};
   s.outputs = {{"samples", "samples", "lazy samples: points per pair and time, computed on demand"}};
-  ParamSpec scratcher{"scratcher", ParamType::StringList, "arm", "scratcher object name(s) or glob(s)"};
-  ParamSpec scratchee{"scratchee", ParamType::StringList, "plate", "scratchee object name(s) or glob(s)"};
+  ParamSpec scratcher{
+      "scratcher", ParamType::StringList, "arm",
+      "scratcher part(s): node names or globs, material:, mesh:, primitive:, joint: selectors"};
+  ParamSpec scratchee{"scratchee", ParamType::StringList, "plate",
+                      "scratchee part(s), selectors as for scratcher"};
   ParamSpec pairs{"pairs", ParamType::StringList, json::array(),
-                  "explicit pairs 'SCRATCHER>SCRATCHEE' (names or globs); when given, scratcher and "
+                  "explicit pairs 'SCRATCHER>SCRATCHEE' (selectors); when given, scratcher and "
                   "scratchee are ignored"};
-  ParamSpec frames{"frames", ParamType::IntPair, json::array({1, 256}),
-                   "[first, last] frame, inclusive, in the scene's frame numbering"};
+  ParamSpec frames{
+      "frames", ParamType::Json, "auto",
+      "[first, last] frame, inclusive, in the scene's frame numbering; \"auto\": the animation's "
+      "own range"};
   ParamSpec substeps{"substeps", ParamType::Int, 1, "samples per frame"};
   substeps.min = 1;
   substeps.max = 100000;
@@ -45,13 +50,21 @@ NodeSpec spec() {
   ParamSpec density{"density", ParamType::Float, 16.0,
                     "surface sampling: points per square scene unit (world area at the first sampled frame)"};
   density.min = 0;
+  ParamSpec threshold{"threshold", ParamType::Json, 0.0,
+                      "surface sampling: the proximity threshold the points serve (scene units, or a length "
+                      "such as \"2mm\"); when not 0, points are spaced at 'spacing' x threshold instead of "
+                      "'density'"};
+  ParamSpec spacing{"spacing", ParamType::Float, 0.0625,
+                    "surface sampling with a threshold: point spacing as a fraction of it"};
+  spacing.min = 1e-6;
   ParamSpec seed{"seed", ParamType::Int, 0, "surface sampling: seed of the point layout"};
   seed.min = 0;
   ParamSpec uv{
       "uv_set", ParamType::String, "auto",
       "scratchee UV set: \"auto\" (the set its material's base colour texture uses; else the first), "
       "an index (\"0\" = first) or a name"};
-  s.params = {scratcher, scratchee, pairs, frames, substeps, fps, sampling, density, seed, uv};
+  s.params = {scratcher, scratchee, pairs,     frames,  substeps, fps,
+              sampling,  density,   threshold, spacing, seed,     uv};
   // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
   // duplicate the scene. The value still serializes, should the policy change.
   s.cache = CachePolicy::Memory;
@@ -65,12 +78,24 @@ scene::SampleSettings settings_from(const ParamView& p) {
   s.scratcher = p.get_strings("scratcher");
   s.scratchee = p.get_strings("scratchee");
   s.pairs = p.get_strings("pairs");
-  std::tie(s.first_frame, s.last_frame) = p.get_int_pair("frames");
+  const json& frames = p.raw("frames");
+  if (frames.is_string() && frames.get<std::string>() == "auto") {
+    s.frames_auto = true;
+  } else if (frames.is_array() && frames.size() == 2 && frames[0].is_number_integer() &&
+             frames[1].is_number_integer()) {
+    s.first_frame = frames[0].get<int64_t>(), s.last_frame = frames[1].get<int64_t>();
+  } else {
+    throw NodeError("frames", "expected [first, last] (two integers) or \"auto\", got " + frames.dump());
+  }
   s.substeps = p.get_int("substeps");
   s.fps = p.get_float("fps");
   s.sampling =
       p.get_string("sampling") == "surface" ? scene::SamplingMode::Surface : scene::SamplingMode::Vertices;
   s.density = p.get_float("density");
+  const json& threshold = p.raw("threshold");
+  if (!(threshold.is_number() && threshold.get<double>() == 0))
+    s.threshold = scene::parse_length(threshold, "threshold");
+  s.spacing = p.get_float("spacing");
   s.seed = uint64_t(p.get_int("seed"));
   s.uv_set = p.get_string("uv_set");
   return s;
@@ -79,7 +104,9 @@ scene::SampleSettings settings_from(const ParamView& p) {
 void compute(ComputeContext& ctx) {
   auto scene = ctx.input_as<scene::Scene>("scene");
   if (!scene) throw NodeError("the 'scene' input is not a scene value");
-  ctx.set_output("samples", scene::LazySamples::create(scene, settings_from(ctx.params())));
+  auto samples = scene::LazySamples::create(scene, settings_from(ctx.params()));
+  for (const auto& w : samples->warnings()) node_warning(ctx, w);
+  ctx.set_output("samples", samples);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "scene.load";
-  s.version = 2;  // 2: meshes record the UV set their texture uses
+  s.version = 3;  // 3: part names, declared unit, frame rate from glTF/Collada key times
   s.doc =
       "A scene: a file (.gltf, .glb, .fbx, .dae, .obj, or an OBJ sequence such as arm.####.obj with one file "
       "per "
@@ -37,10 +37,15 @@ NodeSpec spec() {
   noise.max = 90;
   ParamSpec seed{"seed", ParamType::Int, 0, "built-ins: noise seed"};
   seed.min = 0;
-  ParamSpec fps{"fps", ParamType::Float, 0.0,
-                "frames per second; 0 = the file's (FBX states one; glTF, Collada, OBJ: 24), built-ins 24"};
+  ParamSpec fps{
+      "fps", ParamType::Float, 0.0,
+      "frames per second; 0 = the file's (FBX states one; glTF and Collada: the rate their key times sit "
+      "on; else 24), built-ins 24"};
   fps.min = 0;
-  s.params = {source, subdivisions, frames, noise, seed, fps};
+  ParamSpec unit{"unit", ParamType::String, "",
+                 "length of one scene unit (\"cm\", \"m\", \"in\", ...) when the file declares none or "
+                 "declares it wrongly; \"\" = the file's (glTF metres, FBX UnitScaleFactor, Collada <unit>)"};
+  s.params = {source, subdivisions, frames, noise, seed, fps, unit};
   s.cache = CachePolicy::Disk;
   // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.
   s.hash_extra = [](const ParamView& p) { return scene::source_fingerprint(p.get_path("source")); };
@@ -55,6 +60,7 @@ void compute(ComputeContext& ctx) {
   o.noise_amplitude_deg = p.get_float("noise_amplitude");
   o.seed = uint64_t(p.get_int("seed"));
   o.fps = p.get_float("fps");
+  o.unit = p.get_string("unit");
   ctx.progress(0.0);
   ctx.set_output("scene", scene::load_scene(p.get_path("source"), o));
   ctx.progress(1.0);

@@ -32,6 +32,8 @@ class Samples : public Value {
 
   virtual size_t pair_count() const = 0;
   virtual Pair pair(size_t p) const = 0;
+  // Metres per scene unit as the scene file declares it; 0 when it declares none.
+  virtual double metres_per_unit() const { return 0; }
   // Sampled times in seconds, ascending (frames x substeps).
   virtual const std::vector<double>& times() const = 0;
   // Frame number of each sampled time (fractional with substeps).

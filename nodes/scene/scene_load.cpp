@@ -7,6 +7,8 @@
 #include "scene/assimp_import.h"
 #include "scene/builtin_robot.h"
 #include "scene/gltf_animation.h"
+#include "scene/length_units.h"
+#include "scene/length_units.h"
 #include "scene/obj_sequence.h"
 #include "texgraph/node.h"
 
@@ -19,7 +21,26 @@ const std::vector<std::string>& builtin_scene_names() {
   return names;
 }
 
+namespace {
+std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOptions& o);
+}
+
 std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& o) {
+  double metres = 0;
+  if (!o.unit.empty() && !((metres = unit_in_metres(o.unit)) > 0))
+    throw NodeError(
+        "unit", "unknown unit '" + o.unit + "' (units: um, mm, cm, dm, m, km, in, ft; \"\" = the file's)");
+  auto scene = load_without_unit(source, o);
+  if (metres > 0) {
+    scene->metres_per_unit = metres;
+    scene->unit_source = "set: " + o.unit;
+  }
+  return scene;
+}
+
+namespace {
+
+std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOptions& o) {
   if (source.empty()) throw NodeError("source", "no scene given");
   if (!(o.fps >= 0) || !std::isfinite(o.fps))
     throw NodeError("fps", "must be >= 0 (0 = the file's frame rate)");
@@ -57,6 +78,8 @@ std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& 
   }
   return import_scene_file(source, io);
 }
+
+}  // namespace
 
 namespace {
 void fingerprint_line(std::string& out, const fs::path& p) {

@@ -18,6 +18,8 @@ struct LoadOptions {
   uint64_t seed = 0;
   // > 0 overrides the frame rate; 0 = the file's (24 if it states none; built-ins 24).
   double fps = 0;
+  // A unit name ("mm", "cm", "m", "in", ...) overriding what the file declares; "" = the file's.
+  std::string unit;
 };
 
 std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& options);

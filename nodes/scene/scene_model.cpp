@@ -1,5 +1,6 @@
 #include "scene/scene_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <istream>
 #include <ostream>
@@ -33,6 +34,34 @@ std::vector<std::string> Scene::object_names() const {
   for (const auto& n : nodes)
     if (!n.meshes.empty()) out.push_back(n.name);
   return out;
+}
+
+std::pair<int64_t, int64_t> Scene::frame_range() const {
+  if (range_last >= range_first) return {range_first, range_last};
+  // A little slack so that a key at 3.2 s stored as 3.19999 s at 30 fps is frame 96, not 95.
+  const double a = std::floor(time_begin * fps + 1e-6), b = std::ceil(time_end * fps - 1e-6);
+  return {int64_t(a), int64_t(std::max(a, b))};
+}
+
+double Scene::key_frame_rate() const {
+  std::vector<double> keys;
+  for (const auto& n : nodes)
+    for (const Track* t : {&n.translation, &n.rotation, &n.scale, &n.weights})
+      keys.insert(keys.end(), t->times.begin(), t->times.end());
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  if (keys.size() < 2) return 0;
+  auto fits = [&](double rate) {
+    for (double t : keys)
+      if (std::abs(t * rate - std::round(t * rate)) > 1e-3) return false;
+    return true;
+  };
+  const double rates[] = {24.0, 30.0, 25.0, 60.0, 50.0, 48.0, 120.0, 100.0, 15.0, 12.0};
+  // Keys on whole seconds fit every rate and say nothing about it.
+  if (std::all_of(std::begin(rates), std::end(rates), fits)) return 0;
+  for (double rate : rates)
+    if (fits(rate)) return rate;
+  return 0;
 }
 
 std::vector<std::vector<uint32_t>> Scene::children() const {
@@ -75,7 +104,7 @@ std::string Scene::summary() const {
 
 namespace {
 
-constexpr uint64_t kMagic = 0x32454e4353475854ull;  // "TXGSCNE2" (2: SceneMesh::texture_uv_set)
+constexpr uint64_t kMagic = 0x33454e4353475854ull;  // "TXGSCNE3" (3: part names, unit)
 
 template <class T>
 void write_vec(std::ostream& o, const std::vector<T>& v) {
@@ -134,6 +163,10 @@ bool Scene::serialize(std::ostream& o) const {
   io::write_u64(o, fps_from_file ? 1 : 0);
   io::write_f64(o, time_begin);
   io::write_f64(o, time_end);
+  io::write_f64(o, metres_per_unit);
+  io::write_u64(o, uint64_t(range_first));
+  io::write_u64(o, uint64_t(range_last));
+  io::write_string(o, unit_source);
   write_vec(o, sequence_frames);
   io::write_u64(o, nodes.size());
   for (const auto& n : nodes) {
@@ -149,6 +182,9 @@ bool Scene::serialize(std::ostream& o) const {
   io::write_u64(o, meshes.size());
   for (const auto& m : meshes) {
     io::write_string(o, m.name);
+    io::write_string(o, m.source_mesh);
+    io::write_u64(o, m.primitive);
+    io::write_string(o, m.material);
     write_vec(o, m.positions);
     write_vec(o, m.normals);
     io::write_u64(o, m.uv_sets.size());
@@ -183,6 +219,10 @@ ValuePtr Scene::read(std::istream& i) {
   s->fps_from_file = io::read_u64(i) != 0;
   s->time_begin = io::read_f64(i);
   s->time_end = io::read_f64(i);
+  s->metres_per_unit = io::read_f64(i);
+  s->range_first = int64_t(io::read_u64(i));
+  s->range_last = int64_t(io::read_u64(i));
+  s->unit_source = io::read_string(i);
   s->sequence_frames = read_vec<double>(i);
   uint64_t nn = io::read_u64(i);
   if (nn > (uint64_t(1) << 24)) throw std::runtime_error("scene: corrupt node count");
@@ -202,6 +242,9 @@ ValuePtr Scene::read(std::istream& i) {
   s->meshes.resize(nm);
   for (auto& m : s->meshes) {
     m.name = io::read_string(i);
+    m.source_mesh = io::read_string(i);
+    m.primitive = uint32_t(io::read_u64(i));
+    m.material = io::read_string(i);
     m.positions = read_vec<glm::vec3>(i);
     m.normals = read_vec<glm::vec3>(i);
     uint64_t nuv = io::read_u64(i);
@@ -293,6 +336,8 @@ bool finite_vecs(const std::vector<V>& v) {
 
 void validate_scene(const Scene& s, const std::string& param) {
   if (!(s.fps > 0) || !std::isfinite(s.fps)) throw NodeError(param, "scene frame rate must be positive");
+  if (!(s.metres_per_unit >= 0) || !std::isfinite(s.metres_per_unit))
+    throw NodeError(param, "scene unit must be a positive length");
   for (size_t i = 0; i < s.nodes.size(); ++i) {
     const SceneNode& n = s.nodes[i];
     if (n.parent >= int32_t(i)) throw NodeError(param, "node '" + n.name + "': parent listed after child");

@@ -12,6 +12,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "texgraph/value.h"
@@ -60,7 +61,12 @@ struct BoneRef {
 };
 
 struct SceneMesh {
-  std::string name;
+  std::string name;  // as the importer names it (a glTF mesh with several primitives: "name-1", ...)
+  // Where it came from in the file, for part selectors: the file's mesh name, which primitive of it
+  // (glTF primitive index; FBX/Collada: the material split, in order) and its material's name.
+  std::string source_mesh;
+  uint32_t primitive = 0;
+  std::string material;
   std::vector<glm::vec3> positions;             // mesh space (bind pose for skinned meshes)
   std::vector<glm::vec3> normals;               // per vertex, may be empty
   std::vector<std::vector<glm::vec2>> uv_sets;  // per vertex, V up
@@ -95,7 +101,14 @@ class Scene final : public Value {
   double fps = 24.0;                        // frames per second for frame numbers
   bool fps_from_file = false;               // the file stated its frame rate
   double time_begin = 0.0, time_end = 0.0;  // span of all keys (or of the sequence), seconds
-  std::vector<SceneNode> nodes;             // parents come before their children
+  // Length of one scene unit in metres as the file declares it (glTF: 1; FBX: UnitScaleFactor cm;
+  // Collada: <unit meter>, which Assimp applies, so 1), 0 when the file declares none.
+  double metres_per_unit = 0.0;
+  // The source's own frame range when it states one (the built-ins: 1..frame_count; their keys run a
+  // frame further each way so velocities are smooth at the ends). Unset: from the key times.
+  int64_t range_first = 0, range_last = -1;
+  std::string unit_source;       // how the unit was found, for messages ("glTF: metres", ...)
+  std::vector<SceneNode> nodes;  // parents come before their children
   std::vector<SceneMesh> meshes;
   std::vector<double> sequence_frames;  // OBJ sequences: frame number of each stored frame, ascending
 
@@ -103,6 +116,14 @@ class Scene final : public Value {
   int find_node(const std::string& name) const;
   // Names of the nodes that carry geometry (the objects animation.sample can pick), in node order.
   std::vector<std::string> object_names() const;
+  // Frame numbers the animation covers: the stated range, else [time_begin * fps, time_end * fps]
+  // rounded outwards to whole frames; {0, 0} for a still scene.
+  std::pair<int64_t, int64_t> frame_range() const;
+  // The frame rate the animation's key times sit on (formats that store seconds: glTF, Collada): the
+  // first of 24, 30, 25, 60, 50, 48, 120, 100, 15, 12 on whose frames every key lies (within 1e-3
+  // frames); 0 when none fits, every one fits (keys on whole seconds) or there are fewer than two
+  // distinct key times.
+  double key_frame_rate() const;
   std::vector<std::vector<uint32_t>> children() const;  // per node, in node order
   size_t vertex_count() const;
 

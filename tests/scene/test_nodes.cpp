@@ -72,8 +72,9 @@ TEST(SceneNodes, SpecsMatchTheAgreedInterface) {
   EXPECT_EQ(param(sample->spec, "scratcher")->type, ParamType::StringList);
   EXPECT_EQ(param(sample->spec, "scratcher")->default_value, "arm");
   EXPECT_EQ(param(sample->spec, "scratchee")->default_value, "plate");
-  EXPECT_EQ(param(sample->spec, "frames")->type, ParamType::IntPair);
-  EXPECT_EQ(param(sample->spec, "frames")->default_value, json::array({1, 256}));
+  // The animation's own range unless [first, last] is given.
+  EXPECT_EQ(param(sample->spec, "frames")->type, ParamType::Json);
+  EXPECT_EQ(param(sample->spec, "frames")->default_value, "auto");
   EXPECT_EQ(param(sample->spec, "substeps")->default_value, 1);
   EXPECT_EQ(param(sample->spec, "substeps")->min, 1.0);
   EXPECT_EQ(param(sample->spec, "sampling")->choices, (std::vector<std::string>{"vertices", "surface"}));

@@ -1,0 +1,84 @@
+#include "scene/length_units.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace texgraph::scene {
+
+namespace {
+
+struct UnitName {
+  const char* name;
+  double metres;
+};
+constexpr UnitName kUnits[] = {{"um", 1e-6}, {"mm", 1e-3}, {"cm", 1e-2},   {"dm", 0.1},
+                               {"m", 1.0},   {"km", 1e3},  {"in", 0.0254}, {"ft", 0.3048}};
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Length parse_length(const json& value, const std::string& param) {
+  Length out;
+  if (value.is_number()) {
+    out.value = value.get<double>();
+  } else if (value.is_string()) {
+    const std::string text = value.get<std::string>();
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    out.value = std::strtod(begin, &end);
+    if (end == begin)
+      throw NodeError(param,
+                      "'" + text + "' is not a length (a number, or a number and a unit: 2mm, 0.5cm, 1.5m)");
+    std::string unit(end);
+    while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+    while (!unit.empty() && unit.back() == ' ') unit.pop_back();
+    if (!unit.empty()) {
+      bool known = false;
+      for (const auto& u : kUnits)
+        if (unit == u.name) out.metres = u.metres, out.unit = u.name, known = true;
+      if (!known)
+        throw NodeError(
+            param, "unknown unit '" + unit + "' in '" + text + "' (units: um, mm, cm, dm, m, km, in, ft)");
+    }
+  } else {
+    throw NodeError(param, "expected a length: a number in scene units or a string such as \"2mm\"");
+  }
+  if (!std::isfinite(out.value) || out.value < 0) throw NodeError(param, "must be a finite length >= 0");
+  return out;
+}
+
+double unit_in_metres(const std::string& unit) {
+  for (const auto& u : kUnits)
+    if (unit == u.name) return u.metres;
+  return 0;
+}
+
+double to_scene_units(const Length& length, double metres_per_unit, const std::string& param) {
+  if (length.in_scene_units()) return length.value;
+  if (!(metres_per_unit > 0))
+    throw NodeError(param, "'" + number_text(length.value) + length.unit +
+                               "' has a unit, but the scene declares none (OBJ and built-in scenes): give "
+                               "the length in scene units, or set scene.load's 'unit'");
+  return length.value * length.metres / metres_per_unit;
+}
+
+std::string describe_length(double scene_units, double metres_per_unit) {
+  std::string s = number_text(scene_units) + " scene units";
+  if (metres_per_unit > 0) {
+    const double m = scene_units * metres_per_unit;
+    s += " (" +
+         (m < 0.01 ? number_text(m * 1000) + " mm"
+          : m < 1  ? number_text(m * 100) + " cm"
+                   : number_text(m) + " m") +
+         ")";
+  }
+  return s;
+}
+
+}  // namespace texgraph::scene
