@@ -7,6 +7,7 @@
 #include "image/builtin_textures.h"
 #include "image/image_io.h"
 #include "image/node_common.h"
+#include "scene/node_warning.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -80,6 +81,21 @@ void compute(ComputeContext& ctx) {
     }
     for (const ImageTile& t : img.tiles)
       ctx.check_image_size("path", t.buffer.width, t.buffer.height, t.buffer.channels);
+    // Maps made at 'resolution' (counts, heat map) and maps made over this image (albedo, normal)
+    // would then differ in size, or be stretched when the aspect differs.
+    const auto [w, h] = p.get_int_pair("resolution");
+    if (img.tiles.size() == 1) {
+      const int64_t fw = img.tiles[0].buffer.width, fh = img.tiles[0].buffer.height;
+      if (fw != w || fh != h) {
+        std::ostringstream m;
+        m << "'" << path << "' is " << fw << "x" << fh << " but 'resolution' is [" << w << ", " << h
+          << "]: maps made at "
+          << "the resolution and maps made over this image will differ in size"
+          << (fw * h != fh * w ? ", and its aspect differs, so contacts are stretched over it" : "")
+          << "; set resolution to [" << fw << ", " << fh << "] to match";
+        node_warning(ctx, m.str());
+      }
+    }
   }
   ctx.set_output("image", std::make_shared<Image>(std::move(img)));
 }

@@ -15,9 +15,10 @@ texgraph_node_family(scene SOURCES
   scene_load.cpp
   name_match.cpp
   part_select.cpp
-  length_units.cpp
   surface_sampling.cpp
   lazy_samples.cpp
   node_scene_load.cpp
   node_animation_sample.cpp
+  scene_info.cpp
+  node_scene_info.cpp
   LIBS assimp::assimp TBB::tbb)

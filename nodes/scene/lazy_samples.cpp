@@ -303,10 +303,15 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         const size_t count = surface_point_count(area, density);
         if (count == 0)
           throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no surface area to sample");
-        if (count > kMaxSurfacePoints)
-          throw NodeError("density", "density " + frame_text(density) + " over " + frame_text(area) +
-                                         " square units gives " + std::to_string(count) + " points (limit " +
-                                         std::to_string(kMaxSurfacePoints) + ")");
+        if (count > kMaxSurfacePoints) {
+          const std::string why = s.threshold.value >= 0
+                                      ? "points spaced " + frame_text(1 / std::sqrt(density)) + " apart (" +
+                                            frame_text(s.spacing) + " x the threshold)"
+                                      : "density " + frame_text(density);
+          throw NodeError(s.threshold.value >= 0 ? "threshold" : "density",
+                          why + " over " + frame_text(area) + " square units gives " + std::to_string(count) +
+                              " points (limit " + std::to_string(kMaxSurfacePoints) + ")");
+        }
         scratcher.points = sample_surface(tris, count, s.seed);
       }
       for (uint32_t part = 0, base = 0; part < scratcher.parts.size(); ++part) {
@@ -403,9 +408,10 @@ void LazySamples::scratcher_points(size_t p, size_t t, std::vector<glm::vec3>& p
   velocities.resize(n);
   if (o.rigid) {
     const glm::dmat4 M = world_transform(*scene_, o.node, time);
-    const glm::dmat4 M_rate = (world_transform(*scene_, o.node, time + kVelocityStep) -
-                               world_transform(*scene_, o.node, time - kVelocityStep)) /
-                              (2 * kVelocityStep);
+    double t0, t1;
+    velocity_window(*scene_, time, t0, t1);
+    const glm::dmat4 M_rate =
+        (world_transform(*scene_, o.node, t1) - world_transform(*scene_, o.node, t0)) / (t1 - t0);
     for (size_t i = 0; i < n; ++i) {
       const glm::dvec4 q(o.local_points[i], 1.0);
       positions[i] = glm::vec3(M * q);

@@ -209,9 +209,10 @@ std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selec
             if (it->second[t] == joint) piece.triangles.push_back(t);
           if (!piece.triangles.empty()) part.pieces.push_back(std::move(piece));
         });
-        if (part.pieces.empty())
+        // A glob passes over joints that hold no triangles (bones between parts); a name does not.
+        if (part.pieces.empty() && picked.size() == 1)
           throw NodeError(param, "no triangles are skinned mostly to joint '" + have[i] + "'");
-        out.push_back(std::move(part));
+        if (!part.pieces.empty()) out.push_back(std::move(part));
       }
     }
   }

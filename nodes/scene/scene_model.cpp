@@ -38,8 +38,12 @@ std::vector<std::string> Scene::object_names() const {
 
 std::pair<int64_t, int64_t> Scene::frame_range() const {
   if (range_last >= range_first) return {range_first, range_last};
-  // A little slack so that a key at 3.2 s stored as 3.19999 s at 30 fps is frame 96, not 95.
-  const double a = std::floor(time_begin * fps + 1e-6), b = std::ceil(time_end * fps - 1e-6);
+  // Keys stored as float32 land a little off their frame (1/24 s is 0.0416666 s: frame 0.99999):
+  // within 1e-3 of a frame they are on it.
+  auto on_frame = [](double f, double (*outwards)(double)) {
+    return std::abs(f - std::round(f)) < 1e-3 ? std::round(f) : outwards(f);
+  };
+  const double a = on_frame(time_begin * fps, std::floor), b = on_frame(time_end * fps, std::ceil);
   return {int64_t(a), int64_t(std::max(a, b))};
 }
 

@@ -7,16 +7,25 @@
 
 namespace texgraph::scene {
 
+void velocity_window(const Scene& scene, double t, double& before, double& after) {
+  before = t - kVelocityStep, after = t + kVelocityStep;
+  if (scene.time_end > scene.time_begin && t >= scene.time_begin && t <= scene.time_end) {
+    before = std::max(before, scene.time_begin);
+    after = std::min(after, scene.time_end);
+  }
+}
+
 void evaluate_pose(const Scene& scene, double t, double fps, PoseRate& out) {
   out.time = t;
   out.fps = fps;
   world_transforms(scene, t, out.world);
+  double t0, t1;
+  velocity_window(scene, t, t0, t1);
   std::vector<glm::dmat4> before, after;
-  world_transforms(scene, t - kVelocityStep, before);
-  world_transforms(scene, t + kVelocityStep, after);
+  world_transforms(scene, t0, before);
+  world_transforms(scene, t1, after);
   out.world_rate.resize(out.world.size());
-  for (size_t i = 0; i < out.world.size(); ++i)
-    out.world_rate[i] = (after[i] - before[i]) / (2.0 * kVelocityStep);
+  for (size_t i = 0; i < out.world.size(); ++i) out.world_rate[i] = (after[i] - before[i]) / (t1 - t0);
 }
 
 void sequence_bracket(const std::vector<double>& frames, double f, size_t& k0, size_t& k1, double& u) {

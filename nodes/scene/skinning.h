@@ -19,6 +19,11 @@ namespace texgraph::scene {
 
 constexpr double kVelocityStep = 1e-3;  // seconds
 
+// The times a rate at t is differenced over: t -+ kVelocityStep, kept inside the animation's span when t
+// is in it (beyond its ends the pose is held, and a window across an end would halve the speed there:
+// parts moving together would seem to slide at the first and last frame).
+void velocity_window(const Scene& scene, double t, double& before, double& after);
+
 // Node world matrices at t and their time derivatives.
 struct PoseRate {
   double time = 0.0;

@@ -83,7 +83,8 @@ class GltfBuilder {
   // Float accessor of `comps` components per element ("SCALAR", "VEC2", "VEC3"), with min/max (the
   // specification requires them for POSITION and animation inputs).
   int add_floats(const std::vector<float>& v, int comps) {
-    static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
+    static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4", "", "", "",    "",
+                                  "", "",       "",     "",     "",     "", "", "MAT4"};
     const size_t count = v.size() / size_t(comps);
     json mn = json::array(), mx = json::array();
     for (int c = 0; c < comps; ++c) {
@@ -107,6 +108,15 @@ class GltfBuilder {
     const int view = add_view(idx.data(), idx.size() * 2, 34963);
     doc["accessors"].push_back(
         {{"bufferView", view}, {"componentType", 5123}, {"count", idx.size()}, {"type", "SCALAR"}});
+    return int(doc["accessors"].size()) - 1;
+  }
+
+  // Unsigned short vertex attribute data (JOINTS_0: "VEC4").
+  int add_u16(const std::vector<uint16_t>& v, const char* type) {
+    const int view = add_view(v.data(), v.size() * 2, 0);
+    const size_t comps = std::string(type) == "VEC4" ? 4 : 1;
+    doc["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", 5123}, {"count", v.size() / comps}, {"type", type}});
     return int(doc["accessors"].size()) - 1;
   }
 

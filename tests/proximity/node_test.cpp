@@ -88,12 +88,17 @@ TEST(ProximityNodes, DeclaredInterface) {
 
 TEST(ProximityNodes, FilterComputesContactsAndLayout) {
   const NodeType* t = find_node_type("proximity.filter");
-  FakeContext ctx(*t, {{"threshold", 1.0}}, plate_samples());
+  // The fixture's points stand still over the plate: min_speed 0 keeps them (the thesis)...
+  FakeContext ctx(*t, {{"threshold", 1.0}, {"min_speed", 0.0}}, plate_samples());
   t->compute(ctx);
   auto c = std::dynamic_pointer_cast<const Contacts>(ctx.outputs["contacts"]);
   auto l = std::dynamic_pointer_cast<const UvLayout>(ctx.outputs["layout"]);
   ASSERT_TRUE(c && l);
   EXPECT_EQ(c->size(), 3u * 2u);  // points 0 and 2 at every time (distances 0.5, 0.9)
+  // ...and the default, which wants sliding, drops them all.
+  FakeContext still(*t, {{"threshold", 1.0}}, plate_samples());
+  t->compute(still);
+  EXPECT_EQ(std::dynamic_pointer_cast<const Contacts>(still.outputs["contacts"])->size(), 0u);
   EXPECT_EQ(c->threshold, 1.f);
   EXPECT_EQ(l->triangles.size(), 8u);
   EXPECT_EQ(ctx.last_progress, 1.0);
@@ -101,7 +106,7 @@ TEST(ProximityNodes, FilterComputesContactsAndLayout) {
 
 TEST(ProximityNodes, TexelsComputesContactsAndLayout) {
   const NodeType* t = find_node_type("proximity.texels");
-  FakeContext ctx(*t, {{"threshold", 1.0}, {"resolution", {16, 16}}}, plate_samples());
+  FakeContext ctx(*t, {{"threshold", 1.0}, {"resolution", {16, 16}}, {"min_speed", 0.0}}, plate_samples());
   t->compute(ctx);
   auto c = std::dynamic_pointer_cast<const Contacts>(ctx.outputs["contacts"]);
   ASSERT_TRUE(c && ctx.outputs["layout"]);

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "info.h"
+#include "out_check.h"
 #include "progress.h"
 #include "texgraph/atomic_file.h"
 #include "texgraph/texgraph.h"
@@ -115,6 +117,11 @@ int main(int argc, char** argv) {
   app.add_flag("--schema", schema, "print a JSON Schema of graph files");
   app.add_flag("--node-table", node_table, "print the node types as a Markdown table");
   app.add_flag("--version", version, "print the version");
+  std::string info_scene;
+  bool info_json = false;
+  app.add_option("--info", info_scene,
+                 "list what a scene file has (objects, materials, joints, ...) and exit");
+  app.add_flag("--info-json", info_json, "with --info: print it as JSON");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -127,6 +134,7 @@ int main(int argc, char** argv) {
   spdlog::set_level(quiet ? spdlog::level::err : verbose ? spdlog::level::debug : spdlog::level::info);
 
   if (version) return std::printf("graphrun (texgraph) %s\n", texgraph::version()), 0;
+  if (!info_scene.empty()) return graphrun::print_scene_info(info_scene, info_json);
   if (list_nodes) {
     for (auto* t : texgraph::all_node_types()) {
       std::string doc = t->spec.doc.substr(
@@ -181,6 +189,10 @@ int main(int argc, char** argv) {
     }
     if (!problems.empty()) throw texgraph::GraphError(problems);
     if (dot) return std::printf("%s", dot_of(graph).c_str()), 0;
+    if (auto why = graphrun::out_dir_problem(resolved.out_dir); !why.empty()) {
+      std::fprintf(stderr, "graphrun: error: --out %s: %s\n", resolved.out_dir.string().c_str(), why.c_str());
+      return kExitInvalid;
+    }
     if (!dry_run) {
       std::error_code ec;
       if (std::filesystem::is_directory(resolved.out_dir, ec))
