@@ -7,7 +7,6 @@
 #include "image/builtin_textures.h"
 #include "image/image_io.h"
 #include "image/node_common.h"
-#include "scene/node_warning.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -93,7 +92,7 @@ void compute(ComputeContext& ctx) {
           << "the resolution and maps made over this image will differ in size"
           << (fw * h != fh * w ? ", and its aspect differs, so contacts are stretched over it" : "")
           << "; set resolution to [" << fw << ", " << fh << "] to match";
-        node_warning(ctx, m.str());
+        ctx.warn(m.str());
       }
     }
   }

@@ -2,7 +2,6 @@
 // space (thin adapter over contact_extract.h, where side, weights and strokes are documented).
 #include "proximity/contact_extract.h"
 #include "proximity/contact_warnings.h"
-#include "scene/node_warning.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -79,7 +78,7 @@ void compute(ComputeContext& ctx) {
   });
   for (const auto& w :
        proximity::contact_warnings(*samples, threshold, cfg.min_speed, *result.contacts, true))
-    node_warning(ctx, w);
+    ctx.warn(w);
   ctx.set_output("contacts", result.contacts);
   ctx.set_output("layout", result.layout);
 }

@@ -2,7 +2,6 @@
 // at every sampled time (thin adapter over texel_bake.h, which documents culling, side and fields).
 #include "proximity/contact_warnings.h"
 #include "proximity/texel_bake.h"
-#include "scene/node_warning.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -89,7 +88,7 @@ void compute(ComputeContext& ctx) {
   });
   for (const auto& w :
        proximity::contact_warnings(*samples, threshold, cfg.min_speed, *result.contacts, false))
-    node_warning(ctx, w);
+    ctx.warn(w);
   ctx.set_output("contacts", result.contacts);
   ctx.set_output("layout", result.layout);
 }

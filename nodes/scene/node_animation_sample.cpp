@@ -1,7 +1,6 @@
 // animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
 // over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
 #include "scene/lazy_samples.h"
-#include "scene/node_warning.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -105,7 +104,7 @@ void compute(ComputeContext& ctx) {
   auto scene = ctx.input_as<scene::Scene>("scene");
   if (!scene) throw NodeError("the 'scene' input is not a scene value");
   auto samples = scene::LazySamples::create(scene, settings_from(ctx.params()));
-  for (const auto& w : samples->warnings()) node_warning(ctx, w);
+  for (const auto& w : samples->warnings()) ctx.warn(w);
   ctx.set_output("samples", samples);
 }
 
