@@ -3,8 +3,9 @@
 // does not hold it, on a binary glTF written the way a DCC exports one (Maya namespace on the arm, a
 // transform parent, per-face UVs on the arm's box) and a PNG base texture of the body.
 //
-// The scene (Y up, scene units; the graph's defaults apply: threshold 1.5, frames 1..256 at the file's
-// 24 fps, surface sampling at 100 points per square unit (the default graph's density), 1024 x 1024 maps):
+// The scene (Y up, scene units; the graph's defaults apply: threshold 1.5, frames = the animation's own
+// range 0..256 (keys at 0 s and 256/24 s, which sit on 24 fps frames), surface points spaced at a
+// sixteenth of the threshold ((16 / 1.5)^2 = 113.78 per square unit), 1024 x 1024 maps):
 //   "body":    the square y = 0, x and z in [-10, 10], front face +Y, glTF UV (u, v_gltf) =
 //              ((x + 10) / 20, (z + 10) / 20) (V runs down the image).
 //   "rig":     a transform, translation (0, 1.5, -5), parent of
@@ -12,12 +13,12 @@
 //              i.e. centre x(f) = -5 + 10 f / 256 at frame f.
 // Hand-derived footprint: the box's bottom face is 0.5 above the body, its top 2.5 (out of reach), its
 // side faces are in reach up to 1.5; everything in reach projects straight down. Over frames 1..256 the
-// in-reach points cover x in [x(1) - 1, x(256) + 1] = [-5.961, 6], z in [-6, -4], i.e. u in [0.2020, 0.8],
-// v_gltf in [0.2, 0.3]; texels (contract section 5, glTF V-down: (floor(u W), floor(v_gltf H))):
-// columns floor(206.8) .. floor(819.2) = 206 .. 819, rows floor(204.8) .. floor(307.2) = 204 .. 307.
+// in-reach points cover x in [x(0) - 1, x(256) + 1] = [-6, 6], z in [-6, -4], i.e. u in [0.2, 0.8],
+// v_gltf in [0.2, 0.3]; texels (glTF V-down: (floor(u W), floor(v_gltf H))):
+// columns floor(204.8) .. floor(819.2) = 204 .. 819, rows floor(204.8) .. floor(307.2) = 204 .. 307.
 // The side faces lie exactly on those bounds, so with points on every face the box is met exactly.
-// Contacts: in-reach area = bottom 4 + four side faces x 2 (their lower halves) = 12 square units, x 100
-// points per square unit x 256 frames = 307200.
+// Contacts: in-reach area = bottom 4 + four side faces x 2 (their lower halves) = 12 square units, x
+// 113.78 points per square unit x 257 frames = 350891.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,13 +102,13 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
   ASSERT_EQ(counts.channels, 1);
   const LitBox lit = lit_box(counts);
   ASSERT_GT(lit.count, 0u) << "no contacts: the arm brushes the body on every frame";
-  // Where the arm passes (header comment): exactly columns 206..819, rows 204..307.
-  EXPECT_EQ(lit.x0, 206);
+  // Where the arm passes (header comment): exactly columns 204..819, rows 204..307.
+  EXPECT_EQ(lit.x0, 204);
   EXPECT_EQ(lit.x1, 819);
   EXPECT_EQ(lit.y0, 204);
   EXPECT_EQ(lit.y1, 307);
-  // 307200 contacts from the in-reach area; the stratified point count per face varies a little.
-  EXPECT_NEAR(lit.total, 307200.0, 0.05 * 307200.0);
+  // 350891 contacts from the in-reach area; the stratified point count per face varies a little.
+  EXPECT_NEAR(lit.total, 350891.0, 0.05 * 350891.0);
 
   // The data maps and the heat map follow `resolution`.
   for (const char* f : {"density.exr", "heatmap.png"}) {
