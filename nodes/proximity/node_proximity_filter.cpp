@@ -2,6 +2,7 @@
 // space (thin adapter over contact_extract.h, where side, weights and strokes are documented).
 #include "proximity/contact_extract.h"
 #include "proximity/contact_warnings.h"
+#include "scene/length_units.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -57,6 +58,8 @@ NodeSpec spec() {
             "scratch; 0 keeps every contact (the thesis); negative: 1% of the threshold per "
             "second, which drops parts moving rigidly together");
   s.params = {threshold, side, normal, penetration, min_speed};
+  // A threshold that is not a length is a graph error (exit 2), found before anything runs.
+  s.check_params = [](const ParamView& p) { scene::parse_length(p.raw("threshold"), "threshold"); };
   return s;
 }
 

@@ -2,6 +2,7 @@
 // at every sampled time (thin adapter over texel_bake.h, which documents culling, side and fields).
 #include "proximity/contact_warnings.h"
 #include "proximity/texel_bake.h"
+#include "scene/length_units.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -62,6 +63,8 @@ NodeSpec spec() {
             "relative sliding speed (scene units per second) below which a contact is not a "
             "scratch; 0 keeps every contact; negative: 1% of the threshold per second");
   s.params = {threshold, resolution, side, normal, penetration, min_speed};
+  // A threshold that is not a length is a graph error (exit 2), found before anything runs.
+  s.check_params = [](const ParamView& p) { scene::parse_length(p.raw("threshold"), "threshold"); };
   return s;
 }
 
