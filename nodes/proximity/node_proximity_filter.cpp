@@ -59,7 +59,12 @@ NodeSpec spec() {
             "second, which drops parts moving rigidly together");
   s.params = {threshold, side, normal, penetration, min_speed};
   // A threshold that is not a length is a graph error (exit 2), found before anything runs.
-  s.check_params = [](const ParamView& p) { scene::parse_length(p.raw("threshold"), "threshold"); };
+  s.check_params = [](const ParamView& p) {
+    const json& t = p.raw("threshold");
+    if (t.is_number() && t.get<double>() < 0)
+      throw NodeError("threshold", t.dump() + " is below the minimum 0");
+    scene::parse_length(t, "threshold");
+  };
   return s;
 }
 

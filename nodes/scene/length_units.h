@@ -67,10 +67,7 @@ inline Length parse_length(const json& value, const std::string& param) {
   } else {
     throw NodeError(param, "expected a length: a number in scene units or a string such as \"2mm\"");
   }
-  if (!std::isfinite(out.value))
-    throw NodeError(param, value.dump() + " is not a finite length (a number, or a number and a unit: 2mm)");
-  if (out.value < 0)
-    throw NodeError(param, length_detail::number_text(out.value) + " is below the minimum 0");
+  if (!std::isfinite(out.value) || out.value < 0) throw NodeError(param, "must be a finite length >= 0");
   return out;
 }
 
