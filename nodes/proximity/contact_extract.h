@@ -33,6 +33,7 @@ struct ProximitySettings {
   Side side = Side::Outer;
   NormalSource normal = NormalSource::Geometric;
   float penetration = -1.f;     // scene units; < 0 means half the threshold
+  float min_speed = 0.f;        // tangential relative speed (units/s) below which nothing is kept
   size_t chunk_times = 0;       // sampled times per parallel task; 0: about 64k queries per task
   size_t chunks_in_flight = 0;  // chunks computed ahead of the in-order merge (memory); 0: 2 x threads + 2
   uint64_t memory_budget = UINT64_MAX;  // a whole contact list projected to need more is refused
@@ -57,7 +58,7 @@ ProximityResult filter_contacts(const Samples& samples, const ProximitySettings&
 // The same contacts as a stream (time_chunks.h): checked and prepared now (scratchee models, layout),
 // computed when consumed. Keeps `samples` alive.
 struct StreamResult {
-  std::shared_ptr<const ContactStream> contacts;
+  std::shared_ptr<ContactStream> contacts;
   std::shared_ptr<UvLayout> layout;
 };
 StreamResult filter_contact_stream(std::shared_ptr<const Samples> samples, const ProximitySettings& settings);

@@ -32,9 +32,10 @@ struct TexelSettings {
   int width = 1024, height = 1024;
   Side side = Side::Outer;
   NormalSource normal = NormalSource::Geometric;
-  float penetration = -1.f;  // < 0: half the threshold
-  size_t chunk_times = 0;    // 0: about 64k texel queries per chunk
-  size_t chunks_in_flight = 0;  // as ProximitySettings
+  float penetration = -1.f;             // < 0: half the threshold
+  float min_speed = 0.f;                // tangential relative speed (units/s) below which nothing is kept
+  size_t chunk_times = 0;               // 0: about 64k texel queries per chunk
+  size_t chunks_in_flight = 0;          // as ProximitySettings
   uint64_t memory_budget = UINT64_MAX;  // texel list or whole contact list projected above it: refused
 };
 

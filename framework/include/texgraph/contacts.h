@@ -73,6 +73,11 @@ class ContactStream : public LazyValue {
   virtual void stream(size_t t_begin, size_t t_end, const Sink& sink,
                       const Progress& progress = {}) const = 0;
 
+  // The warnings for a stream that turns out to hold no contacts (why, and how close the parts came):
+  // its producer cannot count them up front, so the consumer that does (a histogram summing the
+  // stream, or ComputeContext::input() materializing it) warns with these. Unset: nothing to say.
+  std::function<std::vector<std::string>()> when_empty;
+
  protected:
   // All contacts at once.
   virtual std::shared_ptr<const Contacts> compute_all() const = 0;
