@@ -574,7 +574,16 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
           try {
             try {
-              v = lazy->materialize();
+              ValuePtr made = lazy->materialize();
+              // An output contact stream nobody consumed: only now is it known to be empty.
+              if (auto* stream = dynamic_cast<const ContactStream*>(lazy); stream && stream->when_empty)
+                if (auto* c = dynamic_cast<const Contacts*>(made.get()); c && c->size() == 0) {
+                  std::vector<Warning> empty;
+                  for (auto& w : stream->when_empty())
+                    empty.push_back({n->node->id, n->node->type->spec.type, std::move(w)});
+                  append_new(result.warnings, empty);
+                }
+              v = std::move(made);
             } catch (...) {  // made afresh by a later evaluation (see Context::produce)
               auto& outs = n->node->type->spec.outputs;
               for (size_t p = 0; p < outs.size(); ++p)

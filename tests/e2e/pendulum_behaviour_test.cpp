@@ -124,8 +124,10 @@ TEST(PendulumMap, NoiseLeavesVoidsAlongTheArc) {
 TEST(PendulumMap, ContactsNeverFallAsThresholdOrFramesGrow) {
   Evaluator ev(memory_only());
   size_t last = 0;
+  // The proximity threshold only: the graph's "threshold" also spaces the surface points by it, and
+  // fewer points may make fewer contacts.
   for (double t : {0.5, 1.0, 1.5, 2.0}) {
-    size_t n = contacts_of(ev, {{"threshold", t}})->size();
+    size_t n = contacts_of(ev, {{"contacts.threshold", t}})->size();
     EXPECT_GE(n, last) << "threshold " << t;
     last = n;
   }
