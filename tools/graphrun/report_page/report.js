@@ -211,6 +211,8 @@
       if (useHeat && !heatTexture) heatTexture = await viewer.createTexture(window.TEXGRAPH_HEAT_TEXTURE);
       let swapped = 0;
       for (const m of viewer.model.materials) {
+        // A material only a variant uses (the model's heat-map variant) is loaded on first use.
+        await m.ensureLoaded();
         const slot = m.pbrMetallicRoughness.baseColorTexture;
         if (!originals.has(m)) originals.set(m, slot.texture);
         if (!originals.get(m)) continue;  // an untextured part (the scratcher) keeps its colour
