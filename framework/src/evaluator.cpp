@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "texgraph/cache.h"
+#include "texgraph/contacts.h"
 #include "texgraph/evaluate.h"
 #include "texgraph/hash.h"
 #include "texgraph/registry.h"
@@ -139,7 +140,13 @@ class Context final : public ComputeContext {
   // the memory cache, so a later evaluation with other options makes it afresh.
   ValuePtr produce(const LazyValue& lazy, const NodeState& src, const std::string& port) const {
     try {
-      return lazy.materialize();
+      ValuePtr v = lazy.materialize();
+      // An empty contact stream is known to be empty only now; its producer left the warning to us.
+      if (auto* stream = dynamic_cast<const ContactStream*>(&lazy); stream && stream->when_empty)
+        if (auto* c = dynamic_cast<const Contacts*>(v.get()); c && c->size() == 0)
+          for (auto& w : stream->when_empty())
+            warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(w)});
+      return v;
     } catch (...) {
       const auto& outs = src.node->type->spec.outputs;
       for (size_t p = 0; p < outs.size(); ++p)
@@ -165,22 +172,25 @@ class Context final : public ComputeContext {
   void check_image_size(const std::string& param, int64_t w, int64_t h, int64_t c) const override {
     if (w <= 0 || h <= 0) throw NodeError(param, fmt::format("image size {}x{} must be positive", w, h));
     // In double: w * h of two huge int64 sizes would overflow before it could be compared.
-    const double pixels = double(w) * double(h), bytes = pixels * double(std::max<int64_t>(c, 1)) * sizeof(float);
+    const double pixels = double(w) * double(h),
+                 bytes = pixels * double(std::max<int64_t>(c, 1)) * sizeof(float);
     const double gib = double(1ull << 30);
     if (w > opt_.max_image_pixels / h)
-      throw NodeError(param, fmt::format("{}x{} = {:.0f} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
-                                         "at {} channels); raise it with --max-pixels",
-                                         w, h, pixels, opt_.max_image_pixels, bytes / gib, c));
+      throw NodeError(
+          param, fmt::format("{}x{} = {:.0f} pixels exceeds the limit of {} pixels per image ({:.1f} GiB "
+                             "at {} channels); raise it with --max-pixels",
+                             w, h, pixels, opt_.max_image_pixels, bytes / gib, c));
     check_memory(param, bytes, fmt::format("a {}x{}x{} float image", w, h, c), "'" + param + "'");
     if (bytes > double(memory_budget_))
-      throw NodeError(param, fmt::format("{}x{}x{} float image needs {}, more than the memory budget for cached "
-                                         "values ({})",
-                                         w, h, c, human_bytes(bytes), human_bytes(double(memory_budget_))));
+      throw NodeError(param,
+                      fmt::format("{}x{}x{} float image needs {}, more than the memory budget for cached "
+                                  "values ({})",
+                                  w, h, c, human_bytes(bytes), human_bytes(double(memory_budget_))));
   }
   const std::filesystem::path& out_dir() const override { return graph_.out_dir; }
 
   std::map<std::string, ValuePtr> outputs_;
-  std::vector<Warning> warnings_;
+  mutable std::vector<Warning> warnings_;  // mutable: input() warns for an empty contact stream
 
  private:
   NodeState& self_;
@@ -371,7 +381,8 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (!in_memory) {
         n.values.clear();
         on_disk = spec.cache == CachePolicy::Disk;
-        for (size_t p = 0; p < spec.outputs.size() && on_disk; ++p) on_disk = cache.disk_contains(n.port_keys[p]);
+        for (size_t p = 0; p < spec.outputs.size() && on_disk; ++p)
+          on_disk = cache.disk_contains(n.port_keys[p]);
       }
       if (spec.writes_files && (in_memory || on_disk)) {
         // A file-writing node is a hit only while the files it wrote are still there, unchanged.
@@ -399,26 +410,28 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (nodes[i]->status == Status::Disk) loads.push_back(i);
     std::atomic<bool> replan{false};
     tbb::task_arena arena(opt.threads > 0 ? opt.threads : tbb::task_arena::automatic);
-    if (!loads.empty()) arena.execute([&] {
-      tbb::parallel_for(size_t(0), loads.size(), [&](size_t k) {
-        NodeState& n = *nodes[loads[k]];
-        auto t = Clock::now();
-        auto& outs = n.node->type->spec.outputs;
-        for (size_t p = 0; p < outs.size(); ++p) {
-          std::string problem;
-          ValuePtr v = cache.disk_load(n.port_keys[p], &problem);
-          if (!v) {
-            if (!problem.empty()) spdlog::warn("cache entry for node '{}' recomputed ({})", n.node->id, problem);
-            replan = true;
-            return;
+    if (!loads.empty())
+      arena.execute([&] {
+        tbb::parallel_for(size_t(0), loads.size(), [&](size_t k) {
+          NodeState& n = *nodes[loads[k]];
+          auto t = Clock::now();
+          auto& outs = n.node->type->spec.outputs;
+          for (size_t p = 0; p < outs.size(); ++p) {
+            std::string problem;
+            ValuePtr v = cache.disk_load(n.port_keys[p], &problem);
+            if (!v) {
+              if (!problem.empty())
+                spdlog::warn("cache entry for node '{}' recomputed ({})", n.node->id, problem);
+              replan = true;
+              return;
+            }
+            n.values[outs[p].name] = v;
+            cache.memory_put(n.port_keys[p], v);
           }
-          n.values[outs[p].name] = v;
-          cache.memory_put(n.port_keys[p], v);
-        }
-        n.seconds = seconds_since(t);
-        n.source = "disk";
+          n.seconds = seconds_since(t);
+          n.source = "disk";
+        });
       });
-    });
     if (replan && attempt < 4) {
       for (auto& n : nodes)
         if (n->status == Status::Disk && n->source == "disk") n->status = Status::Memory;
@@ -513,8 +526,9 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       } catch (const std::exception& e) {
         std::lock_guard lock(error_mutex);
         if (!first_error)
-          first_error = std::make_exception_ptr(
-              ComputeError(n.node->id, "", format_node_error(g, n.node->id, "", fmt::format("{} failed: {}", spec.type, e.what()))));
+          first_error = std::make_exception_ptr(ComputeError(
+              n.node->id, "",
+              format_node_error(g, n.node->id, "", fmt::format("{} failed: {}", spec.type, e.what()))));
         abort = true;
         return;
       }
@@ -523,10 +537,11 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         if (cn.status == Status::Compute && --cn.pending == 0) tg.run([&run, c] { run(c); });
       }
     };
-    if (!roots.empty()) arena.execute([&] {  // a fully cached run needs no worker at all
-      for (size_t r : roots) tg.run([&run, r] { run(r); });
-      tg.wait();
-    });
+    if (!roots.empty())
+      arena.execute([&] {  // a fully cached run needs no worker at all
+        for (size_t r : roots) tg.run([&run, r] { run(r); });
+        tg.wait();
+      });
     if (first_error) std::rethrow_exception(first_error);
     for (auto& n : nodes) was_cancelled |= n->status == Status::Compute && !n->computed;
     break;
@@ -559,7 +574,16 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
           try {
             try {
-              v = lazy->materialize();
+              ValuePtr made = lazy->materialize();
+              // An output contact stream nobody consumed: only now is it known to be empty.
+              if (auto* stream = dynamic_cast<const ContactStream*>(lazy); stream && stream->when_empty)
+                if (auto* c = dynamic_cast<const Contacts*>(made.get()); c && c->size() == 0) {
+                  std::vector<Warning> empty;
+                  for (auto& w : stream->when_empty())
+                    empty.push_back({n->node->id, n->node->type->spec.type, std::move(w)});
+                  append_new(result.warnings, empty);
+                }
+              v = std::move(made);
             } catch (...) {  // made afresh by a later evaluation (see Context::produce)
               auto& outs = n->node->type->spec.outputs;
               for (size_t p = 0; p < outs.size(); ++p)

@@ -66,11 +66,16 @@ void compute(ComputeContext& ctx) {
   hp.direction = p.get_bool("direction");
   ctx.progress(0.0);
   // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
+  size_t streamed = 0;
   HistogramResult r = blame("weight", [&] {
     HistogramAccumulator acc(hp, ctx.memory_budget());
     if (stream)
       stream->stream(
-          0, stream->time_count(), [&](const Contacts& chunk, size_t first) { acc.add(chunk, first); },
+          0, stream->time_count(),
+          [&](const Contacts& chunk, size_t first) {
+            streamed += chunk.size() - first;
+            acc.add(chunk, first);
+          },
           [&](double f) {
             ctx.check_cancelled();
             ctx.progress(0.95 * f);
@@ -80,6 +85,9 @@ void compute(ComputeContext& ctx) {
     return acc.result();
   });
   ctx.check_cancelled();
+  // Only now is it known whether the stream held any contacts: its producer left the warning to us.
+  if (stream && streamed == 0 && stream->when_empty)
+    for (auto& warning : stream->when_empty()) ctx.warn(std::move(warning));
   auto image = std::make_shared<Image>();
   auto direction = std::make_shared<Image>();
   image->role = direction->role = ImageRole::Data;

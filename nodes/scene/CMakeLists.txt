@@ -15,6 +15,7 @@ texgraph_node_family(scene SOURCES
   scene_load.cpp
   host_scene.cpp
   name_match.cpp
+  part_select.cpp
   surface_sampling.cpp
   uv_flatten.cpp
   uv_pack.cpp
@@ -22,6 +23,8 @@ texgraph_node_family(scene SOURCES
   lazy_samples.cpp
   node_scene_load.cpp
   node_animation_sample.cpp
+  scene_info.cpp
+  node_scene_info.cpp
   LIBS assimp::assimp TBB::tbb)
 
 # CGAL (header-only here) and Eigen only for the chart flattener: CGAL's compile flags stay off the rest.

@@ -90,13 +90,27 @@ TEST(ProximityNodes, DeclaredInterface) {
 
 TEST(ProximityNodes, FilterComputesContactsAndLayout) {
   const NodeType* t = find_node_type("proximity.filter");
-  FakeContext ctx(*t, {{"threshold", 1.0}}, plate_samples());
+  // The fixture's points stand still over the plate: min_speed 0 keeps them (the thesis)...
+  FakeContext ctx(*t, {{"threshold", 1.0}, {"min_speed", 0.0}}, plate_samples());
   t->compute(ctx);
   auto stream = std::dynamic_pointer_cast<const ContactStream>(ctx.outputs["contacts"]);
   auto l = std::dynamic_pointer_cast<const UvLayout>(ctx.outputs["layout"]);
   ASSERT_TRUE(stream && l);
   auto c = stream->contacts();
   EXPECT_EQ(c->size(), 3u * 2u);  // points 0 and 2 at every time (distances 0.5, 0.9)
+  // ...and the default, which wants sliding, drops them all.
+  FakeContext still(*t, {{"threshold", 1.0}}, plate_samples());
+  t->compute(still);
+  auto none = std::dynamic_pointer_cast<const ContactStream>(still.outputs["contacts"]);
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->contacts()->size(), 0u);
+  // Only the consumer learns that the stream is empty; the stream carries what it should say.
+  ASSERT_TRUE(none->when_empty);
+  const auto said = none->when_empty();
+  ASSERT_EQ(said.size(), 1u);
+  EXPECT_NE(said[0].find("no contacts: the parts came within the threshold"), std::string::npos) << said[0];
+  EXPECT_NE(said[0].find("never slid past each other faster than min_speed 0.01"), std::string::npos)
+      << said[0];
   EXPECT_EQ(c->threshold, 1.f);
   EXPECT_EQ(l->triangles.size(), 8u);
   EXPECT_EQ(ctx.last_progress, 1.0);
@@ -104,7 +118,7 @@ TEST(ProximityNodes, FilterComputesContactsAndLayout) {
 
 TEST(ProximityNodes, TexelsComputesContactsAndLayout) {
   const NodeType* t = find_node_type("proximity.texels");
-  FakeContext ctx(*t, {{"threshold", 1.0}, {"resolution", {16, 16}}}, plate_samples());
+  FakeContext ctx(*t, {{"threshold", 1.0}, {"resolution", {16, 16}}, {"min_speed", 0.0}}, plate_samples());
   t->compute(ctx);
   auto stream = std::dynamic_pointer_cast<const ContactStream>(ctx.outputs["contacts"]);
   ASSERT_TRUE(stream && ctx.outputs["layout"]);
