@@ -4,6 +4,7 @@ set(IMAGE_KERNELS
   edge.cpp
   srgb.cpp
   histogram.cpp
+  histogram_shard.cpp
   island_map.cpp
   box_filter.cpp
   gaussian_filter.cpp
@@ -22,6 +23,9 @@ set(IMAGE_KERNELS
 )
 set(IMAGE_NODES
   node_histogram.cpp
+  node_histogram_common.cpp
+  node_histogram_partial.cpp
+  node_histogram_merge.cpp
   node_filter_box.cpp
   node_filter_gaussian.cpp
   node_colormap.cpp

@@ -37,6 +37,16 @@ LoadedGraph load_graph(const GraphRequest& r) {
   LoadedGraph l;
   l.path = texgraph::find_graph_file(r.graph);
   l.graph = texgraph::Graph::load_file(l.path);
+  if (r.rewrite) {
+    // The file loaded above, so it is readable JSON: its own errors were reported from the file as written.
+    std::ifstream in(l.path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    texgraph::json doc = texgraph::json::parse(text.str());
+    r.rewrite(doc);
+    l.graph = texgraph::Graph::load_string(doc.dump(), std::filesystem::absolute(l.path).parent_path(),
+                                           l.path.string());
+  }
   std::vector<texgraph::Diagnostic> problems;
   apply_set_file(l.graph, r.set_file, problems);
   for (auto& s : r.sets) {

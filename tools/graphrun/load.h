@@ -2,6 +2,7 @@
 // Loading a graph as the command line asks: the file (or a shipped graph's bare name), --set-file, --set
 // and --only applied, resolved against --out. One place, so a watch session reloads exactly as a run loads.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct GraphRequest {
   std::vector<std::string> only;  // evaluate these nodes instead of the outputs
   std::string out_dir;            // empty = out/<graph stem>
   bool allow_outside_out = false;
+  // Edits the graph document before it is loaded (sharding swaps node types); empty = none.
+  std::function<void(texgraph::json&)> rewrite;
 };
 
 struct LoadedGraph {

@@ -16,6 +16,7 @@
 #include "out_check.h"
 #include "progress.h"
 #include "report.h"
+#include "shard.h"
 #include "texgraph/atomic_file.h"
 #include "texgraph/texgraph.h"
 #include "watch.h"
@@ -146,6 +147,13 @@ int main(int argc, char** argv) {
   app.add_option("--info", info_scene,
                  "list what a scene file has (objects, materials, joints, ...) and exit");
   app.add_flag("--info-json", info_json, "with --info: print it as JSON");
+  std::string shard_arg, merge_dir;
+  auto* shard_opt = app.add_option("--shard", shard_arg,
+                                   "K/N: evaluate shard K (0-based) of N of the frame range up to the histograms and "
+                                   "write their partial sums to --out (merge with --merge-shards)");
+  app.add_option("--merge-shards", merge_dir,
+                 "DIR: merge the partial sums of all shards in DIR and write the outputs of one whole run")
+      ->excludes(shard_opt);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -186,9 +194,21 @@ int main(int argc, char** argv) {
     return kExitInvalid;
   }
 
+  std::optional<graphrun::ShardSpec> shard;
+  if (!shard_arg.empty() || !merge_dir.empty()) {
+    std::string why;
+    if (!shard_arg.empty() && !(shard = graphrun::parse_shard_spec(shard_arg, why)))
+      return std::fprintf(stderr, "graphrun: error: %s\n", why.c_str()), kExitInvalid;
+    if (watch || !wedges.empty() || dot || (report && shard))
+      return std::fprintf(stderr, "graphrun: error: --shard and --merge-shards run once: no --watch, --wedge, "
+                                  "--dot or (with --shard) --report\n"),
+             kExitInvalid;
+  }
+
   try {
-    graphrun::GraphRequest request{graph_arg, set_file, sets, only, out_dir, allow_outside};
-    auto [path, graph, resolved, resolved_out] = graphrun::load_graph(request);
+    graphrun::GraphRequest request{graph_arg, set_file, sets, only, out_dir, allow_outside, {}};
+    auto [path, graph, resolved, resolved_out] =
+        merge_dir.empty() ? graphrun::load_graph(request) : graphrun::load_merged_graph(request, merge_dir);
     out_dir = resolved_out;
     if (dot) return std::printf("%s", dot_of(graph).c_str()), 0;
     if (auto why = graphrun::out_dir_problem(resolved.out_dir); !why.empty()) {
@@ -226,6 +246,7 @@ int main(int argc, char** argv) {
           for (auto& v : values) list += (list.empty() ? "" : ",") + v.dump();
           wedges.push_back(name + "=" + list);
         }
+    if (shard && !dry_run) return graphrun::run_shard(request, *shard, evaluator, opt, quiet);
     if (!wedges.empty())
       return graphrun::run_wedges(graph, wedges, out_dir, allow_outside, evaluator, opt, wedge_image, quiet);
 

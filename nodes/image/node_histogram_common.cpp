@@ -1,0 +1,109 @@
+#include "image/node_histogram_common.h"
+
+#include <memory>
+
+#include "image/node_common.h"
+#include "texgraph/contacts.h"
+
+namespace texgraph::imaging::nodes {
+
+std::string histogram_doc() {
+  return "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum of "
+         "a per-contact weight. Texel (x, y), row 0 at the top, covers u in [x/W, (x+1)/W) and "
+         "v in [1-(y+1)/H, 1-y/H). Contacts outside 0..1 go to their UDIM tile (1001 + u + 10 v); one tile per "
+         "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
+         "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t from "
+         "+U towards +V): the axial mean direction is 0.5*atan2(G, R).";
+}
+
+std::vector<ParamSpec> histogram_param_specs() {
+  return {
+      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0,
+       65536.0},
+      {"weight",
+       ParamType::Enum,
+       "count",
+       "what a contact adds: count (1, the thesis), depth (threshold - distance) "
+       "or wear (depth x sliding distance, Archard-style)",
+       {},
+       {},
+       {"count", "depth", "wear"}},
+      {"splat",
+       ParamType::Enum,
+       "nearest",
+       "nearest: the texel containing the contact (the thesis); bilinear: split "
+       "between the 4 nearest texel centres (less grain); segment: spread along "
+       "the stroke from the same point's previous contact (continuous scratches "
+       "under fast motion)",
+       {},
+       {},
+       {"nearest", "bilinear", "segment"}},
+      {"direction", ParamType::Bool, true,
+       "also sum the 'direction' map (two more channels: three times the memory); false leaves "
+       "'direction' without tiles"},
+  };
+}
+
+HistogramParams histogram_params(const ComputeContext& ctx) {
+  const ParamView& p = ctx.params();
+  HistogramParams hp;
+  std::tie(hp.width, hp.height) = resolution_param(ctx, "resolution", 3);
+  const std::string w = p.get_string("weight"), sp = p.get_string("splat");
+  hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
+  hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;
+  hp.direction = p.get_bool("direction");
+  return hp;
+}
+
+std::shared_ptr<const HistogramPartial> accumulate_contacts(ComputeContext& ctx, const HistogramParams& hp,
+                                                            const TimeRange* range) {
+  const ValuePtr input = ctx.input_lazy("contacts");
+  const auto stream = std::dynamic_pointer_cast<const ContactStream>(input);
+  const auto contacts = std::dynamic_pointer_cast<const Contacts>(input);
+  if (!stream && !contacts) throw NodeError("contacts", "expects contacts");
+  if (range && !stream)
+    throw NodeError("contacts",
+                    "these contacts are a list, not a stream of sampled times: they cannot be split into shards");
+  ctx.progress(0.0);
+  // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
+  size_t summed = 0;
+  HistogramAccumulator acc = blame("weight", [&] {
+    HistogramAccumulator a(hp, ctx.memory_budget());
+    if (stream)
+      stream->stream(
+          range ? range->begin : 0, range ? range->end : stream->time_count(),
+          [&](const Contacts& chunk, size_t first) {
+            summed += chunk.size() - first;
+            a.add(chunk, first);
+          },
+          [&](double f) {
+            ctx.check_cancelled();
+            ctx.progress(0.95 * f);
+          });
+    else {
+      a.add(*contacts);
+      summed = contacts->size();
+    }
+    return a;
+  });
+  ctx.check_cancelled();
+  // Only now is it known whether the stream held any contacts: its producer left the warning to us. One
+  // shard without contacts says nothing about the whole run.
+  if (!range && stream && summed == 0 && stream->when_empty)
+    for (auto& warning : stream->when_empty()) ctx.warn(std::move(warning));
+  return std::make_shared<HistogramPartial>(std::move(acc), summed);
+}
+
+void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc) {
+  HistogramResult r = acc.result();
+  auto image = std::make_shared<Image>();
+  auto direction = std::make_shared<Image>();
+  image->role = direction->role = ImageRole::Data;
+  image->tiles = std::move(r.image);
+  direction->tiles = std::move(r.direction);
+  ctx.set_output("image", image);
+  ctx.set_output("direction", direction);
+  ctx.progress(1.0);
+}
+
+}  // namespace texgraph::imaging::nodes

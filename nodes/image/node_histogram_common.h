@@ -1,0 +1,25 @@
+#pragma once
+// What the histogram node and its sharded forms (histogram.partial, histogram.merge) share: the params,
+// their reading, the streaming sum and the output images. One place, so a merged shard run gives the bytes
+// of one histogram node.
+#include <vector>
+
+#include "image/histogram.h"
+#include "image/histogram_shard.h"
+#include "texgraph/node.h"
+
+namespace texgraph::imaging::nodes {
+
+std::vector<ParamSpec> histogram_param_specs();
+std::string histogram_doc();
+HistogramParams histogram_params(const ComputeContext& ctx);
+
+// Sums the contacts on the "contacts" port over the sampled times `range` (all of them if null): a
+// ContactStream chunk by chunk, or a materialized list (only whole). Returns the partial sums.
+std::shared_ptr<const HistogramPartial> accumulate_contacts(ComputeContext& ctx, const HistogramParams& hp,
+                                                            const TimeRange* range);
+
+// Sets "image" and "direction" from the sums.
+void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc);
+
+}  // namespace texgraph::imaging::nodes

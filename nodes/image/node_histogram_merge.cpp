@@ -1,0 +1,64 @@
+// histogram.merge: the histogram of a run split into shards, from the shards' partial sums (graphrun
+// --merge-shards rewrites a graph's histogram nodes into these).
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "image/node_histogram_common.h"
+
+namespace texgraph::imaging::nodes {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "histogram.merge";
+  s.version = 1;
+  s.doc =
+      "A 'histogram' from the partial sums of all shards of its sampled times (files written by graphrun "
+      "--shard), merged in the order given: the same bytes as one histogram over all of them. The params "
+      "must be those the shards were computed with. " +
+      histogram_doc();
+  s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
+               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
+  s.params = histogram_param_specs();
+  s.params.push_back({"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});
+  s.params.push_back(
+      {"digest", ParamType::String, "", "a hash of the parts' content (their paths alone do not key the cache)"});
+  return s;
+}
+
+bool same_params(const HistogramParams& a, const HistogramParams& b) {
+  return a.width == b.width && a.height == b.height && a.weight == b.weight && a.splat == b.splat &&
+         a.direction == b.direction;
+}
+
+void compute(ComputeContext& ctx) {
+  const HistogramParams hp = histogram_params(ctx);
+  const std::vector<std::string> parts = ctx.params().get_strings("parts");
+  if (parts.empty()) throw NodeError("parts", "no partial sums to merge");
+  HistogramAccumulator total(hp, ctx.memory_budget());
+  size_t contacts = 0;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    ctx.check_cancelled();
+    std::ifstream in(parts[i], std::ios::binary);
+    if (!in) throw NodeError("parts", "cannot read " + parts[i]);
+    std::shared_ptr<const HistogramPartial> part;
+    try {
+      part = HistogramPartial::read_partial(in, true, ctx.memory_budget());
+    } catch (const std::runtime_error& e) {
+      throw NodeError("parts", parts[i] + ": " + e.what());
+    }
+    if (!same_params(part->accumulator().params(), hp))
+      throw NodeError("parts", parts[i] + ": summed with other resolution, weight, splat or direction");
+    total.merge(part->accumulator());
+    contacts += part->contacts();
+    ctx.progress(0.9 * double(i + 1) / double(parts.size()));
+  }
+  if (contacts == 0)
+    ctx.warn(fmt::format("no contacts in any of the {} shards: the maps are empty", parts.size()));
+  set_histogram_outputs(ctx, total);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph::imaging::nodes

@@ -1,0 +1,44 @@
+// histogram.partial: the sums of a histogram over one shard of the sampled times, for a run split across
+// processes or machines (graphrun --shard rewrites a graph's histogram nodes into these).
+#include <fmt/format.h>
+
+#include "image/node_histogram_common.h"
+
+namespace texgraph::imaging::nodes {
+namespace {
+
+NodeSpec spec() {
+  NodeSpec s;
+  s.type = "histogram.partial";
+  s.version = 1;
+  s.doc =
+      "The exact sums of a 'histogram' over shard K of N of its contact stream's sampled times (contiguous "
+      "runs, every sampled time in exactly one shard): histogram.merge of all N gives the histogram's bytes. "
+      "What graphrun --shard K/N evaluates in place of each histogram node. " +
+      histogram_doc();
+  s.inputs = {{"contacts", "contacts", "a contact stream in the scratchee's UV space"}};
+  s.outputs = {{"partial", "histogram_partial", "the shard's sums, mergeable"}};
+  s.params = histogram_param_specs();
+  s.params.push_back({"shard", ParamType::IntPair, json::array({0, 1}), "[K, N]: shard K (0-based) of N", 0.0,
+                      1e9});
+  s.check_params = [](const ParamView& p) {
+    const auto [k, n] = p.get_int_pair("shard");
+    if (n < 1 || k >= n) throw NodeError("shard", fmt::format("shard [{}, {}]: K must be below N", k, n));
+  };
+  return s;
+}
+
+void compute(ComputeContext& ctx) {
+  const HistogramParams hp = histogram_params(ctx);
+  const auto [k, n] = ctx.params().get_int_pair("shard");
+  const ValuePtr input = ctx.input_lazy("contacts");
+  const auto stream = std::dynamic_pointer_cast<const ContactStream>(input);
+  const size_t times = stream ? stream->time_count() : 0;
+  const TimeRange range = shard_time_range(times, size_t(k), size_t(n));
+  ctx.set_output("partial", accumulate_contacts(ctx, hp, &range));
+  ctx.progress(1.0);
+}
+
+}  // namespace
+TEXGRAPH_REGISTER_NODE(spec(), compute);
+}  // namespace texgraph::imaging::nodes

@@ -1,0 +1,100 @@
+#include "shard.h"
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include "texgraph/atomic_file.h"
+
+namespace graphrun {
+
+namespace {
+
+std::vector<std::string> request_sets(const GraphRequest& r) {
+  std::vector<std::string> sets;
+  if (!r.set_file.empty()) sets.push_back("--set-file " + r.set_file);
+  sets.insert(sets.end(), r.sets.begin(), r.sets.end());
+  return sets;
+}
+
+}  // namespace
+
+int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
+              const texgraph::EvalOptions& options, bool quiet) {
+  if (!request.only.empty())
+    throw texgraph::GraphError({{"--shard", "", "", "", "--only cannot be combined with --shard"}});
+  const LoadedGraph whole = load_graph(request);
+  const std::vector<std::string> accumulations = accumulation_nodes(whole.resolved);
+  const std::string identity = shard_identity(whole.resolved, accumulations, whole.path).hex();
+
+  GraphRequest partial = request;
+  partial.only = accumulations;
+  partial.rewrite = [&](texgraph::json& doc) {
+    for (auto& id : accumulations) {
+      auto& node = doc["nodes"][id];
+      node["type"] = "histogram.partial";
+      node["params"]["shard"] = {shard.k, shard.n};
+    }
+  };
+  const LoadedGraph loaded = load_graph(partial);
+  const std::filesystem::path dir = loaded.resolved.out_dir;
+  const texgraph::EvalResult result = evaluator.evaluate(loaded.resolved, options);
+  for (auto& w : result.warnings)
+    std::fprintf(stderr, "warning: %s (%s): %s\n", w.node.c_str(), w.type.c_str(), w.message.c_str());
+
+  std::filesystem::create_directories(dir);
+  ShardManifest m;
+  m.shard = shard;
+  m.identity = identity;
+  m.graph = whole.path.string();
+  m.version = texgraph::version();
+  m.sets = request_sets(request);
+  for (auto& id : accumulations) {
+    std::ostringstream bytes;
+    const texgraph::ValuePtr value = result.value(id, "partial");
+    if (!value || !value->serialize(bytes))
+      throw texgraph::ComputeError(id, "", "no partial sums to write");
+    ShardPart part{id, shard_stem(shard) + "." + id + ".sums", bytes.str().size(),
+                   texgraph::hash_bytes(bytes.str().data(), bytes.str().size()).hex()};
+    texgraph::write_file_atomically(dir / part.file, bytes.str());
+    m.parts.push_back(std::move(part));
+  }
+  // Last: a manifest on disk means its parts are complete.
+  const std::filesystem::path manifest = dir / (shard_stem(shard) + ".json");
+  texgraph::write_file_atomically(manifest, manifest_to_json(m).dump(2) + "\n");
+  if (!quiet)
+    std::fprintf(stderr, "graphrun: shard %zu of %zu: %zu of %zu nodes computed in %.2f s; %s\n", shard.k, shard.n,
+                 result.computed_count(), result.nodes.size(), result.total_seconds, manifest.string().c_str());
+  return 0;
+}
+
+LoadedGraph load_merged_graph(const GraphRequest& request, const std::string& dir) {
+  const LoadedGraph whole = load_graph(request);
+  const std::vector<std::string> accumulations = accumulation_nodes(whole.resolved);
+  const std::string identity = shard_identity(whole.resolved, accumulations, whole.path).hex();
+  const std::filesystem::path folder = std::filesystem::absolute(dir);
+  const std::vector<ShardManifest> shards = read_shard_folder(folder, identity, accumulations);
+
+  GraphRequest merged = request;
+  // The outputs as the whole graph has them: with the histograms' inputs gone, their producers would
+  // otherwise become outputs of their own.
+  if (merged.only.empty()) merged.only = whole.resolved.outputs;
+  merged.rewrite = [&](texgraph::json& doc) {
+    for (size_t i = 0; i < accumulations.size(); ++i) {
+      auto& node = doc["nodes"][accumulations[i]];
+      node["type"] = "histogram.merge";
+      node.erase("inputs");
+      texgraph::json parts = texgraph::json::array();
+      texgraph::Hasher digest;
+      for (auto& s : shards) {
+        parts.push_back((folder / s.parts[i].file).string());
+        digest.str(s.parts[i].hash);
+      }
+      node["params"]["parts"] = parts;
+      node["params"]["digest"] = digest.finish().hex();
+    }
+  };
+  return load_graph(merged);
+}
+
+}  // namespace graphrun
