@@ -1,12 +1,23 @@
 #include "load.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 namespace graphrun {
 
+namespace {
+
+// "node.param" naming one of `removed` (a graph parameter's name has no dot).
+bool targets_removed(const std::string& name, const std::vector<std::string>& removed) {
+  const size_t dot = name.find('.');
+  return dot != std::string::npos && std::find(removed.begin(), removed.end(), name.substr(0, dot)) != removed.end();
+}
+
+}  // namespace
+
 void apply_set_file(texgraph::Graph& graph, const std::string& file,
-                    std::vector<texgraph::Diagnostic>& problems) {
+                    std::vector<texgraph::Diagnostic>& problems, const std::vector<std::string>& removed_nodes) {
   if (file.empty()) return;
   std::ifstream in(file, std::ios::binary);
   if (!in) {
@@ -22,6 +33,7 @@ void apply_set_file(texgraph::Graph& graph, const std::string& file,
     return;
   }
   for (auto& [name, value] : values.items()) {
+    if (targets_removed(name, removed_nodes)) continue;
     try {
       graph.set(name, value);
     } catch (const texgraph::GraphError& e) {
@@ -48,8 +60,9 @@ LoadedGraph load_graph(const GraphRequest& r) {
                                            l.path.string());
   }
   std::vector<texgraph::Diagnostic> problems;
-  apply_set_file(l.graph, r.set_file, problems);
+  apply_set_file(l.graph, r.set_file, problems, r.removed_nodes);
   for (auto& s : r.sets) {
+    if (targets_removed(s.substr(0, s.find('=')), r.removed_nodes)) continue;
     try {
       l.graph.set_assignment(s);
     } catch (const texgraph::GraphError& e) {

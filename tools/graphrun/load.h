@@ -19,6 +19,8 @@ struct GraphRequest {
   bool allow_outside_out = false;
   // Edits the graph document before it is loaded (sharding swaps node types); empty = none.
   std::function<void(texgraph::json&)> rewrite;
+  // Nodes the rewrite removed: a --set node.param (or --set-file entry) for them is skipped, not refused.
+  std::vector<std::string> removed_nodes;
 };
 
 struct LoadedGraph {
@@ -33,6 +35,6 @@ LoadedGraph load_graph(const GraphRequest& request);
 
 // Applies a --set-file: a JSON object whose keys are what --set takes before '='. Problems are appended.
 void apply_set_file(texgraph::Graph& graph, const std::string& file,
-                    std::vector<texgraph::Diagnostic>& problems);
+                    std::vector<texgraph::Diagnostic>& problems, const std::vector<std::string>& removed_nodes = {});
 
 }  // namespace graphrun

@@ -27,9 +27,25 @@ int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Eva
   const std::vector<std::string> accumulations = accumulation_nodes(whole.resolved);
   const std::string identity = shard_identity(whole.resolved, accumulations, whole.path).hex();
 
+  // Only what the sums need: the nodes downstream of them (and their inputs) would not validate without
+  // the histograms' images.
+  std::set<std::string> keep = upstream_of(whole.resolved, accumulations);
   GraphRequest partial = request;
   partial.only = accumulations;
+  for (auto& [id, node] : whole.resolved.nodes)
+    if (!keep.count(id)) partial.removed_nodes.push_back(id);
   partial.rewrite = [&](texgraph::json& doc) {
+    for (auto& id : partial.removed_nodes) doc["nodes"].erase(id);
+    doc.erase("outputs");
+    if (doc.contains("parameters"))
+      for (auto& [name, p] : doc["parameters"].items()) {
+        if (!p.contains("bind") || !p["bind"].is_array()) continue;
+        texgraph::json kept = texgraph::json::array();
+        for (auto& b : p["bind"])
+          if (!b.is_string() || keep.count(b.get<std::string>().substr(0, b.get<std::string>().find('.'))))
+            kept.push_back(b);
+        p["bind"] = kept;
+      }
     for (auto& id : accumulations) {
       auto& node = doc["nodes"][id];
       node["type"] = "histogram.partial";

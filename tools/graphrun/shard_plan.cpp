@@ -46,7 +46,9 @@ std::string source_type(const texgraph::ResolvedGraph& g, const texgraph::Source
   return "";
 }
 
-std::set<std::string> closure_of(const texgraph::ResolvedGraph& g, const std::vector<std::string>& roots) {
+}  // namespace
+
+std::set<std::string> upstream_of(const texgraph::ResolvedGraph& g, const std::vector<std::string>& roots) {
   std::set<std::string> seen;
   std::vector<std::string> todo(roots.begin(), roots.end());
   while (!todo.empty()) {
@@ -60,8 +62,6 @@ std::set<std::string> closure_of(const texgraph::ResolvedGraph& g, const std::ve
   }
   return seen;
 }
-
-}  // namespace
 
 std::optional<ShardSpec> parse_shard_spec(const std::string& text, std::string& error) {
   const size_t slash = text.find('/');
@@ -84,7 +84,7 @@ std::optional<ShardSpec> parse_shard_spec(const std::string& text, std::string& 
 std::vector<std::string> accumulation_nodes(const texgraph::ResolvedGraph& g) {
   std::vector<std::string> out;
   std::vector<texgraph::Diagnostic> problems;
-  for (const std::string& id : closure_of(g, g.outputs)) {
+  for (const std::string& id : upstream_of(g, g.outputs)) {
     const texgraph::ResolvedNode& n = g.nodes.at(id);
     const std::string type = n.type ? n.type->spec.type : "";
     if (type == "histogram") {
@@ -113,7 +113,7 @@ texgraph::Hash128 shard_identity(const texgraph::ResolvedGraph& g, const std::ve
   h.str("texgraph shard identity 1").str(texgraph::version());
   bool ok = false;
   h.str(file_bytes(graph_file, ok));
-  const std::set<std::string> upstream = closure_of(g, accumulations);
+  const std::set<std::string> upstream = upstream_of(g, accumulations);
   for (const std::string& id : g.topo_order) {
     if (!upstream.count(id)) continue;
     const texgraph::ResolvedNode& n = g.nodes.at(id);

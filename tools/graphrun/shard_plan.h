@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ std::optional<ShardSpec> parse_shard_spec(const std::string& text, std::string& 
 // texgraph::GraphError when there are none, or when another node the outputs need takes contacts
 // whole (its result cannot be put together from shards).
 std::vector<std::string> accumulation_nodes(const texgraph::ResolvedGraph& graph);
+
+// The nodes `roots` depend on, themselves included.
+std::set<std::string> upstream_of(const texgraph::ResolvedGraph& graph, const std::vector<std::string>& roots);
 
 // What a shard's sums depend on: the runtime's version, the graph file's bytes, and every node the
 // accumulations depend on (type, version, resolved params and --set values, inputs, and the content of
