@@ -30,7 +30,7 @@ function(texgraph_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(area framework scene proximity image analysis e2e api reliability fuzz files readers export report blender)
+foreach(area framework scene proximity image analysis e2e api reliability fuzz files readers export report blender shard)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

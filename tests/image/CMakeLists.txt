@@ -2,6 +2,7 @@ texgraph_add_test(image_tests
   SOURCES
     test_srgb.cpp
     test_histogram.cpp
+    test_histogram_shard.cpp
     test_box_filter.cpp
     test_gaussian.cpp
     test_island_map.cpp

@@ -162,11 +162,16 @@ ShardManifest manifest_from_json(const texgraph::json& j) {
     return o[key];
   };
   using J = texgraph::json;
-  if (need(j, "texgraph_shard", &J::is_number_unsigned, "a format number").get<int>() != 1)
+  auto count = [&](const texgraph::json& o, const char* key, const char* what) {
+    const texgraph::json& v = need(o, key, &J::is_number_integer, what);
+    if (v.get<int64_t>() < 0) throw std::runtime_error(fmt::format("'{}' is negative", key));
+    return v.get<uint64_t>();
+  };
+  if (count(j, "texgraph_shard", "a format number") != 1)
     throw std::runtime_error("'texgraph_shard' is a format this runtime does not know");
   ShardManifest m;
-  m.shard.k = need(j, "shard", &J::is_number_unsigned, "a shard index").get<size_t>();
-  m.shard.n = need(j, "shards", &J::is_number_unsigned, "a shard count").get<size_t>();
+  m.shard.k = size_t(count(j, "shard", "a shard index"));
+  m.shard.n = size_t(count(j, "shards", "a shard count"));
   if (m.shard.n < 1 || m.shard.k >= m.shard.n) throw std::runtime_error("'shard' is not below 'shards'");
   m.identity = need(j, "identity", &J::is_string, "a string").get<std::string>();
   m.graph = need(j, "graph", &J::is_string, "a string").get<std::string>();
@@ -177,7 +182,7 @@ ShardManifest manifest_from_json(const texgraph::json& j) {
     ShardPart part;
     part.node = need(p, "node", &J::is_string, "a string").get<std::string>();
     part.file = need(p, "file", &J::is_string, "a string").get<std::string>();
-    part.bytes = need(p, "bytes", &J::is_number_unsigned, "a byte count").get<uint64_t>();
+    part.bytes = count(p, "bytes", "a byte count");
     part.hash = need(p, "hash", &J::is_string, "a string").get<std::string>();
     if (std::filesystem::path(part.file).filename().string() != part.file)
       throw std::runtime_error("part file '" + part.file + "' is not a plain file name");

@@ -173,15 +173,16 @@ def array_spec(indices):
 
 
 def summarize(plan, task_status, merge_status):
-    """What succeeded: per row 'ok', 'failed' (a task or its merge exited non-zero or never reported) or
-    'pending' (not finished yet, when `final` is not known). task_status: {index: {"rc": int, ...}};
-    merge_status: {row: {"rc": int, ...}}."""
+    """What succeeded: per row 'ok', 'failed' (a task or the merge exited non-zero) or 'incomplete' (a task or
+    the merge has not reported an exit code: queued, running, or killed on the way). task_status:
+    {index: {"rc": int or None, ...}}; merge_status: {row: {"rc": int, ...}}."""
     rows = []
     for name in plan["rows"]:
         idx = [i for i, t in enumerate(plan["tasks"]) if t["row"] == name]
         merge = next((m for m in plan["merges"] if m["row"] == name), None)
-        failed = [i for i in idx if i in task_status and task_status[i].get("rc") != 0]
-        missing = [i for i in idx if i not in task_status]
+        failed = [i for i in idx if task_status.get(i, {}).get("rc") not in (0, None)]
+        # No record, or one without an exit code: not run yet, running, or killed on the way.
+        missing = [i for i in idx if task_status.get(i, {}).get("rc") is None]
         state = "ok"
         if failed:
             state = "failed"
