@@ -47,6 +47,9 @@ install(TARGETS texgraph graphrun EXPORT texgraphTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# texgraph-slurm next to graphrun (it finds graphrun beside itself), with its plan module.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/slurm/texgraph-slurm DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/tools/slurm/texgraph_slurm_plan.py DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/include/texgraph
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 

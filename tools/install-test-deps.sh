@@ -22,6 +22,8 @@ PKGS=(
 )
 # Debian's npm depends on Debian's nodejs; a machine that already has Node with npm keeps it.
 command -v npm > /dev/null || PKGS+=(nodejs npm)
+# The Slurm test (tests/shard/slurm_cluster_test.sh) starts a one-node cluster of these on localhost.
+PKGS+=(slurm-wlm munge)
 # Blender add-on tests (tests/blender): xvfb for the test with a window and the README's panel screenshot
 # (tools/blender/make_screenshots.sh).
 PKGS+=(xvfb xauth)
