@@ -10,7 +10,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram.partial";
-  s.version = 1;
+  s.version = 2;  // 2: the sums deflated
   s.doc =
       "The exact sums of a 'histogram' over shard K of N of its contact stream's sampled times (contiguous "
       "runs, every sampled time in exactly one shard): histogram.merge of all N gives the histogram's bytes. "

@@ -246,7 +246,14 @@ int main(int argc, char** argv) {
           for (auto& v : values) list += (list.empty() ? "" : ",") + v.dump();
           wedges.push_back(name + "=" + list);
         }
-    if (shard && !dry_run) return graphrun::run_shard(request, *shard, evaluator, opt, quiet);
+    if (shard && !dry_run) {
+      auto result = graphrun::run_shard(request, *shard, evaluator, opt, quiet);
+      progress.finish();
+      print_warnings(result);
+      if (stats) print_stats(result);
+      if (!stats_json.empty()) write_stats_json(stats_json, result);
+      return 0;
+    }
     if (!wedges.empty())
       return graphrun::run_wedges(graph, wedges, out_dir, allow_outside, evaluator, opt, wedge_image, quiet);
 

@@ -19,8 +19,8 @@ std::vector<std::string> request_sets(const GraphRequest& r) {
 
 }  // namespace
 
-int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
-              const texgraph::EvalOptions& options, bool quiet) {
+texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
+                               const texgraph::EvalOptions& options, bool quiet) {
   if (!request.only.empty())
     throw texgraph::GraphError({{"--shard", "", "", "", "--only cannot be combined with --shard"}});
   const LoadedGraph whole = load_graph(request);
@@ -54,9 +54,7 @@ int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Eva
   };
   const LoadedGraph loaded = load_graph(partial);
   const std::filesystem::path dir = loaded.resolved.out_dir;
-  const texgraph::EvalResult result = evaluator.evaluate(loaded.resolved, options);
-  for (auto& w : result.warnings)
-    std::fprintf(stderr, "warning: %s (%s): %s\n", w.node.c_str(), w.type.c_str(), w.message.c_str());
+  texgraph::EvalResult result = evaluator.evaluate(loaded.resolved, options);
 
   std::filesystem::create_directories(dir);
   ShardManifest m;
@@ -70,9 +68,10 @@ int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Eva
     const texgraph::ValuePtr value = result.value(id, "partial");
     if (!value || !value->serialize(bytes))
       throw texgraph::ComputeError(id, "", "no partial sums to write");
-    ShardPart part{id, shard_stem(shard) + "." + id + ".sums", bytes.str().size(),
-                   texgraph::hash_bytes(bytes.str().data(), bytes.str().size()).hex()};
-    texgraph::write_file_atomically(dir / part.file, bytes.str());
+    const std::string data = bytes.str();
+    ShardPart part{id, shard_stem(shard) + "." + id + ".sums", data.size(),
+                   texgraph::hash_bytes(data.data(), data.size()).hex()};
+    texgraph::write_file_atomically(dir / part.file, data);
     m.parts.push_back(std::move(part));
   }
   // Last: a manifest on disk means its parts are complete.
@@ -81,7 +80,7 @@ int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Eva
   if (!quiet)
     std::fprintf(stderr, "graphrun: shard %zu of %zu: %zu of %zu nodes computed in %.2f s; %s\n", shard.k, shard.n,
                  result.computed_count(), result.nodes.size(), result.total_seconds, manifest.string().c_str());
-  return 0;
+  return result;
 }
 
 LoadedGraph load_merged_graph(const GraphRequest& request, const std::string& dir) {

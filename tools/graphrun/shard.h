@@ -12,10 +12,10 @@ namespace graphrun {
 
 // Evaluates the graph up to its histograms over shard `shard`'s sampled times and writes, under the
 // request's --out folder, shard-K-of-N.<node>.sums for each histogram and then (last, so its presence
-// means the shard is complete) the manifest shard-K-of-N.json. Returns graphrun's exit code; throws what
-// evaluation throws.
-int run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
-              const texgraph::EvalOptions& options, bool quiet);
+// means the shard is complete) the manifest shard-K-of-N.json. Returns the evaluation (for stats and
+// warnings); throws what evaluation throws.
+texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
+                               const texgraph::EvalOptions& options, bool quiet);
 
 // The graph with each histogram replaced by the merge of the shards in `dir` (checked first: throws
 // texgraph::GraphError naming a missing, corrupt or foreign shard file), ready to evaluate as usual.
