@@ -64,7 +64,7 @@ cp "$work/scratch_default.json/shards4/shard-2-of-4.json" "$bad/"
 head -c 1000 "$work/scratch_default.json/shards4/shard-3-of-4.hist.sums" > "$bad/shard-3-of-4.hist.sums"
 expect_refusal "a truncated shard" "shard-3-of-4.hist.sums: truncated" --merge-shards "$bad" --out "$work/x"
 cp "$work/scratch_default.json/shards4/shard-3-of-4.hist.sums" "$bad/"
-printf 'X' | dd of="$bad/shard-1-of-4.hist.sums" bs=1 seek=5000 conv=notrunc status=none
+printf 'X' | dd of="$bad/shard-1-of-4.hist.sums" bs=1 seek=100 conv=notrunc status=none
 expect_refusal "a corrupt shard" "shard-1-of-4.hist.sums: corrupt" --merge-shards "$bad" --out "$work/x"
 echo '{"texgraph_shard": 1, "shard": 0' > "$bad/shard-0-of-4.json"
 expect_refusal "a corrupt manifest" "shard-0-of-4.json: corrupt shard manifest" --merge-shards "$bad" --out "$work/x"
