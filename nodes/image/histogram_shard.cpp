@@ -54,7 +54,8 @@ std::shared_ptr<const HistogramPartial> HistogramPartial::read_partial(std::istr
     throw std::runtime_error("malformed partial histogram: implausible sizes");
   std::string packed(packed_size, '\0');
   io::read_bytes(in, packed.data(), packed.size());
-  if (to_end && in.peek() != std::char_traits<char>::eof()) throw std::runtime_error("bytes after the partial histogram");
+  if (to_end && in.peek() != std::char_traits<char>::eof())
+    throw std::runtime_error("bytes after the partial histogram");
   std::string bytes(raw_size, '\0');
   uLongf got = uLongf(raw_size);
   if (uncompress(reinterpret_cast<Bytef*>(bytes.data()), &got, reinterpret_cast<const Bytef*>(packed.data()),

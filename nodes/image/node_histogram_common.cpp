@@ -8,11 +8,14 @@
 namespace texgraph::imaging::nodes {
 
 std::string histogram_doc() {
-  return "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum of "
+  return "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum "
+         "of "
          "a per-contact weight. Texel (x, y), row 0 at the top, covers u in [x/W, (x+1)/W) and "
-         "v in [1-(y+1)/H, 1-y/H). Contacts outside 0..1 go to their UDIM tile (1001 + u + 10 v); one tile per "
+         "v in [1-(y+1)/H, 1-y/H). Contacts outside 0..1 go to their UDIM tile (1001 + u + 10 v); one tile "
+         "per "
          "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
-         "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t from "
+         "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t "
+         "from "
          "+U towards +V): the axial mean direction is 0.5*atan2(G, R).";
 }
 
@@ -62,8 +65,9 @@ std::shared_ptr<const HistogramPartial> accumulate_contacts(ComputeContext& ctx,
   const auto contacts = std::dynamic_pointer_cast<const Contacts>(input);
   if (!stream && !contacts) throw NodeError("contacts", "expects contacts");
   if (range && !stream)
-    throw NodeError("contacts",
-                    "these contacts are a list, not a stream of sampled times: they cannot be split into shards");
+    throw NodeError(
+        "contacts",
+        "these contacts are a list, not a stream of sampled times: they cannot be split into shards");
   ctx.progress(0.0);
   // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
   size_t summed = 0;

@@ -21,9 +21,10 @@ NodeSpec spec() {
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
                {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
   s.params = histogram_param_specs();
-  s.params.push_back({"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});
   s.params.push_back(
-      {"digest", ParamType::String, "", "a hash of the parts' content (their paths alone do not key the cache)"});
+      {"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});
+  s.params.push_back({"digest", ParamType::String, "",
+                      "a hash of the parts' content (their paths alone do not key the cache)"});
   return s;
 }
 

@@ -19,8 +19,8 @@ NodeSpec spec() {
   s.inputs = {{"contacts", "contacts", "a contact stream in the scratchee's UV space"}};
   s.outputs = {{"partial", "histogram_partial", "the shard's sums, mergeable"}};
   s.params = histogram_param_specs();
-  s.params.push_back({"shard", ParamType::IntPair, json::array({0, 1}), "[K, N]: shard K (0-based) of N", 0.0,
-                      1e9});
+  s.params.push_back(
+      {"shard", ParamType::IntPair, json::array({0, 1}), "[K, N]: shard K (0-based) of N", 0.0, 1e9});
   s.check_params = [](const ParamView& p) {
     const auto [k, n] = p.get_int_pair("shard");
     if (n < 1 || k >= n) throw NodeError("shard", fmt::format("shard [{}, {}]: K must be below N", k, n));

@@ -25,7 +25,8 @@ TEST(ShardTimeRange, EveryTimeInExactlyOneContiguousShard) {
         largest = std::max(largest, r.end - r.begin);
       }
       EXPECT_EQ(expected_begin, count);
-      for (size_t t = 0; t < count; ++t) EXPECT_EQ(hits[t], 1) << "time " << t << " of " << count << ", n " << n;
+      for (size_t t = 0; t < count; ++t)
+        EXPECT_EQ(hits[t], 1) << "time " << t << " of " << count << ", n " << n;
       EXPECT_LE(largest - smallest, 1u);
     }
 }

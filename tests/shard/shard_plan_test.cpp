@@ -1,10 +1,10 @@
 // graphrun's shard plan: the K/N argument, which nodes accumulate, the identity of a shard's inputs and the
 // checks a merge makes on a folder of shards.
+#include "shard_plan.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
-
-#include "shard_plan.h"
 
 namespace graphrun {
 namespace {
@@ -18,9 +18,7 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-void write(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary) << bytes;
-}
+void write(const fs::path& p, const std::string& bytes) { std::ofstream(p, std::ios::binary) << bytes; }
 
 TEST(ShardSpec, ParsesKOfNAndRefusesTheRest) {
   std::string why;
@@ -140,7 +138,8 @@ std::string refusal(const fs::path& dir, const std::string& identity = "abc") {
 
 TEST(ShardFolder, AcceptsACompleteSetAndNamesTheShardAtFault) {
   const fs::path dir = temp_dir("folder");
-  for (size_t k = 0; k < 3; ++k) write_shard(dir, manifest(k, 3, "sums" + std::to_string(k)), "sums" + std::to_string(k));
+  for (size_t k = 0; k < 3; ++k)
+    write_shard(dir, manifest(k, 3, "sums" + std::to_string(k)), "sums" + std::to_string(k));
   EXPECT_EQ(read_shard_folder(dir, "abc", {"hist"}).size(), 3u);
   EXPECT_NE(refusal(dir, "xyz").find("shard-0-of-3.json"), std::string::npos) << "another identity";
   EXPECT_NE(refusal(dir, "xyz").find("other inputs"), std::string::npos);
@@ -154,9 +153,11 @@ TEST(ShardFolder, AcceptsACompleteSetAndNamesTheShardAtFault) {
   EXPECT_EQ(refusal(dir), "");
 
   write(dir / "shard-2-of-3.json", "{\"texgraph_shard\": 1, \"shard\": 2");  // cut short
-  EXPECT_NE(refusal(dir).find("shard-2-of-3.json: corrupt shard manifest"), std::string::npos) << refusal(dir);
+  EXPECT_NE(refusal(dir).find("shard-2-of-3.json: corrupt shard manifest"), std::string::npos)
+      << refusal(dir);
   fs::remove(dir / "shard-2-of-3.json");
-  EXPECT_NE(refusal(dir).find("shard-2-of-3.json: shard 2 of 3 is missing"), std::string::npos) << refusal(dir);
+  EXPECT_NE(refusal(dir).find("shard-2-of-3.json: shard 2 of 3 is missing"), std::string::npos)
+      << refusal(dir);
 
   write_shard(dir, manifest(2, 3, "sums2"), "sums2");
   write_shard(dir, manifest(0, 2, "x"), "x");  // another split in the same folder

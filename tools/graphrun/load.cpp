@@ -11,13 +11,15 @@ namespace {
 // "node.param" naming one of `removed` (a graph parameter's name has no dot).
 bool targets_removed(const std::string& name, const std::vector<std::string>& removed) {
   const size_t dot = name.find('.');
-  return dot != std::string::npos && std::find(removed.begin(), removed.end(), name.substr(0, dot)) != removed.end();
+  return dot != std::string::npos &&
+         std::find(removed.begin(), removed.end(), name.substr(0, dot)) != removed.end();
 }
 
 }  // namespace
 
 void apply_set_file(texgraph::Graph& graph, const std::string& file,
-                    std::vector<texgraph::Diagnostic>& problems, const std::vector<std::string>& removed_nodes) {
+                    std::vector<texgraph::Diagnostic>& problems,
+                    const std::vector<std::string>& removed_nodes) {
   if (file.empty()) return;
   std::ifstream in(file, std::ios::binary);
   if (!in) {

@@ -35,6 +35,7 @@ LoadedGraph load_graph(const GraphRequest& request);
 
 // Applies a --set-file: a JSON object whose keys are what --set takes before '='. Problems are appended.
 void apply_set_file(texgraph::Graph& graph, const std::string& file,
-                    std::vector<texgraph::Diagnostic>& problems, const std::vector<std::string>& removed_nodes = {});
+                    std::vector<texgraph::Diagnostic>& problems,
+                    const std::vector<std::string>& removed_nodes = {});
 
 }  // namespace graphrun

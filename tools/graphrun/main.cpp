@@ -148,9 +148,10 @@ int main(int argc, char** argv) {
                  "list what a scene file has (objects, materials, joints, ...) and exit");
   app.add_flag("--info-json", info_json, "with --info: print it as JSON");
   std::string shard_arg, merge_dir;
-  auto* shard_opt = app.add_option("--shard", shard_arg,
-                                   "K/N: evaluate shard K (0-based) of N of the frame range up to the histograms and "
-                                   "write their partial sums to --out (merge with --merge-shards)");
+  auto* shard_opt =
+      app.add_option("--shard", shard_arg,
+                     "K/N: evaluate shard K (0-based) of N of the frame range up to the histograms and "
+                     "write their partial sums to --out (merge with --merge-shards)");
   app.add_option("--merge-shards", merge_dir,
                  "DIR: merge the partial sums of all shards in DIR and write the outputs of one whole run")
       ->excludes(shard_opt);
@@ -200,8 +201,9 @@ int main(int argc, char** argv) {
     if (!shard_arg.empty() && !(shard = graphrun::parse_shard_spec(shard_arg, why)))
       return std::fprintf(stderr, "graphrun: error: %s\n", why.c_str()), kExitInvalid;
     if (watch || !wedges.empty() || dot || (report && shard))
-      return std::fprintf(stderr, "graphrun: error: --shard and --merge-shards run once: no --watch, --wedge, "
-                                  "--dot or (with --shard) --report\n"),
+      return std::fprintf(stderr,
+                          "graphrun: error: --shard and --merge-shards run once: no --watch, --wedge, "
+                          "--dot or (with --shard) --report\n"),
              kExitInvalid;
   }
 

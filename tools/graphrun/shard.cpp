@@ -19,8 +19,9 @@ std::vector<std::string> request_sets(const GraphRequest& r) {
 
 }  // namespace
 
-texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
-                               const texgraph::EvalOptions& options, bool quiet) {
+texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& shard,
+                               texgraph::Evaluator& evaluator, const texgraph::EvalOptions& options,
+                               bool quiet) {
   if (!request.only.empty())
     throw texgraph::GraphError({{"--shard", "", "", "", "--only cannot be combined with --shard"}});
   const LoadedGraph whole = load_graph(request);
@@ -66,8 +67,7 @@ texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& sha
   for (auto& id : accumulations) {
     std::ostringstream bytes;
     const texgraph::ValuePtr value = result.value(id, "partial");
-    if (!value || !value->serialize(bytes))
-      throw texgraph::ComputeError(id, "", "no partial sums to write");
+    if (!value || !value->serialize(bytes)) throw texgraph::ComputeError(id, "", "no partial sums to write");
     const std::string data = bytes.str();
     ShardPart part{id, shard_stem(shard) + "." + id + ".sums", data.size(),
                    texgraph::hash_bytes(data.data(), data.size()).hex()};
@@ -78,8 +78,9 @@ texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& sha
   const std::filesystem::path manifest = dir / (shard_stem(shard) + ".json");
   texgraph::write_file_atomically(manifest, manifest_to_json(m).dump(2) + "\n");
   if (!quiet)
-    std::fprintf(stderr, "graphrun: shard %zu of %zu: %zu of %zu nodes computed in %.2f s; %s\n", shard.k, shard.n,
-                 result.computed_count(), result.nodes.size(), result.total_seconds, manifest.string().c_str());
+    std::fprintf(stderr, "graphrun: shard %zu of %zu: %zu of %zu nodes computed in %.2f s; %s\n", shard.k,
+                 shard.n, result.computed_count(), result.nodes.size(), result.total_seconds,
+                 manifest.string().c_str());
   return result;
 }
 

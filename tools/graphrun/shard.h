@@ -14,8 +14,9 @@ namespace graphrun {
 // request's --out folder, shard-K-of-N.<node>.sums for each histogram and then (last, so its presence
 // means the shard is complete) the manifest shard-K-of-N.json. Returns the evaluation (for stats and
 // warnings); throws what evaluation throws.
-texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& shard, texgraph::Evaluator& evaluator,
-                               const texgraph::EvalOptions& options, bool quiet);
+texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& shard,
+                               texgraph::Evaluator& evaluator, const texgraph::EvalOptions& options,
+                               bool quiet);
 
 // The graph with each histogram replaced by the merge of the shards in `dir` (checked first: throws
 // texgraph::GraphError naming a missing, corrupt or foreign shard file), ready to evaluate as usual.

@@ -4,7 +4,6 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-
 #include <charconv>
 #include <fstream>
 #include <regex>
@@ -94,20 +93,22 @@ std::vector<std::string> accumulation_nodes(const texgraph::ResolvedGraph& g) {
     for (auto& [port, sources] : n.inputs)
       for (auto& s : sources)
         if (source_type(g, s) == "contacts")
-          problems.push_back({g.file, "/nodes/" + texgraph::json_pointer_token(id), id, port,
-                              fmt::format("node type '{}' takes the contacts of '{}' whole: its result cannot "
-                                          "be merged from shards (only histogram sums can)",
-                                          type, s.node)});
+          problems.push_back(
+              {g.file, "/nodes/" + texgraph::json_pointer_token(id), id, port,
+               fmt::format("node type '{}' takes the contacts of '{}' whole: its result cannot "
+                           "be merged from shards (only histogram sums can)",
+                           type, s.node)});
   }
   if (out.empty() && problems.empty())
-    problems.push_back({g.file, "", "", "",
-                        "no histogram among the nodes the outputs need: nothing to split into shards"});
+    problems.push_back(
+        {g.file, "", "", "", "no histogram among the nodes the outputs need: nothing to split into shards"});
   if (!problems.empty()) throw texgraph::GraphError(problems);
   std::sort(out.begin(), out.end());
   return out;
 }
 
-texgraph::Hash128 shard_identity(const texgraph::ResolvedGraph& g, const std::vector<std::string>& accumulations,
+texgraph::Hash128 shard_identity(const texgraph::ResolvedGraph& g,
+                                 const std::vector<std::string>& accumulations,
                                  const std::filesystem::path& graph_file) {
   texgraph::Hasher h;
   h.str("texgraph shard identity 1").str(texgraph::version());
@@ -143,15 +144,10 @@ std::optional<ShardSpec> shard_of_manifest_name(const std::string& filename) {
 
 texgraph::json manifest_to_json(const ShardManifest& m) {
   texgraph::json parts = texgraph::json::array();
-  for (auto& p : m.parts) parts.push_back({{"node", p.node}, {"file", p.file}, {"bytes", p.bytes}, {"hash", p.hash}});
-  return {{"texgraph_shard", 1},
-          {"shard", m.shard.k},
-          {"shards", m.shard.n},
-          {"identity", m.identity},
-          {"graph", m.graph},
-          {"version", m.version},
-          {"sets", m.sets},
-          {"parts", parts}};
+  for (auto& p : m.parts)
+    parts.push_back({{"node", p.node}, {"file", p.file}, {"bytes", p.bytes}, {"hash", p.hash}});
+  return {{"texgraph_shard", 1}, {"shard", m.shard.k},   {"shards", m.shard.n}, {"identity", m.identity},
+          {"graph", m.graph},    {"version", m.version}, {"sets", m.sets},      {"parts", parts}};
 }
 
 ShardManifest manifest_from_json(const texgraph::json& j) {
@@ -210,7 +206,9 @@ std::vector<ShardManifest> read_shard_folder(const std::filesystem::path& dir, c
     const std::filesystem::path file = dir / (shard_stem({k, n}) + ".json");
     bool ok = false;
     const std::string text = file_bytes(file, ok);
-    if (!ok) throw folder_error(file, fmt::format("shard {} of {} is missing (not written, or its task failed)", k, n));
+    if (!ok)
+      throw folder_error(file,
+                         fmt::format("shard {} of {} is missing (not written, or its task failed)", k, n));
     ShardManifest m;
     try {
       m = manifest_from_json(texgraph::json::parse(text));
@@ -218,11 +216,13 @@ std::vector<ShardManifest> read_shard_folder(const std::filesystem::path& dir, c
       throw folder_error(file, std::string("corrupt shard manifest: ") + e.what());
     }
     if (m.shard.k != k || m.shard.n != n)
-      throw folder_error(file, fmt::format("says it is shard {} of {}, not {} of {}", m.shard.k, m.shard.n, k, n));
+      throw folder_error(file,
+                         fmt::format("says it is shard {} of {}, not {} of {}", m.shard.k, m.shard.n, k, n));
     if (m.identity != identity)
-      throw folder_error(file, fmt::format("computed from other inputs than this run's (graph, parameters, --set "
-                                           "values, scene files or texgraph version): identity {}, expected {}",
-                                           m.identity, identity));
+      throw folder_error(file,
+                         fmt::format("computed from other inputs than this run's (graph, parameters, --set "
+                                     "values, scene files or texgraph version): identity {}, expected {}",
+                                     m.identity, identity));
     std::vector<std::string> nodes;
     for (auto& p : m.parts) nodes.push_back(p.node);
     if (nodes != accumulations)
@@ -231,7 +231,9 @@ std::vector<ShardManifest> read_shard_folder(const std::filesystem::path& dir, c
     for (auto& p : m.parts) {
       const std::filesystem::path part = dir / p.file;
       const std::string bytes = file_bytes(part, ok);
-      if (!ok) throw folder_error(part, fmt::format("missing: the sums of node '{}' for shard {} of {}", p.node, k, n));
+      if (!ok)
+        throw folder_error(part,
+                           fmt::format("missing: the sums of node '{}' for shard {} of {}", p.node, k, n));
       if (bytes.size() != p.bytes)
         throw folder_error(part, fmt::format("truncated or overwritten: {} bytes, its manifest says {}",
                                              bytes.size(), p.bytes));

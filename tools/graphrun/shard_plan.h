@@ -27,13 +27,15 @@ std::optional<ShardSpec> parse_shard_spec(const std::string& text, std::string& 
 std::vector<std::string> accumulation_nodes(const texgraph::ResolvedGraph& graph);
 
 // The nodes `roots` depend on, themselves included.
-std::set<std::string> upstream_of(const texgraph::ResolvedGraph& graph, const std::vector<std::string>& roots);
+std::set<std::string> upstream_of(const texgraph::ResolvedGraph& graph,
+                                  const std::vector<std::string>& roots);
 
 // What a shard's sums depend on: the runtime's version, the graph file's bytes, and every node the
 // accumulations depend on (type, version, resolved params and --set values, inputs, and the content of
 // the files they read, such as the scene). Nodes downstream of the accumulations are not in it: they run
 // once, at the merge.
-texgraph::Hash128 shard_identity(const texgraph::ResolvedGraph& graph, const std::vector<std::string>& accumulations,
+texgraph::Hash128 shard_identity(const texgraph::ResolvedGraph& graph,
+                                 const std::vector<std::string>& accumulations,
                                  const std::filesystem::path& graph_file);
 
 // "shard-K-of-N": the stem of a shard's files in the shard folder.
