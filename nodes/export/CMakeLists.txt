@@ -8,6 +8,8 @@ texgraph_node_family(export SOURCES
   scene_export.cpp
   vertex_wear.cpp
   wear_mesh_glb.cpp
+  uv_layout_glb.cpp
   node_model_write_glb.cpp
   node_wear_write_glb.cpp
+  node_uv_layout_write_glb.cpp
   LIBS texgraph_nodes_image texgraph_nodes_scene)

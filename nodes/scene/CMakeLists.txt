@@ -20,6 +20,7 @@ texgraph_node_family(scene SOURCES
   uv_flatten.cpp
   uv_pack.cpp
   uv_generate.cpp
+  uv_layout_cache.cpp
   lazy_samples.cpp
   node_scene_load.cpp
   node_animation_sample.cpp

@@ -12,7 +12,7 @@
 #include "scene/animation_eval.h"
 #include "scene/name_match.h"
 #include "scene/part_select.h"
-#include "scene/uv_generate.h"
+#include "scene/uv_layout_cache.h"
 #include "texgraph/hash.h"
 #include "texgraph/node.h"
 
@@ -126,18 +126,22 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
 // Replaces the scratchee's mesh by a copy split at the charts of a generated UV layout, which becomes
 // its last UV set (the file's sets, if any, are kept on the split vertices). Vertices of different
 // parts never weld, so parts that only touch are charted apart.
-void add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector<uint32_t>& vertex_offset,
+// The layout depends on the rest mesh only and is kept per process (uv_layout_cache.h): returns true
+// when it was reused rather than computed.
+bool add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector<uint32_t>& vertex_offset,
                        std::vector<uint32_t>& source) {
   std::vector<uint32_t> part(tm.positions.size());
   for (size_t p = 0; p < vertex_offset.size(); ++p)
     std::fill(part.begin() + vertex_offset[p],
               p + 1 < vertex_offset.size() ? part.begin() + vertex_offset[p + 1] : part.end(), uint32_t(p));
-  GeneratedUvs g;
+  std::shared_ptr<const GeneratedUvs> layout;
+  bool reused = false;
   try {
-    g = generate_uvs(tm.positions, tm.triangles, part);
+    layout = generate_uvs_cached(tm.positions, tm.triangles, part, {}, &reused);
   } catch (const std::invalid_argument& e) {
     throw NodeError("uv_set", "cannot lay out UVs for scratchee '" + object + "': " + e.what());
   }
+  const GeneratedUvs& g = *layout;
   auto remap = [&](auto& v) {
     auto copy = v;
     v.resize(g.source_vertex.size());
@@ -146,10 +150,11 @@ void add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector
   remap(tm.positions);
   if (!tm.normals.empty()) remap(tm.normals);
   for (auto& set : tm.uv_sets) remap(set);
-  tm.uv_sets.push_back(std::move(g.uv));
+  tm.uv_sets.push_back(g.uv);
   tm.uv_set_names.push_back("generated");
-  tm.triangles = std::move(g.triangles);
-  source = std::move(g.source_vertex);
+  tm.triangles = g.triangles;
+  source = g.source_vertex;
+  return reused;
 }
 
 }  // namespace
@@ -420,7 +425,9 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         throw NodeError("scratchee", "scratchee '" + scratchee.name + "' has no triangles");
       const bool fallback = s.uv_set == "auto" && tm.uv_sets.empty();
       if (s.uv_set == "generate" || fallback) {
-        add_generated_uvs(tm, scratchee.name, scratchee.vertex_offset, scratchee.layout_source);
+        out->layout_reused_ =
+            add_generated_uvs(tm, scratchee.name, scratchee.vertex_offset, scratchee.layout_source);
+        out->layout_generated_ = true;
         scratchee.uv_index = int(tm.uv_sets.size()) - 1;
         if (fallback)
           out->warnings_.push_back("scratchee '" + scratchee.name +
@@ -567,6 +574,7 @@ std::string LazySamples::summary() const {
   s << pairs_.size() << (pairs_.size() == 1 ? " pair, " : " pairs, ") << times_.size() << " times";
   if (!pairs_.empty())
     s << ", " << point_count(0) << " points (" << pair(0).scratcher << " on " << pair(0).scratchee << ")";
+  if (layout_generated_) s << ", generated UV layout " << (layout_reused_ ? "reused" : "computed");
   return s.str();
 }
 

@@ -108,6 +108,7 @@ class LazySamples final : public Samples {
     size_t scratcher, scratchee;
   };
   std::vector<PairRef> pairs_;
+  bool layout_generated_ = false, layout_reused_ = false;  // the scratchee's UV layout (summary only)
   int uv_index_ = 0;
 };
 

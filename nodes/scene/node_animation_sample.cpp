@@ -12,7 +12,7 @@ NodeSpec spec() {
   NodeSpec s;
   s.type = "animation.sample";
   // 3: generated UV layouts; 4: part selectors, frames "auto", surface spacing from the threshold
-  s.version = 4;
+  s.version = 5;
   s.doc =
       "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
       "time, and the scratchee's surface at that time. Parts are picked by selectors: a node name or glob "

@@ -426,7 +426,7 @@ GeneratedUvs generate_uvs(const std::vector<glm::vec3>& positions, const std::ve
   std::vector<glm::dvec2> sizes(all.size());
   tbb::parallel_for(size_t(0), all.size(),
                     [&](size_t i) { sizes[i] = orient_to_bounding_rectangle(all[i]->uv); });
-  const ShelfPacking packing = pack_rectangles(sizes, options.padding);
+  const RectanglePacking packing = pack_rectangles(sizes, options.padding);
 
   GeneratedUvs out;
   out.chart_count = uint32_t(all.size());
@@ -437,7 +437,9 @@ GeneratedUvs generate_uvs(const std::vector<glm::vec3>& positions, const std::ve
     const Piece& p = *all[i];
     const uint32_t base = uint32_t(out.source_vertex.size());
     out.source_vertex.insert(out.source_vertex.end(), p.source.begin(), p.source.end());
-    for (const glm::dvec2& q : p.uv) out.uv.push_back(glm::vec2(packing.position[i] + q * packing.scale));
+    for (const glm::dvec2& q : p.uv)
+      out.uv.push_back(glm::vec2(packing.position[i] +
+                                 (packing.turned[i] ? turn_in_rectangle(q, sizes[i]) : q) * packing.scale));
     for (size_t k = 0; k < p.tris.size(); ++k) {
       out.triangles[p.tris[k]] = {base + p.corner[3 * k], base + p.corner[3 * k + 1],
                                   base + p.corner[3 * k + 2]};

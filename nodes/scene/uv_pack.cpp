@@ -68,53 +68,125 @@ glm::dvec2 orient_to_bounding_rectangle(std::vector<glm::dvec2>& points) {
 
 namespace {
 
-// Shelves of width 1, filled left to right in `order`; false when the result is taller than 1.
-bool shelf_fit(const std::vector<glm::dvec2>& sizes, const std::vector<size_t>& order, double scale,
-               double padding, std::vector<glm::dvec2>* position) {
-  double x = 0, y = 0, shelf = 0;
+// The skyline: the top edge of everything placed so far, as segments left to right covering [0, 1].
+struct Segment {
+  double x, y, w;
+};
+
+class Skyline {
+ public:
+  Skyline() : segs_{{0, 0, 1}} {}
+
+  // Where a w x h box would go: the lowest top (then the leftmost x) over the segments' starts.
+  // False when it fits nowhere below 1.
+  bool find(double w, double h, double& best_x, double& best_y) const {
+    bool found = false;
+    double best_top = INFINITY;
+    for (size_t i = 0; i < segs_.size(); ++i) {
+      const double x = segs_[i].x;
+      if (x + w > 1 + 1e-12) break;
+      double y = 0;
+      for (size_t j = i; j < segs_.size() && segs_[j].x < x + w - 1e-15; ++j) y = std::max(y, segs_[j].y);
+      if (y + h > 1 + 1e-12) continue;
+      if (y + h < best_top) best_top = y + h, best_x = x, best_y = y, found = true;
+    }
+    return found;
+  }
+
+  void place(double x, double y, double w, double h) {
+    std::vector<Segment> next;
+    next.reserve(segs_.size() + 2);
+    const double end = x + w;
+    bool inserted = false;
+    for (const Segment& s : segs_) {
+      const double s_end = s.x + s.w;
+      if (s_end <= x || s.x >= end) {
+        if (s.x >= end && !inserted) next.push_back({x, y + h, w}), inserted = true;
+        next.push_back(s);
+        continue;
+      }
+      if (s.x < x) next.push_back({s.x, s.y, x - s.x});
+      if (!inserted) next.push_back({x, y + h, w}), inserted = true;
+      if (s_end > end) next.push_back({end, s.y, s_end - end});
+    }
+    if (!inserted) next.push_back({x, y + h, w});
+    segs_.clear();
+    for (const Segment& s : next) {  // neighbours at one height become one segment
+      if (!segs_.empty() && segs_.back().y == s.y)
+        segs_.back().w = s.x + s.w - segs_.back().x;
+      else if (s.w > 0)
+        segs_.push_back(s);
+    }
+  }
+
+ private:
+  std::vector<Segment> segs_;
+};
+
+// Places the rectangles in `order`, each upright or turned, wherever its top ends lowest; false when
+// one does not fit.
+bool skyline_fit(const std::vector<glm::dvec2>& sizes, const std::vector<size_t>& order, double scale,
+                 double padding, RectanglePacking* out) {
+  Skyline sky;
   for (size_t i : order) {
     const double w = sizes[i].x * scale + padding, h = sizes[i].y * scale + padding;
-    if (w > 1) return false;
-    if (x + w > 1) x = 0, y += shelf, shelf = 0;
-    if (y + h > 1) return false;
-    if (position) (*position)[i] = {x + padding / 2, y + padding / 2};
-    x += w;
-    shelf = std::max(shelf, h);
+    double x = 0, y = 0, xt = 0, yt = 0;
+    const bool upright = sky.find(w, h, x, y);
+    const bool turned = w != h && sky.find(h, w, xt, yt);
+    if (!upright && !turned) return false;
+    const bool turn = turned && (!upright || yt + w < y + h || (yt + w == y + h && xt < x));
+    if (turn) x = xt, y = yt;
+    sky.place(x, y, turn ? h : w, turn ? w : h);
+    if (out) out->position[i] = {x + padding / 2, y + padding / 2}, out->turned[i] = turn;
   }
   return true;
 }
 
 }  // namespace
 
-ShelfPacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double padding) {
-  ShelfPacking out;
+RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double padding) {
+  RectanglePacking out;
   out.position.assign(sizes.size(), glm::dvec2(0));
+  out.turned.assign(sizes.size(), false);
   if (sizes.empty()) return out;
-  std::vector<size_t> order(sizes.size());
-  std::iota(order.begin(), order.end(), size_t(0));
-  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    if (sizes[a].y != sizes[b].y) return sizes[a].y > sizes[b].y;
-    if (sizes[a].x != sizes[b].x) return sizes[a].x > sizes[b].x;
-    return a < b;
-  });
+  // Orderings tried: tallest first, longest side first, largest area first (ties by index).
+  std::vector<std::vector<size_t>> orders;
+  for (int key = 0; key < 3; ++key) {
+    std::vector<size_t> order(sizes.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    auto value = [&](size_t i) {
+      const glm::dvec2 s = sizes[i];
+      return key == 0   ? std::make_pair(std::min(s.x, s.y), std::max(s.x, s.y))
+             : key == 1 ? std::make_pair(std::max(s.x, s.y), std::min(s.x, s.y))
+                        : std::make_pair(s.x * s.y, std::max(s.x, s.y));
+    };
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return value(a) > value(b); });
+    if (std::find(orders.begin(), orders.end(), order) == orders.end()) orders.push_back(std::move(order));
+  }
   double largest = 0, area = 0;
   for (const glm::dvec2& s : sizes) largest = std::max({largest, s.x, s.y}), area += s.x * s.y;
   padding = std::max(padding, 0.0);
-  while (padding > 0 && !shelf_fit(sizes, order, 0, padding, nullptr)) padding /= 2;
+  while (padding > 0 && !skyline_fit(sizes, orders[0], 0, padding, nullptr)) padding /= 2;
+  out.padding = padding;
   if (!(largest > 0)) {  // only points: lay them out at scale 1
     out.scale = 1;
-  } else {
-    // The scale is at most what the largest rectangle or the total area allows; bisect below that.
+    skyline_fit(sizes, orders[0], 1, padding, &out);
+    return out;
+  }
+  // The scale is at most what the largest rectangle or the total area allows; bisect below that.
+  size_t best = 0;
+  double best_scale = -1;
+  for (size_t k = 0; k < orders.size(); ++k) {
     double hi = std::min(1 / largest, 1 / std::sqrt(area)), lo = 0;
-    if (shelf_fit(sizes, order, hi, padding, nullptr)) lo = hi;
+    if (skyline_fit(sizes, orders[k], hi, padding, nullptr)) lo = hi;
     while (hi - lo > 1e-3 * hi) {
       const double mid = 0.5 * (lo + hi);
-      (shelf_fit(sizes, order, mid, padding, nullptr) ? lo : hi) = mid;
+      (skyline_fit(sizes, orders[k], mid, padding, nullptr) ? lo : hi) = mid;
     }
-    out.scale = lo;
+    if (lo > best_scale) best_scale = lo, best = k;
   }
-  out.padding = padding;
-  shelf_fit(sizes, order, out.scale, padding, &out.position);
+  out.scale = best_scale;
+  skyline_fit(sizes, orders[best], out.scale, padding, &out);
   return out;
 }
 
