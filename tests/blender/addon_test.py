@@ -208,6 +208,73 @@ def dp_mismatch_explained(plate, parts, ours, dp):
     check(len(ys) == 0 or rel.max() <= 0.03, "every texel the bakes disagree on is within 3% of the threshold")
 
 
+def plate_texels(plate, uv_name, res, points):
+    """Texel (column, row from the bottom, as Blender stores images) of each point (x, y) of the plate
+    (z = 0, identity transform), through the plate's UV map `uv_name`: barycentric coordinates in the
+    loop triangle that holds it, the corners' UVs interpolated."""
+    mesh = plate.data
+    mesh.calc_loop_triangles()
+    uv = mesh.uv_layers[uv_name].data
+    out = np.full((len(points), 2), -1, np.int64)
+    for lt in mesh.loop_triangles:
+        a, b, c = (np.array(mesh.vertices[v].co[:2]) for v in lt.vertices)
+        m = np.array([b - a, c - a]).T
+        if abs(np.linalg.det(m)) < 1e-12:
+            continue
+        st = np.linalg.solve(m, (points - a).T).T
+        w = np.column_stack([1 - st.sum(axis=1), st])
+        inside = (w >= -1e-9).all(axis=1) & (out[:, 0] < 0)
+        corner = np.array([uv[l].uv[:] for l in lt.loops])  # noqa: E741
+        t = w[inside] @ corner
+        out[inside] = np.clip((t * res).astype(np.int64), 0, res - 1)
+    return out
+
+
+def generated_layout_checks(plate, ours):
+    """The plate without its UV map: the bake offers and uses texgraph's generated layout, stores it as
+    the UV map 'texgraph', connects the images through it, and the strokes land where the motion puts
+    them: sampled over the plate, a point is covered through the new UV map where it was covered
+    through the artist's UVMap (boundary texels differ, the two texel grids are not aligned)."""
+    from texgraph_blender import bake
+
+    s = bpy.context.scene.texgraph
+    plate.data.uv_layers.remove(plate.data.uv_layers["UVMap"])
+    s.uv_map = ""
+    bpy.context.view_layer.update()
+    r = bpy.ops.texgraph.bake()
+    check(r == {"FINISHED"}, f"a UV-less scratchee bakes ({r})")
+    job = bake.last_job
+    check(any("has no UV map: texgraph generates" in w for w in job.warnings),
+          "the bake says it uses a generated layout")
+    check("texgraph" in plate.data.uv_layers, "the generated layout is on the mesh as the UV map 'texgraph'")
+    nt = plate.active_material.node_tree
+    uv_nodes = [n for n in nt.nodes if n.type == "UVMAP" and n.name.startswith("texgraph.")]
+    check(bool(uv_nodes) and all(n.uv_map == "texgraph" for n in uv_nodes),
+          "the baked images read the 'texgraph' UV map")
+    nm = nt.nodes["Principled BSDF"].inputs["Normal"].links[0].from_node
+    check(nm.uv_map == "texgraph", "the Normal Map node uses the 'texgraph' UV map")
+    uv = np.empty(len(plate.data.loops) * 2, np.float32)
+    plate.data.uv_layers["texgraph"].data.foreach_get("uv", uv)
+    check(uv.min() >= 0 and uv.max() <= 1 and np.ptp(uv) > 0.5, f"the layout fills the square (UVs {uv.min():.3f}-{uv.max():.3f})")
+    gen = pixels(bpy.data.images["plate_counts"])[..., 0] > 0
+    # The artist's UVMap was the plane's default: texel (i, j) at (2 (i + 0.5) / RES - 1, 2 (j + 0.5) / RES - 1).
+    n = 200
+    g = (np.arange(n) + 0.5) / n * 2 - 1
+    pts = np.array([(x, y) for y in g for x in g])
+    orig = np.clip(((pts + 1) / 2 * RES).astype(np.int64), 0, RES - 1)
+    was = ours[orig[:, 1], orig[:, 0]]
+    tex = plate_texels(plate, "texgraph", RES, pts)
+    check((tex >= 0).all(), "every sampled point of the plate has a texel through the generated UVs")
+    now = gen[tex[:, 1], tex[:, 0]]
+    iou = float((was & now).sum()) / max(1, float((was | now).sum()))
+    print(f"generated layout: {was.sum()} of {len(pts)} plate points covered through UVMap, {now.sum()} through "
+          f"the generated UVs, IoU {iou:.4f}")
+    check(was.sum() > 1000 and iou >= 0.9, f"the strokes are where the motion puts them through the generated UVs (IoU {iou:.4f})")
+    far = np.array([[-0.9, -0.9], [0.9, 0.9]])
+    tex_far = plate_texels(plate, "texgraph", RES, far)
+    check(not gen[tex_far[:, 1], tex_far[:, 0]].any(), "the plate's far corners stay untouched")
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     install_addon()
@@ -284,7 +351,8 @@ def main():
     bare = bpy.context.active_object
     bare.data.uv_layers.remove(bare.data.uv_layers[0])
     p = checks.check(s, parts, bare, "", (1, 12))
-    check(any("has no UV map" in e for e in p.errors), "a scratchee without UVs is an error before baking")
+    check(not p.errors and any("has no UV map: texgraph generates a UV layout" in w for w in p.warnings),
+          f"a scratchee without UVs is offered the generated layout before baking ({p.errors}, {p.warnings})")
     bpy.data.objects.remove(bare)
     # Zero contacts: the plate 0.5 below its place; the closest approach is 0.5 + 0.03 (the boxes'
     # lowest point at rest), reached by the keyed arm or the follower.
@@ -311,6 +379,7 @@ def main():
     bpy.ops.texgraph.bake()
 
     render_checks(before, render(parts, "render.png"), counts)
+    generated_layout_checks(plate, ours)
     bpy.ops.wm.save_as_mainfile(filepath=os.path.join(OUT, "scene.blend"))
 
 

@@ -8,6 +8,7 @@ import os
 import time
 
 import bpy
+import numpy as np
 from bpy.app.handlers import persistent
 
 from . import animation, checks, graph, images, material, runtime
@@ -97,13 +98,15 @@ class BakeJob:
                                    if obj is not None and obj.type == "MESH" else "")
         if obj is not None and obj.type == "MESH" and not self.uv_map and obj.data.uv_layers:
             self.uv_map = obj.data.uv_layers[0].name
+        # A generated layout: asked for, or the scratchee has no UV map to bake through.
+        self.generate = obj is not None and obj.type == "MESH" and (s.generate_uv or not obj.data.uv_layers)
         problems = checks.check(s, self.scratchers, obj, self.uv_map, self.frames)
         if problems.errors:
             raise BakeError("; ".join(problems.errors))
         self.warnings = list(problems.warnings)
         self.session = session(self.tg)
         names = [o.name for o in self.scratchers] + [obj.name]
-        self.key = (tuple(names), self.uv_map, self.frames, context.scene.render.fps,
+        self.key = (tuple(names), self.uv_map, self.generate, self.frames, context.scene.render.fps,
                     context.scene.render.fps_base, _edits)
         self.cached = self.session.reading_key == self.key and self.session.reader is not None
         self.reader = None if self.cached else animation.AnimationReader(
@@ -146,7 +149,7 @@ class BakeJob:
         s = self.settings
         fps = self.context.scene.render.fps / self.context.scene.render.fps_base
         if self.reader is not None:
-            scene = self.reader.scene(self.tg, fps, {self.scratchee.name: self.uv_map})
+            scene = self.reader.scene(self.tg, fps, {} if self.generate else {self.scratchee.name: self.uv_map})
             self.tg.register_scene(scene_name(), scene)
             self.session.reader, self.session.reading_key = self.reader, self.key
         self.out_dir = output_dir(s)
@@ -154,7 +157,8 @@ class BakeJob:
         base = bpy.path.abspath(s.base_color) if s.base_color else images.base_texture(
             self.scratchee.active_material, self.out_dir, s.resolution)
         self.graph, self.outputs = graph.build(self.tg, s, scene_name(), [o.name for o in self.scratchers],
-                                               self.scratchee.name, self.uv_map, self.frames, base,
+                                               self.scratchee.name, "generate" if self.generate else self.uv_map,
+                                               self.frames, base,
                                                self.session.reader.surface_area([o.name for o in self.scratchers]))
         self.seconds["prepare"] = time.perf_counter() - t
 
@@ -162,6 +166,8 @@ class BakeJob:
     def evaluate(self):
         t = time.perf_counter()
         wanted = [o.write_node for o in self.outputs] + sorted({o.source.partition(".")[0] for o in self.outputs})
+        if self.generate:
+            wanted.append(self.layout_node())
 
         def progress(node, fraction):
             self.progress = 0.5 + 0.5 * fraction if self.reader is not None else fraction
@@ -188,8 +194,11 @@ class BakeJob:
             color = getattr(value, "role", "data") == "color"
             if files:
                 made[o.name] = images.load(images.image_name(self.scratchee.name, o.name), files[0], color)
+        uv_map = self.uv_map
+        if self.generate:
+            uv_map = self.add_generated_uv_map()
         mat = material.ensure_material(self.scratchee)
-        material.apply(mat, self.uv_map, made)
+        material.apply(mat, uv_map, made)
         self.images = made
         # The runtime's own warnings (nodes say when a result is probably not what was meant).
         for w in getattr(self.result, "warnings", ()):
@@ -204,6 +213,39 @@ class BakeJob:
         self.computed = self.result.computed
         global last_job
         last_job = self
+
+    def layout_node(self):
+        """The proximity node whose 'layout' output is the UV layout the maps were made in."""
+        for nid, n in self.graph.nodes.items():
+            if n["type"] in ("proximity.filter", "proximity.texels"):
+                return nid
+        raise BakeError("the graph has no proximity node to take the generated UV layout from")
+
+    def add_generated_uv_map(self):
+        """Writes the generated layout onto the scratchee's mesh as the UV map 'texgraph' (per face
+        corner, from the layout's per-triangle corners) and returns its name."""
+        layout = self.result.value(self.layout_node(), "layout")
+        tris = self.session.reader.topology[self.scratchee.name][0]  # loop indices per loop triangle
+        corner_uv = np.asarray(layout["uv"], np.float32)[np.asarray(layout["triangles"], np.int64)]
+        mesh = self.scratchee.data
+        loops = len(self.session.reader.topology[self.scratchee.name][1])
+        if loops != len(mesh.loops) or corner_uv.shape[0] != tris.shape[0]:
+            raise BakeError(f"the modifiers of '{self.scratchee.name}' change its topology ({loops} face corners "
+                            f"evaluated, {len(mesh.loops)} in the mesh): apply them, or unwrap it, so the "
+                            "generated UV layout can be stored on the mesh")
+        loop_uv = np.zeros((len(mesh.loops), 2), np.float32)
+        flat = tris.reshape(-1)
+        loop_uv[flat] = corner_uv.reshape(-1, 2)
+        # A polygon's triangles charted apart give one of its corners two UVs: the last one is kept.
+        split = int((np.abs(loop_uv[flat] - corner_uv.reshape(-1, 2)).max(axis=1) > 1e-6).sum())
+        if split:
+            self.warnings.append(f"{split} face corners of '{self.scratchee.name}' lie on two charts of the "
+                                 "generated layout (non-planar faces): triangulate the mesh for exact UVs there")
+        layer = mesh.uv_layers.get(checks.GENERATED_UV) or mesh.uv_layers.new(name=checks.GENERATED_UV)
+        layer.data.foreach_set("uv", loop_uv.reshape(-1))
+        mesh.update()
+        self.generated_uv_map = layer.name
+        return layer.name
 
     def contact_count(self):
         for o in self.outputs:

@@ -3,6 +3,8 @@ import math
 
 from mathutils import Vector
 
+GENERATED_UV = "texgraph"  # the UV map a generated layout becomes on the scratchee
+
 
 class Problems:
     def __init__(self):
@@ -81,8 +83,10 @@ def check(settings, scratchers, scratchee, uv_map, frames):
         if o == scratchee:
             p.error(f"'{o.name}' is both the scratcher and the scratchee")
     if not scratchee.data.uv_layers:
-        p.error(f"the scratchee '{scratchee.name}' has no UV map: unwrap it (UV > Smart UV Project) "
-                "so the maps have a layout")
+        p.warn(f"the scratchee '{scratchee.name}' has no UV map: texgraph generates a UV layout and adds it "
+               f"to the mesh as the UV map '{GENERATED_UV}', which the maps are connected through")
+    elif settings.generate_uv:
+        pass
     elif uv_map and uv_map not in scratchee.data.uv_layers:
         p.error(f"the scratchee '{scratchee.name}' has no UV map '{uv_map}'")
     first, last = frames

@@ -17,7 +17,13 @@ def draw(layout, context):
     col.operator("texgraph.use_selection", icon="RESTRICT_SELECT_OFF")
     obj = s.scratchee or context.active_object
     if obj is not None and obj.type == "MESH":
-        layout.prop_search(s, "uv_map", obj.data, "uv_layers", icon="GROUP_UVS")
+        col = layout.column(align=True)
+        row = col.row()
+        row.enabled = not s.generate_uv and bool(obj.data.uv_layers)
+        row.prop_search(s, "uv_map", obj.data, "uv_layers", icon="GROUP_UVS")
+        col.prop(s, "generate_uv")
+        if not obj.data.uv_layers:
+            col.label(text="No UV map: texgraph generates one", icon="INFO")
     col = layout.column(align=True)
     col.prop(s, "use_scene_frames")
     if not s.use_scene_frames:

@@ -28,6 +28,11 @@ class TexgraphSettings(bpy.types.PropertyGroup):
     uv_map: StringProperty(
         name="UV Map", default="",
         description="The scratchee's UV map the maps are laid out in (empty: the active render UV map)")
+    generate_uv: BoolProperty(
+        name="Generate UV Layout", default=False,
+        description="Bake through a UV layout texgraph generates (charts cut at sharp edges, flattened, "
+                    "packed at one texel density) and add it to the mesh as the UV map 'texgraph', which "
+                    "the baked images are connected through. Automatic when the scratchee has no UV map")
     use_scene_frames: BoolProperty(name="Scene frame range", default=True,
                                    description="Bake the scene's frame range")
     frame_start: IntProperty(name="Start", default=1, description="First frame, inclusive")
