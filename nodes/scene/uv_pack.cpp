@@ -142,6 +142,26 @@ bool skyline_fit(const std::vector<glm::dvec2>& sizes, const std::vector<size_t>
   return true;
 }
 
+// Shelves of width 1, filled left to right in `order`, upright; false when the result is taller than 1.
+// Linear time, so it also serves layouts of many thousands of charts, where the skyline's search
+// grows too slow.
+bool shelf_fit(const std::vector<glm::dvec2>& sizes, const std::vector<size_t>& order, double scale,
+               double padding, RectanglePacking* out) {
+  double x = 0, y = 0, shelf = 0;
+  for (size_t i : order) {
+    const double w = sizes[i].x * scale + padding, h = sizes[i].y * scale + padding;
+    if (w > 1) return false;
+    if (x + w > 1) x = 0, y += shelf, shelf = 0;
+    if (y + h > 1) return false;
+    if (out) out->position[i] = {x + padding / 2, y + padding / 2}, out->turned[i] = false;
+    x += w;
+    shelf = std::max(shelf, h);
+  }
+  return true;
+}
+
+constexpr size_t kMaxSkylineRectangles = 2000;
+
 }  // namespace
 
 RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double padding) {
@@ -151,6 +171,13 @@ RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double pa
   if (sizes.empty()) return out;
   // Orderings tried: tallest first, longest side first, largest area first (ties by index).
   std::vector<std::vector<size_t>> orders;
+  std::vector<size_t> shelf_order(sizes.size());  // the shelves' own: tallest first as they stand
+  std::iota(shelf_order.begin(), shelf_order.end(), size_t(0));
+  std::sort(shelf_order.begin(), shelf_order.end(), [&](size_t a, size_t b) {
+    if (sizes[a].y != sizes[b].y) return sizes[a].y > sizes[b].y;
+    if (sizes[a].x != sizes[b].x) return sizes[a].x > sizes[b].x;
+    return a < b;
+  });
   for (int key = 0; key < 3; ++key) {
     std::vector<size_t> order(sizes.size());
     std::iota(order.begin(), order.end(), size_t(0));
@@ -166,27 +193,40 @@ RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double pa
   double largest = 0, area = 0;
   for (const glm::dvec2& s : sizes) largest = std::max({largest, s.x, s.y}), area += s.x * s.y;
   padding = std::max(padding, 0.0);
-  while (padding > 0 && !skyline_fit(sizes, orders[0], 0, padding, nullptr)) padding /= 2;
+  // Candidates: the shelves, then (for up to kMaxSkylineRectangles) the skyline in each ordering.
+  struct Candidate {
+    bool skyline;
+    const std::vector<size_t>* order;
+  };
+  std::vector<Candidate> candidates = {{false, &shelf_order}};
+  if (sizes.size() <= kMaxSkylineRectangles)
+    for (const auto& o : orders) candidates.push_back({true, &o});
+  auto fit = [&](const Candidate& c, double scale, RectanglePacking* result) {
+    return c.skyline ? skyline_fit(sizes, *c.order, scale, padding, result)
+                     : shelf_fit(sizes, *c.order, scale, padding, result);
+  };
+  while (padding > 0 && !fit(candidates[0], 0, nullptr)) padding /= 2;
   out.padding = padding;
   if (!(largest > 0)) {  // only points: lay them out at scale 1
     out.scale = 1;
-    skyline_fit(sizes, orders[0], 1, padding, &out);
+    fit(candidates[0], 1, &out);
     return out;
   }
   // The scale is at most what the largest rectangle or the total area allows; bisect below that.
+  // The largest scale wins; ties go to the earlier candidate.
   size_t best = 0;
   double best_scale = -1;
-  for (size_t k = 0; k < orders.size(); ++k) {
+  for (size_t k = 0; k < candidates.size(); ++k) {
     double hi = std::min(1 / largest, 1 / std::sqrt(area)), lo = 0;
-    if (skyline_fit(sizes, orders[k], hi, padding, nullptr)) lo = hi;
+    if (fit(candidates[k], hi, nullptr)) lo = hi;
     while (hi - lo > 1e-3 * hi) {
       const double mid = 0.5 * (lo + hi);
-      (skyline_fit(sizes, orders[k], mid, padding, nullptr) ? lo : hi) = mid;
+      (fit(candidates[k], mid, nullptr) ? lo : hi) = mid;
     }
     if (lo > best_scale) best_scale = lo, best = k;
   }
   out.scale = best_scale;
-  skyline_fit(sizes, orders[best], out.scale, padding, &out);
+  fit(candidates[best], out.scale, &out);
   return out;
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // Packing the charts of a generated UV layout into the unit square: each chart turned to its
 // minimum-area bounding rectangle, then the rectangles packed bottom-left on a skyline (each placed,
-// upright or turned 90 degrees, where its top ends lowest) at the largest common scale that fits, so
-// every chart keeps the same world size per texel.
+// upright or turned 90 degrees, where its top ends lowest) or on shelves, whichever fits them at the
+// larger common scale, so every chart keeps the same world size per texel.
 #include <glm/vec2.hpp>
 #include <vector>
 
@@ -20,8 +20,9 @@ struct RectanglePacking {
 };
 
 // Packs rectangles of `sizes` (input units, any order) into [0, 1]^2 with at least `padding` (UV)
-// between any two and padding / 2 to the border, at the largest scale the skyline packer fits (to
-// 0.1%; a few orderings are tried, largest scale wins). Deterministic: ties are broken by index and
+// between any two and padding / 2 to the border, at the largest scale found (to 0.1%): shelves
+// (tallest first) and, for up to 2000 rectangles, the skyline in a few orderings; the largest scale
+// wins, so the skyline never does worse than shelves. Deterministic: ties are broken by index and
 // position. When so many rectangles come that the padding alone does not fit, the padding is halved
 // until it does.
 RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double padding);

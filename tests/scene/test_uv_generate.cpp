@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "scene/uv_generate.h"
+#include "scene/uv_pack.h"
 #include "uv_layout_checks.h"
 #include "uv_test_meshes.h"
 
@@ -124,3 +125,49 @@ TEST(UvGenerate, RejectsBadInput) {
 }
 
 }  // namespace
+
+// The packer alone on many rectangles of random proportions (a fixed generator): every pair at least
+// the padding apart (brute force over all pairs), all inside the square less half the padding, for a
+// count the skyline packs and one above its limit (shelves only).
+void check_packing(size_t n) {
+  std::vector<glm::dvec2> sizes(n);
+  uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(1ull << 53);
+  };
+  for (auto& s : sizes) {
+    s.x = 0.1 + next();
+    s.y = std::min(s.x, 0.05 + next());
+  }
+  const double padding = 1.0 / 1024;
+  const texgraph::scene::RectanglePacking p = texgraph::scene::pack_rectangles(sizes, padding);
+  ASSERT_GT(p.scale, 0.0);
+  double used = 0;
+  std::vector<glm::dvec2> lo(n), hi(n);
+  for (size_t i = 0; i < n; ++i) {
+    const glm::dvec2 s = p.turned[i] ? glm::dvec2(sizes[i].y, sizes[i].x) : sizes[i];
+    lo[i] = p.position[i], hi[i] = p.position[i] + s * p.scale;
+    used += s.x * s.y * p.scale * p.scale;
+    EXPECT_GE(lo[i].x, p.padding / 2 - 1e-9) << i;
+    EXPECT_GE(lo[i].y, p.padding / 2 - 1e-9) << i;
+    EXPECT_LE(hi[i].x, 1 - p.padding / 2 + 1e-9) << i;
+    EXPECT_LE(hi[i].y, 1 - p.padding / 2 + 1e-9) << i;
+  }
+  size_t close = 0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      const double gx = std::max(lo[j].x - hi[i].x, lo[i].x - hi[j].x);
+      const double gy = std::max(lo[j].y - hi[i].y, lo[i].y - hi[j].y);
+      if (std::max(gx, gy) < p.padding - 1e-9) ++close;
+    }
+  EXPECT_EQ(close, 0u);
+  EXPECT_EQ(p.padding, padding);
+  std::cout << n << " rectangles: " << 100 * used << "% of the square\n";
+  EXPECT_GT(used, 0.6);
+}
+
+TEST(UvPack, ManyRectanglesStayAPaddingApart) {
+  check_packing(600);   // skyline
+  check_packing(2500);  // shelves only
+}
