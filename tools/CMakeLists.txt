@@ -15,7 +15,7 @@ find_path(TEXGRAPH_MODEL_VIEWER_DIR model-viewer-umd.min.js
   PATHS /usr/local/lib/node_modules/@google/model-viewer/dist /usr/lib/node_modules/@google/model-viewer/dist
   NO_DEFAULT_PATH DOC "folder of @google/model-viewer's model-viewer-umd.min.js (for graphrun --report)")
 
-add_library(graphrun_report STATIC graphrun/report.cpp graphrun/thumbnail.cpp graphrun/watch.cpp graphrun/load.cpp
+add_library(graphrun_report STATIC graphrun/report.cpp graphrun/heat_legend.cpp graphrun/thumbnail.cpp graphrun/watch.cpp graphrun/load.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_page.cpp)
 target_link_libraries(graphrun_report PUBLIC texgraph PRIVATE fmt::fmt spdlog::spdlog)
 target_include_directories(graphrun_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/graphrun)

@@ -16,6 +16,7 @@ set(IMAGE_KERNELS
   dilate.cpp
   resample.cpp
   scratch_pattern.cpp
+  material_presets.cpp
   builtin_textures.cpp
   png_writer.cpp
   image_io.cpp

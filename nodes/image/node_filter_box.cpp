@@ -1,4 +1,6 @@
 // filter.box: the thesis' smoothing of the grainy histogram, exact and radius-independent in cost.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "image/box_filter.h"
@@ -12,7 +14,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "filter.box";
-  s.version = 1;
+  s.version = 2;
   s.doc =
       "Mean over a (2 radius + 1) square window (the thesis' box filter). Cost does not depend on the radius "
       "(running sums); sums are exact to float rounding and empty windows give exactly 0. With island_aware "
@@ -24,6 +26,11 @@ NodeSpec spec() {
   s.outputs = {{"image", "image", "smoothed image, same role and tiles"}};
   s.params = {
       {"radius", ParamType::Int, 3, "window half-size in texels (0 copies)", 0.0, 4096.0},
+      {"radius_uv", ParamType::Float, 0.0,
+       "if > 0: the window half-size in UV units, round(radius_uv * the tile's larger side) texels, "
+       "replacing "
+       "radius, so the same graph looks the same at any resolution",
+       0.0, 1.0},
       {"edge",
        ParamType::Enum,
        "clamp",
@@ -40,7 +47,7 @@ NodeSpec spec() {
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto in = image_input(ctx, "image");
-  const int r = int(p.get_int("radius"));
+  const double radius_uv = p.get_float("radius_uv");
   const Edge edge = edge_param(p);
   const bool islands = p.get_bool("island_aware");
   auto layout = ctx.input_as<UvLayout>("layout");
@@ -49,6 +56,9 @@ void compute(ComputeContext& ctx) {
   out->role = in->role;
   for (size_t i = 0; i < in->tiles.size(); ++i) {
     const ImageTile& t = in->tiles[i];
+    const int r = radius_uv > 0
+                      ? int(std::lround(radius_uv * double(std::max(t.buffer.width, t.buffer.height))))
+                      : int(p.get_int("radius"));
     ImageBuffer b;
     if (islands) {
       const IslandMap m = blame(

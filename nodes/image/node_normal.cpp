@@ -10,7 +10,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "normal.from_height";
-  s.version = 1;
+  s.version = 2;
   s.doc =
       "Tangent-space normal map of channel 0 of a height map: n = normalize(-strength dh/dx, -strength "
       "dh/dy, 1) "
@@ -21,6 +21,11 @@ NodeSpec spec() {
   s.outputs = {{"image", "image", "normal map, 3 channels (data)"}};
   s.params = {
       {"strength", ParamType::Float, 2.0, "slope multiplier", 0.0, 1000.0},
+      {"reference_width", ParamType::Int, 0,
+       "if > 0: strength is meant for a map this many texels wide, and a map W texels wide uses strength * W "
+       "/ "
+       "reference_width, so features sized in UV units tilt the normals equally at any resolution",
+       0.0, 1048576.0},
       {"method",
        ParamType::Enum,
        "sobel",
@@ -55,11 +60,12 @@ void compute(ComputeContext& ctx) {
   const Edge e = edge_param(p);
   auto out = std::make_shared<Image>();
   out->role = ImageRole::Data;
+  const int64_t ref = p.get_int("reference_width");
   for (const ImageTile& t : in->tiles) {
     ctx.check_image_size("image", t.buffer.width, t.buffer.height, 3);
-    out->tiles.push_back({t.udim, blame("image", [&] {
-                            return normal_from_height(t.buffer, float(p.get_float("strength")), m, c, e);
-                          })});
+    const double strength = p.get_float("strength") * (ref > 0 ? double(t.buffer.width) / double(ref) : 1.0);
+    out->tiles.push_back(
+        {t.udim, blame("image", [&] { return normal_from_height(t.buffer, float(strength), m, c, e); })});
     ctx.check_cancelled();
   }
   ctx.set_output("image", out);

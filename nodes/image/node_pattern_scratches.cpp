@@ -1,7 +1,12 @@
 // pattern.scratches: procedural scratch imagery (bare-metal strokes) and its height map.
+#include <algorithm>
 #include <memory>
 
+#include "image/image_io.h"
+#include "image/material_presets.h"
 #include "image/node_common.h"
+#include "image/over.h"
+#include "image/resample.h"
 #include "image/scratch_pattern.h"
 
 namespace texgraph::imaging::nodes {
@@ -9,22 +14,41 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
+std::vector<std::string> material_choices() {
+  std::vector<std::string> c = {"custom"};
+  for (auto& n : material_preset_names()) c.push_back(n);
+  return c;
+}
+
 NodeSpec spec() {
   ScratchParams d;
   NodeSpec s;
   s.type = "pattern.scratches";
-  s.version = 1;
+  s.version = 2;
   s.doc =
       "Seeded thin strokes of bare metal: an RGBA colour image (alpha = stroke coverage, so a base texture "
       "shows between strokes when composite.over blends it) and a height map (1 = intact, grooves lower) for "
       "the bump. Sizes are in UV units, so the look does not depend on the resolution; the images tile. With "
       "a "
-      "'direction' input (histogram's direction output) strokes turn to follow the local sliding direction.";
-  s.inputs = {{"direction", "image",
-               "axial direction map (histogram 'direction'); tile 1001 or the first is used", false}};
+      "'direction' input (histogram's direction output) strokes turn to follow the local sliding direction "
+      "and end where it has turned more than max_turn from their start (a reversal of the motion: no hooks). "
+      "With a 'mask' "
+      "(the heat map) strokes follow the wear: a stroke starts with probability = the wear there, is deeper, "
+      "wider and longer where the wear is higher, and ends where the contact track ends (wear 0). 'source' "
+      "= a file uses that image instead (resampled to 'resolution', kept only where the mask has wear), "
+      "with height = 1 - depth * its alpha.";
+  s.inputs = {
+      {"direction", "image", "axial direction map (histogram 'direction'); tile 1001 or the first is used",
+       false},
+      {"mask", "image",
+       "wear: the heat map (its red read as the thesis' blend reads it) or 1 channel in [0, 1]; tile 1001 "
+       "or the first is used",
+       false}};
   s.outputs = {{"image", "image", "RGBA scratches (colour, straight alpha)"},
                {"height", "image", "1 channel (data)"}};
   s.params = {
+      {"source", ParamType::InputPath, "builtin:procedural",
+       "builtin:procedural (strokes drawn here) or a file of scratch imagery"},
       {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height]", 1.0, 65536.0},
       {"seed", ParamType::Int, 1, "random seed", 0.0, {}},
       {"density", ParamType::Float, d.density, "strokes per unit UV area", 0.0, 1e7},
@@ -47,8 +71,60 @@ NodeSpec spec() {
        "stroke directions spread over angle +- spread/2 degrees (180: any)", 0.0, 360.0},
       {"follow", ParamType::Float, d.follow, "0..1: how strongly strokes turn towards the direction map", 0.0,
        1.0},
+      {"material",
+       ParamType::Enum,
+       "custom",
+       "custom (the params as given) or a preset whose exposed colour, groove profile and hardness replace "
+       "profile and scratchee_hardness",
+       {},
+       {},
+       material_choices()},
+      {"scratcher_hardness", ParamType::Float, 6.0,
+       "Mohs hardness of the scratcher (6: hardened steel): a harder scratcher cuts more, deeper scratches",
+       0.0, 10.0},
+      {"scratchee_hardness", ParamType::Float, 3.0,
+       "Mohs hardness of the scratched surface (3: a paint film); strokes start with probability and cut to "
+       "depth "
+       "times clamp((scratcher - scratchee) / 3, 0.05, 1.5), the first capped at 1",
+       0.0, 10.0},
+      {"max_turn", ParamType::Float, 45.0,
+       "degrees: with follow = 1, a stroke ends where the direction map has turned more than this from the "
+       "stroke's start (no hooks where the motion reverses)",
+       0.0, 180.0},
   };
   return s;
+}
+
+// A file of scratch imagery at the pattern's size as RGBA, kept only where the mask has wear; its alpha is
+// the groove.
+ScratchImages file_imagery(const std::string& path, const ScratchParams& sp, const WearMask& wear) {
+  Image img;
+  try {
+    ReadOptions o;
+    o.role = RoleChoice::Color;
+    img = read_image_file(path, o);
+  } catch (const std::exception& e) {
+    throw NodeError("source", e.what());
+  }
+  ImageBuffer b = img.first();
+  if (b.width != sp.width || b.height != sp.height) b = resize(b, sp.width, sp.height);
+  ScratchImages out{ImageBuffer(sp.width, sp.height, 4), ImageBuffer(sp.width, sp.height, 1)};
+  const int C = b.channels;
+  const bool has_alpha = C == 2 || C == 4;
+  for (int y = 0; y < sp.height; ++y)
+    for (int x = 0; x < sp.width; ++x) {
+      float a = has_alpha ? b.at(x, y, C - 1) : 1.f;
+      if (wear.image) {
+        const ImageBuffer& m = *wear.image;
+        const int mx = std::min(m.width - 1, x * m.width / sp.width);
+        const int my = std::min(m.height - 1, y * m.height / sp.height);
+        if (!(scratch_alpha(&m.at(mx, my, 0), m.channels, wear.is_color, 0.f) > 0.f)) a = 0.f;
+      }
+      for (int c = 0; c < 3; ++c) out.color.at(x, y, c) = b.at(x, y, C >= 3 ? c : 0);
+      out.color.at(x, y, 3) = a;
+      out.height.at(x, y) = 1.f - float(sp.depth) * a;
+    }
+  return out;
 }
 
 void compute(ComputeContext& ctx) {
@@ -66,6 +142,14 @@ void compute(ComputeContext& ctx) {
   sp.angle = p.get_float("angle") * kDeg;
   sp.spread = p.get_float("spread") * kDeg;
   sp.follow = p.get_float("follow");
+  sp.max_turn = p.get_float("max_turn") * kDeg;
+  double scratchee = p.get_float("scratchee_hardness");
+  if (const MaterialPreset* m = find_material_preset(p.get_string("material"))) {
+    for (int c = 0; c < 3; ++c) sp.metal[size_t(c)] = m->exposed[size_t(c)];
+    sp.profile = m->profile;
+    scratchee = m->hardness;
+  }
+  sp.severity = scratch_severity(p.get_float("scratcher_hardness"), scratchee);
   auto dir = image_input(ctx, "direction", false);
   const ImageBuffer* db = nullptr;
   if (dir) {
@@ -74,7 +158,21 @@ void compute(ComputeContext& ctx) {
     if (db->channels < 2)
       throw NodeError("direction", "needs a 2-channel direction map (histogram's 'direction')");
   }
-  ScratchImages r = blame("density", [&] { return scratch_pattern(sp, db); });
+  auto mask = image_input(ctx, "mask", false);
+  WearMask wear;
+  if (mask) {
+    wear.image = find_tile(*mask, 1001);
+    if (!wear.image) wear.image = &mask->tiles[0].buffer;
+    wear.is_color = mask->role == ImageRole::Color;
+  }
+  const std::string source = p.get_path("source");
+  if (source != "builtin:procedural") {
+    ScratchImages f = file_imagery(source, sp, wear);
+    ctx.set_output("image", std::make_shared<Image>(std::move(f.color), ImageRole::Color));
+    ctx.set_output("height", std::make_shared<Image>(std::move(f.height), ImageRole::Data));
+    return;
+  }
+  ScratchImages r = blame("density", [&] { return scratch_pattern(sp, db, 0, wear); });
   ctx.set_output("image", std::make_shared<Image>(std::move(r.color), ImageRole::Color));
   ctx.set_output("height", std::make_shared<Image>(std::move(r.height), ImageRole::Data));
 }

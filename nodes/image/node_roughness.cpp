@@ -1,17 +1,26 @@
 // roughness.from_mask: roughness and metallic maps from the scratch blend (the thesis' future work).
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "image/material_maps.h"
+#include "image/material_presets.h"
 #include "image/node_common.h"
 #include "image/resample.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
 
+std::vector<std::string> material_choices() {
+  std::vector<std::string> c = {"custom"};
+  for (auto& n : material_preset_names()) c.push_back(n);
+  return c;
+}
+
 NodeSpec spec() {
   NodeSpec s;
   s.type = "roughness.from_mask";
-  s.version = 1;
+  s.version = 2;
   s.doc =
       "PBR maps that line up with composite.over's scratch blend: the scratch coverage is the alpha that "
       "blend "
@@ -27,6 +36,14 @@ NodeSpec spec() {
       {"scratched", ParamType::Float, 0.3, "roughness of scratched bare metal", 0.0, 1.0},
       {"metallic_base", ParamType::Float, 0.0, "metallic of the intact surface", 0.0, 1.0},
       {"metallic_scratched", ParamType::Float, 1.0, "metallic of scratched bare metal", 0.0, 1.0},
+      {"material",
+       ParamType::Enum,
+       "custom",
+       "custom (the four values as given) or a preset whose roughness and metallic of the intact and the "
+       "scratched surface replace them",
+       {},
+       {},
+       material_choices()},
   };
   return s;
 }
@@ -34,6 +51,15 @@ NodeSpec spec() {
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto mask = image_input(ctx, "mask"), fg = image_input(ctx, "scratches", false);
+  MaterialPreset v{"custom",
+                   {},
+                   float(p.get_float("base")),
+                   float(p.get_float("metallic_base")),
+                   float(p.get_float("scratched")),
+                   float(p.get_float("metallic_scratched")),
+                   ScratchProfile::V,
+                   0.f};
+  if (const MaterialPreset* m = find_material_preset(p.get_string("material"))) v = *m;
   auto rough = std::make_shared<Image>(), metal = std::make_shared<Image>();
   rough->role = metal->role = ImageRole::Data;
   for (const ImageTile& t : mask->tiles) {
@@ -50,10 +76,8 @@ void compute(ComputeContext& ctx) {
     const ImageBuffer cov = blame("mask", [&] {
       return scratch_coverage(t.buffer, mask->role == ImageRole::Color, float(p.get_float("padding")), fp);
     });
-    rough->tiles.push_back(
-        {t.udim, lerp_by_coverage(cov, float(p.get_float("base")), float(p.get_float("scratched")))});
-    metal->tiles.push_back({t.udim, lerp_by_coverage(cov, float(p.get_float("metallic_base")),
-                                                     float(p.get_float("metallic_scratched")))});
+    rough->tiles.push_back({t.udim, lerp_by_coverage(cov, v.base_roughness, v.scratch_roughness)});
+    metal->tiles.push_back({t.udim, lerp_by_coverage(cov, v.base_metallic, v.scratch_metallic)});
     ctx.check_cancelled();
   }
   ctx.set_output("roughness", rough);

@@ -9,6 +9,7 @@
 #include "image/box_filter.h"
 #include "image/buffer.h"
 #include "image/noise.h"
+#include "image/over.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
 
@@ -25,9 +26,9 @@ struct Pt {
 };
 
 struct Stroke {
-  float depth, bright;
-  size_t p0, p1;   // points [p0, p1)
-  int ymin, ymax;  // rows touched, not wrapped
+  float depth = 0, bright = 0, wear = 1;
+  size_t p0 = 0, p1 = 0;   // points [p0, p1)
+  int ymin = 1, ymax = 0;  // rows touched, not wrapped
 };
 
 inline int wrap(int i, int n) {
@@ -60,14 +61,28 @@ float profile(ScratchProfile p, float r) {  // r = distance / half width
   return 0.f;
 }
 
-}  // namespace
+// Wear in [0, 1] at pixel (x, y) of a W x H pattern: the mask's nearest texel, 0 where it is empty.
+float wear_at(const WearMask& m, double x, double y, int W, int H) {
+  const ImageBuffer& b = *m.image;
+  const int mx = wrap(int(std::floor(x / W * b.width)), b.width);
+  const int my = wrap(int(std::floor(y / H * b.height)), b.height);
+  return std::min(1.f, scratch_alpha(&b.at(mx, my, 0), b.channels, m.is_color, 0.f));
+}
 
-ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* direction, int threads) {
+struct Layout {
+  std::vector<Stroke> strokes;
+  std::vector<Pt> pts;
+};
+
+Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, const WearMask& mask,
+                      int threads) {
   const int W = p.width, H = p.height;
   if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
   if (!(p.density >= 0) || !(p.length > 0) || !(p.width_uv > 0))
     throw std::invalid_argument("density must be >= 0, length and width > 0");
   if (direction && direction->channels < 2) throw std::invalid_argument("direction map needs 2 channels");
+  if (mask.image && (mask.image->channels < 1 || mask.image->width <= 0 || mask.image->height <= 0))
+    throw std::invalid_argument("wear mask is empty");
   // The raw direction map is per-texel and sparse; strokes follow its local average.
   ImageBuffer dir;
   if (direction) {
@@ -79,39 +94,59 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
     }
     dir = box_filter(two, r, Edge::Wrap, threads);
   }
+  const bool follow = direction && p.follow > 0;
+  const double cos_turn = std::cos(std::clamp(p.max_turn, 0.0, 3.14159265358979));
 
-  // Strokes, generated serially from per-stroke seeds.
+  // Strokes, generated serially from per-stroke seeds: the same random numbers whatever is dropped.
   const double scale = 0.5 * (W + H);  // pixels per UV unit
   const size_t count = size_t(std::llround(p.density));
-  std::vector<Stroke> strokes(count);
-  std::vector<Pt> pts;
+  Layout out;
+  out.strokes.resize(count);
+  std::vector<Pt>& pts = out.pts;
   for (size_t s = 0; s < count; ++s) {
     noise::Rng r(noise::hash(p.seed, int64_t(s)));
     double x = r.next() * W, y = r.next() * H;
-    const double len = p.length * r.range(0.4, 1.6) * scale;
-    const double hw = 0.5 * p.width_uv * r.range(0.5, 1.5) * scale;
-    Stroke& st = strokes[s];
+    double len = p.length * r.range(0.4, 1.6) * scale;
+    double hw = 0.5 * p.width_uv * r.range(0.5, 1.5) * scale;
+    Stroke& st = out.strokes[s];
     st.depth = float(p.depth * r.range(0.4, 1.0));
     st.bright = float(r.range(0.55, 1.0));
     const double theta = p.angle + p.spread * (r.next() - 0.5);
+    const double turn_draw = 2 * r.next() - 1;
+    const double keep = r.next();
+    st.p0 = st.p1 = pts.size();
+    st.ymin = 1, st.ymax = 0;  // no rows
+    float w0 = 1.f;
+    st.depth = float(std::min(1.0, st.depth * p.severity));
+    if (!(std::min(1.0, p.severity) > keep)) continue;  // a hard surface scratches less often
+    if (mask.image) {
+      w0 = wear_at(mask, x, y, W, H);
+      if (!(double(w0) * std::min(1.0, p.severity) > keep)) continue;  // probability = the wear
+      st.depth *= float(0.35 + 0.65 * w0);
+      hw *= 0.6 + 0.4 * w0;
+      len *= 0.5 + 0.5 * w0;
+    }
+    st.wear = w0;
     double hx = std::cos(theta), hy = -std::sin(theta);
-    const double turn = p.curvature * (2 * r.next() - 1) / len;  // radians per pixel
+    double sx = hx, sy = hy;                            // the heading at the start
+    const double turn = p.curvature * turn_draw / len;  // radians per pixel
     const int steps = std::max(2, int(std::ceil(len)));
     const double step = len / steps;
-    st.p0 = pts.size();
     double ymin = y, ymax = y;
     for (int i = 0; i <= steps; ++i) {
-      const double t = double(i) / steps;
-      const double taper = std::sqrt(std::max(0.0, std::sin(3.14159265358979 * t)));
-      pts.push_back({float(x), float(y), float(hw * std::max(0.15, taper))});
+      if (i > 0 && mask.image && !(wear_at(mask, x, y, W, H) > 0.f)) break;  // the contact track ends
+      pts.push_back({float(x), float(y), float(hw)});
       ymin = std::min(ymin, y);
       ymax = std::max(ymax, y);
       float dx, dy;
-      if (direction && p.follow > 0 && direction_at(dir, x, y, W, H, dx, dy)) {
+      if (follow && direction_at(dir, x, y, W, H, dx, dy)) {
         if (dx * hx + dy * hy < 0) {
           dx = -dx;
           dy = -dy;
         }
+        // A map that has turned far from the stroke's start is the motion reversing or turning a corner
+        // (the end of a drawer's travel): a real scratch ends there rather than hook.
+        if (i > 0 && p.follow >= 1 && double(dx) * sx + double(dy) * sy < cos_turn) break;
         const double nx = hx + p.follow * (dx - hx), ny = hy + p.follow * (dy - hy);
         const double n = std::hypot(nx, ny);
         if (n > 1e-6) {
@@ -119,6 +154,7 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
           hy = ny / n;
         }
       }
+      if (i == 0) sx = hx, sy = hy;
       const double c = std::cos(turn * step), sn = std::sin(turn * step);
       const double rx = hx * c - hy * sn, ry = hx * sn + hy * c;
       hx = rx;
@@ -126,10 +162,47 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
       x += hx * step;
       y += hy * step;
     }
+    const size_t n = pts.size() - st.p0;
+    if (n < 2) {
+      pts.resize(st.p0);
+      continue;
+    }
+    // Tapered ends over the stroke's actual length (it may have ended early).
+    for (size_t k = 0; k < n; ++k) {
+      const double t = double(k) / double(n - 1);
+      const double taper = std::sqrt(std::max(0.0, std::sin(3.14159265358979 * t)));
+      pts[st.p0 + k].hw = float(hw * std::max(0.15, taper));
+    }
     st.p1 = pts.size();
     st.ymin = int(std::floor(ymin - hw - 2));
     st.ymax = int(std::ceil(ymax + hw + 2));
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<StrokePath> scratch_stroke_paths(const ScratchParams& p, const ImageBuffer* direction,
+                                             WearMask mask, int threads) {
+  const Layout l = layout_strokes(p, direction, mask, threads);
+  std::vector<StrokePath> out;
+  for (const Stroke& st : l.strokes) {
+    if (st.p1 - st.p0 < 2) continue;
+    StrokePath path;
+    path.wear = st.wear;
+    for (size_t k = st.p0; k < st.p1; ++k) path.points.push_back({l.pts[k].x, l.pts[k].y});
+    out.push_back(std::move(path));
+  }
+  return out;
+}
+
+ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* direction, int threads,
+                              WearMask mask) {
+  const int W = p.width, H = p.height;
+  const Layout layout = layout_strokes(p, direction, mask, threads);
+  const std::vector<Stroke>& strokes = layout.strokes;
+  const std::vector<Pt>& pts = layout.pts;
+  const size_t count = strokes.size();
 
   // Strokes per band of wrapped rows.
   const int nbands = (H + kBandRows - 1) / kBandRows;
@@ -137,6 +210,7 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
   for (size_t s = 0; s < count; ++s) {
     const Stroke& st = strokes[s];
     std::vector<uint8_t> hit(static_cast<size_t>(nbands), 0);
+    if (st.p1 - st.p0 < 2) continue;
     if (st.ymax - st.ymin + 1 >= H)
       std::fill(hit.begin(), hit.end(), 1);
     else

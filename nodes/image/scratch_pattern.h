@@ -8,8 +8,16 @@
 // (sum w cos 2t, sum w sin 2t) in UV space), strokes turn to follow the local sliding direction.
 // Each texel keeps the stroke that covers it most (ties: the lower stroke id), so the result does not
 // depend on drawing order or thread count.
+//
+// With a wear mask (the heat map, or a 1-channel wear value in [0, 1]) the strokes follow the contacts: a
+// stroke starts at a random point with probability equal to the wear there, is deeper and wider where the
+// wear is higher, and ends where the wear drops to 0 (the end of the contact track). Following a direction
+// map (follow = 1), a stroke also ends where the sliding direction has turned more than `max_turn` from
+// its start (the motion reversing or turning a corner, the end of a drawer's travel): it ends, it does not
+// hook.
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "texgraph/image.h"
 
@@ -25,11 +33,14 @@ struct ScratchParams {
   double width_uv = 0.0015;  // mean stroke width (UV); individual strokes 0.5x .. 1.5x
   double depth = 0.6;        // groove depth (height units); individual strokes 0.4x .. 1x
   ScratchProfile profile = ScratchProfile::V;
-  double curvature = 0.5;            // largest turn over a stroke, radians
-  double angle = 0.0;                // mean stroke direction, radians from +U towards +V
-  double spread = 3.14159265358979;  // directions are angle +- spread/2 (pi: any direction)
-  double follow = 1.0;               // 0..1: how strongly strokes turn towards the direction map
+  double curvature = 0.5;                // largest turn over a stroke, radians
+  double angle = 0.0;                    // mean stroke direction, radians from +U towards +V
+  double spread = 3.14159265358979;      // directions are angle +- spread/2 (pi: any direction)
+  double follow = 1.0;                   // 0..1: how strongly strokes turn towards the direction map
+  double max_turn = 0.7853981633974483;  // radians: the map turning more from the start ends the stroke
   std::array<float, 3> metal = {0.80f, 0.80f, 0.82f};  // display colour of fresh bare metal
+  double severity =
+      1.0;  // how readily the surface scratches: scales the start probability (up to 1) and depth
 };
 
 struct ScratchImages {
@@ -37,8 +48,26 @@ struct ScratchImages {
   ImageBuffer height;  // 1 channel in [0, 1]
 };
 
+// The wear mask: an RGBA heat map (mask_is_color: its red is read as a display value, as the thesis' blend
+// reads it) or a 1-2 channel wear value; any size (looked up at the nearest texel).
+struct WearMask {
+  const ImageBuffer* image = nullptr;
+  bool is_color = true;
+};
+
+// One stroke's centre line, pixel space (x right, y down, not wrapped), and its start's wear.
+struct StrokePath {
+  std::vector<std::array<float, 2>> points;
+  float wear = 1.f;
+};
+
+// The strokes scratch_pattern draws (those it drops, with fewer than 2 points, are left out).
+std::vector<StrokePath> scratch_stroke_paths(const ScratchParams& params,
+                                             const ImageBuffer* direction = nullptr, WearMask mask = {},
+                                             int threads = 0);
+
 // Throws std::invalid_argument for non-positive sizes or a direction map with < 2 channels.
 ScratchImages scratch_pattern(const ScratchParams& params, const ImageBuffer* direction = nullptr,
-                              int threads = 0);
+                              int threads = 0, WearMask mask = {});
 
 }  // namespace texgraph::imaging

@@ -120,20 +120,20 @@ TEST(ImageNodes, InterfacesKeepTheirNames) {
   };
   const Want wants[] = {
       {"histogram", {"contacts"}, {"image", "direction"}, {"resolution", "weight", "splat"}},
-      {"filter.box", {"image", "layout"}, {"image"}, {"radius", "edge", "island_aware"}},
+      {"filter.box", {"image", "layout"}, {"image"}, {"radius", "radius_uv", "edge", "island_aware"}},
       {"filter.gaussian", {"image", "layout"}, {"image"}, {"sigma", "edge", "island_aware"}},
       {"colormap", {"image"}, {"image"}, {"map", "normalize", "percentile", "value"}},
       {"composite.over", {"fg", "bg", "mask"}, {"image"}, {"padding", "mode", "resize"}},
       {"bump.desaturate_contrast", {"image"}, {"image"}, {"contrast", "pivot"}},
-      {"normal.from_height", {"image"}, {"image"}, {"strength", "method", "convention"}},
+      {"normal.from_height", {"image"}, {"image"}, {"strength", "reference_width", "method", "convention"}},
       {"dilate", {"image", "layout"}, {"image"}, {"pixels"}},
       {"image.read", {}, {"image"}, {"path", "role", "resolution"}},
       {"image.write", {"image"}, {"files"}, {"path", "bits", "compression"}},
       {"uv.mask", {"layout"}, {"image"}, {"resolution"}},
       {"pattern.scratches",
-       {"direction"},
+       {"direction", "mask"},
        {"image", "height"},
-       {"resolution", "density", "length", "width", "depth"}},
+       {"source", "resolution", "density", "length", "width", "depth", "max_turn"}},
       {"roughness.from_mask", {"mask"}, {"roughness", "metallic"}, {}},
   };
   for (const Want& w : wants) {

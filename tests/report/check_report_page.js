@@ -93,6 +93,12 @@ async function meanDifference(page, a, b) {
     check(nodes > 0 && nodes === dataNodes, `the graph drawing has every node (${nodes} of ${dataNodes})`);
     await page.click('#graph .gnode');
     check(await page.evaluate(() => !!document.querySelector('#details pre')), 'clicking a node shows its params');
+    const legend = await page.evaluate(() => {
+      const r = document.querySelector('.heat-legend .ramp');
+      return r ? { ramp: getComputedStyle(r).backgroundImage, ticks: document.querySelectorAll('.heat-legend .ticks span').length } : null;
+    });
+    check(legend && legend.ramp.startsWith('linear-gradient') && legend.ticks === 5,
+      `the heat map has a legend (a colour ramp with ${legend ? legend.ticks : 0} values)`);
 
     if (expect_model) {
       await page.waitForFunction(() => ['loaded', 'error'].includes(window.TEXGRAPH_PAGE.model.state), null, { timeout: 60000 });

@@ -28,7 +28,7 @@ if [ -f "$T/out/model.glb" ]; then expect+=(--expect-model); else echo "note: no
 node "$(dirname "$0")/check_report_page.js" "$T/out/report/index.html" "$SHOT" "${expect[@]}"
 
 # The report's numbers against an independent reader of the file written from the same value.
-python3 - "$T/out/report/data.js" "$T/out/counts.exr" <<'PY'
+python3 - "$T/out/report/data.js" "$T/out/counts.exr" "$T/out/density.exr" <<'PY'
 import json, re, subprocess, sys
 text = open(sys.argv[1]).read()
 data = json.loads(text[text.index("=") + 1:text.rindex(";")])
@@ -45,6 +45,16 @@ for k in ("min", "max", "mean"):
     print(("ok" if good else "FAIL") + f": hist {k} {mine:g} (oiiotool on counts.exr: {ref[k][0]:g})")
     ok &= good
 print(("ok" if ok else "FAIL") + f": hist is {im['width']}x{im['height']}x{im['channels']}")
+# The legend's top value: the heat node's percentile of the positive texels of the filtered histogram,
+# recomputed here (nearest rank) from density.exr as oiiotool dumps it.
+legend = data["heat_legend"]
+dump = subprocess.run(["oiiotool", "--dumpdata", sys.argv[3]], capture_output=True, text=True, check=True).stdout
+vals = sorted(v for v in (float(l.split(":")[1].split()[0]) for l in dump.splitlines() if l.strip().startswith("Pixel")) if v > 0)
+import math
+want = vals[max(1, math.ceil(legend["percentile"] / 100 * len(vals))) - 1]
+good = legend["normalize"] == "percentile" and abs(legend["norm"] - want) <= 1e-3 * want
+print(("ok" if good else "FAIL") + f": legend top value {legend['norm']:g} ({legend['percentile']:g}th percentile of {len(vals)} texels of density.exr: {want:g})")
+ok &= good
 sys.exit(0 if ok else 1)
 PY
 echo "report page checks passed"

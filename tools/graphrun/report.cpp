@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "heat_legend.h"
 #include "image/png_writer.h"
 #include "scene/samples.h"
 #include "texgraph/atomic_file.h"
@@ -368,6 +369,7 @@ fs::path ReportWriter::write(const texgraph::Graph& graph, const texgraph::Resol
                {"contacts", contacts_table},
                {"warnings", warnings_json(result)},
                {"model", model_json},
+               {"heat_legend", heat_legend(resolved, result)},
                {"model_viewer", viewer_json}};
   texgraph::write_file_atomically(dir_ / "data.js", script_setting("TEXGRAPH_REPORT", data));
   for (auto& [name, content] : embedded_files())

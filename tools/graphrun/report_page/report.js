@@ -166,6 +166,20 @@
       el('td', { class: 'num' }, bytes(n.bytes)), el('td', {}, n.summary)));
   document.getElementById('timings').append(timings);
 
+  // ---- heat-map legend: the value each colour of the heat map stands for
+  const L = R.heat_legend;
+  if (L) {
+    const how = L.normalize === 'percentile' ? `the ${num(L.percentile)}th percentile of the texels with contacts`
+      : L.normalize === 'max' ? 'the largest value' : 'a fixed value';
+    const ticks = [0, 0.25, 0.5, 0.75, 1].map((t) => el('span', { style: `left:${100 * t}%` }, (t === 1 ? '\u2265 ' : '') + num(t * L.norm, 3)));
+    document.getElementById('heat-legend').append(el('div', { class: 'panel heat-legend' },
+      el('div', {}, el('b', {}, 'Heat map'), ` (${L.node}, ${L.map}): filtered contacts per texel; the top colour is ${how}, ` +
+        `${num(L.norm)}, and everything above it. Transparent: no contact.`),
+      el('div', { class: 'ramp', style: `background:linear-gradient(to right, ${L.stops.join(', ')})` }),
+      el('div', { class: 'ticks' }, ...ticks)));
+    page.legend = { norm: L.norm, map: L.map, stops: L.stops.length };
+  }
+
   // ---- 3D view
   const model = document.getElementById('model');
   const loadScript = (src) => new Promise((resolve, reject) => {

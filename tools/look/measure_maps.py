@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Measures the look of a scratch run's maps, independently of texgraph (Pillow and NumPy read the PNGs).
+
+  measure_maps.py slope OUT_DIR
+      mean slope |(nx, ny)| / nz of normal.png over the texels with contacts (heatmap.png alpha > 0) and
+      over the scratched texels (where height.png is below its most common value, the intact surface)
+  measure_maps.py rms OUT_1024 OUT_4096 [FILE ...]
+      RMS difference (0..255, over RGB(A)) between each FILE of OUT_1024 and the same FILE of OUT_4096 box-
+      downsampled to 1024 (default: heatmap.png albedo.png normal.png height.png)
+"""
+import sys
+
+import numpy as np
+from PIL import Image
+
+
+def load(path):
+    return np.asarray(Image.open(path)).astype(np.float64)
+
+
+def slope(out):
+    n = load(f"{out}/normal.png")[..., :3] / 255.0 * 2 - 1
+    contact = load(f"{out}/heatmap.png")[..., 3] > 0
+    h = np.asarray(Image.open(f"{out}/height.png").convert("L"))
+    intact = np.bincount(h.ravel()).argmax()
+    scratched = h < intact
+    s = np.hypot(n[..., 0], n[..., 1]) / np.maximum(n[..., 2], 1e-6)
+    for name, m in (("contact", contact), ("scratched", scratched)):
+        print(f"{out}: mean slope over {name} texels ({int(m.sum())}): {s[m].mean() if m.any() else 0:.4f}")
+
+
+def rms(a, b, files):
+    for f in files or ["heatmap.png", "albedo.png", "normal.png", "height.png"]:
+        small = load(f"{a}/{f}")
+        big = Image.open(f"{b}/{f}")
+        k = big.size[0] // small.shape[1]
+        big = np.asarray(big).astype(np.float64)
+        big = big.reshape(big.shape[0] // k, k, big.shape[1] // k, k, *big.shape[2:]).mean(axis=(1, 3))
+        print(f"{f}: RMS {np.sqrt(((big - small) ** 2).mean()):.3f} of 255 ({a} vs {b} downsampled {k}x)")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) >= 3 and sys.argv[1] == "slope":
+        slope(sys.argv[2])
+    elif len(sys.argv) >= 4 and sys.argv[1] == "rms":
+        rms(sys.argv[2], sys.argv[3], sys.argv[4:])
+    else:
+        sys.exit(__doc__)
