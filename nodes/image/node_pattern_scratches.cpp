@@ -118,7 +118,10 @@ ScratchImages file_imagery(const std::string& path, const ScratchParams& sp, con
         const ImageBuffer& m = *wear.image;
         const int mx = std::min(m.width - 1, x * m.width / sp.width);
         const int my = std::min(m.height - 1, y * m.height / sp.height);
-        if (!(scratch_alpha(&m.at(mx, my, 0), m.channels, wear.is_color, 0.f) > 0.f)) a = 0.f;
+        if (!(scratch_alpha(
+                  m.pixels.data() + (size_t(my) * size_t(m.width) + size_t(mx)) * size_t(m.channels),
+                  m.channels, wear.is_color, 0.f) > 0.f))
+          a = 0.f;
       }
       for (int c = 0; c < 3; ++c) out.color.at(x, y, c) = b.at(x, y, C >= 3 ? c : 0);
       out.color.at(x, y, 3) = a;

@@ -66,7 +66,9 @@ float wear_at(const WearMask& m, double x, double y, int W, int H) {
   const ImageBuffer& b = *m.image;
   const int mx = wrap(int(std::floor(x / W * b.width)), b.width);
   const int my = wrap(int(std::floor(y / H * b.height)), b.height);
-  return std::min(1.f, scratch_alpha(&b.at(mx, my, 0), b.channels, m.is_color, 0.f));
+  return std::min(
+      1.f, scratch_alpha(b.pixels.data() + (size_t(my) * size_t(b.width) + size_t(mx)) * size_t(b.channels),
+                         b.channels, m.is_color, 0.f));
 }
 
 struct Layout {
