@@ -15,13 +15,17 @@ from PIL import Image
 
 
 def load(path):
-    return np.asarray(Image.open(path)).astype(np.float64)
+    """Pixels scaled to 0..255 whatever the bit depth."""
+    a = np.asarray(Image.open(path))
+    scale = 255.0 / 65535.0 if a.dtype == np.uint16 or a.max() > 255 else 1.0
+    return a.astype(np.float64) * scale
 
 
 def slope(out):
     n = load(f"{out}/normal.png")[..., :3] / 255.0 * 2 - 1
     contact = load(f"{out}/heatmap.png")[..., 3] > 0
-    h = np.asarray(Image.open(f"{out}/height.png").convert("L"))
+    h = np.asarray(Image.open(f"{out}/height.png"))
+    h = (h[..., 0] if h.ndim == 3 else h).astype(np.int64)
     intact = np.bincount(h.ravel()).argmax()
     scratched = h < intact
     s = np.hypot(n[..., 0], n[..., 1]) / np.maximum(n[..., 2], 1e-6)
@@ -32,9 +36,8 @@ def slope(out):
 def rms(a, b, files):
     for f in files or ["heatmap.png", "albedo.png", "normal.png", "height.png"]:
         small = load(f"{a}/{f}")
-        big = Image.open(f"{b}/{f}")
-        k = big.size[0] // small.shape[1]
-        big = np.asarray(big).astype(np.float64)
+        big = load(f"{b}/{f}")
+        k = big.shape[1] // small.shape[1]
         big = big.reshape(big.shape[0] // k, k, big.shape[1] // k, k, *big.shape[2:]).mean(axis=(1, 3))
         print(f"{f}: RMS {np.sqrt(((big - small) ** 2).mean()):.3f} of 255 ({a} vs {b} downsampled {k}x)")
 
