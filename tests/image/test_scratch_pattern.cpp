@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -156,6 +157,8 @@ TEST(ScratchPattern, StrokesAlongCircularMotionStayOnTheTrack) {
       ASSERT_TRUE(tx >= 0 && tx < n && ty >= 0 && ty < n && wear.at(tx, ty) > 0) << a[0] << " " << a[1];
     }
   std::sort(angles.begin(), angles.end());
+  std::printf("%zu strokes, %zu segments: median angle to the motion %.2f deg, 90th percentile %.2f deg\n",
+              paths.size(), angles.size(), angles[angles.size() / 2], angles[angles.size() * 9 / 10]);
   EXPECT_LT(angles[angles.size() / 2], 10.0);
   EXPECT_LT(angles[angles.size() * 9 / 10], 20.0);
 }
@@ -181,7 +184,9 @@ TEST(ScratchPattern, StrokesEndWhereTheMotionTurnsInsteadOfHooking) {
   ScratchParams p = small(n);
   p.density = 800;
   p.length = 0.2;
-  EXPECT_LT(largest_turn(p), 50.0);  // 45 plus one step's curvature and the map's smoothing
+  const double ends = largest_turn(p);
+  std::printf("largest turn of a stroke from its start: %.1f deg (max_turn 45)\n", ends);
+  EXPECT_LT(ends, 50.0);  // 45 plus one step's curvature and the map's smoothing
   p.max_turn = kPi;
   EXPECT_GT(largest_turn(p), 70.0);
 }

@@ -3,7 +3,8 @@
 
   measure_maps.py slope OUT_DIR
       mean slope |(nx, ny)| / nz of normal.png over the texels with contacts (heatmap.png alpha > 0) and
-      over the scratched texels (where height.png is below its most common value, the intact surface)
+      over the scratched texels (where height.png is below its most common value, the intact surface), and
+      how many scratched texels lie outside the contacts
   measure_maps.py rms OUT_1024 OUT_4096 [FILE ...]
       RMS difference (0..255, over RGB(A)) between each FILE of OUT_1024 and the same FILE of OUT_4096 box-
       downsampled to 1024 (default: heatmap.png albedo.png normal.png height.png)
@@ -31,6 +32,8 @@ def slope(out):
     s = np.hypot(n[..., 0], n[..., 1]) / np.maximum(n[..., 2], 1e-6)
     for name, m in (("contact", contact), ("scratched", scratched)):
         print(f"{out}: mean slope over {name} texels ({int(m.sum())}): {s[m].mean() if m.any() else 0:.4f}")
+    outside = scratched & ~contact
+    print(f"{out}: scratched texels outside every contact: {int(outside.sum())} of {int(scratched.sum())}")
 
 
 def rms(a, b, files):
