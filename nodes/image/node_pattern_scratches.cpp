@@ -40,6 +40,10 @@ NodeSpec spec() {
   s.inputs = {
       {"direction", "image", "axial direction map (histogram 'direction'); tile 1001 or the first is used",
        false},
+      {"size_of", "image",
+       "optional: the pattern takes this image's size (its first tile) instead of 'resolution' (the base "
+       "texture, so the albedo, height and normal maps share its size)",
+       false},
       {"mask", "image",
        "wear: the heat map (its red read as the thesis' blend reads it) or 1 channel in [0, 1]; tile 1001 "
        "or the first is used",
@@ -134,6 +138,10 @@ void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   ScratchParams sp;
   std::tie(sp.width, sp.height) = resolution_param(ctx, "resolution", 5);
+  if (auto like = image_input(ctx, "size_of", false); like && !like->tiles.empty()) {
+    sp.width = like->tiles[0].buffer.width;
+    sp.height = like->tiles[0].buffer.height;
+  }
   sp.seed = uint64_t(p.get_int("seed"));
   sp.density = p.get_float("density");
   sp.length = p.get_float("length");

@@ -1,13 +1,13 @@
 // The same graph gives byte-identical outputs whatever the thread count; surface sampling makes the map
 // independent of how finely the scratcher is tessellated, vertex sampling does not (thesis figure 4.3).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <unistd.h>
 
 #include "e2e_support.h"
 
@@ -27,12 +27,13 @@ TEST(Determinism, DefaultGraphOutputsAreByteIdenticalForAnyThreadCount) {
   fs::path tmp = fs::temp_directory_path() / ("texgraph-e2e-det-" + std::to_string(::getpid()));
   fs::remove_all(tmp);
   for (int threads : {1, 2}) {
-    std::string cmd = std::string(TEXGRAPH_GRAPHRUN) + " " + graphs_dir() + "/scratch_default.json --no-cache -q" +
-                      " --set resolution=[512,512] --threads " + std::to_string(threads) + " --out " +
-                      (tmp / std::to_string(threads)).string();
+    std::string cmd = std::string(TEXGRAPH_GRAPHRUN) + " " + graphs_dir() +
+                      "/scratch_default.json --no-cache -q" + " --set resolution=[512,512] --threads " +
+                      std::to_string(threads) + " --out " + (tmp / std::to_string(threads)).string();
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   }
-  const char* files[] = {"counts.exr", "density.exr", "heatmap.png", "overlay.png", "albedo.png", "height.png", "normal.png"};
+  const char* files[] = {"counts.exr", "density.exr", "heatmap.png", "overlay.png",
+                         "albedo.png", "height.png",  "normal.png"};
   for (const char* f : files) {
     std::string a = slurp(tmp / "1" / f), b = slurp(tmp / "2" / f);
     EXPECT_FALSE(a.empty()) << f;
@@ -56,7 +57,8 @@ const ImageBuffer& density(Evaluator& ev, const char* sampling, int subdivisions
                         {"scene.subdivisions", subdivisions},
                         {"sampling", sampling},
                         {"resolution", json::array({256, 256})},
-                        {"smooth.radius", 4}},
+                        {"smooth.radius", 4},
+                        {"smooth.radius_uv", 0.0}},
                        {"smooth"});
   auto img = std::dynamic_pointer_cast<const Image>(r.value("smooth"));
   keep[std::string(sampling) + std::to_string(subdivisions)] = img;
@@ -70,8 +72,8 @@ TEST(TessellationIndependence, SurfaceSamplingMatchesAcrossSubdivisionsVertexSam
   double vertices = tv_distance(density(ev, "vertices", 0), density(ev, "vertices", 27));
   RecordProperty("tv_surface", std::to_string(surface));
   RecordProperty("tv_vertices", std::to_string(vertices));
-  std::printf("total-variation distance 8 vs 226 vertices: surface sampling %.4f, vertex sampling %.4f\n", surface,
-              vertices);
+  std::printf("total-variation distance 8 vs 226 vertices: surface sampling %.4f, vertex sampling %.4f\n",
+              surface, vertices);
   EXPECT_LT(surface, 0.15);
   EXPECT_GT(vertices, 2 * surface);
 }
