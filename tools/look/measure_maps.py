@@ -43,6 +43,12 @@ def rms(a, b, files):
         k = big.shape[1] // small.shape[1]
         big = big.reshape(big.shape[0] // k, k, big.shape[1] // k, k, *big.shape[2:]).mean(axis=(1, 3))
         print(f"{f}: RMS {np.sqrt(((big - small) ** 2).mean()):.3f} of 255 ({a} vs {b} downsampled {k}x)")
+        if small.ndim == 3 and small.shape[2] == 4:
+            # Where both are opaque: the colours, without the footprint's edge (a texel with any contact is
+            # opaque, so the finer map's edge texels average to partial alpha).
+            m = (small[..., 3] > 0) & (big[..., 3] >= 254.5)
+            rgb = np.sqrt(((big[m][:, :3] - small[m][:, :3]) ** 2).mean())
+            print(f"{f}: RMS {rgb:.3f} of 255 over RGB where both are opaque ({int(m.sum())} texels)")
 
 
 if __name__ == "__main__":
