@@ -41,8 +41,8 @@ NodeSpec spec() {
       {"direction", "image", "axial direction map (histogram 'direction'); tile 1001 or the first is used",
        false},
       {"size_of", "image",
-       "optional: the pattern takes this image's size (its first tile) instead of 'resolution' (the base "
-       "texture, so the albedo, height and normal maps share its size)",
+       "optional: the outputs take this image's size (its first tile), drawn at 'resolution' and resampled "
+       "(the base texture, so the albedo, height and normal maps share its size)",
        false},
       {"mask", "image",
        "wear: the heat map (its red read as the thesis' blend reads it) or 1 channel in [0, 1]; tile 1001 "
@@ -138,10 +138,16 @@ void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   ScratchParams sp;
   std::tie(sp.width, sp.height) = resolution_param(ctx, "resolution", 5);
+  // Strokes are drawn at 'resolution' and then averaged down or up to size_of's size: thin strokes on a
+  // small base texture keep their share of each texel instead of vanishing between texel centres.
+  int out_w = sp.width, out_h = sp.height;
   if (auto like = image_input(ctx, "size_of", false); like && !like->tiles.empty()) {
-    sp.width = like->tiles[0].buffer.width;
-    sp.height = like->tiles[0].buffer.height;
+    out_w = like->tiles[0].buffer.width;
+    out_h = like->tiles[0].buffer.height;
   }
+  auto to_output_size = [&](ImageBuffer b) {
+    return b.width == out_w && b.height == out_h ? b : resize(b, out_w, out_h);
+  };
   sp.seed = uint64_t(p.get_int("seed"));
   sp.density = p.get_float("density");
   sp.length = p.get_float("length");
@@ -179,13 +185,13 @@ void compute(ComputeContext& ctx) {
   const std::string source = p.get_path("source");
   if (source != "builtin:procedural") {
     ScratchImages f = file_imagery(source, sp, wear);
-    ctx.set_output("image", std::make_shared<Image>(std::move(f.color), ImageRole::Color));
-    ctx.set_output("height", std::make_shared<Image>(std::move(f.height), ImageRole::Data));
+    ctx.set_output("image", std::make_shared<Image>(to_output_size(std::move(f.color)), ImageRole::Color));
+    ctx.set_output("height", std::make_shared<Image>(to_output_size(std::move(f.height)), ImageRole::Data));
     return;
   }
   ScratchImages r = blame("density", [&] { return scratch_pattern(sp, db, 0, wear); });
-  ctx.set_output("image", std::make_shared<Image>(std::move(r.color), ImageRole::Color));
-  ctx.set_output("height", std::make_shared<Image>(std::move(r.height), ImageRole::Data));
+  ctx.set_output("image", std::make_shared<Image>(to_output_size(std::move(r.color)), ImageRole::Color));
+  ctx.set_output("height", std::make_shared<Image>(to_output_size(std::move(r.height)), ImageRole::Data));
 }
 
 }  // namespace
