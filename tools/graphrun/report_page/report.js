@@ -169,7 +169,7 @@
   // ---- heat-map legend: the value each colour of the heat map stands for
   const L = R.heat_legend;
   if (L) {
-    const how = L.normalize === 'percentile' ? `the ${num(L.percentile)}th percentile of the texels with contacts`
+    const how = L.normalize === 'percentile' ? `the ${L.percentile}th percentile of the texels with contacts`
       : L.normalize === 'max' ? 'the largest value' : 'a fixed value';
     const ticks = [0, 0.25, 0.5, 0.75, 1].map((t) => el('span', { style: `left:${100 * t}%` }, (t === 1 ? '\u2265 ' : '') + num(t * L.norm, 3)));
     document.getElementById('heat-legend').append(el('div', { class: 'panel heat-legend' },
