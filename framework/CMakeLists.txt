@@ -17,6 +17,7 @@ add_library(texgraph_framework OBJECT
   src/session.cpp
   src/version.cpp
   src/json_value.cpp
+  src/part_set.cpp
 )
 target_include_directories(texgraph_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

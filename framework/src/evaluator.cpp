@@ -22,6 +22,7 @@
 #include "texgraph/contacts.h"
 #include "texgraph/evaluate.h"
 #include "texgraph/hash.h"
+#include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 #include "warning_list.h"
 
@@ -92,10 +93,14 @@ struct NodeState {
   std::vector<Warning> warnings;
 };
 
+// One compute of a node. For a node run once per part (see part_set.h), `part` is the part's index in
+// the PartSets on its inputs, and `params` its params with the part's output paths.
 class Context final : public ComputeContext {
  public:
+  static constexpr size_t kWhole = SIZE_MAX;
   Context(NodeState& self, const std::vector<NodeState*>& all, const EvalOptions& opt, const ResolvedGraph& g,
-          const std::atomic<bool>& abort, Cache& cache)
+          const std::atomic<bool>& abort, Cache& cache, const json& params, size_t part = kWhole,
+          size_t part_count = 1)
       : self_(self),
         all_(all),
         opt_(opt),
@@ -104,7 +109,9 @@ class Context final : public ComputeContext {
         cache_(cache),
         memory_budget_(cache.options().memory_budget_bytes),
         max_memory_(opt.max_memory_bytes > 0 ? opt.max_memory_bytes : default_max_memory()),
-        view_(self.node->params, self.node->type->spec, self.node->id) {}
+        part_(part),
+        part_count_(part_count),
+        view_(params, self.node->type->spec, self.node->id) {}
 
   const ParamView& params() const override { return view_; }
   ValuePtr input(const std::string& port) const override {
@@ -123,6 +130,8 @@ class Context final : public ComputeContext {
         auto& src = *all_[*index++];
         auto it = src.values.find(s.port);
         ValuePtr v = it == src.values.end() ? nullptr : it->second;
+        if (part_ != kWhole)
+          if (auto* set = dynamic_cast<const PartSet*>(v.get())) v = set->parts.at(part_).value;
         if (materialize)
           if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) v = produce(*lazy, src, s.port);
         out.push_back(std::move(v));
@@ -161,7 +170,8 @@ class Context final : public ComputeContext {
     outputs_[port] = std::move(value);
   }
   void progress(double f) override {
-    if (opt_.progress) opt_.progress(self_.node->id, f);
+    if (opt_.progress)
+      opt_.progress(self_.node->id, part_ == kWhole ? f : (double(part_) + f) / double(part_count_));
   }
   void warn(std::string message) override {
     warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(message)});
@@ -201,8 +211,94 @@ class Context final : public ComputeContext {
   Cache& cache_;
   uint64_t memory_budget_;  // of the in-memory cache: no single value may be larger
   uint64_t max_memory_;     // --max-memory
+  size_t part_, part_count_;
   ParamView view_;
 };
+
+// The PartSet on the node's inputs, if any (all of them must be of the same parts).
+const PartSet* input_parts(const NodeState& n, const std::vector<NodeState*>& all) {
+  const PartSet* parts = nullptr;
+  const size_t* index = n.sources;
+  for (auto& [port, srcs] : n.node->inputs)
+    for (const Source& s : srcs) {
+      const NodeState& src = *all[*index++];
+      auto it = src.values.find(s.port);
+      if (it == src.values.end()) continue;
+      auto* set = dynamic_cast<const PartSet*>(it->second.get());
+      if (!set) continue;
+      if (parts && !parts->same_parts(*set)) {
+        auto names = [](const PartSet& p) {
+          std::string out;
+          for (auto& part : p.parts) out += (out.empty() ? "" : ", ") + part.name;
+          return out;
+        };
+        throw NodeError(port, fmt::format("input '{}' has a value per part of {}, another input per part of "
+                                          "{}: they must come from the same parts",
+                                          port, names(*set), names(*parts)));
+      }
+      parts = set;
+    }
+  return parts;
+}
+
+void make_output_folders(const NodeSpec& spec, const json& params, const ResolvedGraph& g) {
+  std::filesystem::create_directories(g.out_dir);
+  for (auto& p : spec.params)
+    if (p.type == ParamType::OutputPath && params.contains(p.name))
+      std::filesystem::create_directories(
+          std::filesystem::path(params[p.name].get<std::string>()).parent_path());
+}
+
+// Runs the node's compute: once, or once per part when its inputs carry PartSets (their outputs are
+// then PartSets of the same parts). Returns its outputs; appends its own warnings.
+std::map<std::string, ValuePtr> compute_node(NodeState& n, const std::vector<NodeState*>& all,
+                                             const EvalOptions& opt, const ResolvedGraph& g,
+                                             const std::atomic<bool>& abort, Cache& cache,
+                                             std::vector<Warning>& warnings) {
+  const NodeSpec& spec = n.node->type->spec;
+  auto check_outputs = [&](Context& ctx) {
+    for (auto& o : spec.outputs)
+      if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
+        throw std::logic_error(fmt::format("{} produced no value on output '{}'", spec.type, o.name));
+  };
+  const PartSet* parts = input_parts(n, all);
+  if (!parts) {
+    if (spec.writes_files) make_output_folders(spec, n.node->params, g);
+    Context ctx(n, all, opt, g, abort, cache, n.node->params);
+    n.node->type->compute(ctx);
+    check_outputs(ctx);
+    warnings.insert(warnings.end(), ctx.warnings_.begin(), ctx.warnings_.end());
+    return std::move(ctx.outputs_);
+  }
+  std::map<std::string, std::shared_ptr<PartSet>> sets;
+  for (auto& o : spec.outputs) sets[o.name] = std::make_shared<PartSet>();
+  for (size_t k = 0; k < parts->parts.size(); ++k) {
+    const PartSet::Part& part = parts->parts[k];
+    json params = n.node->params;
+    for (auto& p : spec.params)
+      if (p.type == ParamType::OutputPath && params.contains(p.name) && params[p.name].is_string()) {
+        const std::filesystem::path path = params[p.name].get<std::string>();
+        params[p.name] = (path.parent_path() / part.folder / path.filename()).string();
+      }
+    if (spec.writes_files) make_output_folders(spec, params, g);
+    Context ctx(n, all, opt, g, abort, cache, params, k, parts->parts.size());
+    try {
+      n.node->type->compute(ctx);
+    } catch (const NodeError& e) {
+      throw NodeError(e.param(), "part '" + part.name + "': " + e.what());
+    }
+    check_outputs(ctx);
+    for (auto& w : ctx.warnings_) {
+      warnings.push_back(w);
+      warnings.back().message = "part '" + part.name + "': " + w.message;
+    }
+    for (auto& o : spec.outputs)
+      sets[o.name]->parts.push_back({part.name, part.folder, ctx.outputs_[o.name]});
+  }
+  std::map<std::string, ValuePtr> out;
+  for (auto& [port, set] : sets) out[port] = std::move(set);
+  return out;
+}
 
 std::string format_node_error(const ResolvedGraph& g, const std::string& node, const std::string& param,
                               const std::string& msg) {
@@ -387,8 +483,10 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (spec.writes_files && (in_memory || on_disk)) {
         // A file-writing node is a hit only while the files it wrote are still there, unchanged.
         ValuePtr v = in_memory ? n.values.begin()->second : cache.disk_load(n.port_keys[0]);
-        auto files = std::dynamic_pointer_cast<const WrittenFiles>(v);
-        if (files && files->still_on_disk()) {
+        auto files = written_files(v);
+        WrittenFiles now;
+        now.files = files;
+        if (!files.empty() && now.still_on_disk()) {
           n.values[spec.outputs[0].name] = v;
           cache.memory_put(n.port_keys[0], v);
           n.status = Status::Memory;
@@ -465,29 +563,17 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
     std::function<void(size_t)> run = [&](size_t i) {
       NodeState& n = *nodes[i];
       if (abort || (opt.cancel && opt.cancel->cancelled())) return;
-      const NodeType& type = *n.node->type;
-      const NodeSpec& spec = type.spec;
+      const NodeSpec& spec = n.node->type->spec;
       auto t = Clock::now();
       try {
-        if (spec.writes_files) {
-          std::filesystem::create_directories(g.out_dir);
-          for (auto& p : spec.params)
-            if (p.type == ParamType::OutputPath && n.node->params.contains(p.name))
-              std::filesystem::create_directories(
-                  std::filesystem::path(n.node->params[p.name].get<std::string>()).parent_path());
-        }
-        Context ctx(n, nodes, opt, g, abort, cache);
-        type.compute(ctx);
-        for (auto& o : spec.outputs)
-          if (!ctx.outputs_.count(o.name) || !ctx.outputs_[o.name])
-            throw std::logic_error(fmt::format("{} produced no value on output '{}'", spec.type, o.name));
-        n.values = std::move(ctx.outputs_);
+        std::vector<Warning> own;
+        n.values = compute_node(n, nodes, opt, g, abort, cache, own);
         n.seconds = seconds_since(t);
         n.computed = true;
         n.source = "computed";
         for (size_t d : n.deps) append_new(n.warnings, nodes[d]->warnings);
-        append_new(n.warnings, ctx.warnings_);
-        for (auto& w : ctx.warnings_) spdlog::debug("{} ({}) warned: {}", w.node, w.type, w.message);
+        append_new(n.warnings, own);
+        for (auto& w : own) spdlog::debug("{} ({}) warned: {}", w.node, w.type, w.message);
         if (spec.cache != CachePolicy::None) {
           for (size_t p = 0; p < spec.outputs.size(); ++p) {
             const ValuePtr& v = n.values[spec.outputs[p].name];
@@ -570,20 +656,21 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
     append_new(result.warnings, n->warnings);
     if (n->is_output && !opt.dry_run) {
       // Hosts get values, not the promise of one.
-      for (auto& [port, v] : n->values)
-        if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
+      for (auto& [port, v] : n->values) {
+        auto produce = [&, port = port](const LazyValue& lazy, const std::string& part) -> ValuePtr {
           try {
             try {
-              ValuePtr made = lazy->materialize();
+              ValuePtr made = lazy.materialize();
               // An output contact stream nobody consumed: only now is it known to be empty.
-              if (auto* stream = dynamic_cast<const ContactStream*>(lazy); stream && stream->when_empty)
+              if (auto* stream = dynamic_cast<const ContactStream*>(&lazy); stream && stream->when_empty)
                 if (auto* c = dynamic_cast<const Contacts*>(made.get()); c && c->size() == 0) {
                   std::vector<Warning> empty;
                   for (auto& w : stream->when_empty())
-                    empty.push_back({n->node->id, n->node->type->spec.type, std::move(w)});
+                    empty.push_back({n->node->id, n->node->type->spec.type,
+                                     part.empty() ? std::move(w) : "part '" + part + "': " + w});
                   append_new(result.warnings, empty);
                 }
-              v = std::move(made);
+              return made;
             } catch (...) {  // made afresh by a later evaluation (see Context::produce)
               auto& outs = n->node->type->spec.outputs;
               for (size_t p = 0; p < outs.size(); ++p)
@@ -591,15 +678,29 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               throw;
             }
           } catch (const NodeError& e) {
-            throw ComputeError(n->node->id, e.param(),
-                               format_node_error(g, n->node->id, e.param(), e.what()));
+            throw ComputeError(
+                n->node->id, e.param(),
+                format_node_error(g, n->node->id, e.param(),
+                                  part.empty() ? e.what() : "part '" + part + "': " + e.what()));
           } catch (const std::bad_alloc&) {
             throw ComputeError(n->node->id, "",
                                format_node_error(g, n->node->id, "",
                                                  fmt::format("{} ran out of memory producing '{}'",
                                                              n->node->type->spec.type, port)));
           }
+        };
+        if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) {
+          v = produce(*lazy, "");
+        } else if (auto* set = dynamic_cast<const PartSet*>(v.get())) {
+          std::shared_ptr<PartSet> made;
+          for (size_t k = 0; k < set->parts.size(); ++k)
+            if (auto* element = dynamic_cast<const LazyValue*>(set->parts[k].value.get())) {
+              if (!made) made = std::make_shared<PartSet>(*set);
+              made->parts[k].value = produce(*element, set->parts[k].name);
+            }
+          if (made) v = std::move(made);
         }
+      }
       result.values[n->node->id] = n->values;
       result.main_port[n->node->id] = n->node->type->spec.outputs.front().name;
     }

@@ -7,21 +7,34 @@
 #include <istream>
 #include <ostream>
 
+#include "texgraph/part_set.h"
+
 namespace texgraph {
 
 const char* param_type_name(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Float: return "float";
-    case ParamType::String: return "string";
-    case ParamType::Enum: return "enum";
-    case ParamType::InputPath: return "input path";
-    case ParamType::OutputPath: return "output path";
-    case ParamType::IntPair: return "[int, int]";
-    case ParamType::FloatList: return "[float, ...]";
-    case ParamType::StringList: return "string or [string, ...]";
-    case ParamType::Json: return "json";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Float:
+      return "float";
+    case ParamType::String:
+      return "string";
+    case ParamType::Enum:
+      return "enum";
+    case ParamType::InputPath:
+      return "input path";
+    case ParamType::OutputPath:
+      return "output path";
+    case ParamType::IntPair:
+      return "[int, int]";
+    case ParamType::FloatList:
+      return "[float, ...]";
+    case ParamType::StringList:
+      return "string or [string, ...]";
+    case ParamType::Json:
+      return "json";
   }
   return "?";
 }
@@ -117,6 +130,17 @@ bool WrittenFiles::still_on_disk() const {
     if (uint64_t(st.st_size) != f.size || mtime != f.mtime_ns) return false;
   }
   return true;
+}
+
+std::vector<WrittenFiles::File> written_files(const ValuePtr& value) {
+  if (auto* f = dynamic_cast<const WrittenFiles*>(value.get())) return f->files;
+  std::vector<WrittenFiles::File> out;
+  if (auto* set = dynamic_cast<const PartSet*>(value.get()))
+    for (const auto& part : set->parts) {
+      auto files = written_files(part.value);
+      out.insert(out.end(), files.begin(), files.end());
+    }
+  return out;
 }
 
 WrittenFiles::File fingerprint_file(const std::string& path) {

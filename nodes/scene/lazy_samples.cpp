@@ -550,6 +550,29 @@ void LazySamples::scratcher_surface_positions(size_t p, size_t t, std::vector<gl
   }
 }
 
+std::vector<std::shared_ptr<const LazySamples>> LazySamples::by_scratchee(
+    const std::shared_ptr<const LazySamples>& all) {
+  const auto& pairs = all->pairs_;
+  std::vector<size_t> scratchees;
+  for (const PairRef& p : pairs)
+    if (std::find(scratchees.begin(), scratchees.end(), p.scratchee) == scratchees.end())
+      scratchees.push_back(p.scratchee);
+  if (scratchees.size() <= 1) return {all};
+  std::vector<std::shared_ptr<const LazySamples>> out;
+  for (size_t scratchee : scratchees) {
+    std::shared_ptr<LazySamples> one(new LazySamples(*all));
+    one->pairs_.clear();
+    one->subset_.clear();
+    for (size_t p = 0; p < pairs.size(); ++p)
+      if (pairs[p].scratchee == scratchee) {
+        one->pairs_.push_back(pairs[p]);
+        one->subset_.push_back(all->subset_.empty() ? p : all->subset_[p]);
+      }
+    out.push_back(std::move(one));
+  }
+  return out;
+}
+
 size_t LazySamples::byte_size() const {
   size_t n = sizeof(*this) + times_.size() * 16 + scene_->byte_size();
   for (const auto& o : objects_) {
@@ -573,7 +596,7 @@ std::string LazySamples::summary() const {
 // ---- serialization: the settings, then the scene ----------------------------------------------
 
 namespace {
-constexpr uint64_t kSamplesMagic = 0x32534d5353475854ull;  // "TXGSSMS2"
+constexpr uint64_t kSamplesMagic = 0x33534d5353475854ull;  // "TXGSSMS3"
 void write_list(std::ostream& o, const std::vector<std::string>& v) {
   io::write_u64(o, v.size());
   for (const auto& s : v) io::write_string(o, s);
@@ -605,6 +628,7 @@ bool LazySamples::serialize(std::ostream& o) const {
   io::write_f64(o, settings_.threshold.metres);
   io::write_string(o, settings_.threshold.unit);
   io::write_f64(o, settings_.spacing);
+  io::write_pod_vector(o, subset_);
   return scene_->serialize(o);
 }
 
@@ -629,9 +653,19 @@ ValuePtr LazySamples::read(std::istream& i) {
   s.threshold.metres = io::read_f64(i);
   s.threshold.unit = io::read_string(i);
   s.spacing = io::read_f64(i);
+  const auto subset = io::read_pod_vector<uint64_t>(i, 1 << 24);
   auto scene = std::static_pointer_cast<const Scene>(Scene::read(i));
   try {
-    return create(scene, s);
+    auto all = create(scene, s);
+    if (subset.empty()) return all;
+    std::shared_ptr<LazySamples> one(new LazySamples(*all));
+    one->pairs_.clear();
+    for (uint64_t p : subset) {
+      if (p >= all->pairs_.size()) throw std::runtime_error("samples: corrupt pair subset");
+      one->pairs_.push_back(all->pairs_[p]);
+    }
+    one->subset_ = subset;
+    return one;
   } catch (const NodeError& e) {
     throw std::runtime_error(std::string("samples: ") + e.what());
   }

@@ -90,6 +90,11 @@ class LazySamples final : public Samples {
   // animation, a scratchee without UVs under "auto", ...), for the node to report as warnings.
   const std::vector<std::string>& warnings() const { return warnings_; }
   double metres_per_unit() const override { return scene_->metres_per_unit; }
+  // One Samples per scratchee, in the order the pairs first name them, each holding that scratchee's
+  // pairs in their order: what a run naming only that scratchee samples. Each shares the scene and
+  // tables of `all`. With one scratchee, `all` alone.
+  static std::vector<std::shared_ptr<const LazySamples>> by_scratchee(
+      const std::shared_ptr<const LazySamples>& all);
   // Scratcher sample points of pair p as (mesh part, vertices, barycentric weights), for tests.
   const std::vector<SurfacePoint>& sample_definitions(size_t p) const;
 
@@ -108,6 +113,8 @@ class LazySamples final : public Samples {
     size_t scratcher, scratchee;
   };
   std::vector<PairRef> pairs_;
+  // by_scratchee(): the indices of this value's pairs among those the settings make (empty: all).
+  std::vector<uint64_t> subset_;
   int uv_index_ = 0;
 };
 

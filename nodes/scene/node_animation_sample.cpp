@@ -1,7 +1,9 @@
 // animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
 // over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
 #include "scene/lazy_samples.h"
+#include "scene/part_select.h"
 #include "texgraph/node.h"
+#include "texgraph/part_set.h"
 
 namespace texgraph {
 namespace {
@@ -11,14 +13,17 @@ scene::SampleSettings settings_from(const ParamView& p);
 NodeSpec spec() {
   NodeSpec s;
   s.type = "animation.sample";
-  // 3: generated UV layouts; 4: part selectors, frames "auto", surface spacing from the threshold
-  s.version = 4;
+  // 3: generated UV layouts; 4: part selectors, frames "auto", surface spacing from the threshold;
+  // 5: a value per scratchee when there are several
+  s.version = 5;
   s.doc =
       "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
       "time, and the scratchee's surface at that time. Parts are picked by selectors: a node name or glob "
       "(Maya namespaces ignored), material:NAME, mesh:NAME, primitive:MESH/INDEX or joint:NAME (the "
       "triangles skinned mostly to that joint), each with globs; a name spelled exactly as in the scene "
       "matches only itself. Every scratcher is paired with every scratchee unless 'pairs' lists them. "
+      "With several scratchees the output is a set of samples, one per scratchee (its pairs only): every "
+      "node downstream runs once per scratchee and writes its files into a folder named after it. "
       "Times are frame / fps for frames first..last (inclusive; default the animation's own range) with "
       "'substeps' samples per frame. Points are the scratcher's distinct vertices (the thesis) or points "
       "spread uniformly over its surface ('surface': spaced at 'spacing' x 'threshold' when a threshold is "
@@ -107,7 +112,22 @@ void compute(ComputeContext& ctx) {
   if (!scene) throw NodeError("the 'scene' input is not a scene value");
   auto samples = scene::LazySamples::create(scene, settings_from(ctx.params()));
   for (const std::string& w : samples->warnings()) ctx.warn(w);
-  ctx.set_output("samples", std::move(samples));
+  auto per_scratchee = scene::LazySamples::by_scratchee(samples);
+  if (per_scratchee.size() == 1) {
+    ctx.set_output("samples", std::move(samples));
+    return;
+  }
+  // Several scratchees: a texture set each; everything downstream runs once per scratchee.
+  std::vector<std::string> names, short_names;
+  for (const auto& one : per_scratchee) {
+    names.push_back(one->pair(0).scratchee);
+    short_names.push_back(scene::part_short_name(names.back()));
+  }
+  const auto folders = part_folders(short_names);
+  auto set = std::make_shared<PartSet>();
+  for (size_t k = 0; k < per_scratchee.size(); ++k)
+    set->parts.push_back({names[k], folders[k], per_scratchee[k]});
+  ctx.set_output("samples", std::move(set));
 }
 
 }  // namespace

@@ -77,6 +77,11 @@ SelectorKind selector_kind(const std::string& s) {
   return SelectorKind::Node;
 }
 
+std::string part_short_name(const std::string& part_name) {
+  if (selector_kind(part_name) == SelectorKind::Node) return part_name;
+  return part_name.substr(part_name.find(':') + 1);
+}
+
 std::vector<std::string> material_names(const Scene& scene) {
   std::vector<std::string> out;
   for_each_instance(scene, [&](uint32_t, uint32_t m) { add_unique(out, scene.meshes[m].material); });

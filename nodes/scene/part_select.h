@@ -34,6 +34,10 @@ struct ScenePart {
 enum class SelectorKind { Node, Material, Mesh, Primitive, Joint };
 SelectorKind selector_kind(const std::string& selector);
 
+// A part's name without its selector kind: "material:Pad" -> "Pad", "primitive:body/3" -> "body/3";
+// a node's name as it is.
+std::string part_short_name(const std::string& part_name);
+
 // The parts one selector picks, in scene order. Throws NodeError(param, ...) when it picks nothing,
 // listing what the scene has for that selector kind.
 std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selector,

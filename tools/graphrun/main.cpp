@@ -261,8 +261,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> written;
       for (auto& [id, ports] : result.values)
         for (auto& [_, v] : ports)
-          if (auto f = std::dynamic_pointer_cast<const texgraph::WrittenFiles>(v))
-            for (auto& file : f->files) written.push_back(file.path);
+          for (auto& file : texgraph::written_files(v)) written.push_back(file.path);
       std::fprintf(stderr, "graphrun: %zu of %zu nodes computed in %.2f s; outputs in %s\n",
                    result.computed_count(), result.nodes.size(), result.total_seconds,
                    resolved.out_dir.string().c_str());

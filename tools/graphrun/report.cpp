@@ -278,9 +278,9 @@ fs::path ReportWriter::write(const texgraph::Graph& graph, const texgraph::Resol
         }
         port["contacts"] = {{"total", c->size()}, {"threshold", c->threshold}, {"pairs", pairs}};
       }
-      if (auto f = std::dynamic_pointer_cast<const texgraph::WrittenFiles>(v)) {
+      if (auto list = texgraph::written_files(v); !list.empty()) {
         json files = json::array();
-        for (auto& file : f->files) {
+        for (auto& file : list) {
           files.push_back({{"path", relative_to(file.path, out)}, {"bytes", file.size}});
           written.push_back(file.path);
         }

@@ -142,6 +142,11 @@ py::object from_value(const ValuePtr& value) {
     for (auto& file : f->files) l.append(file.path);
     return l;
   }
+  if (auto set = std::dynamic_pointer_cast<const PartSet>(value)) {  // a value per part: {name: value}
+    py::dict d;
+    for (auto& part : set->parts) d[py::str(part.name)] = from_value(part.value);
+    return d;
+  }
   return py::cast(PyValue{value});
 }
 

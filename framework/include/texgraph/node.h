@@ -201,6 +201,10 @@ class WrittenFiles final : public Value {
   bool still_on_disk() const;
 };
 
+// The files a file-writing node's value lists: a WrittenFiles, or a PartSet of them (every part's, in
+// order). Empty for other values.
+std::vector<WrittenFiles::File> written_files(const ValuePtr& value);
+
 // Size and modification time of a file as it is now (size 0, mtime 0 if it does not exist).
 WrittenFiles::File fingerprint_file(const std::string& path);
 

@@ -17,6 +17,7 @@
 #include "texgraph/json_value.h"
 #include "texgraph/log.h"
 #include "texgraph/node.h"
+#include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 #include "texgraph/value.h"
 
