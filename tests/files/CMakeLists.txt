@@ -1,7 +1,7 @@
 # Scene files written by the tests (glTF text, GLB, OBJ sequences, a PNG base) through the whole chain:
 # the public API for UV correctness, the graphrun binary for the shipped default graph.
 texgraph_add_test(test_files
-  SOURCES uv_chain_test.cpp real_export_test.cpp builtin_robot_cli_test.cpp generated_uv_test.cpp memory_refusal_test.cpp real_assets_test.cpp
+  SOURCES uv_chain_test.cpp real_export_test.cpp builtin_robot_cli_test.cpp generated_uv_test.cpp memory_refusal_test.cpp real_assets_test.cpp texture_sets_test.cpp
   LIBS texgraph_nodes_util texgraph_nodes_scene texgraph_nodes_proximity texgraph_nodes_image texgraph_nodes_analysis texgraph_nodes_export
        OpenImageIO::OpenImageIO)
 if(TARGET test_files)
