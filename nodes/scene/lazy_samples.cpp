@@ -152,7 +152,51 @@ void add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector
   source = std::move(g.source_vertex);
 }
 
+// The parts the selectors pick and the pairs of them (indices into the parts), in the order the
+// settings give them. Throws NodeError naming the param when a selector picks nothing.
+std::pair<std::vector<ScenePart>, std::vector<std::pair<size_t, size_t>>> resolve_pairs(
+    const Scene& scene, const SampleSettings& s) {
+  std::vector<ScenePart> parts;
+  std::vector<std::pair<size_t, size_t>> part_pairs;
+  auto index_of = [&](ScenePart&& part) {
+    for (size_t i = 0; i < parts.size(); ++i)
+      if (parts[i].name == part.name) return i;
+    parts.push_back(std::move(part));
+    return parts.size() - 1;
+  };
+  auto add_product = [&](std::vector<ScenePart> a, std::vector<ScenePart> b) {
+    std::vector<size_t> ia, ib;
+    for (auto& p : a) ia.push_back(index_of(std::move(p)));
+    for (auto& p : b) ib.push_back(index_of(std::move(p)));
+    for (size_t x : ia)
+      for (size_t y : ib)
+        if (x != y &&
+            std::find(part_pairs.begin(), part_pairs.end(), std::make_pair(x, y)) == part_pairs.end())
+          part_pairs.emplace_back(x, y);
+  };
+  if (!s.pairs.empty()) {
+    for (const auto& p : s.pairs) {
+      const size_t gt = p.find('>');
+      if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
+        throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
+      add_product(select_parts(scene, {p.substr(0, gt)}, "pairs"),
+                  select_parts(scene, {p.substr(gt + 1)}, "pairs"));
+    }
+  } else {
+    add_product(select_parts(scene, s.scratcher, "scratcher"), select_parts(scene, s.scratchee, "scratchee"));
+  }
+  if (part_pairs.empty())
+    throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
+
+  return {std::move(parts), std::move(part_pairs)};
+}
+
 }  // namespace
+
+void check_selectors(const Scene& scene, const SampleSettings& settings) {
+  check_settings(settings);
+  resolve_pairs(scene, settings);
+}
 
 void check_settings(const SampleSettings& s) {
   if (!s.frames_auto && s.first_frame > s.last_frame)
@@ -226,37 +270,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
   }
 
   // Pairs of parts, by name (a part cannot scratch itself).
-  std::vector<ScenePart> parts;
-  std::vector<std::pair<size_t, size_t>> part_pairs;
-  auto index_of = [&](ScenePart&& part) {
-    for (size_t i = 0; i < parts.size(); ++i)
-      if (parts[i].name == part.name) return i;
-    parts.push_back(std::move(part));
-    return parts.size() - 1;
-  };
-  auto add_product = [&](std::vector<ScenePart> a, std::vector<ScenePart> b) {
-    std::vector<size_t> ia, ib;
-    for (auto& p : a) ia.push_back(index_of(std::move(p)));
-    for (auto& p : b) ib.push_back(index_of(std::move(p)));
-    for (size_t x : ia)
-      for (size_t y : ib)
-        if (x != y &&
-            std::find(part_pairs.begin(), part_pairs.end(), std::make_pair(x, y)) == part_pairs.end())
-          part_pairs.emplace_back(x, y);
-  };
-  if (!s.pairs.empty()) {
-    for (const auto& p : s.pairs) {
-      const size_t gt = p.find('>');
-      if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
-        throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
-      add_product(select_parts(scene, {p.substr(0, gt)}, "pairs"),
-                  select_parts(scene, {p.substr(gt + 1)}, "pairs"));
-    }
-  } else {
-    add_product(select_parts(scene, s.scratcher, "scratcher"), select_parts(scene, s.scratchee, "scratchee"));
-  }
-  if (part_pairs.empty())
-    throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
+  auto [parts, part_pairs] = resolve_pairs(scene, s);
 
   std::map<size_t, size_t> object_of;
   auto object = [&](size_t index) {

@@ -52,6 +52,9 @@ constexpr size_t kMaxSurfacePoints = 50'000'000;
 // The checks on settings that need no scene (frame range, substeps, fps, density); throws NodeError
 // naming the param. create() runs them too.
 void check_settings(const SampleSettings& settings);
+// check_settings, then the selectors against the scene (what --dry-run checks): NodeError naming the
+// param when one picks nothing or no pair remains.
+void check_selectors(const Scene& scene, const SampleSettings& settings);
 
 class LazySamples final : public Samples {
  public:

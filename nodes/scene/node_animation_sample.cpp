@@ -76,6 +76,11 @@ NodeSpec spec() {
   s.cache = CachePolicy::Memory;
   // A reversed frame range is a graph error (exit 2), found before the scene is loaded.
   s.check_params = [](const ParamView& p) { scene::check_settings(settings_from(p)); };
+  // A dry run resolves the selectors against the scene: a part that is not there is a graph error.
+  s.dry_run_check = [](ComputeContext& ctx) {
+    auto scene = ctx.input_as<scene::Scene>("scene");
+    if (scene) scene::check_selectors(*scene, settings_from(ctx.params()));
+  };
   return s;
 }
 

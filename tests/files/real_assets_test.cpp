@@ -389,6 +389,28 @@ TEST(RealAssetsCli, OutIsCheckedBeforeAnythingIsComputed) {
   EXPECT_EQ(run.output.find("nodes computed"), std::string::npos) << run.output;
 }
 
+TEST(RealAssetsCli, DryRunResolvesSelectorsAgainstTheScene) {
+  Robot r;
+  auto dry = [&](const std::string& args) {
+    return run_graphrun(r.dir.path(),
+                        "scratch_default.json --dry-run --out out --set scene=robot.gltf " + args);
+  };
+  const auto bad = dry("--set scratcher=material:pin_mat --set scratchee=material:nope");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  for (const char* want : {"scratch_default.json: node 'sample' param 'scratchee'",
+                           "no material matches 'nope'", "plate_mat, pin_mat, pad_mat"})
+    EXPECT_NE(bad.output.find(want), std::string::npos) << want << "\n" << bad.output;
+  const auto bad_pair = dry("--set 'sample.pairs=[\"material:pin_mat>joint:elbow\"]'");
+  EXPECT_EQ(bad_pair.exit_code, 2) << bad_pair.output;
+  EXPECT_NE(bad_pair.output.find("node 'sample' param 'pairs'"), std::string::npos) << bad_pair.output;
+  EXPECT_NE(bad_pair.output.find("hip, knee"), std::string::npos) << bad_pair.output;
+  const auto good = dry("--set scratcher=material:pin_mat --set scratchee=material:plate_mat");
+  EXPECT_EQ(good.exit_code, 0) << good.output;
+  EXPECT_NE(good.output.find("would compute"), std::string::npos) << good.output;
+  // Still nothing written: no output folder.
+  EXPECT_FALSE(fs::exists(r.dir / "out")) << good.output;
+}
+
 TEST(RealAssets, KhronosCesiumManPartsByJoint) {
   const fs::path file = fs::path(TEXGRAPH_SOURCE_DIR) / "../shared/data/gltf/CesiumMan/CesiumMan.glb";
   if (!fs::exists(file)) GTEST_SKIP() << "Khronos samples not found at " << file;

@@ -83,6 +83,10 @@ struct NodeSpec {
   bool writes_files = false;  // its outputs are files: re-run if a written file is missing or changed
   HashExtraFn hash_extra;
   ParamCheckFn check_params;
+  // Checks of the params against the node's inputs, cheap next to compute (selectors against the
+  // scene): --dry-run computes what such a check reads, in memory, and runs it instead of compute.
+  // Throws NodeError(param, ...), which a dry run reports as a graph error (exit 2).
+  ComputeFn dry_run_check;
 };
 
 // Read-only access to a node's resolved params (defaults filled in, paths resolved).
