@@ -31,13 +31,25 @@ json param_schema(const ParamSpec& p) {
     if (p.max) t["maximum"] = *p.max;
   };
   switch (p.type) {
-    case ParamType::Bool: s["type"] = "boolean"; break;
-    case ParamType::Int: s["type"] = "integer"; bounds(s); break;
-    case ParamType::Float: s["type"] = "number"; bounds(s); break;
+    case ParamType::Bool:
+      s["type"] = "boolean";
+      break;
+    case ParamType::Int:
+      s["type"] = "integer";
+      bounds(s);
+      break;
+    case ParamType::Float:
+      s["type"] = "number";
+      bounds(s);
+      break;
     case ParamType::String:
     case ParamType::InputPath:
-    case ParamType::OutputPath: s["type"] = "string"; break;
-    case ParamType::Enum: s["enum"] = p.choices; break;
+    case ParamType::OutputPath:
+      s["type"] = "string";
+      break;
+    case ParamType::Enum:
+      s["enum"] = p.choices;
+      break;
     case ParamType::IntPair: {
       json item = {{"type", "integer"}};
       bounds(item);
@@ -54,7 +66,8 @@ json param_schema(const ParamSpec& p) {
     case ParamType::StringList:
       s["anyOf"] = json::array({{{"type", "string"}}, {{"type", "array"}, {"items", {{"type", "string"}}}}});
       break;
-    case ParamType::Json: break;
+    case ParamType::Json:
+      break;
   }
   s["description"] = p.doc;
   if (!p.default_value.is_null()) s["default"] = p.default_value;
@@ -108,8 +121,8 @@ std::string describe_node_type(const NodeType& t) {
         range = fmt::format(" range [{}, {}]", p.min ? fmt::format("{}", *p.min) : "-inf",
                             p.max ? fmt::format("{}", *p.max) : "inf");
       if (!p.choices.empty()) range = fmt::format(" one of {}", fmt::join(p.choices, "|"));
-      out += fmt::format("  {:<16} {:<24} default {}{}\n      {}\n", p.name, param_type_name(p.type), format_default(p),
-                         range, p.doc);
+      out += fmt::format("  {:<16} {:<24} default {}{}\n      {}\n", p.name, param_type_name(p.type),
+                         format_default(p), range, p.doc);
     }
   }
   return out;
@@ -131,15 +144,18 @@ json graph_json_schema() {
       inputs[p.name] = p.multi ? json{{"type", "array"}, {"items", src}} : src;
       inputs[p.name]["description"] = p.doc;
     }
-    json params = {{"type", "object"}, {"properties", props}, {"additionalProperties", false},
+    json params = {{"type", "object"},
+                   {"properties", props},
+                   {"additionalProperties", false},
                    {"patternProperties", {{"^_", json::object()}}}};
     if (!required.empty()) params["required"] = required;
-    node_variants.push_back({{"if", {{"properties", {{"type", {{"const", s.type}}}}}}},
-                             {"then",
-                              {{"properties",
-                                {{"params", params},
-                                 {"inputs", {{"type", "object"}, {"properties", inputs}, {"additionalProperties", false}}}}}}},
-                             {"description", s.doc}});
+    node_variants.push_back(
+        {{"if", {{"properties", {{"type", {{"const", s.type}}}}}}},
+         {"then",
+          {{"properties",
+            {{"params", params},
+             {"inputs", {{"type", "object"}, {"properties", inputs}, {"additionalProperties", false}}}}}}},
+         {"description", s.doc}});
   }
   std::vector<std::string> names;
   for (const NodeType* t : all_node_types()) names.push_back(t->spec.type);
@@ -181,6 +197,26 @@ json graph_json_schema() {
           {"additionalProperties", false}};
 }
 
+std::string first_sentence(const std::string& doc) {
+  static const char* const kAbbreviations[] = {"e.g", "i.e", "etc", "cf", "vs", "approx", "Rec", "Fig", "No"};
+  int depth = 0;
+  for (size_t i = 0; i < doc.size(); ++i) {
+    const char c = doc[i];
+    if (c == '(' || c == '[') ++depth;
+    if ((c == ')' || c == ']') && depth > 0) --depth;
+    if (c != '.' || depth > 0) continue;
+    if (i + 1 < doc.size() && doc[i + 1] != ' ') continue;                       // "1.5", "name.####.obj"
+    if (i + 2 < doc.size() && doc[i + 2] >= '0' && doc[i + 2] <= '9') continue;  // "Rec. 709"
+    size_t w = i;
+    while (w > 0 && doc[w - 1] != ' ' && doc[w - 1] != '(') --w;
+    const std::string word = doc.substr(w, i - w);
+    if (std::find(std::begin(kAbbreviations), std::end(kAbbreviations), word) != std::end(kAbbreviations))
+      continue;
+    return doc.substr(0, i + 1);
+  }
+  return doc;
+}
+
 std::string node_types_markdown_table() {
   std::string out = "| type | inputs | outputs | params | what it does |\n|---|---|---|---|---|\n";
   for (const NodeType* t : all_node_types()) {
@@ -189,7 +225,7 @@ std::string node_types_markdown_table() {
     for (auto& p : s.inputs) in.push_back(fmt::format("`{}`{}", p.name, p.required ? "" : "?"));
     for (auto& p : s.outputs) outp.push_back(fmt::format("`{}`", p.name));
     for (auto& p : s.params) params.push_back(fmt::format("`{}`", p.name));
-    std::string doc = s.doc.substr(0, s.doc.find(". ") == std::string::npos ? s.doc.size() : s.doc.find(". ") + 1);
+    const std::string doc = first_sentence(s.doc);
     out += fmt::format("| `{}` | {} | {} | {} | {} |\n", s.type, fmt::join(in, ", "), fmt::join(outp, ", "),
                        fmt::join(params, ", "), doc);
   }

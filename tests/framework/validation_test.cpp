@@ -595,3 +595,22 @@ TEST(Validation, ParamsCheckedTogetherSeeValuesFromSet) {
 }
 
 }  // namespace
+
+namespace texgraph {
+namespace {
+
+// Node docs as tables and lists show them: the first sentence, not cut inside an abbreviation or
+// brackets (sentences written by hand for the expected values).
+TEST(FirstSentence, EndsAtAFullStopNotAtAnAbbreviation) {
+  EXPECT_EQ(first_sentence("Smooths. Then more."), "Smooths.");
+  EXPECT_EQ(first_sentence("Reads (e.g. a file). Else."), "Reads (e.g. a file).");
+  EXPECT_EQ(first_sentence("Weights e.g. these ones. Else."), "Weights e.g. these ones.");
+  EXPECT_EQ(first_sentence("Luminance (Rec. 709 weights), clamped. Light is high."),
+            "Luminance (Rec. 709 weights), clamped.");
+  EXPECT_EQ(first_sentence("Frames arm.####.obj at 1.5 units. More."), "Frames arm.####.obj at 1.5 units.");
+  EXPECT_EQ(first_sentence("No full stop"), "No full stop");
+  EXPECT_EQ(first_sentence("Ends here."), "Ends here.");
+}
+
+}  // namespace
+}  // namespace texgraph

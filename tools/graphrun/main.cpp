@@ -161,8 +161,7 @@ int main(int argc, char** argv) {
   if (!info_scene.empty()) return graphrun::print_scene_info(info_scene, info_json);
   if (list_nodes) {
     for (auto* t : texgraph::all_node_types()) {
-      std::string doc = t->spec.doc.substr(
-          0, t->spec.doc.find(". ") == std::string::npos ? t->spec.doc.size() : t->spec.doc.find(". ") + 1);
+      const std::string doc = texgraph::first_sentence(t->spec.doc);
       std::printf("%-26s %s\n", t->spec.type.c_str(), doc.c_str());
     }
     return 0;

@@ -221,8 +221,7 @@ fs::path ReportWriter::write(const texgraph::Graph& graph, const texgraph::Resol
     auto inst = graph.nodes().find(st.id);
     std::string doc = inst != graph.nodes().end() ? inst->second.doc : "";
     n["doc"] = doc;
-    n["type_doc"] = spec.doc.substr(
-        0, spec.doc.find(". ") == std::string::npos ? spec.doc.size() : spec.doc.find(". ") + 1);
+    n["type_doc"] = texgraph::first_sentence(spec.doc);
     n["params"] = rn.params;
     n["is_output"] =
         std::find(graph.outputs().begin(), graph.outputs().end(), st.id) != graph.outputs().end();
