@@ -411,6 +411,32 @@ TEST(RealAssetsCli, DryRunResolvesSelectorsAgainstTheScene) {
   EXPECT_FALSE(fs::exists(r.dir / "out")) << good.output;
 }
 
+TEST(RealAssetsCli, ABaseTextureOfAnotherSizeWarns) {
+  TempDir dir("base_size");
+  auto run = [&](int w, int h) {
+    const std::string name = "base_" + std::to_string(w) + "x" + std::to_string(h) + ".png";
+    EXPECT_TRUE(write_png(dir / name, w, h, std::vector<uint8_t>(size_t(w) * size_t(h) * 3, 128)));
+    return run_graphrun(dir.path(),
+                        "scratch_default.json --no-cache --out out --only base --set base=" + name);
+  };
+  // 200x100 against the default [1024, 1024]: another size and another aspect.
+  const auto wide = run(200, 100);
+  EXPECT_EQ(wide.exit_code, 0) << wide.output;
+  for (const char* want : {"base_200x100.png' is 200x100 but 'resolution' is [1024, 1024]",
+                           "will differ in size, and its aspect differs, so contacts are stretched over it",
+                           "set resolution to [200, 100] to match"})
+    EXPECT_NE(wide.output.find(want), std::string::npos) << want << "\n" << wide.output;
+  // 512x512: another size, the same aspect.
+  const auto half = run(512, 512);
+  EXPECT_NE(half.output.find("is 512x512 but 'resolution' is [1024, 1024]"), std::string::npos)
+      << half.output;
+  EXPECT_EQ(half.output.find("aspect differs"), std::string::npos) << half.output;
+  // The size of the maps: nothing to say.
+  const auto same = run(1024, 1024);
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_EQ(same.output.find("warning"), std::string::npos) << same.output;
+}
+
 TEST(RealAssets, KhronosCesiumManPartsByJoint) {
   const fs::path file = fs::path(TEXGRAPH_SOURCE_DIR) / "../shared/data/gltf/CesiumMan/CesiumMan.glb";
   if (!fs::exists(file)) GTEST_SKIP() << "Khronos samples not found at " << file;
