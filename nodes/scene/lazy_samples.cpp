@@ -157,7 +157,51 @@ bool add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector
   return reused;
 }
 
+// The parts the selectors pick and the pairs of them (indices into the parts), in the order the
+// settings give them. Throws NodeError naming the param when a selector picks nothing.
+std::pair<std::vector<ScenePart>, std::vector<std::pair<size_t, size_t>>> resolve_pairs(
+    const Scene& scene, const SampleSettings& s) {
+  std::vector<ScenePart> parts;
+  std::vector<std::pair<size_t, size_t>> part_pairs;
+  auto index_of = [&](ScenePart&& part) {
+    for (size_t i = 0; i < parts.size(); ++i)
+      if (parts[i].name == part.name) return i;
+    parts.push_back(std::move(part));
+    return parts.size() - 1;
+  };
+  auto add_product = [&](std::vector<ScenePart> a, std::vector<ScenePart> b) {
+    std::vector<size_t> ia, ib;
+    for (auto& p : a) ia.push_back(index_of(std::move(p)));
+    for (auto& p : b) ib.push_back(index_of(std::move(p)));
+    for (size_t x : ia)
+      for (size_t y : ib)
+        if (x != y &&
+            std::find(part_pairs.begin(), part_pairs.end(), std::make_pair(x, y)) == part_pairs.end())
+          part_pairs.emplace_back(x, y);
+  };
+  if (!s.pairs.empty()) {
+    for (const auto& p : s.pairs) {
+      const size_t gt = p.find('>');
+      if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
+        throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
+      add_product(select_parts(scene, {p.substr(0, gt)}, "pairs"),
+                  select_parts(scene, {p.substr(gt + 1)}, "pairs"));
+    }
+  } else {
+    add_product(select_parts(scene, s.scratcher, "scratcher"), select_parts(scene, s.scratchee, "scratchee"));
+  }
+  if (part_pairs.empty())
+    throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
+
+  return {std::move(parts), std::move(part_pairs)};
+}
+
 }  // namespace
+
+void check_selectors(const Scene& scene, const SampleSettings& settings) {
+  check_settings(settings);
+  resolve_pairs(scene, settings);
+}
 
 void check_settings(const SampleSettings& s) {
   if (!s.frames_auto && s.first_frame > s.last_frame)
@@ -231,37 +275,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
   }
 
   // Pairs of parts, by name (a part cannot scratch itself).
-  std::vector<ScenePart> parts;
-  std::vector<std::pair<size_t, size_t>> part_pairs;
-  auto index_of = [&](ScenePart&& part) {
-    for (size_t i = 0; i < parts.size(); ++i)
-      if (parts[i].name == part.name) return i;
-    parts.push_back(std::move(part));
-    return parts.size() - 1;
-  };
-  auto add_product = [&](std::vector<ScenePart> a, std::vector<ScenePart> b) {
-    std::vector<size_t> ia, ib;
-    for (auto& p : a) ia.push_back(index_of(std::move(p)));
-    for (auto& p : b) ib.push_back(index_of(std::move(p)));
-    for (size_t x : ia)
-      for (size_t y : ib)
-        if (x != y &&
-            std::find(part_pairs.begin(), part_pairs.end(), std::make_pair(x, y)) == part_pairs.end())
-          part_pairs.emplace_back(x, y);
-  };
-  if (!s.pairs.empty()) {
-    for (const auto& p : s.pairs) {
-      const size_t gt = p.find('>');
-      if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
-        throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
-      add_product(select_parts(scene, {p.substr(0, gt)}, "pairs"),
-                  select_parts(scene, {p.substr(gt + 1)}, "pairs"));
-    }
-  } else {
-    add_product(select_parts(scene, s.scratcher, "scratcher"), select_parts(scene, s.scratchee, "scratchee"));
-  }
-  if (part_pairs.empty())
-    throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
+  auto [parts, part_pairs] = resolve_pairs(scene, s);
 
   std::map<size_t, size_t> object_of;
   auto object = [&](size_t index) {
@@ -557,6 +571,29 @@ void LazySamples::scratcher_surface_positions(size_t p, size_t t, std::vector<gl
   }
 }
 
+std::vector<std::shared_ptr<const LazySamples>> LazySamples::by_scratchee(
+    const std::shared_ptr<const LazySamples>& all) {
+  const auto& pairs = all->pairs_;
+  std::vector<size_t> scratchees;
+  for (const PairRef& p : pairs)
+    if (std::find(scratchees.begin(), scratchees.end(), p.scratchee) == scratchees.end())
+      scratchees.push_back(p.scratchee);
+  if (scratchees.size() <= 1) return {all};
+  std::vector<std::shared_ptr<const LazySamples>> out;
+  for (size_t scratchee : scratchees) {
+    std::shared_ptr<LazySamples> one(new LazySamples(*all));
+    one->pairs_.clear();
+    one->subset_.clear();
+    for (size_t p = 0; p < pairs.size(); ++p)
+      if (pairs[p].scratchee == scratchee) {
+        one->pairs_.push_back(pairs[p]);
+        one->subset_.push_back(all->subset_.empty() ? p : all->subset_[p]);
+      }
+    out.push_back(std::move(one));
+  }
+  return out;
+}
+
 size_t LazySamples::byte_size() const {
   size_t n = sizeof(*this) + times_.size() * 16 + scene_->byte_size();
   for (const auto& o : objects_) {
@@ -581,7 +618,7 @@ std::string LazySamples::summary() const {
 // ---- serialization: the settings, then the scene ----------------------------------------------
 
 namespace {
-constexpr uint64_t kSamplesMagic = 0x32534d5353475854ull;  // "TXGSSMS2"
+constexpr uint64_t kSamplesMagic = 0x33534d5353475854ull;  // "TXGSSMS3"
 void write_list(std::ostream& o, const std::vector<std::string>& v) {
   io::write_u64(o, v.size());
   for (const auto& s : v) io::write_string(o, s);
@@ -613,6 +650,7 @@ bool LazySamples::serialize(std::ostream& o) const {
   io::write_f64(o, settings_.threshold.metres);
   io::write_string(o, settings_.threshold.unit);
   io::write_f64(o, settings_.spacing);
+  io::write_pod_vector(o, subset_);
   return scene_->serialize(o);
 }
 
@@ -637,9 +675,19 @@ ValuePtr LazySamples::read(std::istream& i) {
   s.threshold.metres = io::read_f64(i);
   s.threshold.unit = io::read_string(i);
   s.spacing = io::read_f64(i);
+  const auto subset = io::read_pod_vector<uint64_t>(i, 1 << 24);
   auto scene = std::static_pointer_cast<const Scene>(Scene::read(i));
   try {
-    return create(scene, s);
+    auto all = create(scene, s);
+    if (subset.empty()) return all;
+    std::shared_ptr<LazySamples> one(new LazySamples(*all));
+    one->pairs_.clear();
+    for (uint64_t p : subset) {
+      if (p >= all->pairs_.size()) throw std::runtime_error("samples: corrupt pair subset");
+      one->pairs_.push_back(all->pairs_[p]);
+    }
+    one->subset_ = subset;
+    return one;
   } catch (const NodeError& e) {
     throw std::runtime_error(std::string("samples: ") + e.what());
   }

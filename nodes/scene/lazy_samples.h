@@ -52,6 +52,9 @@ constexpr size_t kMaxSurfacePoints = 50'000'000;
 // The checks on settings that need no scene (frame range, substeps, fps, density); throws NodeError
 // naming the param. create() runs them too.
 void check_settings(const SampleSettings& settings);
+// check_settings, then the selectors against the scene (what --dry-run checks): NodeError naming the
+// param when one picks nothing or no pair remains.
+void check_selectors(const Scene& scene, const SampleSettings& settings);
 
 class LazySamples final : public Samples {
  public:
@@ -90,6 +93,11 @@ class LazySamples final : public Samples {
   // animation, a scratchee without UVs under "auto", ...), for the node to report as warnings.
   const std::vector<std::string>& warnings() const { return warnings_; }
   double metres_per_unit() const override { return scene_->metres_per_unit; }
+  // One Samples per scratchee, in the order the pairs first name them, each holding that scratchee's
+  // pairs in their order: what a run naming only that scratchee samples. Each shares the scene and
+  // tables of `all`. With one scratchee, `all` alone.
+  static std::vector<std::shared_ptr<const LazySamples>> by_scratchee(
+      const std::shared_ptr<const LazySamples>& all);
   // Scratcher sample points of pair p as (mesh part, vertices, barycentric weights), for tests.
   const std::vector<SurfacePoint>& sample_definitions(size_t p) const;
 
@@ -109,6 +117,8 @@ class LazySamples final : public Samples {
   };
   std::vector<PairRef> pairs_;
   bool layout_generated_ = false, layout_reused_ = false;  // the scratchee's UV layout (summary only)
+  // by_scratchee(): the indices of this value's pairs among those the settings make (empty: all).
+  std::vector<uint64_t> subset_;
   int uv_index_ = 0;
 };
 

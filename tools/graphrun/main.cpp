@@ -170,8 +170,7 @@ int main(int argc, char** argv) {
   if (!info_scene.empty()) return graphrun::print_scene_info(info_scene, info_json);
   if (list_nodes) {
     for (auto* t : texgraph::all_node_types()) {
-      std::string doc = t->spec.doc.substr(
-          0, t->spec.doc.find(". ") == std::string::npos ? t->spec.doc.size() : t->spec.doc.find(". ") + 1);
+      const std::string doc = texgraph::first_sentence(t->spec.doc);
       std::printf("%-26s %s\n", t->spec.type.c_str(), doc.c_str());
     }
     return 0;
@@ -291,8 +290,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> written;
       for (auto& [id, ports] : result.values)
         for (auto& [_, v] : ports)
-          if (auto f = std::dynamic_pointer_cast<const texgraph::WrittenFiles>(v))
-            for (auto& file : f->files) written.push_back(file.path);
+          for (auto& file : texgraph::written_files(v)) written.push_back(file.path);
       std::fprintf(stderr, "graphrun: %zu of %zu nodes computed in %.2f s; outputs in %s\n",
                    result.computed_count(), result.nodes.size(), result.total_seconds,
                    resolved.out_dir.string().c_str());

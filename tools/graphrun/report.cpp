@@ -222,8 +222,7 @@ fs::path ReportWriter::write(const texgraph::Graph& graph, const texgraph::Resol
     auto inst = graph.nodes().find(st.id);
     std::string doc = inst != graph.nodes().end() ? inst->second.doc : "";
     n["doc"] = doc;
-    n["type_doc"] = spec.doc.substr(
-        0, spec.doc.find(". ") == std::string::npos ? spec.doc.size() : spec.doc.find(". ") + 1);
+    n["type_doc"] = texgraph::first_sentence(spec.doc);
     n["params"] = rn.params;
     n["is_output"] =
         std::find(graph.outputs().begin(), graph.outputs().end(), st.id) != graph.outputs().end();
@@ -279,9 +278,9 @@ fs::path ReportWriter::write(const texgraph::Graph& graph, const texgraph::Resol
         }
         port["contacts"] = {{"total", c->size()}, {"threshold", c->threshold}, {"pairs", pairs}};
       }
-      if (auto f = std::dynamic_pointer_cast<const texgraph::WrittenFiles>(v)) {
+      if (auto list = texgraph::written_files(v); !list.empty()) {
         json files = json::array();
-        for (auto& file : f->files) {
+        for (auto& file : list) {
           files.push_back({{"path", relative_to(file.path, out)}, {"bytes", file.size}});
           written.push_back(file.path);
         }

@@ -83,6 +83,10 @@ struct NodeSpec {
   bool writes_files = false;  // its outputs are files: re-run if a written file is missing or changed
   HashExtraFn hash_extra;
   ParamCheckFn check_params;
+  // Checks of the params against the node's inputs, cheap next to compute (selectors against the
+  // scene): --dry-run computes what such a check reads, in memory, and runs it instead of compute.
+  // Throws NodeError(param, ...), which a dry run reports as a graph error (exit 2).
+  ComputeFn dry_run_check;
 };
 
 // Read-only access to a node's resolved params (defaults filled in, paths resolved).
@@ -200,6 +204,10 @@ class WrittenFiles final : public Value {
   // True if every file still exists with the recorded size and mtime.
   bool still_on_disk() const;
 };
+
+// The files a file-writing node's value lists: a WrittenFiles, or a PartSet of them (every part's, in
+// order). Empty for other values.
+std::vector<WrittenFiles::File> written_files(const ValuePtr& value);
 
 // Size and modification time of a file as it is now (size 0, mtime 0 if it does not exist).
 WrittenFiles::File fingerprint_file(const std::string& path);
