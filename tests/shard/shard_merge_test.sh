@@ -71,6 +71,9 @@ expect_refusal "a corrupt manifest" "shard-0-of-4.json: corrupt shard manifest" 
 [ ! -e "$work/x" ] || [ -z "$(ls "$work/x")" ] || fail "a refused merge wrote outputs"
 expect_refusal "an empty folder" "no shard manifests" --merge-shards "$work" --out "$work/x"
 expect_refusal "a bad --shard" "--shard 4/4" --shard 4/4 --out "$work/x"
+expect_refusal "several texture sets" "makes 2 texture sets" --set scene=builtin:robot \
+  --set 'scratchee=["body","upper_arm"]' --set threshold=0.4 --shard 0/2 --out "$work/sets"
+[ ! -e "$work/sets" ] || fail "a refused shard run of several texture sets wrote a folder"
 set +e
 "$graphrun" wear_mesh.json -q --no-cache --shard 0/2 --out "$work/wear" 2> "$work/err.txt"
 rc=$?

@@ -56,6 +56,14 @@ texgraph::EvalResult run_shard(const GraphRequest& request, const ShardSpec& sha
   const LoadedGraph loaded = load_graph(partial);
   const std::filesystem::path dir = loaded.resolved.out_dir;
   texgraph::EvalResult result = evaluator.evaluate(loaded.resolved, options);
+  // Checked for every histogram before anything is written, so a refused shard leaves nothing behind.
+  for (auto& id : accumulations)
+    if (const auto* set = dynamic_cast<const texgraph::PartSet*>(result.value(id, "partial").get()))
+      throw texgraph::GraphError(
+          {{"--shard", id, "", "",
+            "the graph makes " + std::to_string(set->parts.size()) +
+                " texture sets (several scratchees); shards merge one texture set: run one sharded graphrun "
+                "per scratchee"}});
 
   std::filesystem::create_directories(dir);
   ShardManifest m;
