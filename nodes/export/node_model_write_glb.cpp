@@ -5,6 +5,7 @@
 #include "export/gltf_builder.h"
 #include "export/pbr_material.h"
 #include "export/scene_export.h"
+#include "scene/part_select.h"
 #include "scene/samples.h"
 #include "scene/scene_model.h"
 #include "texgraph/atomic_file.h"
@@ -19,7 +20,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "model.write_glb";
-  s.version = 1;
+  s.version = 2;
   s.doc =
       "Writes the scene as a binary glTF (.glb) that any glTF viewer plays: the node hierarchy, every mesh "
       "(with skins and morph targets), the keyframed animation as it is in the scene (STEP, LINEAR and "
@@ -28,7 +29,10 @@ NodeSpec spec() {
       "packed into one texture's R, G and B (glTF's occlusionTexture and metallicRoughnessTexture). The "
       "scratchee's TEXCOORD_0 is the UV layout the maps were made in ('layout' from proximity.filter or "
       "proximity.texels, else the samples' UV set), flipped to glTF's convention (UV 0,0 at the image's "
-      "top-left). Other meshes get a plain grey material and their own UV sets. Written atomically.";
+      "top-left). A scratchee picked by a selector (material:, primitive:, joint:, mesh:) takes only its own "
+      "triangles: a mesh it shares is split into the scratchee's triangles and the rest, with the same skin "
+      "and morph targets. Other meshes and triangles get a plain grey material and their own UV sets. "
+      "Written atomically.";
   s.inputs = {
       {"scene", "scene", "the scene to write"},
       {"samples", "samples", "which part is the scratchee (pair 0's), and its UVs when 'layout' is absent"},
@@ -85,6 +89,10 @@ void compute(ComputeContext& ctx) {
                samples->pair(k).scratchee + "' keeps the plain material");
       break;
     }
+  // A selector part is some triangles of some meshes, in the order the samples join them.
+  if (scene::selector_kind(part.node) != scene::SelectorKind::Node)
+    for (scene::ScenePart& sp : scene::select_parts(*scene, part.node, "samples"))
+      if (sp.name == part.node) part.pieces = std::move(sp.pieces);
   if (auto layout = ctx.input_as<UvLayout>("layout")) {
     part.uvs.uv = layout->uv;
     part.uvs.triangles = layout->triangles;

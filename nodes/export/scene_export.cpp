@@ -70,20 +70,33 @@ void top_four_influences(const SceneMesh& m, const std::vector<uint32_t>& vertic
   }
 }
 
-// One glTF primitive of a scene mesh. With `corners`, vertices are split where the corner UVs differ
-// and TEXCOORD_0 is those UVs; otherwise the mesh's own UV sets become TEXCOORD_0..n.
-json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int material,
+// One glTF primitive: some triangles of a scene mesh.
+struct PrimitiveSpec {
+  uint32_t mesh = 0;  // index in Scene::meshes
+  // With corners, vertices are split where the corner UVs differ and TEXCOORD_0 is those UVs; otherwise
+  // the mesh's own UV sets become TEXCOORD_0..n.
+  const CornerSlice* corners = nullptr;
+  int material = -1;
+  const std::vector<uint32_t>* triangles = nullptr;  // indices into the mesh's triangles; null: all
+};
+
+json primitive(Builder& b, const SceneMesh& m, const PrimitiveSpec& spec,
                const std::vector<std::vector<glm::vec3>>* targets) {
+  const CornerSlice* corners = spec.corners;
+  const size_t n_triangles = spec.triangles ? spec.triangles->size() : m.triangles.size();
+  auto triangle = [&](size_t k) -> const glm::uvec3& {
+    return m.triangles[spec.triangles ? (*spec.triangles)[k] : k];
+  };
   std::vector<uint32_t> vertex_of;  // glTF vertex -> mesh vertex
   std::vector<uint32_t> indices;
   std::vector<glm::vec2> corner_uv;  // glTF vertex -> UV (with corners)
-  indices.reserve(m.triangles.size() * 3);
+  indices.reserve(n_triangles * 3);
   if (corners) {
     std::unordered_map<uint64_t, uint32_t> seen;
-    for (size_t t = 0; t < m.triangles.size(); ++t) {
+    for (size_t t = 0; t < n_triangles; ++t) {
       const glm::uvec3& uvt = corners->uvs->triangles[corners->first_triangle + t];
       for (int c = 0; c < 3; ++c) {
-        const uint32_t v = m.triangles[t][c], u = uvt[c];
+        const uint32_t v = triangle(t)[c], u = uvt[c];
         if (u >= corners->uvs->uv.size()) throw std::invalid_argument("a UV index is outside the UV list");
         const auto [it, fresh] = seen.emplace((uint64_t(v) << 32) | u, uint32_t(vertex_of.size()));
         if (fresh) {
@@ -93,6 +106,15 @@ json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int m
         indices.push_back(it->second);
       }
     }
+  } else if (spec.triangles) {
+    // Only the vertices these triangles use, so no attribute holds vertices nothing draws.
+    std::unordered_map<uint32_t, uint32_t> seen;
+    for (size_t t = 0; t < n_triangles; ++t)
+      for (int c = 0; c < 3; ++c) {
+        const auto [it, fresh] = seen.emplace(triangle(t)[c], uint32_t(vertex_of.size()));
+        if (fresh) vertex_of.push_back(triangle(t)[c]);
+        indices.push_back(it->second);
+      }
   } else {
     vertex_of.resize(m.positions.size());
     for (uint32_t v = 0; v < vertex_of.size(); ++v) vertex_of[v] = v;
@@ -134,7 +156,7 @@ json primitive(Builder& b, const SceneMesh& m, const CornerSlice* corners, int m
     attributes["WEIGHTS_0"] = b.add_floats(weights.data(), n, 4);
   }
   json p = {{"attributes", attributes}, {"indices", b.add_indices(indices)}, {"mode", 4}};
-  if (material >= 0) p["material"] = material;
+  if (spec.material >= 0) p["material"] = spec.material;
   if (corners && corners->variant_materials && !corners->variant_materials->empty()) {
     json mappings = json::array();
     for (size_t v = 0; v < corners->variant_materials->size(); ++v)
@@ -163,27 +185,30 @@ std::vector<std::vector<glm::vec3>> sequence_targets(const SceneMesh& m) {
   return out;
 }
 
-// A glTF mesh of some of a node's scene meshes; -1 if none has triangles. Morph targets are written when
-// every mesh has the same number of them (glTF requires it of a mesh's primitives); `targets` says how many
-// and `sequence` whether they are an OBJ sequence's frames.
+// A glTF mesh of primitives of some of a node's scene meshes; -1 if none has triangles. Morph targets are
+// written when every mesh has the same number of them (glTF requires it of a mesh's primitives);
+// `targets` says how many and `sequence` whether they are an OBJ sequence's frames.
 int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name,
-             const std::vector<uint32_t>& meshes, const std::vector<const CornerSlice*>& corners,
-             const std::vector<int>& materials, size_t& targets, bool& sequence) {
-  std::vector<std::vector<std::vector<glm::vec3>>> deltas(meshes.size());
-  sequence = !meshes.empty();
-  for (uint32_t mi : meshes)
-    sequence = sequence && scene.meshes[mi].sequenced() && !scene.meshes[mi].has_morphs();
-  for (size_t k = 0; k < meshes.size(); ++k)
-    deltas[k] = sequence ? sequence_targets(scene.meshes[meshes[k]]) : scene.meshes[meshes[k]].morph_deltas;
+             const std::vector<PrimitiveSpec>& specs, size_t& targets, bool& sequence) {
+  std::vector<std::vector<std::vector<glm::vec3>>> deltas(specs.size());
+  sequence = !specs.empty();
+  for (const PrimitiveSpec& sp : specs)
+    sequence = sequence && scene.meshes[sp.mesh].sequenced() && !scene.meshes[sp.mesh].has_morphs();
+  for (size_t k = 0; k < specs.size(); ++k)
+    deltas[k] =
+        sequence ? sequence_targets(scene.meshes[specs[k].mesh]) : scene.meshes[specs[k].mesh].morph_deltas;
   targets = deltas.empty() ? 0 : deltas[0].size();
   for (const auto& d : deltas)
     if (d.size() != targets) targets = 0;
   if (targets == 0) sequence = false;
   json prims = json::array();
-  for (size_t k = 0; k < meshes.size(); ++k) {
-    const SceneMesh& m = scene.meshes[meshes[k]];
-    if (m.triangles.empty() || m.positions.empty()) continue;
-    prims.push_back(primitive(b, m, corners[k], materials[k], targets > 0 ? &deltas[k] : nullptr));
+  uint32_t first_mesh = 0;
+  for (size_t k = 0; k < specs.size(); ++k) {
+    const SceneMesh& m = scene.meshes[specs[k].mesh];
+    if (m.triangles.empty() || m.positions.empty() || (specs[k].triangles && specs[k].triangles->empty()))
+      continue;
+    if (prims.empty()) first_mesh = specs[k].mesh;
+    prims.push_back(primitive(b, m, specs[k], targets > 0 ? &deltas[k] : nullptr));
   }
   if (prims.empty()) {
     targets = 0;
@@ -191,7 +216,7 @@ int add_mesh(Builder& b, const scene::Scene& scene, const std::string& name,
   }
   json mesh = {{"name", name}, {"primitives", std::move(prims)}};
   if (targets > 0) {
-    const SceneMesh& m0 = scene.meshes[meshes[0]];
+    const SceneMesh& m0 = scene.meshes[first_mesh];
     std::vector<float> w(targets, 0.f);
     for (size_t t = 0; t < targets && t < m0.morph_default_weights.size(); ++t)
       w[t] = m0.morph_default_weights[t];
@@ -304,26 +329,57 @@ class AnimationWriter {
 
 void add_scene(Builder& b, const scene::Scene& scene, const std::vector<TexturedPart>& parts,
                const SceneExportOptions& options) {
-  // Which part (if any) each node is, and each of its meshes' slice of the part's corner UVs.
-  std::vector<int> part_of(scene.nodes.size(), -1);
-  std::vector<std::vector<CornerSlice>> slices(scene.nodes.size());
-  for (size_t p = 0; p < parts.size(); ++p) {
-    const int node = scene.find_node(parts[p].node);
-    if (node < 0) throw std::invalid_argument("part '" + parts[p].node + "' is not a node of the scene");
-    part_of[size_t(node)] = int(p);
-    size_t first = 0;
-    for (uint32_t mi : scene.nodes[size_t(node)].meshes) {
-      slices[size_t(node)].push_back({&parts[p].uvs, first, parts[p].tangents, &parts[p].variant_materials});
-      first += scene.meshes[mi].triangles.size();
+  // What each (node, mesh) draws: the part's triangles with the part's material and corner UVs, and
+  // the mesh's other triangles (a selector part may take only some) as they are.
+  struct MeshCut {
+    CornerSlice slice;
+    int material = -1;
+    const std::vector<uint32_t>* part_triangles = nullptr;  // null: the whole mesh is the part's
+    std::vector<uint32_t> rest;                             // the mesh's triangles not in the part
+  };
+  std::map<std::pair<uint32_t, uint32_t>, MeshCut> cuts;
+  for (const TexturedPart& part : parts) {
+    std::vector<scene::PartPiece> node_pieces;
+    const std::vector<scene::PartPiece>* pieces = &part.pieces;
+    if (part.pieces.empty()) {
+      const int node = scene.find_node(part.node);
+      if (node < 0) throw std::invalid_argument("part '" + part.node + "' is not a node of the scene");
+      for (uint32_t mi : scene.nodes[size_t(node)].meshes) node_pieces.push_back({uint32_t(node), mi});
+      pieces = &node_pieces;
     }
-    if (!parts[p].variant_materials.empty() && parts[p].variant_materials.size() != options.variants.size())
-      throw std::invalid_argument(
-          "part '" + parts[p].node + "' has " + std::to_string(parts[p].variant_materials.size()) +
-          " variant materials for " + std::to_string(options.variants.size()) + " variants");
-    if (first != parts[p].uvs.triangles.size())
-      throw std::invalid_argument("part '" + parts[p].node + "' has " + std::to_string(first) +
-                                  " triangles, its UVs cover " +
-                                  std::to_string(parts[p].uvs.triangles.size()));
+    if (!part.variant_materials.empty() && part.variant_materials.size() != options.variants.size())
+      throw std::invalid_argument("part '" + part.node + "' has " +
+                                  std::to_string(part.variant_materials.size()) + " variant materials for " +
+                                  std::to_string(options.variants.size()) + " variants");
+    size_t first = 0;
+    for (const scene::PartPiece& piece : *pieces) {
+      if (piece.node >= scene.nodes.size() || piece.mesh >= scene.meshes.size())
+        throw std::invalid_argument("part '" + part.node + "' names a node or mesh outside the scene");
+      const auto& node_meshes = scene.nodes[piece.node].meshes;
+      if (std::find(node_meshes.begin(), node_meshes.end(), piece.mesh) == node_meshes.end())
+        throw std::invalid_argument("part '" + part.node + "' takes a mesh its node does not place");
+      const size_t n_mesh = scene.meshes[piece.mesh].triangles.size();
+      const auto [it, fresh] = cuts.try_emplace({piece.node, piece.mesh});
+      if (!fresh) throw std::invalid_argument("part '" + part.node + "' overlaps another part");
+      MeshCut& cut = it->second;
+      cut.slice = {&part.uvs, first, part.tangents, &part.variant_materials};
+      cut.material = part.material;
+      if (!piece.all) {
+        cut.part_triangles = &piece.triangles;
+        std::vector<bool> in_part(n_mesh, false);
+        for (uint32_t t : piece.triangles) {
+          if (t >= n_mesh)
+            throw std::invalid_argument("part '" + part.node + "' has a triangle out of range");
+          in_part[t] = true;
+        }
+        for (uint32_t t = 0; t < n_mesh; ++t)
+          if (!in_part[t]) cut.rest.push_back(t);
+      }
+      first += piece.all ? n_mesh : piece.triangles.size();
+    }
+    if (first != part.uvs.triangles.size())
+      throw std::invalid_argument("part '" + part.node + "' has " + std::to_string(first) +
+                                  " triangles, its UVs cover " + std::to_string(part.uvs.triangles.size()));
   }
 
   const auto children = scene.children();
@@ -350,19 +406,23 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
     if (!children[i].empty()) node["children"] = children[i];
     std::vector<uint32_t> rigid, skinned;
     for (uint32_t mi : sn.meshes) (scene.meshes[mi].skinned() ? skinned : rigid).push_back(mi);
-    auto corner_of = [&](uint32_t mi) -> const CornerSlice* {
-      if (part_of[i] < 0) return nullptr;
-      const auto it = std::find(sn.meshes.begin(), sn.meshes.end(), mi);
-      return &slices[i][size_t(it - sn.meshes.begin())];
+    // The primitives of mesh mi on this node: the part's triangles and the rest, or the whole mesh.
+    auto specs_of = [&](uint32_t mi, std::vector<PrimitiveSpec>& out) {
+      const auto it = cuts.find({uint32_t(i), mi});
+      if (it == cuts.end()) {
+        out.push_back({mi, nullptr, options.default_material, nullptr});
+        return;
+      }
+      const MeshCut& cut = it->second;
+      out.push_back({mi, &cut.slice, cut.material, cut.part_triangles});
+      if (cut.part_triangles) out.push_back({mi, nullptr, options.default_material, &cut.rest});
     };
-    const int material = part_of[i] >= 0 ? parts[size_t(part_of[i])].material : options.default_material;
     if (!rigid.empty()) {
-      std::vector<const CornerSlice*> c;
-      for (uint32_t mi : rigid) c.push_back(corner_of(mi));
+      std::vector<PrimitiveSpec> specs;
+      for (uint32_t mi : rigid) specs_of(mi, specs);
       size_t targets = 0;
       bool sequence = false;
-      const int mesh =
-          add_mesh(b, scene, sn.name, rigid, c, std::vector<int>(rigid.size(), material), targets, sequence);
+      const int mesh = add_mesh(b, scene, sn.name, specs, targets, sequence);
       if (mesh >= 0) {
         node["mesh"] = mesh;
         if (targets) mesh_nodes[i].push_back({int(i), targets, sequence});
@@ -375,8 +435,10 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
     for (uint32_t mi : skinned) {
       size_t targets = 0;
       bool sequence = false;
+      std::vector<PrimitiveSpec> specs;
+      specs_of(mi, specs);
       const int mesh = add_mesh(b, scene, scene.meshes[mi].name.empty() ? sn.name : scene.meshes[mi].name,
-                                {mi}, {corner_of(mi)}, {material}, targets, sequence);
+                                specs, targets, sequence);
       if (mesh < 0) continue;
       const int skin = add_skin(b, scene.meshes[mi]);
       if (can_carry) {

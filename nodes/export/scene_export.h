@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "export/gltf_builder.h"
+#include "scene/part_select.h"
 #include "scene/scene_model.h"
 
 namespace texgraph::gltf {
@@ -21,12 +22,19 @@ struct CornerUvs {
 };
 
 struct TexturedPart {
-  std::string node;  // scene node name
+  // The part's name: a scene node's, or a selector part's ("material:NAME", ...) whose `pieces` say
+  // which triangles it takes.
+  std::string node;
+  // UVs of the part's triangles: the pieces' triangles in order, or the node's meshes' as CornerUvs says.
   CornerUvs uvs;
   int material = -1;      // index in the builder
   bool tangents = false;  // write TANGENT (the material has a normal map)
   // Material of each variant in SceneExportOptions::variants (KHR_materials_variants), same order.
   std::vector<int> variant_materials;
+  // The triangles of a selector part (scene/part_select.h); empty: every mesh of the node `node`. Where
+  // a piece takes only some of a mesh's triangles, the mesh is written as two primitives: the part's
+  // triangles with the part's material and the rest with the default one, sharing skin and morphs.
+  std::vector<scene::PartPiece> pieces;
 };
 
 struct SceneExportOptions {
