@@ -132,6 +132,140 @@ TEST(GltfValidator, MultiPartAssetThroughTheDefaultGraph) {
   }
 }
 
+// One skinned mesh "robot" with a material per primitive, bound to two joints, keyed at 30 fps for 1 s:
+//   primitive 0, material "left_mat":  a 2 m x 1 m plate in y = 0, z in [-1, 0], on joint "base";
+//   primitive 1, material "right_mat": the same for z in [0, 1], on "base";
+//   primitive 2, material "tip_mat":   a 10 cm triangle 2 cm above the left plate, on joint "arm",
+//                                      which slides along +x at 1 m/s, and one 1 m below the plates on
+//                                      "base" (so joint:arm takes only part of the primitive).
+std::string skinned_parts_glb() {
+  using texgraph::files::Vec2;
+  using texgraph::files::Vec3;
+  texgraph::files::GltfBuilder g;
+  g.doc["materials"] = json::array();
+  for (const char* m : {"left_mat", "right_mat", "tip_mat"}) g.doc["materials"].push_back({{"name", m}});
+  struct Prim {
+    std::vector<Vec3> pos;
+    std::vector<Vec2> uv;
+    std::vector<uint16_t> tris;
+    std::vector<uint16_t> joint;  // per vertex
+  };
+  const std::vector<Vec2> quad_uv = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+  const std::vector<Prim> prims = {
+      {{{-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}}, quad_uv, {0, 2, 1, 0, 3, 2}, {0, 0, 0, 0}},
+      {{{-1, 0, 0}, {1, 0, 0}, {1, 0, 1}, {-1, 0, 1}}, quad_uv, {0, 2, 1, 0, 3, 2}, {0, 0, 0, 0}},
+      {{{-0.05f, 0.02f, -0.55f},
+        {0.05f, 0.02f, -0.55f},
+        {0, 0.02f, -0.45f},
+        {-0.05f, -1, 0.5f},
+        {0.05f, -1, 0.5f},
+        {0, -1, 0.6f}},
+       {{0, 0}, {0.5f, 0}, {0.25f, 1}, {0.5f, 0}, {1, 0}, {0.75f, 1}},
+       {0, 1, 2, 3, 4, 5},
+       {1, 1, 1, 0, 0, 0}}};
+  json list = json::array();
+  for (size_t k = 0; k < prims.size(); ++k) {
+    const Prim& p = prims[k];
+    std::vector<float> pos, uv, w;
+    std::vector<uint16_t> j;
+    for (auto& q : p.pos) pos.insert(pos.end(), q.begin(), q.end());
+    for (auto& q : p.uv) uv.insert(uv.end(), q.begin(), q.end());
+    for (size_t v = 0; v < p.pos.size(); ++v) {
+      j.insert(j.end(), {p.joint[v], 0, 0, 0});
+      w.insert(w.end(), {1.f, 0.f, 0.f, 0.f});
+    }
+    list.push_back({{"attributes",
+                     {{"POSITION", g.add_floats(pos, 3)},
+                      {"TEXCOORD_0", g.add_floats(uv, 2)},
+                      {"JOINTS_0", g.add_u16(j, "VEC4")},
+                      {"WEIGHTS_0", g.add_floats(w, 4)}}},
+                    {"indices", g.add_indices(p.tris)},
+                    {"material", int(k)},
+                    {"mode", 4}});
+  }
+  g.doc["meshes"].push_back({{"name", "robot"}, {"primitives", list}});
+  const std::vector<float> ibm = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
+                                  1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const int ibm_acc = g.add_floats(ibm, 16);
+  g.add_node({{"name", "robot"}, {"mesh", 0}, {"skin", 0}}, true);
+  const int base = g.add_node({{"name", "base"}}, true);
+  const int arm = g.add_node({{"name", "arm"}}, true);
+  g.doc["skins"] = json::array({{{"joints", {base, arm}}, {"inverseBindMatrices", ibm_acc}}});
+  g.animate_translation(arm, {0, 1}, {{-0.5f, 0, 0}, {0.5f, 0, 0}});
+  return g.glb_bytes();
+}
+
+// Triangles per material name over every mesh a node draws.
+std::map<std::string, size_t> triangles_per_material(const json& doc) {
+  std::map<std::string, size_t> out;
+  for (const auto& n : doc["nodes"]) {
+    if (!n.contains("mesh")) continue;
+    for (const auto& p : doc["meshes"][n["mesh"].get<size_t>()]["primitives"])
+      out[doc["materials"][p["material"].get<size_t>()]["name"].get<std::string>()] +=
+          doc["accessors"][p["indices"].get<size_t>()]["count"].get<size_t>() / 3;
+  }
+  return out;
+}
+
+// A scratchee picked by material in a merged skinned mesh: its triangles take the maps' material, the
+// other primitives stay as they were, and both files are valid glTF.
+TEST(GltfValidator, MaterialSelectedPartOfASkinnedMesh) {
+  REQUIRE_VALIDATOR();
+  TempDir dir;
+  write_bytes(dir / "robot.glb", skinned_parts_glb());
+  const CommandRun r =
+      graphrun(dir / "out", kGraphs + "scratch_default.json --set scene='" + (dir / "robot.glb").string() +
+                                "' --set scratcher=material:tip_mat "
+                                "--set scratchee=material:left_mat --set threshold=5cm "
+                                "--set frames=[0,30] --set resolution=[64,64]");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"model.glb", "uv_layout.glb"}) {
+    const CommandRun v = validate(dir / "out" / file);
+    EXPECT_EQ(v.exit_code, 0) << file << "\n" << v.output;
+  }
+  const json doc = glb_json(dir / "out" / "model.glb");
+  // 2 + 2 + 2 triangles in the source: the scratchee's 2 on the maps, the other 4 on the plain material.
+  const auto per_material = triangles_per_material(doc);
+  EXPECT_EQ(per_material, (std::map<std::string, size_t>{{"material:left_mat_wear", 2}, {"default", 4}}));
+  // The skin is still on the mesh, the wear material has its textures, the animation is kept.
+  bool skinned = false;
+  for (const auto& n : doc["nodes"]) skinned = skinned || (n.contains("mesh") && n.contains("skin"));
+  EXPECT_TRUE(skinned);
+  bool textured = false;
+  for (const auto& m : doc["materials"])
+    if (m["name"] == "material:left_mat_wear")
+      textured = m["pbrMetallicRoughness"].contains("baseColorTexture");
+  EXPECT_TRUE(textured);
+  EXPECT_EQ(doc["animations"].size(), 1u);
+  // uv_layout.glb is the scratchee alone: its 2 triangles.
+  const json layout = glb_json(dir / "out" / "uv_layout.glb");
+  EXPECT_EQ(layout["accessors"][layout["meshes"][0]["primitives"][0]["indices"].get<size_t>()]["count"], 6u);
+}
+
+// A scratchee picked by joint takes part of a primitive: the primitive is split into the part's
+// triangle (the maps' material) and the other one (as it was), both still skinned.
+TEST(GltfValidator, JointSelectedPartSplitsAPrimitive) {
+  REQUIRE_VALIDATOR();
+  TempDir dir;
+  write_bytes(dir / "robot.glb", skinned_parts_glb());
+  const CommandRun r =
+      graphrun(dir / "out", kGraphs + "scratch_default.json --set scene='" + (dir / "robot.glb").string() +
+                                "' --set scratcher=material:left_mat "
+                                "--set scratchee=joint:arm --set threshold=5cm "
+                                "--set frames=[0,30] --set resolution=[64,64]");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* file : {"model.glb", "uv_layout.glb"}) {
+    const CommandRun v = validate(dir / "out" / file);
+    EXPECT_EQ(v.exit_code, 0) << file << "\n" << v.output;
+  }
+  const json doc = glb_json(dir / "out" / "model.glb");
+  EXPECT_EQ(triangles_per_material(doc),
+            (std::map<std::string, size_t>{{"joint:arm_wear", 1}, {"default", 5}}));
+  size_t primitives = 0;
+  for (const auto& m : doc["meshes"]) primitives += m["primitives"].size();
+  EXPECT_EQ(primitives, 4u);  // left, right, and the tip primitive's two halves
+}
+
 TEST(GltfValidator, KhronosSamplesRewritten) {
   REQUIRE_VALIDATOR();
   const auto samples = sample_files();

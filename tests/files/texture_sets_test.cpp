@@ -87,14 +87,12 @@ std::string bytes_of(const fs::path& p) {
 struct Bench {
   TempDir dir{"texture_sets"};
   Bench() { write_file(dir / "bench.gltf", bench_gltf()); }
-  // The maps (model.glb places maps on scene nodes, and these parts are materials of one node).
+  // The whole default graph, model.glb and uv_layout.glb included.
   CommandResult run(const std::string& out, const std::string& args) const {
     return run_graphrun(dir.path(), "scratch_default.json --no-cache --out " + out +
                                         " --set scene=bench.gltf --set threshold=5cm "
                                         "--set resolution=[64,64] " +
-                                        args +
-                                        " --only write_counts write_density write_heatmap write_overlay "
-                                        "write_albedo write_height write_normal");
+                                        args);
   }
 };
 
