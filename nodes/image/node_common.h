@@ -50,6 +50,35 @@ inline std::pair<int, int> resolution_param(const ComputeContext& ctx, const std
   return {int(w), int(h)};
 }
 
+// The size of builtin textures, and of maps when nothing else gives one.
+inline constexpr std::pair<int, int> kDefaultMapSize{1024, 1024};
+
+// A 'resolution' param that may also be "auto" (the maps follow another image's size).
+inline ParamSpec auto_resolution_spec(const std::string& doc) {
+  return {"resolution", ParamType::Json, json::array({1024, 1024}), doc};
+}
+
+inline bool resolution_is_auto(const ParamView& p) {
+  const json& v = p.raw("resolution");
+  return v.is_string() && v.get<std::string>() == "auto";
+}
+
+// 'resolution' as [width, height], or for "auto" the size of `like`'s first tile, else `fallback`.
+inline std::pair<int, int> auto_resolution_param(const ComputeContext& ctx, int64_t channels,
+                                                 const Image* like, std::pair<int, int> fallback) {
+  const json& v = ctx.params().raw("resolution");
+  if (resolution_is_auto(ctx.params()))
+    return like && !like->tiles.empty()
+               ? std::pair<int, int>{int(like->tiles[0].buffer.width), int(like->tiles[0].buffer.height)}
+               : fallback;
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer() ||
+      v[0].get<int64_t>() < 1 || v[1].get<int64_t>() < 1 || v[0].get<int64_t>() > 65536 ||
+      v[1].get<int64_t>() > 65536)
+    throw NodeError("resolution",
+                    "expected [width, height] (integers 1 to 65536) or \"auto\", got " + v.dump());
+  return resolution_param(ctx, "resolution", channels);
+}
+
 // The tile of `img` with this udim, or null.
 inline const ImageBuffer* find_tile(const Image& img, int udim) {
   for (const ImageTile& t : img.tiles)

@@ -8,9 +8,9 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram";
-  s.version = 3;  // 3: exact fixed-point sums (order-independent, mergeable)
+  s.version = 4;  // 4: resolution "auto" follows size_of
   s.doc = histogram_doc();
-  s.inputs = {{"contacts", "contacts", "contacts in the scratchee's UV space"}};
+  s.inputs = {{"contacts", "contacts", "contacts in the scratchee's UV space"}, histogram_size_of_input()};
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
                {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
   s.params = histogram_param_specs();
@@ -18,7 +18,7 @@ NodeSpec spec() {
 }
 
 void compute(ComputeContext& ctx) {
-  const HistogramParams hp = histogram_params(ctx);
+  const HistogramParams hp = histogram_params(ctx, true);
   set_histogram_outputs(ctx, accumulate_contacts(ctx, hp, nullptr)->accumulator());
 }
 

@@ -21,8 +21,8 @@ std::string histogram_doc() {
 
 std::vector<ParamSpec> histogram_param_specs() {
   return {
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0,
-       65536.0},
+      auto_resolution_spec("[width, height] of each tile, or \"auto\": the size of 'size_of' (1024x1024 "
+                           "when it is not connected)"),
       {"weight",
        ParamType::Enum,
        "count",
@@ -47,10 +47,16 @@ std::vector<ParamSpec> histogram_param_specs() {
   };
 }
 
-HistogramParams histogram_params(const ComputeContext& ctx) {
+PortSpec histogram_size_of_input() {
+  return {"size_of", "image",
+          "optional: with resolution \"auto\", the tiles take this image's size (its first tile)", false};
+}
+
+HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of) {
   const ParamView& p = ctx.params();
   HistogramParams hp;
-  std::tie(hp.width, hp.height) = resolution_param(ctx, "resolution", 3);
+  const auto like = has_size_of && resolution_is_auto(p) ? image_input(ctx, "size_of", false) : nullptr;
+  std::tie(hp.width, hp.height) = auto_resolution_param(ctx, 3, like.get(), kDefaultMapSize);
   const std::string w = p.get_string("weight"), sp = p.get_string("splat");
   hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
   hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;

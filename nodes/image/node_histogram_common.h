@@ -12,7 +12,10 @@ namespace texgraph::imaging::nodes {
 
 std::vector<ParamSpec> histogram_param_specs();
 std::string histogram_doc();
-HistogramParams histogram_params(const ComputeContext& ctx);
+// The optional "size_of" input of histogram and histogram.partial.
+PortSpec histogram_size_of_input();
+// The params; with resolution "auto", the size of the "size_of" input when `has_size_of`, else 1024x1024.
+HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of);
 
 // Sums the contacts on the "contacts" port over the sampled times `range` (all of them if null): a
 // ContactStream chunk by chunk, or a materialized list (only whole). Returns the partial sums.

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <optional>
 
+#include "image/node_common.h"
 #include "image/node_histogram_common.h"
 
 namespace texgraph::imaging::nodes {
@@ -12,7 +14,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram.merge";
-  s.version = 1;
+  s.version = 2;  // 2: resolution "auto" takes the parts' size
   s.doc =
       "A 'histogram' from the partial sums of all shards of its sampled times (files written by graphrun "
       "--shard), merged in the order given: the same bytes as one histogram over all of them. The params "
@@ -34,10 +36,13 @@ bool same_params(const HistogramParams& a, const HistogramParams& b) {
 }
 
 void compute(ComputeContext& ctx) {
-  const HistogramParams hp = histogram_params(ctx);
+  HistogramParams hp = histogram_params(ctx, false);
+  // Resolution "auto" followed the shards' 'size_of' input, which the merge does not have: their sums
+  // carry the size.
+  const bool size_from_parts = resolution_is_auto(ctx.params());
   const std::vector<std::string> parts = ctx.params().get_strings("parts");
   if (parts.empty()) throw NodeError("parts", "no partial sums to merge");
-  HistogramAccumulator total(hp, ctx.memory_budget());
+  std::optional<HistogramAccumulator> total;
   size_t contacts = 0;
   for (size_t i = 0; i < parts.size(); ++i) {
     ctx.check_cancelled();
@@ -49,15 +54,22 @@ void compute(ComputeContext& ctx) {
     } catch (const std::runtime_error& e) {
       throw NodeError("parts", parts[i] + ": " + e.what());
     }
+    if (!total) {
+      if (size_from_parts) {
+        hp.width = part->accumulator().params().width;
+        hp.height = part->accumulator().params().height;
+      }
+      total.emplace(hp, ctx.memory_budget());
+    }
     if (!same_params(part->accumulator().params(), hp))
       throw NodeError("parts", parts[i] + ": summed with other resolution, weight, splat or direction");
-    total.merge(part->accumulator());
+    total->merge(part->accumulator());
     contacts += part->contacts();
     ctx.progress(0.9 * double(i + 1) / double(parts.size()));
   }
   if (contacts == 0)
     ctx.warn(fmt::format("no contacts in any of the {} shards: the maps are empty", parts.size()));
-  set_histogram_outputs(ctx, total);
+  set_histogram_outputs(ctx, *total);
 }
 
 }  // namespace

@@ -10,13 +10,14 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram.partial";
-  s.version = 2;  // 2: the sums deflated
+  s.version = 3;  // 3: resolution "auto" follows size_of
   s.doc =
       "The exact sums of a 'histogram' over shard K of N of its contact stream's sampled times (contiguous "
       "runs, every sampled time in exactly one shard): histogram.merge of all N gives the histogram's bytes. "
       "What graphrun --shard K/N evaluates in place of each histogram node. " +
       histogram_doc();
-  s.inputs = {{"contacts", "contacts", "a contact stream in the scratchee's UV space"}};
+  s.inputs = {{"contacts", "contacts", "a contact stream in the scratchee's UV space"},
+              histogram_size_of_input()};
   s.outputs = {{"partial", "histogram_partial", "the shard's sums, mergeable"}};
   s.params = histogram_param_specs();
   s.params.push_back(
@@ -29,7 +30,7 @@ NodeSpec spec() {
 }
 
 void compute(ComputeContext& ctx) {
-  const HistogramParams hp = histogram_params(ctx);
+  const HistogramParams hp = histogram_params(ctx, true);
   const auto [k, n] = ctx.params().get_int_pair("shard");
   const ValuePtr input = ctx.input_lazy("contacts");
   const auto stream = std::dynamic_pointer_cast<const ContactStream>(input);

@@ -35,8 +35,8 @@ NodeSpec spec() {
        {},
        {},
        {"auto", "color", "data"}},
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}),
-       "[width, height] of builtin textures (files keep their own)", 1.0, 65536.0},
+      auto_resolution_spec("[width, height] of builtin textures (files keep their own, and are said to "
+                           "differ from it); \"auto\": builtin textures at 1024x1024, files as they are"),
       {"channels", ParamType::StringList, json::array(),
        "channels to keep, by name (R, A) or index; empty = all"},
   };
@@ -64,7 +64,7 @@ void compute(ComputeContext& ctx) {
   const std::string role = p.get_string("role");
   Image img;
   if (path.rfind("builtin:", 0) == 0) {
-    const auto [w, h] = resolution_param(ctx, "resolution", 4);
+    const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
     img = blame("path", [&] { return builtin_texture(path.substr(8), w, h); });
     if (role == "data") img.role = ImageRole::Data;
   } else {
@@ -82,8 +82,8 @@ void compute(ComputeContext& ctx) {
       ctx.check_image_size("path", t.buffer.width, t.buffer.height, t.buffer.channels);
     // Maps made at 'resolution' (counts, heat map) and maps made over this image (albedo, normal)
     // would then differ in size, or be stretched when the aspect differs.
-    const auto [w, h] = p.get_int_pair("resolution");
-    if (img.tiles.size() == 1) {
+    const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
+    if (img.tiles.size() == 1 && !resolution_is_auto(p)) {
       const int64_t fw = img.tiles[0].buffer.width, fh = img.tiles[0].buffer.height;
       if (fw != w || fh != h) {
         std::ostringstream m;

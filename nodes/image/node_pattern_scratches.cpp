@@ -53,7 +53,8 @@ NodeSpec spec() {
   s.params = {
       {"source", ParamType::InputPath, "builtin:procedural",
        "builtin:procedural (strokes drawn here) or a file of scratch imagery"},
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height]", 1.0, 65536.0},
+      auto_resolution_spec("[width, height] the strokes are drawn at; \"auto\": the size of 'size_of' "
+                           "(1024x1024 when it is not connected)"),
       {"seed", ParamType::Int, 1, "random seed", 0.0, {}},
       {"density", ParamType::Float, d.density, "strokes per unit UV area", 0.0, 1e7},
       {"length", ParamType::Float, d.length, "mean stroke length, UV units (strokes vary 0.4x to 1.6x)", 1e-5,
@@ -137,11 +138,12 @@ ScratchImages file_imagery(const std::string& path, const ScratchParams& sp, con
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   ScratchParams sp;
-  std::tie(sp.width, sp.height) = resolution_param(ctx, "resolution", 5);
+  const auto like = image_input(ctx, "size_of", false);
+  std::tie(sp.width, sp.height) = auto_resolution_param(ctx, 5, like.get(), kDefaultMapSize);
   // Strokes are drawn at 'resolution' and then averaged down or up to size_of's size: thin strokes on a
   // small base texture keep their share of each texel instead of vanishing between texel centres.
   int out_w = sp.width, out_h = sp.height;
-  if (auto like = image_input(ctx, "size_of", false); like && !like->tiles.empty()) {
+  if (like && !like->tiles.empty()) {
     out_w = like->tiles[0].buffer.width;
     out_h = like->tiles[0].buffer.height;
   }

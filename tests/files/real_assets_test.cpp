@@ -411,30 +411,50 @@ TEST(RealAssetsCli, DryRunResolvesSelectorsAgainstTheScene) {
   EXPECT_FALSE(fs::exists(r.dir / "out")) << good.output;
 }
 
-TEST(RealAssetsCli, ABaseTextureOfAnotherSizeWarns) {
+// The maps follow the base texture's size unless 'resolution' is set; an explicit resolution wins, and
+// a base of another size or aspect is then said to differ.
+TEST(RealAssetsCli, MapsFollowTheBaseTextureUnlessResolutionIsSet) {
   TempDir dir("base_size");
-  auto run = [&](int w, int h) {
+  auto run = [&](int w, int h, const std::string& extra) {
     const std::string name = "base_" + std::to_string(w) + "x" + std::to_string(h) + ".png";
     EXPECT_TRUE(write_png(dir / name, w, h, std::vector<uint8_t>(size_t(w) * size_t(h) * 3, 128)));
-    return run_graphrun(dir.path(),
-                        "scratch_default.json --no-cache --out out --only base --set base=" + name);
+    fs::remove_all(dir / "out");
+    return run_graphrun(dir.path(), "scratch_default.json --no-cache --out out --set base=" + name + extra);
   };
-  // 200x100 against the default [1024, 1024]: another size and another aspect.
-  const auto wide = run(200, 100);
+  auto size_of = [&](const char* file) {
+    const Picture p = read_picture(dir / "out" / file);
+    return std::to_string(p.width) + "x" + std::to_string(p.height);
+  };
+  for (auto [w, h] : {std::pair{200, 100}, std::pair{512, 512}}) {
+    const std::string base = std::to_string(w) + "x" + std::to_string(h);
+    const auto follow = run(w, h, "");
+    EXPECT_EQ(follow.exit_code, 0) << follow.output;
+    EXPECT_EQ(follow.output.find("'resolution'"), std::string::npos) << follow.output;
+    for (const char* file : {"counts.exr", "density.exr", "heatmap.png", "overlay.png", "albedo.png",
+                             "height.png", "normal.png"})
+      EXPECT_EQ(size_of(file), base) << file << "\n" << follow.output;
+  }
+  // Explicit [1024, 1024] against a 200x100 base: another size and another aspect.
+  const auto wide = run(200, 100, " --set resolution=[1024,1024]");
   EXPECT_EQ(wide.exit_code, 0) << wide.output;
   for (const char* want : {"base_200x100.png' is 200x100 but 'resolution' is [1024, 1024]",
                            "will differ in size, and its aspect differs, so contacts are stretched over it",
                            "set resolution to [200, 100] to match"})
     EXPECT_NE(wide.output.find(want), std::string::npos) << want << "\n" << wide.output;
-  // 512x512: another size, the same aspect.
-  const auto half = run(512, 512);
-  EXPECT_NE(half.output.find("is 512x512 but 'resolution' is [1024, 1024]"), std::string::npos)
-      << half.output;
-  EXPECT_EQ(half.output.find("aspect differs"), std::string::npos) << half.output;
-  // The size of the maps: nothing to say.
-  const auto same = run(1024, 1024);
+  EXPECT_EQ(size_of("counts.exr"), "1024x1024") << wide.output;
+  EXPECT_EQ(size_of("heatmap.png"), "1024x1024") << wide.output;
+  EXPECT_EQ(size_of("albedo.png"), "200x100") << wide.output;
+  // Explicit [300, 300] against 512x512: another size, the same aspect.
+  const auto square = run(512, 512, " --set resolution=[300,300]");
+  EXPECT_NE(square.output.find("is 512x512 but 'resolution' is [300, 300]"), std::string::npos)
+      << square.output;
+  EXPECT_EQ(square.output.find("aspect differs"), std::string::npos) << square.output;
+  EXPECT_EQ(size_of("counts.exr"), "300x300") << square.output;
+  // Explicitly the base's size: nothing to say.
+  const auto same = run(512, 512, " --set resolution=[512,512]");
   EXPECT_EQ(same.exit_code, 0) << same.output;
-  EXPECT_EQ(same.output.find("warning"), std::string::npos) << same.output;
+  EXPECT_EQ(same.output.find("'resolution'"), std::string::npos) << same.output;
+  EXPECT_EQ(size_of("counts.exr"), "512x512") << same.output;
 }
 
 TEST(RealAssets, KhronosCesiumManPartsByJoint) {
