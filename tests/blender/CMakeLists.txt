@@ -24,3 +24,8 @@ if(TARGET texgraph_blender_zip)
     ENVIRONMENT "TEXGRAPH_BLENDER_ZIP=${TEXGRAPH_BLENDER_ZIP};TEXGRAPH_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/ui_test"
     TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "blender")
 endif()
+# Units: a cm FBX and an m glTF of one motion, written by Blender, give the same maps with thresholds
+# "2cm" and 0.02. About 5 s.
+add_test(NAME blender_units COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/units_test.py)
+set_tests_properties(blender_units PROPERTIES ENVIRONMENT "TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>"
+  TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "blender")
