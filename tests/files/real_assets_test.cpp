@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <set>
 
 #include "graphrun_support.h"
@@ -411,6 +413,11 @@ TEST(RealAssetsCli, DryRunResolvesSelectorsAgainstTheScene) {
   EXPECT_FALSE(fs::exists(r.dir / "out")) << good.output;
 }
 
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // The maps follow the base texture's size unless 'resolution' is set; an explicit resolution wins, and
 // a base of another size or aspect is then said to differ.
 TEST(RealAssetsCli, MapsFollowTheBaseTextureUnlessResolutionIsSet) {
@@ -434,6 +441,19 @@ TEST(RealAssetsCli, MapsFollowTheBaseTextureUnlessResolutionIsSet) {
                              "height.png", "normal.png"})
       EXPECT_EQ(size_of(file), base) << file << "\n" << follow.output;
   }
+  // Sharded, the merge takes the shards' size: the bytes of the whole run (the 512x512 one above).
+  const std::string base = " --no-cache --set base=base_512x512.png";
+  for (const char* k : {"0/2", "1/2"}) {
+    const auto shard =
+        run_graphrun(dir.path(), std::string("scratch_default.json --out shards --shard ") + k + base);
+    EXPECT_EQ(shard.exit_code, 0) << shard.output;
+  }
+  const auto merged =
+      run_graphrun(dir.path(), "scratch_default.json --out merged --merge-shards shards" + base);
+  EXPECT_EQ(merged.exit_code, 0) << merged.output;
+  const std::string whole = file_bytes(dir / "out" / "counts.exr");
+  EXPECT_FALSE(whole.empty());
+  EXPECT_EQ(file_bytes(dir / "merged" / "counts.exr"), whole) << merged.output;
   // Explicit [1024, 1024] against a 200x100 base: another size and another aspect.
   const auto wide = run(200, 100, " --set resolution=[1024,1024]");
   EXPECT_EQ(wide.exit_code, 0) << wide.output;
