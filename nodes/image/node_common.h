@@ -63,19 +63,28 @@ inline bool resolution_is_auto(const ParamView& p) {
   return v.is_string() && v.get<std::string>() == "auto";
 }
 
+// Validation of such a param (NodeSpec::check_params), so a bad value is refused before anything runs.
+inline void check_auto_resolution(const ParamView& p) {
+  if (resolution_is_auto(p)) return;
+  const json& v = p.raw("resolution");
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
+    throw NodeError("resolution", "expected [width, height] (two integers) or \"auto\", got " + v.dump());
+  for (const json& e : v) {
+    if (e.get<int64_t>() < 1)
+      throw NodeError("resolution", std::to_string(e.get<int64_t>()) + " is below the minimum 1");
+    if (e.get<int64_t>() > 65536)
+      throw NodeError("resolution", std::to_string(e.get<int64_t>()) + " is above the maximum 65536");
+  }
+}
+
 // 'resolution' as [width, height], or for "auto" the size of `like`'s first tile, else `fallback`.
 inline std::pair<int, int> auto_resolution_param(const ComputeContext& ctx, int64_t channels,
                                                  const Image* like, std::pair<int, int> fallback) {
-  const json& v = ctx.params().raw("resolution");
   if (resolution_is_auto(ctx.params()))
     return like && !like->tiles.empty()
                ? std::pair<int, int>{int(like->tiles[0].buffer.width), int(like->tiles[0].buffer.height)}
                : fallback;
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer() ||
-      v[0].get<int64_t>() < 1 || v[1].get<int64_t>() < 1 || v[0].get<int64_t>() > 65536 ||
-      v[1].get<int64_t>() > 65536)
-    throw NodeError("resolution",
-                    "expected [width, height] (integers 1 to 65536) or \"auto\", got " + v.dump());
+  check_auto_resolution(ctx.params());
   return resolution_param(ctx, "resolution", channels);
 }
 

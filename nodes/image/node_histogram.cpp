@@ -1,5 +1,6 @@
 // histogram: contacts binned into a texel grid per UDIM tile (thesis figure 3.6), plus the axial
 // direction map that pattern.scratches can follow.
+#include "image/node_common.h"
 #include "image/node_histogram_common.h"
 
 namespace texgraph::imaging::nodes {
@@ -14,6 +15,7 @@ NodeSpec spec() {
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
                {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
   s.params = histogram_param_specs();
+  s.check_params = check_auto_resolution;
   return s;
 }
 

@@ -27,6 +27,7 @@ NodeSpec spec() {
       {"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});
   s.params.push_back({"digest", ParamType::String, "",
                       "a hash of the parts' content (their paths alone do not key the cache)"});
+  s.check_params = check_auto_resolution;
   return s;
 }
 

@@ -2,6 +2,7 @@
 // processes or machines (graphrun --shard rewrites a graph's histogram nodes into these).
 #include <fmt/format.h>
 
+#include "image/node_common.h"
 #include "image/node_histogram_common.h"
 
 namespace texgraph::imaging::nodes {
@@ -23,6 +24,7 @@ NodeSpec spec() {
   s.params.push_back(
       {"shard", ParamType::IntPair, json::array({0, 1}), "[K, N]: shard K (0-based) of N", 0.0, 1e9});
   s.check_params = [](const ParamView& p) {
+    check_auto_resolution(p);
     const auto [k, n] = p.get_int_pair("shard");
     if (n < 1 || k >= n) throw NodeError("shard", fmt::format("shard [{}, {}]: K must be below N", k, n));
   };

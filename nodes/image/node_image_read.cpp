@@ -55,6 +55,7 @@ NodeSpec spec() {
     }
     return key.str();
   };
+  s.check_params = check_auto_resolution;
   return s;
 }
 

@@ -97,6 +97,7 @@ NodeSpec spec() {
        "stroke's start (no hooks where the motion reverses)",
        0.0, 180.0},
   };
+  s.check_params = check_auto_resolution;
   return s;
 }
 

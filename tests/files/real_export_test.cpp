@@ -88,10 +88,10 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
   const fs::path glb = write_robot_glb(dir), png = write_base_png(dir);
   const fs::path out = dir / "out";
   // Installed-style: a bare graph name, run from a folder that does not contain it.
-  const CommandResult r =
-      run_graphrun(dir.path(), "scratch_default.json --no-cache -q --set scene=" + glb.string() +
-                                   " --set scratcher=arm --set scratchee=body --set base=" + png.string() +
-                                   " --out " + out.string());
+  const CommandResult r = run_graphrun(
+      dir.path(), "scratch_default.json --no-cache -q --set scene=" + glb.string() +
+                      " --set scratcher=arm --set scratchee=body --set resolution=[1024,1024] --set base=" +
+                      png.string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const auto& f : default_graph_outputs())
     EXPECT_TRUE(fs::is_regular_file(out / f)) << f << "\n" << r.output;
