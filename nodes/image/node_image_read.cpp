@@ -83,8 +83,9 @@ void compute(ComputeContext& ctx) {
       ctx.check_image_size("path", t.buffer.width, t.buffer.height, t.buffer.channels);
     // Maps made at 'resolution' (counts, heat map) and maps made over this image (albedo, normal)
     // would then differ in size, or be stretched when the aspect differs.
-    const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
+    // "auto": the maps follow this image, so there is nothing to compare.
     if (img.tiles.size() == 1 && !resolution_is_auto(p)) {
+      const auto [w, h] = p.get_int_pair("resolution");
       const int64_t fw = img.tiles[0].buffer.width, fh = img.tiles[0].buffer.height;
       if (fw != w || fh != h) {
         std::ostringstream m;
