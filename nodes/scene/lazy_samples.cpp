@@ -275,7 +275,10 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
   }
 
   // Pairs of parts, by name (a part cannot scratch itself).
-  auto [parts, part_pairs] = resolve_pairs(scene, s);
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda below.
+  const auto resolved = resolve_pairs(scene, s);
+  const std::vector<ScenePart>& parts = resolved.first;
+  const std::vector<std::pair<size_t, size_t>>& part_pairs = resolved.second;
 
   std::map<size_t, size_t> object_of;
   auto object = [&](size_t index) {
