@@ -26,6 +26,9 @@ if(TARGET texgraph_blender_zip)
 endif()
 # Units: a cm FBX and an m glTF of one motion, written by Blender, give the same maps with thresholds
 # "2cm" and 0.02. About 5 s.
-add_test(NAME blender_units COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/units_test.py)
+# Needs graphrun, Blender and Debian's Python with its OpenImageIO module (python3-openimageio), not the
+# texgraph module, so it runs in presets that do not build the module too.
+find_program(TEXGRAPH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME blender_units COMMAND ${TEXGRAPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/units_test.py)
 set_tests_properties(blender_units PROPERTIES ENVIRONMENT "TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>"
   TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "blender")
