@@ -17,6 +17,8 @@ set(IMAGE_KERNELS
   dilate.cpp
   resample.cpp
   scratch_pattern.cpp
+  texel_density.cpp
+  contact_depth.cpp
   material_presets.cpp
   builtin_textures.cpp
   png_writer.cpp

@@ -2,12 +2,18 @@
 #include <algorithm>
 #include <memory>
 
+#include "image/box_filter.h"
+#include "image/contact_depth.h"
 #include "image/image_io.h"
 #include "image/material_presets.h"
 #include "image/node_common.h"
 #include "image/over.h"
 #include "image/resample.h"
 #include "image/scratch_pattern.h"
+#include "image/texel_density.h"
+#include "scene/length_units.h"
+#include "scene/samples.h"
+#include "texgraph/contacts.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -24,7 +30,7 @@ NodeSpec spec() {
   ScratchParams d;
   NodeSpec s;
   s.type = "pattern.scratches";
-  s.version = 2;
+  s.version = 3;  // 3: world units, groove depth from the contact depth
   s.doc =
       "Seeded thin strokes of bare metal: an RGBA colour image (alpha = stroke coverage, so a base texture "
       "shows between strokes when composite.over blends it) and a height map (1 = intact, grooves lower) for "
@@ -36,7 +42,14 @@ NodeSpec spec() {
       "(the heat map) strokes follow the wear: a stroke starts with probability = the wear there, is deeper, "
       "wider and longer where the wear is higher, and ends where the contact track ends (wear 0). 'source' "
       "= a file uses that image instead (resampled to 'resolution', kept only where the mask has wear), "
-      "with height = 1 - depth * its alpha.";
+      "with height = 1 - depth * its alpha. units = world (with 'samples', and 'layout' when the maps were "
+      "made "
+      "in a layout of proximity's) sizes strokes in the scene: length, width and spacing are lengths in "
+      "scene units or with a unit (\"2mm\"), density is per square scene unit, each UV island gets "
+      "strokes of the same world size and as many per world area whatever its texel density. With "
+      "'contact_depth' and 'contact_count' (histograms of the same contacts weighted by depth and by "
+      "count) the grooves are as deep and wide as the scratcher pressed in, the start probability still "
+      "follows the wear.";
   s.inputs = {
       {"direction", "image", "axial direction map (histogram 'direction'); tile 1001 or the first is used",
        false},
@@ -47,7 +60,15 @@ NodeSpec spec() {
       {"mask", "image",
        "wear: the heat map (its red read as the thesis' blend reads it) or 1 channel in [0, 1]; tile 1001 "
        "or the first is used",
-       false}};
+       false},
+      {"samples", "samples", "units = world: the scratchee (pair 0's) whose world size the strokes take",
+       false},
+      {"layout", "uvlayout",
+       "units = world: the UV layout the maps were made in (proximity's 'layout'); without it the "
+       "scratchee's own UV set",
+       false},
+      {"contact_depth", "image", "histogram of the contacts weighted by depth (tile 1001)", false},
+      {"contact_count", "image", "histogram of the same contacts' counts (tile 1001)", false}};
   s.outputs = {{"image", "image", "RGBA scratches (colour, straight alpha)"},
                {"height", "image", "1 channel (data)"}};
   s.params = {
@@ -57,10 +78,21 @@ NodeSpec spec() {
                            "(1024x1024 when it is not connected)"),
       {"seed", ParamType::Int, 1, "random seed", 0.0, {}},
       {"density", ParamType::Float, d.density, "strokes per unit UV area", 0.0, 1e7},
-      {"length", ParamType::Float, d.length, "mean stroke length, UV units (strokes vary 0.4x to 1.6x)", 1e-5,
-       10.0},
-      {"width", ParamType::Float, d.width_uv, "mean stroke width, UV units (strokes vary 0.5x to 1.5x)", 1e-6,
-       1.0},
+      {"units",
+       ParamType::Enum,
+       "uv",
+       "uv: length, width and density in UV units; world: in the scene's units (needs 'samples')",
+       {},
+       {},
+       {"uv", "world"}},
+      {"length", ParamType::Json, d.length,
+       "mean stroke length (strokes vary 0.4x to 1.6x): UV units, or with units = world scene units or "
+       "a length with a unit (\"5mm\")"},
+      {"width", ParamType::Json, d.width_uv,
+       "mean stroke width (strokes vary 0.5x to 1.5x), in the units of 'length'"},
+      {"spacing", ParamType::Json, 0.0,
+       "units = world: mean distance between stroke starts (a length as for 'length'): density = "
+       "1 / spacing^2; 0 uses 'density'"},
       {"depth", ParamType::Float, d.depth, "groove depth in the height map (strokes vary 0.4x to 1x)", 0.0,
        1.0},
       {"profile",
@@ -97,7 +129,17 @@ NodeSpec spec() {
        "stroke's start (no hooks where the motion reverses)",
        0.0, 180.0},
   };
-  s.check_params = check_auto_resolution;
+  s.check_params = [](const ParamView& p) {
+    check_auto_resolution(p);
+    const bool world = p.get_string("units") == "world";
+    for (const char* name : {"length", "width", "spacing"}) {
+      const json& v = p.raw(name);
+      if (!world && !v.is_number())
+        throw NodeError(name, "with units = uv expected a number (UV units), got " + v.dump());
+      const scene::Length l = scene::parse_length(v, name);
+      if (std::string(name) != "spacing" && !(l.value > 0)) throw NodeError(name, "must be > 0");
+    }
+  };
   return s;
 }
 
@@ -136,6 +178,32 @@ ScratchImages file_imagery(const std::string& path, const ScratchParams& sp, con
   return out;
 }
 
+// World length per UV length at the pattern's size, from the scratchee at the first sampled time (its
+// size then: a rigid part's transform scales it).
+ImageBuffer world_per_uv(const ComputeContext& ctx, const Samples& samples, int W, int H) {
+  const TriMesh& mesh = samples.scratchee_mesh(0);
+  std::vector<glm::vec3> positions;
+  if (samples.scratchee_rigid(0)) {
+    const glm::dmat4 m = samples.scratchee_transform(0, 0);
+    positions.reserve(mesh.positions.size());
+    for (const glm::vec3& v : mesh.positions)
+      positions.push_back(glm::vec3(m * glm::dvec4(glm::dvec3(v), 1.0)));
+  } else {
+    samples.scratchee_world_positions(0, 0, positions);
+  }
+  std::shared_ptr<const UvLayout> layout = ctx.input_as<UvLayout>("layout");
+  if (!layout) {
+    const int set = samples.scratchee_uv_set(0);
+    if (set < 0 || size_t(set) >= mesh.uv_sets.size())
+      throw NodeError("layout", "units = world: the scratchee has no UV set; connect proximity's 'layout'");
+    auto own = std::make_shared<UvLayout>();
+    own->uv = mesh.uv_sets[size_t(set)];
+    own->triangles = mesh.triangles;
+    layout = own;  // one island per triangle: each triangle's own scale
+  }
+  return blame("layout", [&] { return world_per_uv_map(positions, mesh.triangles, *layout, W, H); });
+}
+
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   ScratchParams sp;
@@ -153,8 +221,23 @@ void compute(ComputeContext& ctx) {
   };
   sp.seed = uint64_t(p.get_int("seed"));
   sp.density = p.get_float("density");
-  sp.length = p.get_float("length");
-  sp.width_uv = p.get_float("width");
+  const bool world = p.get_string("units") == "world";
+  std::shared_ptr<const Samples> samples;
+  if (world) {
+    samples = ctx.input_as<Samples>("samples");
+    if (!samples || samples->pair_count() == 0)
+      throw NodeError("units", "units = world needs the 'samples' input (the scratchee's size)");
+  }
+  const double metres = samples ? samples->metres_per_unit() : 0.0;
+  auto length_param = [&](const char* name) {
+    return scene::to_scene_units(scene::parse_length(p.raw(name), name), metres, name);
+  };
+  sp.length = length_param("length");
+  sp.width_uv = length_param("width");
+  if (world && length_param("spacing") > 0) {
+    const double spacing = length_param("spacing");
+    sp.density = 1.0 / (spacing * spacing);
+  }
   sp.depth = p.get_float("depth");
   const std::string prof = p.get_string("profile");
   sp.profile = prof == "u" ? ScratchProfile::U : prof == "flat" ? ScratchProfile::Flat : ScratchProfile::V;
@@ -184,6 +267,27 @@ void compute(ComputeContext& ctx) {
     wear.image = find_tile(*mask, 1001);
     if (!wear.image) wear.image = &mask->tiles[0].buffer;
     wear.is_color = mask->role == ImageRole::Color;
+  }
+  ImageBuffer world_scale;
+  if (world) {
+    world_scale = world_per_uv(ctx, *samples, sp.width, sp.height);
+    sp.world_per_uv = &world_scale;
+  }
+  ImageBuffer depth;
+  const auto depth_sum = image_input(ctx, "contact_depth", false);
+  const auto depth_count = image_input(ctx, "contact_count", false);
+  if (bool(depth_sum) != bool(depth_count))
+    throw NodeError(
+        depth_sum ? "contact_count" : "contact_depth",
+        "contact_depth and contact_count go together (histograms weighted by depth and by count)");
+  if (depth_sum) {
+    const ImageBuffer* d = find_tile(*depth_sum, 1001);
+    const ImageBuffer* n = find_tile(*depth_count, 1001);
+    if (!d || !n) throw NodeError("contact_depth", "the depth and count histograms need tile 1001");
+    // The same neighbourhood the direction map is averaged over (1% of the size).
+    const int r = std::max(1, int(std::lround(0.01 * std::max(d->width, d->height))));
+    depth = blame("contact_depth", [&] { return contact_depth_map(*d, *n, r); });
+    sp.contact_depth = &depth;
   }
   const std::string source = p.get_path("source");
   if (source != "builtin:procedural") {

@@ -71,6 +71,13 @@ float wear_at(const WearMask& m, double x, double y, int W, int H) {
                          b.channels, m.is_color, 0.f));
 }
 
+// A 1-channel map's value at pixel (x, y) of a W x H pattern (nearest texel, wrapped).
+float map_at(const ImageBuffer& b, double x, double y, int W, int H) {
+  const int mx = wrap(int(std::floor(x / W * b.width)), b.width);
+  const int my = wrap(int(std::floor(y / H * b.height)), b.height);
+  return b.pixels[(size_t(my) * size_t(b.width) + size_t(mx)) * size_t(b.channels)];
+}
+
 struct Layout {
   std::vector<Stroke> strokes;
   std::vector<Pt> pts;
@@ -85,6 +92,9 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
   if (direction && direction->channels < 2) throw std::invalid_argument("direction map needs 2 channels");
   if (mask.image && (mask.image->channels < 1 || mask.image->width <= 0 || mask.image->height <= 0))
     throw std::invalid_argument("wear mask is empty");
+  for (const ImageBuffer* m : {p.world_per_uv, p.contact_depth})
+    if (m && (m->channels < 1 || m->width <= 0 || m->height <= 0))
+      throw std::invalid_argument("a world-scale or depth map is empty");
   // The raw direction map is per-texel and sparse; strokes follow its local average.
   ImageBuffer dir;
   if (direction) {
@@ -101,7 +111,20 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
 
   // Strokes, generated serially from per-stroke seeds: the same random numbers whatever is dropped.
   const double scale = 0.5 * (W + H);  // pixels per UV unit
-  const size_t count = size_t(std::llround(p.density));
+  // World sizes: candidates at the UV density the most stretched chart needs (density x its scale^2), kept
+  // with probability (local scale / that)^2, so every chart gets the same strokes per world area.
+  const ImageBuffer* world = p.world_per_uv;
+  double s_max = 0;
+  if (world)
+    for (size_t i = 0; i < world->pixels.size(); i += size_t(world->channels))
+      if (std::isfinite(world->pixels[i])) s_max = std::max(s_max, double(world->pixels[i]));
+  const double candidates = world ? p.density * s_max * s_max : p.density;
+  if (!(candidates <= kMaxCandidateStrokes))
+    throw std::invalid_argument("density " + std::to_string(p.density) + " needs " +
+                                std::to_string(std::llround(candidates)) +
+                                " candidate strokes (more than 8 million)" +
+                                (world ? ": it is per square scene unit with world-sized strokes" : ""));
+  const size_t count = size_t(std::llround(candidates));
   Layout out;
   out.strokes.resize(count);
   std::vector<Pt>& pts = out.pts;
@@ -116,17 +139,31 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     const double theta = p.angle + p.spread * (r.next() - 0.5);
     const double turn_draw = 2 * r.next() - 1;
     const double keep = r.next();
+    const double keep_world = world ? r.next() : 0.0;
     st.p0 = st.p1 = pts.size();
     st.ymin = 1, st.ymax = 0;  // no rows
     float w0 = 1.f;
     st.depth = float(std::min(1.0, st.depth * p.severity));
     if (!(std::min(1.0, p.severity) > keep)) continue;  // a hard surface scratches less often
+    double s0 = 1;                                      // world length per UV length at the start
+    if (world) {
+      s0 = map_at(*world, x, y, W, H);
+      if (!(s0 > 0) || !((s0 / s_max) * (s0 / s_max) > keep_world)) continue;
+      len /= s0;  // world units -> UV pixels here
+      hw /= s0;
+    }
     if (mask.image) {
       w0 = wear_at(mask, x, y, W, H);
       if (!(double(w0) * std::min(1.0, p.severity) > keep)) continue;  // probability = the wear
-      st.depth *= float(0.35 + 0.65 * w0);
-      hw *= 0.6 + 0.4 * w0;
       len *= 0.5 + 0.5 * w0;
+    }
+    // The groove's depth and width follow the contact depth when there is one, else the wear.
+    const bool shaped = p.contact_depth || mask.image;
+    const double d0 =
+        p.contact_depth ? std::clamp(double(map_at(*p.contact_depth, x, y, W, H)), 0.0, 1.0) : double(w0);
+    if (shaped) {
+      st.depth *= float(0.35 + 0.65 * d0);
+      hw *= 0.6 + 0.4 * d0;
     }
     st.wear = w0;
     double hx = std::cos(theta), hy = -std::sin(theta);
@@ -134,9 +171,17 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     const double turn = p.curvature * turn_draw / len;  // radians per pixel
     const int steps = std::max(2, int(std::ceil(len)));
     const double step = len / steps;
+    // World-sized: each step covers the same world length, in as many pixels as the local scale gives.
+    const double step_world = step * s0;
     double ymin = y, ymax = y;
     for (int i = 0; i <= steps; ++i) {
       if (i > 0 && mask.image && !(wear_at(mask, x, y, W, H) > 0.f)) break;  // the contact track ends
+      double step_here = step;
+      if (world && i > 0) {
+        const double si = map_at(*world, x, y, W, H);
+        if (!(si > 0)) break;  // off the charts
+        step_here = step_world / si;
+      }
       pts.push_back({float(x), float(y), float(hw)});
       ymin = std::min(ymin, y);
       ymax = std::max(ymax, y);
@@ -161,8 +206,8 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
       const double rx = hx * c - hy * sn, ry = hx * sn + hy * c;
       hx = rx;
       hy = ry;
-      x += hx * step;
-      y += hy * step;
+      x += hx * step_here;
+      y += hy * step_here;
     }
     const size_t n = pts.size() - st.p0;
     if (n < 2) {

@@ -3,7 +3,9 @@
 // over the base texture (RGBA, alpha = stroke coverage, so the base shows between strokes) and a height
 // image for the bump (1 = intact surface, grooves lower).
 //
-// Sizes are in UV units, so the look does not change with the resolution. Strokes wrap around the
+// Sizes are in UV units, so the look does not change with the resolution; with a world-per-UV map
+// (texel_density.h) length, width and density are in scene units instead, so strokes keep their world
+// size on islands packed at any texel density. Strokes wrap around the
 // tile edges (the images tile). With a direction map (the histogram's "direction" output: channels
 // (sum w cos 2t, sum w sin 2t) in UV space), strokes turn to follow the local sliding direction.
 // Each texel keeps the stroke that covers it most (ties: the lower stroke id), so the result does not
@@ -41,7 +43,18 @@ struct ScratchParams {
   std::array<float, 3> metal = {0.80f, 0.80f, 0.82f};  // display colour of fresh bare metal
   double severity =
       1.0;  // how readily the surface scratches: scales the start probability (up to 1) and depth
+  // Optional maps, not owned, any size (looked up at the nearest texel):
+  // world length per UV length (world_per_uv_map): then length and width are in scene units, density is
+  // strokes per square scene unit, and a stroke ends where it leaves the charts (a scale of 0);
+  const ImageBuffer* world_per_uv = nullptr;
+  // contact depth in [0, 1] (1 channel): groove depth and width follow it rather than the wear, so a
+  // light brush gives fine shallow scratches and a deep penetration deep grooves.
+  const ImageBuffer* contact_depth = nullptr;
 };
+
+// The largest world-per-UV scale a layout may have relative to the pattern before it would need more
+// than this many candidate strokes (scratch_pattern throws std::invalid_argument naming density).
+constexpr double kMaxCandidateStrokes = 8e6;
 
 struct ScratchImages {
   ImageBuffer color;   // RGBA, linear light, straight alpha

@@ -11,6 +11,7 @@ texgraph_add_test(image_tests
     test_bump_normal.cpp
     test_dilate.cpp
     test_scratch_pattern.cpp
+    test_scratch_world.cpp
     test_png_writer.cpp
     test_image_io.cpp
     test_nodes.cpp
