@@ -77,7 +77,8 @@ NodeSpec spec() {
       auto_resolution_spec("[width, height] the strokes are drawn at; \"auto\": the size of 'size_of' "
                            "(1024x1024 when it is not connected)"),
       {"seed", ParamType::Int, 1, "random seed", 0.0, {}},
-      {"density", ParamType::Float, d.density, "strokes per unit UV area", 0.0, 1e7},
+      {"density", ParamType::Float, d.density,
+       "strokes per unit UV area (units = world: per square scene unit)", 0.0, 1e7},
       {"units",
        ParamType::Enum,
        "uv",
