@@ -97,7 +97,8 @@ TEST(Accumulations, RefusesWholeContactConsumersAndGraphsWithoutHistograms) {
     texgraph::Graph g = texgraph::Graph::load_file(src / name);
     return accumulation_nodes(g.resolve(temp_dir("acc") / "out"));
   };
-  EXPECT_EQ(nodes_of("scratch_default.json"), std::vector<std::string>{"hist"});
+  // The default graph sums two histograms of its contacts: counts and depth-weighted (the grooves' depth).
+  EXPECT_EQ(nodes_of("scratch_default.json"), (std::vector<std::string>{"hist", "hist_depth"}));
   EXPECT_EQ(nodes_of("scratch_texels.json"), std::vector<std::string>{"hist"});
   try {
     nodes_of("wear_mesh.json");
