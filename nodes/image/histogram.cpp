@@ -24,25 +24,14 @@ namespace {
 // Longest stroke drawn between two consecutive samples, in UV units (see segment_start).
 constexpr double kMaxSegmentUv = 0.8;
 
-
 constexpr size_t kChunk = size_t(1) << 16;  // contacts per counting chunk
 constexpr int kBandRows = 64;               // rows per accumulation band
 constexpr int kMaxTiles = 1000;             // u in [0,10) x v in [0,100)
 constexpr uint32_t kDropped = 0xffffffffu;
 constexpr int kFixedBits = 48;  // FixedSum unit: 2^-48
 
-// A contribution rounded to the nearest multiple of 2^-48 (ties to even): a function of the value
-// alone, so sums of these are exact and the same in any order. Weights of 2^14 and more take the
-// wider path, rounded to multiples of 2^-16 (relative error still below 2^-30).
-// (Scaling by a power of two is exact: a multiply, not ldexp, which is a libm call.)
-constexpr double kFixedScale = 0x1p48, kFixedUnit = 0x1p-48;
-static_assert(kFixedScale == double(uint64_t(1) << kFixedBits));
-inline FixedSum to_fixed(double w) {
-  const double scaled = w * kFixedScale;
-  if (std::abs(scaled) < 0x1p62) return FixedSum(std::llrint(scaled));
-  const double coarse = std::clamp(w * (kFixedScale * 0x1p-32), -0x1p62, 0x1p62);
-  return FixedSum(std::llrint(coarse)) * (FixedSum(1) << 32);
-}
+constexpr double kFixedUnit = 0x1p-48;
+static_assert(0x1p48 == double(uint64_t(1) << kFixedBits));
 
 inline float from_fixed(FixedSum s) { return float(double(s) * kFixedUnit); }
 
@@ -69,6 +58,7 @@ class Binner {
     if (p.weight == HistWeight::Wear) weights_ = c.wear.data();
     use_dir_ = p.direction && c.direction.size() == c.size();
     use_prev_ = p.splat == Splat::Segment && c.previous.size() == c.size();
+    extremes_ = p.extremes;
   }
 
   // Local coordinates of contact i; false if dropped.
@@ -143,22 +133,27 @@ class Binner {
     return f;
   }
 
-  // Adds contact i's contributions to the rows [y0, y1) of tile sums img (1 ch) and dir (2 ch, or null).
+  // Adds contact i's contributions to the rows [y0, y1) of tile sums img (1 ch) and dir (2 ch, or null),
+  // and its distance and depth to the extremes lo, hi (or null) of the texel containing it.
   // `key`: the nearest texel if already known (kDropped otherwise).
-  void splat(size_t i, uint32_t key, FixedSum* img, FixedSum* dir, int y0, int y1) const {
+  void splat(size_t i, uint32_t key, FixedSum* img, FixedSum* dir, float* lo, float* hi, int y0,
+             int y1) const {
+    if (lo) {
+      uint32_t k = key;
+      if (k == kDropped) {
+        int slot;
+        k = nearest_key(i, slot);
+      }
+      const int y = k == kDropped ? -1 : int(k / uint32_t(W_));
+      if (y >= y0 && y < y1) {
+        lo[k] = std::min(lo[k], c_.distance[i]);
+        hi[k] = std::max(hi[k], c_.depth[i]);
+      }
+    }
     double w = weights_ ? double(weights_[i]) : 1.0;
     if (!std::isfinite(w) || w == 0.0) return;
     double c2 = 0.0, s2 = 0.0;
-    bool has_dir = false;
-    if (use_dir_) {
-      const double dx = c_.direction[i].x, dy = c_.direction[i].y;
-      const double len2 = dx * dx + dy * dy;
-      if (len2 > 0.0 && std::isfinite(len2)) {
-        c2 = (dx * dx - dy * dy) / len2;
-        s2 = 2.0 * dx * dy / len2;
-        has_dir = true;
-      }
-    }
+    const bool has_dir = use_dir_ && axial_direction(c_.direction[i].x, c_.direction[i].y, c2, s2);
     auto add = [&](int x, int y, double wt) {
       if (y < y0 || y >= y1 || wt == 0.0) return;
       const size_t k = size_t(y) * size_t(W_) + size_t(x);
@@ -232,7 +227,7 @@ class Binner {
   const std::array<int, kMaxTiles>& slot_of_;
   int W_, H_;
   const float* weights_ = nullptr;
-  bool use_dir_ = false, use_prev_ = false;
+  bool use_dir_ = false, use_prev_ = false, extremes_ = false;
 };
 
 }  // namespace
@@ -259,7 +254,8 @@ HistogramAccumulator::HistogramAccumulator(const HistogramParams& p, uint64_t me
 size_t HistogramAccumulator::tile_bytes() const {
   const size_t texels = size_t(params_.width) * size_t(params_.height);
   // The sums, and the float images result() makes from them.
-  return texels * (sizeof(FixedSum) + sizeof(float)) * (params_.direction ? 3 : 1);
+  return texels * ((sizeof(FixedSum) + sizeof(float)) * (params_.direction ? 3 : 1) +
+                   (params_.extremes ? 4 * sizeof(float) : 0));
 }
 
 int HistogramAccumulator::slot(int tile_index) {
@@ -275,6 +271,10 @@ int HistogramAccumulator::slot(int tile_index) {
   const size_t texels = size_t(params_.width) * size_t(params_.height);
   reserve_large(t.sum, texels), t.sum.resize(texels);
   if (params_.direction) reserve_large(t.dir, 2 * texels), t.dir.resize(2 * texels);
+  if (params_.extremes) {
+    reserve_large(t.lo, texels), t.lo.resize(texels, std::numeric_limits<float>::infinity());
+    reserve_large(t.hi, texels), t.hi.resize(texels, -std::numeric_limits<float>::infinity());
+  }
   tiles_.push_back(std::move(t));
   s = int(tiles_.size()) - 1;
   return s;
@@ -294,6 +294,8 @@ void HistogramAccumulator::add(const Contacts& c, size_t first, int threads) {
       throw std::invalid_argument(std::string("contacts carry no ") +
                                   (p.weight == HistWeight::Depth ? "depth" : "wear") + " values");
   }
+  if (p.extremes && (c.distance.size() != n || c.depth.size() != n))
+    throw std::invalid_argument("contacts carry no distance or depth values");
   const Binner binner(c, p, slot_of_);
   // Nearest splatting touches one texel: find it once and keep it.
   const bool keyed = p.splat == Splat::Nearest || (p.splat == Splat::Segment && c.previous.size() != n);
@@ -334,6 +336,8 @@ void HistogramAccumulator::add(const Contacts& c, size_t first, int threads) {
   seen.clear();
   auto sums = [&](size_t s) { return tiles_[s].sum.data(); };
   auto dirs = [&](size_t s) { return p.direction ? tiles_[s].dir.data() : nullptr; };
+  auto los = [&](size_t s) { return p.extremes ? tiles_[s].lo.data() : nullptr; };
+  auto his = [&](size_t s) { return p.extremes ? tiles_[s].hi.data() : nullptr; };
 
   // Nearest splatting, one tile: tasks own groups of rows and scan the keys, adding the contacts that fall
   // in their rows (no sorting, no index lists). Groups are balanced by contact count.
@@ -363,6 +367,7 @@ void HistogramAccumulator::add(const Contacts& c, size_t first, int threads) {
     first_row.push_back(H);
     FixedSum* img = sums(0);
     FixedSum* dir = dirs(0);
+    float *lo_ext = los(0), *hi_ext = his(0);
     parallel_ranges(0, int64_t(first_row.size()) - 1, threads, 1, [&](int64_t g0, int64_t g1) {
       for (int64_t g = g0; g < g1; ++g) {
         const uint32_t lo = uint32_t(first_row[size_t(g)]) * uint32_t(W),
@@ -370,7 +375,7 @@ void HistogramAccumulator::add(const Contacts& c, size_t first, int threads) {
         if (lo == hi) continue;
         for (size_t k = 0; k < m; ++k) {
           const uint32_t key = keys[k];
-          if (key >= lo && key < hi) binner.splat(first + k, key, img, dir, 0, H);
+          if (key >= lo && key < hi) binner.splat(first + k, key, img, dir, lo_ext, hi_ext, 0, H);
         }
       }
     });
@@ -438,23 +443,48 @@ void HistogramAccumulator::add(const Contacts& c, size_t first, int threads) {
       const int y0 = band * kBandRows, y1 = std::min(H, y0 + kBandRows);
       FixedSum* img = sums(s);
       FixedSum* dir = dirs(s);
+      float *lo = los(s), *hi = his(s);
       for (size_t e = band_begin[size_t(b)]; e < band_begin[size_t(b) + 1]; ++e) {
         const uint32_t k = entries[e];
-        binner.splat(first + k, keyed ? keys[k] : kDropped, img, dir, y0, y1);
+        binner.splat(first + k, keyed ? keys[k] : kDropped, img, dir, lo, hi, y0, y1);
       }
     }
   });
 }
 
+void HistogramAccumulator::add(std::span<const UvSums> sums) {
+  const HistogramParams& p = params_;
+  if (p.splat == Splat::Bilinear) throw std::logic_error("pre-summed contacts cannot be splatted bilinearly");
+  const int W = p.width, H = p.height;
+  for (const UvSums& e : sums) {
+    int tu, tv;
+    if (!tile_of(e.u, e.v, tu, tv)) {
+      dropped_ += e.contacts;
+      continue;
+    }
+    Tile& t = tiles_[size_t(slot(tu + 10 * tv))];
+    const double px = (double(e.u) - tu) * W, qy = (double(e.v) - tv) * H;
+    const size_t k = size_t(H - 1 - std::min(int(qy), H - 1)) * size_t(W) + size_t(std::min(int(px), W - 1));
+    t.sum[k] += e.weight;
+    if (p.direction) t.dir[2 * k] += e.cos2, t.dir[2 * k + 1] += e.sin2;
+    if (p.extremes && e.contacts > 0) {
+      t.lo[k] = std::min(t.lo[k], e.min_distance);
+      t.hi[k] = std::max(t.hi[k], e.max_depth);
+    }
+  }
+}
+
 void HistogramAccumulator::merge(const HistogramAccumulator& o) {
   const HistogramParams &a = params_, &b = o.params_;
   if (a.width != b.width || a.height != b.height || a.weight != b.weight || a.splat != b.splat ||
-      a.direction != b.direction)
+      a.direction != b.direction || a.extremes != b.extremes)
     throw std::invalid_argument("histogram accumulations with different params cannot be merged");
   for (const Tile& t : o.tiles_) {
     Tile& mine = tiles_[size_t(slot(t.udim - 1001))];
     for (size_t k = 0; k < t.sum.size(); ++k) mine.sum[k] += t.sum[k];
     for (size_t k = 0; k < t.dir.size(); ++k) mine.dir[k] += t.dir[k];
+    for (size_t k = 0; k < t.lo.size(); ++k) mine.lo[k] = std::min(mine.lo[k], t.lo[k]);
+    for (size_t k = 0; k < t.hi.size(); ++k) mine.hi[k] = std::max(mine.hi[k], t.hi[k]);
   }
   dropped_ += o.dropped_;
 }
@@ -469,23 +499,31 @@ HistogramResult HistogramAccumulator::result(int threads) const {
   for (const Tile* t : order) {
     res.image.push_back({t->udim, make_buffer(W, H, 1)});
     if (params_.direction) res.direction.push_back({t->udim, make_buffer(W, H, 2)});
+    if (params_.extremes) res.extremes.push_back({t->udim, make_buffer(W, H, 2)});
   }
   const size_t texels = size_t(W) * size_t(H);
   for (size_t s = 0; s < order.size(); ++s) {
     float* img = res.image[s].buffer.pixels.data();
     float* dir = params_.direction ? res.direction[s].buffer.pixels.data() : nullptr;
+    float* ext = params_.extremes ? res.extremes[s].buffer.pixels.data() : nullptr;
     const Tile& t = *order[s];
     parallel_chunks(texels, kChunk, threads, [&](size_t, size_t lo, size_t hi) {
       for (size_t k = lo; k < hi; ++k) img[k] = from_fixed(t.sum[k]);
       if (dir)
         for (size_t k = 2 * lo; k < 2 * hi; ++k) dir[k] = from_fixed(t.dir[k]);
+      if (ext)
+        for (size_t k = lo; k < hi; ++k) {
+          const bool none = t.lo[k] == std::numeric_limits<float>::infinity();
+          ext[2 * k] = t.lo[k];
+          ext[2 * k + 1] = none ? 0.f : t.hi[k];
+        }
     });
   }
   return res;
 }
 
 namespace {
-constexpr uint64_t kAccumulatorMagic = 0x31434341'54534948ull;  // "HISTACC1"
+constexpr uint64_t kAccumulatorMagic = 0x32434341'54534948ull;  // "HISTACC2"
 }
 
 void HistogramAccumulator::serialize(std::ostream& out) const {
@@ -493,12 +531,15 @@ void HistogramAccumulator::serialize(std::ostream& out) const {
   io::write_u64(out, uint64_t(params_.width)), io::write_u64(out, uint64_t(params_.height));
   io::write_u64(out, uint64_t(params_.weight)), io::write_u64(out, uint64_t(params_.splat));
   io::write_u64(out, params_.direction ? 1 : 0);
+  io::write_u64(out, params_.extremes ? 1 : 0);
   io::write_u64(out, dropped_);
   io::write_u64(out, tiles_.size());
   for (const Tile& t : tiles_) {
     io::write_u64(out, uint64_t(t.udim));
     io::write_pod_vector(out, t.sum);
     io::write_pod_vector(out, t.dir);
+    io::write_pod_vector(out, t.lo);
+    io::write_pod_vector(out, t.hi);
   }
 }
 
@@ -506,11 +547,12 @@ HistogramAccumulator HistogramAccumulator::read(std::istream& in, uint64_t memor
   if (io::read_u64(in) != kAccumulatorMagic) throw std::runtime_error("not a histogram accumulation");
   HistogramParams p;
   const uint64_t w = io::read_u64(in), h = io::read_u64(in), weight = io::read_u64(in),
-                 splat = io::read_u64(in), direction = io::read_u64(in);
-  if (w == 0 || h == 0 || w > 65536 || h > 65536 || weight > 2 || splat > 2 || direction > 1)
+                 splat = io::read_u64(in), direction = io::read_u64(in), extremes = io::read_u64(in);
+  if (w == 0 || h == 0 || w > 65536 || h > 65536 || weight > 2 || splat > 2 || direction > 1 || extremes > 1)
     throw std::runtime_error("malformed histogram accumulation header");
   p.width = int(w), p.height = int(h), p.weight = HistWeight(weight), p.splat = Splat(splat);
   p.direction = direction == 1;
+  p.extremes = extremes == 1;
   HistogramAccumulator acc(p, memory_budget);
   acc.dropped_ = io::read_u64(in);
   const uint64_t tiles = io::read_u64(in);
@@ -523,7 +565,11 @@ HistogramAccumulator HistogramAccumulator::read(std::istream& in, uint64_t memor
     Tile& t = acc.tiles_[size_t(acc.slot(int(udim) - 1001))];
     io::read_pod_vector(in, t.sum, texels);
     io::read_pod_vector(in, t.dir, 2 * texels);
-    if (t.sum.size() != texels || t.dir.size() != (p.direction ? 2 * texels : 0))
+    io::read_pod_vector(in, t.lo, texels);
+    io::read_pod_vector(in, t.hi, texels);
+    const size_t ext = p.extremes ? texels : 0;
+    if (t.sum.size() != texels || t.dir.size() != (p.direction ? 2 * texels : 0) || t.lo.size() != ext ||
+        t.hi.size() != ext)
       throw std::runtime_error("malformed histogram accumulation: tile size");
   }
   return acc;

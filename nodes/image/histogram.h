@@ -11,10 +11,14 @@
 // any split of them into parts accumulated apart and merged (what a frame range split across processes
 // or machines stands on). Counts are exact; a sum of fractional weights is the exact sum of the rounded
 // contributions, rounded to float once.
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
+#include <span>
 #include <vector>
 
 #include "texgraph/contacts.h"
@@ -34,6 +38,7 @@ struct HistogramParams {
   HistWeight weight = HistWeight::Count;
   Splat splat = Splat::Nearest;
   bool direction = true;  // also build the direction map
+  bool extremes = false;  // also keep each texel's least distance and greatest depth
 };
 
 struct HistogramResult {
@@ -44,6 +49,10 @@ struct HistogramResult {
   // divided by the weight sum is the coherence (1 = all contacts slid the same way). Contacts without a
   // direction ((0,0)) add nothing. Empty if params.direction is false.
   std::vector<ImageTile> direction;
+  // Same tiles, 2 channels, over the contacts in the texel that contains them (whatever the splat): the
+  // least Contacts::distance (+infinity where there is none) and the greatest Contacts::depth (0 where
+  // there is none). Empty if params.extremes is false.
+  std::vector<ImageTile> extremes;
   size_t dropped = 0;  // contacts outside the UDIM range
 };
 
@@ -52,6 +61,68 @@ struct HistogramResult {
 bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y);
 
 __extension__ typedef __int128 FixedSum;  // a sum of contributions in units of 2^-48
+
+// A contribution rounded to the nearest multiple of 2^-48 (ties to even): a function of the value
+// alone, so sums of these are exact and the same in any order. Weights of 2^14 and more take the
+// wider path, rounded to multiples of 2^-16 (relative error still below 2^-30).
+// (Scaling by a power of two is exact: a multiply, not ldexp, which is a libm call.)
+inline FixedSum to_fixed(double w) {
+  constexpr double kFixedScale = 0x1p48;
+  const double scaled = w * kFixedScale;
+  if (std::abs(scaled) < 0x1p62) return FixedSum(std::llrint(scaled));
+  const double coarse = std::clamp(w * (kFixedScale * 0x1p-32), -0x1p62, 0x1p62);
+  return FixedSum(std::llrint(coarse)) * (FixedSum(1) << 32);
+}
+
+// What one contact adds to the texel that contains it, as the histogram rounds it: its weight and,
+// when it has a direction, the weight times (cos 2t, sin 2t). `any` is false for a weight that is
+// zero or not finite (the contact adds nothing).
+struct FixedContribution {
+  bool any = false, has_direction = false;
+  FixedSum weight = 0, cos2 = 0, sin2 = 0;
+};
+// (cos 2t, sin 2t) of a UV direction; false for a zero or non-finite one.
+inline bool axial_direction(double dx, double dy, double& c2, double& s2) {
+  const double len2 = dx * dx + dy * dy;
+  if (!(len2 > 0.0 && std::isfinite(len2))) return false;
+  c2 = (dx * dx - dy * dy) / len2;
+  s2 = 2.0 * dx * dy / len2;
+  return true;
+}
+inline FixedContribution fixed_contribution(double w, float dx, float dy, bool use_direction) {
+  FixedContribution f;
+  if (!std::isfinite(w) || w == 0.0) return f;
+  f.any = true;
+  f.weight = to_fixed(w);
+  double c2 = 0.0, s2 = 0.0;
+  if (use_direction && axial_direction(dx, dy, c2, s2)) {
+    f.has_direction = true;
+    f.cos2 = to_fixed(w * c2);
+    f.sin2 = to_fixed(w * s2);
+  }
+  return f;
+}
+
+// The sums of contacts that share one UV (all of a texel's contacts in texel mode, over many sampled
+// times), as a histogram with nearest splatting adds them: contributions already rounded (above).
+struct UvSums {
+  float u = 0, v = 0;
+  uint64_t contacts = 0;  // how many contacts (each in the extremes)
+  FixedSum weight = 0, cos2 = 0, sin2 = 0;
+  float min_distance = 0, max_depth = 0;
+};
+
+// A contact stream that can sum its own contacts per UV without listing them (proximity.texels): a
+// histogram with nearest splatting asks for the sums instead of the contacts, and gets the same bytes.
+class UvSumSource {
+ public:
+  virtual ~UvSumSource() = default;
+  using Sink = std::function<void(std::span<const UvSums>)>;
+  // Sums of sampled times [t_begin, t_end) for `weight` (and the direction sums when `direction`), to
+  // `sink` in batches, from this thread. progress may throw to cancel.
+  virtual void uv_sums(size_t t_begin, size_t t_end, HistWeight weight, bool direction, const Sink& sink,
+                       const std::function<void(double)>& progress) const = 0;
+};
 
 // A histogram being accumulated: contacts go in chunk by chunk (memory is the tiles', whatever the
 // number of contacts), accumulations of different contacts merge exactly.
@@ -65,6 +136,9 @@ class HistogramAccumulator {
   // (Contacts::previous may point at them), they add nothing themselves. Throws std::invalid_argument if
   // a weight array is missing.
   void add(const Contacts& contacts, size_t first = 0, int threads = 0);
+  // Adds pre-summed contacts, nearest splatting only: the same sums as adding the contacts themselves
+  // with Splat::Nearest or Splat::Segment when they start no strokes (std::logic_error for Bilinear).
+  void add(std::span<const UvSums> sums);
   // Adds the sums of another accumulation with the same params (std::invalid_argument otherwise).
   void merge(const HistogramAccumulator& other);
   HistogramResult result(int threads = 0) const;
@@ -84,6 +158,7 @@ class HistogramAccumulator {
     int udim = 1001;
     std::vector<FixedSum> sum;  // W x H
     std::vector<FixedSum> dir;  // W x H x 2, empty without direction
+    std::vector<float> lo, hi;  // W x H least distance, greatest depth; empty without extremes
   };
   int slot(int tile_index);  // adds the tile if new
   HistogramParams params_;

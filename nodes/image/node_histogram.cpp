@@ -9,11 +9,12 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram";
-  s.version = 4;  // 4: resolution "auto" follows size_of
+  s.version = 5;  // 5: 'extremes'; texel-mode contacts summed per texel
   s.doc = histogram_doc();
   s.inputs = {{"contacts", "contacts", "contacts in the scratchee's UV space"}, histogram_size_of_input()};
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
-               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
+               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"},
+               histogram_extremes_output()};
   s.params = histogram_param_specs();
   s.check_params = check_auto_resolution;
   return s;

@@ -16,7 +16,9 @@ std::string histogram_doc() {
          "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
          "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t "
          "from "
-         "+U towards +V): the axial mean direction is 0.5*atan2(G, R).";
+         "+U towards +V): the axial mean direction is 0.5*atan2(G, R). With 'extremes', the 'extremes' "
+         "output holds, per texel, the least contact distance (R, +infinity where there is no contact) and "
+         "the greatest contact depth (G, 0 where there is none) of the contacts the texel contains.";
 }
 
 std::vector<ParamSpec> histogram_param_specs() {
@@ -44,7 +46,16 @@ std::vector<ParamSpec> histogram_param_specs() {
       {"direction", ParamType::Bool, true,
        "also sum the 'direction' map (two more channels: three times the memory); false leaves "
        "'direction' without tiles"},
+      {"extremes", ParamType::Bool, false,
+       "also keep each texel's least distance and greatest depth (the 'extremes' map, 16 more bytes "
+       "per texel); false leaves 'extremes' without tiles"},
   };
+}
+
+PortSpec histogram_extremes_output() {
+  return {"extremes", "image",
+          "2 channels per tile: least contact distance (+inf where none), greatest depth (0 where none) "
+          "(data)"};
 }
 
 PortSpec histogram_size_of_input() {
@@ -61,6 +72,7 @@ HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of) {
   hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
   hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;
   hp.direction = p.get_bool("direction");
+  hp.extremes = p.get_bool("extremes");
   return hp;
 }
 
@@ -77,19 +89,31 @@ std::shared_ptr<const HistogramPartial> accumulate_contacts(ComputeContext& ctx,
   ctx.progress(0.0);
   // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
   size_t summed = 0;
+  // A stream that sums its own contacts per UV (texel mode) gives the same sums without listing them.
+  const auto* sums = dynamic_cast<const UvSumSource*>(stream.get());
+  const bool presummed = sums && hp.splat != Splat::Bilinear;
   HistogramAccumulator acc = blame("weight", [&] {
     HistogramAccumulator a(hp, ctx.memory_budget());
-    if (stream)
+    const auto progress = [&](double f) {
+      ctx.check_cancelled();
+      ctx.progress(0.95 * f);
+    };
+    if (presummed)
+      sums->uv_sums(
+          range ? range->begin : 0, range ? range->end : stream->time_count(), hp.weight, hp.direction,
+          [&](std::span<const UvSums> batch) {
+            for (const UvSums& e : batch) summed += e.contacts;
+            a.add(batch);
+          },
+          progress);
+    else if (stream)
       stream->stream(
           range ? range->begin : 0, range ? range->end : stream->time_count(),
           [&](const Contacts& chunk, size_t first) {
             summed += chunk.size() - first;
             a.add(chunk, first);
           },
-          [&](double f) {
-            ctx.check_cancelled();
-            ctx.progress(0.95 * f);
-          });
+          progress);
     else {
       a.add(*contacts);
       summed = contacts->size();
@@ -108,11 +132,14 @@ void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc)
   HistogramResult r = acc.result();
   auto image = std::make_shared<Image>();
   auto direction = std::make_shared<Image>();
-  image->role = direction->role = ImageRole::Data;
+  auto extremes = std::make_shared<Image>();
+  image->role = direction->role = extremes->role = ImageRole::Data;
   image->tiles = std::move(r.image);
   direction->tiles = std::move(r.direction);
+  extremes->tiles = std::move(r.extremes);
   ctx.set_output("image", image);
   ctx.set_output("direction", direction);
+  ctx.set_output("extremes", extremes);
   ctx.progress(1.0);
 }
 

@@ -14,14 +14,15 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram.merge";
-  s.version = 2;  // 2: resolution "auto" takes the parts' size
+  s.version = 3;  // 3: 'extremes'
   s.doc =
       "A 'histogram' from the partial sums of all shards of its sampled times (files written by graphrun "
       "--shard), merged in the order given: the same bytes as one histogram over all of them. The params "
       "must be those the shards were computed with. " +
       histogram_doc();
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
-               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
+               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"},
+               histogram_extremes_output()};
   s.params = histogram_param_specs();
   s.params.push_back(
       {"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});
@@ -33,7 +34,7 @@ NodeSpec spec() {
 
 bool same_params(const HistogramParams& a, const HistogramParams& b) {
   return a.width == b.width && a.height == b.height && a.weight == b.weight && a.splat == b.splat &&
-         a.direction == b.direction;
+         a.direction == b.direction && a.extremes == b.extremes;
 }
 
 void compute(ComputeContext& ctx) {

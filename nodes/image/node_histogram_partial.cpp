@@ -11,7 +11,7 @@ namespace {
 NodeSpec spec() {
   NodeSpec s;
   s.type = "histogram.partial";
-  s.version = 3;  // 3: resolution "auto" follows size_of
+  s.version = 4;  // 4: 'extremes'; texel-mode contacts summed per texel
   s.doc =
       "The exact sums of a 'histogram' over shard K of N of its contact stream's sampled times (contiguous "
       "runs, every sampled time in exactly one shard): histogram.merge of all N gives the histogram's bytes. "

@@ -1,6 +1,7 @@
 #include "proximity/texel_bake.h"
 
 #include <fmt/format.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "image/histogram.h"
 #include "proximity/closest_point.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/texel_raster.h"
@@ -136,6 +138,20 @@ struct TexelJob {
 
   void run(size_t t0, size_t t1, ChunkContacts& out) const {
     HugePageVector<ContactRecord>& c = out.records;
+    each_time(
+        t0, t1,
+        [&](size_t t) {
+          out.run_begin.push_back(c.size());
+          if (t > t0) reserve_for_chunk(out, t - t0, t1 - t0);
+        },
+        [&](const ContactRecord& r) { c.push_back(r); });
+    out.run_begin.push_back(c.size());
+  }
+
+  // Calls begin_time(t) at each sampled time of [t0, t1), then emit(record) for each of its contacts
+  // (ordered by pair, texel).
+  template <class BeginTime, class Emit>
+  void each_time(size_t t0, size_t t1, BeginTime&& begin_time, Emit&& emit) const {
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
@@ -147,7 +163,7 @@ struct TexelJob {
     Candidates candidates;
     const auto& times = samples.times();
     for (size_t t = t0; t < t1; ++t) {
-      out.run_begin.push_back(c.size());
+      begin_time(t);
       for (ScratcheeCursor& cur : cursors) cur.seek(t);
       const float time = float(times[t]);
       const float dt = float(sample_interval(times, t));
@@ -163,16 +179,14 @@ struct TexelJob {
           group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
           boxes = &world_boxes;
         }
-        run_pair(cur, sc, *boxes, p, time, dt, identity, candidates, c);
+        run_pair(cur, sc, *boxes, p, time, dt, identity, candidates, emit);
       }
-      reserve_for_chunk(out, t - t0 + 1, t1 - t0);
     }
-    out.run_begin.push_back(c.size());
   }
 
+  template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
-                size_t p, float time, float dt, bool identity, Candidates& candidates,
-                HugePageVector<ContactRecord>& c) const {
+                size_t p, float time, float dt, bool identity, Candidates& candidates, Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -220,8 +234,8 @@ struct TexelJob {
         const glm::vec3 v_tan = tangential(v_rel, gn);
         if (cfg.min_speed > 0.f && !(glm::length(v_tan) >= cfg.min_speed)) continue;
         const float depth = cfg.threshold - d;
-        c.push_back({tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth,
-                     depth * glm::length(v_tan) * dt, uv_direction(jac, v_rel, v_tan), -1});
+        emit(ContactRecord{tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth,
+                           depth * glm::length(v_tan) * dt, uv_direction(jac, v_rel, v_tan), -1});
       }
     }
   }
@@ -287,6 +301,103 @@ class TexelSource final : public ChunkSource {
   void compute(size_t t0, size_t t1, ChunkContacts& out) const override { job_.run(t0, t1, out); }
   const std::shared_ptr<UvLayout>& layout() const { return setup_.layout; }
 
+  // The contacts of times [t0, t1) summed per texel (see imaging::UvSumSource): each worker sums the
+  // chunks it computes into its own per-texel totals, exactly (fixed-point sums, minima), so the
+  // totals merged in any order are the same and so are the bytes the histogram makes of them.
+  void uv_sums(size_t t0, size_t t1, imaging::HistWeight weight, bool direction,
+               const imaging::UvSumSource::Sink& sink, const ProgressFn& progress) const {
+    t1 = std::min(t1, time_count_);
+    if (t0 >= t1) return;
+    const size_t n = texels_.texels.size();
+    const bool weighted = weight != imaging::HistWeight::Count;
+    const size_t per_texel = 2 * sizeof(float) + (weighted ? sizeof(imaging::FixedSum) : 0) +
+                             (direction ? 2 * sizeof(imaging::FixedSum) : 0);
+    const size_t workers = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    check_memory_budget(cfg_.memory_budget, double(workers) * double(n) * double(per_texel),
+                        "proximity.texels", "resolution",
+                        fmt::format("per-texel sums of {} texels (resolution {}x{}) x {} thread(s)", n,
+                                    cfg_.width, cfg_.height, workers),
+                        "'resolution' or the thread count");
+    struct Totals {
+      std::vector<uint32_t> count;
+      std::vector<float> min_distance;
+      std::vector<imaging::FixedSum> weight, cos2, sin2;
+    };
+    tbb::enumerable_thread_specific<Totals> local;
+    auto totals = [&]() -> Totals& {
+      Totals& t = local.local();
+      if (t.count.empty() && n > 0) {
+        t.count.assign(n, 0);
+        t.min_distance.assign(n, std::numeric_limits<float>::infinity());
+        if (weighted) t.weight.assign(n, 0);
+        if (direction) t.cos2.assign(n, 0), t.sin2.assign(n, 0);
+      }
+      return t;
+    };
+    stream_time_chunks(
+        t0, t1, chunk_times, chunks_in_flight,
+        [&](size_t a, size_t b, ChunkContacts&) {
+          Totals& t = totals();
+          job_.each_time(
+              a, b, [](size_t) {},
+              [&](const ContactRecord& r) {
+                const size_t k = r.point_id;
+                ++t.count[k];
+                t.min_distance[k] = std::min(t.min_distance[k], r.distance);
+                if (!weighted && !direction) return;
+                const double w = weight == imaging::HistWeight::Depth  ? double(r.depth)
+                                 : weight == imaging::HistWeight::Wear ? double(r.wear)
+                                                                       : 1.0;
+                const imaging::FixedContribution f =
+                    imaging::fixed_contribution(w, r.direction.x, r.direction.y, direction);
+                if (!f.any) return;
+                if (weighted) t.weight[k] += f.weight;
+                if (f.has_direction) t.cos2[k] += f.cos2, t.sin2[k] += f.sin2;
+              });
+        },
+        [](ChunkContacts&) {}, progress);
+    // Merged into the first worker's totals (integer sums and minima: any order gives the same).
+    Totals* all = nullptr;
+    for (Totals& t : local) {
+      if (t.count.empty()) continue;
+      if (!all) {
+        all = &t;
+        continue;
+      }
+      for (size_t k = 0; k < n; ++k) {
+        all->count[k] += t.count[k];
+        all->min_distance[k] = std::min(all->min_distance[k], t.min_distance[k]);
+      }
+      for (size_t k = 0; k < t.weight.size(); ++k) all->weight[k] += t.weight[k];
+      for (size_t k = 0; k < t.cos2.size(); ++k) all->cos2[k] += t.cos2[k], all->sin2[k] += t.sin2[k];
+      std::vector<uint32_t>().swap(t.count);
+      std::vector<float>().swap(t.min_distance);
+      std::vector<imaging::FixedSum>().swap(t.weight), std::vector<imaging::FixedSum>().swap(t.cos2),
+          std::vector<imaging::FixedSum>().swap(t.sin2);
+    }
+    if (!all) return;
+    const imaging::FixedSum one = imaging::to_fixed(1.0);
+    std::vector<imaging::UvSums> batch;
+    batch.reserve(size_t(1) << 14);
+    for (size_t k = 0; k < n; ++k) {
+      if (all->count[k] == 0) continue;
+      imaging::UvSums e;
+      e.u = texels_.texels[k].uv.x, e.v = texels_.texels[k].uv.y;
+      e.contacts = all->count[k];
+      e.weight = weighted ? all->weight[k] : one * imaging::FixedSum(all->count[k]);
+      if (direction) e.cos2 = all->cos2[k], e.sin2 = all->sin2[k];
+      e.min_distance = all->min_distance[k];
+      // depth = threshold - distance, rounded: the greatest depth is that of the least distance.
+      e.max_depth = cfg_.threshold - e.min_distance;
+      batch.push_back(e);
+      if (batch.size() == batch.capacity()) {
+        sink(batch);
+        batch.clear();
+      }
+    }
+    if (!batch.empty()) sink(batch);
+  }
+
  private:
   std::shared_ptr<const Samples> owner_;
   TexelSettings cfg_;
@@ -295,6 +406,29 @@ class TexelSource final : public ChunkSource {
   std::vector<std::vector<Box>> ref_boxes_;
   TexelJob job_;
   size_t time_count_;
+};
+
+// texel mode's contacts as a graph value: streamed or listed, and summed per texel for a histogram.
+class TexelStream final : public ContactStream, public imaging::UvSumSource {
+ public:
+  explicit TexelStream(std::shared_ptr<const TexelSource> source) : source_(std::move(source)) {}
+  size_t time_count() const override { return source_->time_count(); }
+  float threshold() const override { return source_->threshold(); }
+  void stream(size_t t_begin, size_t t_end, const ContactStream::Sink& sink,
+              const Progress& progress) const override {
+    stream_contacts(*source_, t_begin, t_end, sink, progress);
+  }
+  void uv_sums(size_t t_begin, size_t t_end, imaging::HistWeight weight, bool direction,
+               const imaging::UvSumSource::Sink& sink,
+               const std::function<void(double)>& progress) const override {
+    source_->uv_sums(t_begin, t_end, weight, direction, sink, progress);
+  }
+
+ protected:
+  std::shared_ptr<const Contacts> compute_all() const override { return collect_contacts(*source_, {}); }
+
+ private:
+  std::shared_ptr<const TexelSource> source_;
 };
 
 // Null when there is nothing to test (no pairs); the layout is then empty.
@@ -383,7 +517,7 @@ StreamResult texel_contact_stream(std::shared_ptr<const Samples> samples, const 
     return result;
   }
   result.layout = source->layout();
-  result.contacts = std::make_shared<SourceStream>(std::move(source));
+  result.contacts = std::make_shared<TexelStream>(std::move(source));
   return result;
 }
 
