@@ -193,7 +193,8 @@ ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int 
 }
 
 bool apply_contact_mask(ImageBuffer& rgba, const ImageBuffer& mask) {
-  if (mask.width != rgba.width || mask.height != rgba.height || rgba.channels != 4 || mask.channels < 1) return false;
+  if (mask.width != rgba.width || mask.height != rgba.height || rgba.channels != 4 || mask.channels < 1)
+    return false;
   for (int y = 0; y < rgba.height; ++y)
     for (int x = 0; x < rgba.width; ++x)
       if (!(mask.at(x, y, 0) > 0))

@@ -18,11 +18,12 @@ NodeSpec spec() {
       "decoded to linear light, so an 8-bit PNG written by image.write shows exactly red = round(255 t). "
       "Texels <= 0 are transparent with no colour (0, 0, 0, 0); all others have alpha 1. norm is shared by "
       "all UDIM tiles.";
-  s.inputs = {{"image", "image", "scalar image (e.g. the filtered histogram)"},
-              {"mask", "image",
-               "optional: texels where its channel 0 is <= 0 are transparent (the raw histogram, so the heat map "
-               "is transparent exactly where there was no contact)",
-               false}};
+  s.inputs = {
+      {"image", "image", "scalar image (e.g. the filtered histogram)"},
+      {"mask", "image",
+       "optional: texels where its channel 0 is <= 0 are transparent (the raw histogram, so the heat map "
+       "is transparent exactly where there was no contact)",
+       false}};
   s.outputs = {{"image", "image", "RGBA heat map (colour, straight alpha)"}};
   s.params = {
       {"map",

@@ -13,8 +13,8 @@ NodeSpec spec() {
   s.doc = histogram_doc();
   s.inputs = {{"contacts", "contacts", "contacts in the scratchee's UV space"}, histogram_size_of_input()};
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
-               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"},
-               histogram_extremes_output()};
+               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
+  for (PortSpec& port : histogram_extremes_outputs()) s.outputs.push_back(std::move(port));
   s.params = histogram_param_specs();
   s.check_params = check_auto_resolution;
   return s;

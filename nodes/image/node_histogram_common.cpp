@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "image/buffer.h"
 #include "image/node_common.h"
 #include "texgraph/contacts.h"
 
@@ -16,9 +17,9 @@ std::string histogram_doc() {
          "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
          "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t "
          "from "
-         "+U towards +V): the axial mean direction is 0.5*atan2(G, R). With 'extremes', the 'extremes' "
-         "output holds, per texel, the least contact distance (R, +infinity where there is no contact) and "
-         "the greatest contact depth (G, 0 where there is none) of the contacts the texel contains.";
+         "+U towards +V): the axial mean direction is 0.5*atan2(G, R). With 'extremes', 'min_distance' "
+         "and 'max_depth' hold, per texel, the least distance (+infinity where there is no contact) and the "
+         "greatest depth (0 where there is none) of the contacts the texel contains.";
 }
 
 std::vector<ParamSpec> histogram_param_specs() {
@@ -52,10 +53,13 @@ std::vector<ParamSpec> histogram_param_specs() {
   };
 }
 
-PortSpec histogram_extremes_output() {
-  return {"extremes", "image",
-          "2 channels per tile: least contact distance (+inf where none), greatest depth (0 where none) "
-          "(data)"};
+std::vector<PortSpec> histogram_extremes_outputs() {
+  return {{"min_distance", "image",
+           "with 'extremes', 1 channel per tile: the least distance of a contact in the texel (+inf where "
+           "there is none) (data)"},
+          {"max_depth", "image",
+           "with 'extremes', 1 channel per tile: the greatest depth of a contact in the texel (0 where "
+           "there is none) (data)"}};
 }
 
 PortSpec histogram_size_of_input() {
@@ -132,14 +136,26 @@ void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc)
   HistogramResult r = acc.result();
   auto image = std::make_shared<Image>();
   auto direction = std::make_shared<Image>();
-  auto extremes = std::make_shared<Image>();
-  image->role = direction->role = extremes->role = ImageRole::Data;
+  auto min_distance = std::make_shared<Image>();
+  auto max_depth = std::make_shared<Image>();
+  image->role = direction->role = min_distance->role = max_depth->role = ImageRole::Data;
   image->tiles = std::move(r.image);
   direction->tiles = std::move(r.direction);
-  extremes->tiles = std::move(r.extremes);
+  // One map each: a 2-channel image would be written as luminance and alpha.
+  for (const ImageTile& t : r.extremes) {
+    ImageTile lo{t.udim, make_buffer(t.buffer.width, t.buffer.height, 1)};
+    ImageTile hi{t.udim, make_buffer(t.buffer.width, t.buffer.height, 1)};
+    const size_t n = size_t(t.buffer.width) * size_t(t.buffer.height);
+    for (size_t k = 0; k < n; ++k)
+      lo.buffer.pixels[k] = t.buffer.pixels[2 * k], hi.buffer.pixels[k] = t.buffer.pixels[2 * k + 1];
+    min_distance->tiles.push_back(std::move(lo));
+    max_depth->tiles.push_back(std::move(hi));
+  }
+  r.extremes.clear();
   ctx.set_output("image", image);
   ctx.set_output("direction", direction);
-  ctx.set_output("extremes", extremes);
+  ctx.set_output("min_distance", min_distance);
+  ctx.set_output("max_depth", max_depth);
   ctx.progress(1.0);
 }
 

@@ -12,8 +12,8 @@ namespace texgraph::imaging::nodes {
 
 std::vector<ParamSpec> histogram_param_specs();
 std::string histogram_doc();
-// The "extremes" output of histogram and histogram.merge.
-PortSpec histogram_extremes_output();
+// The "min_distance" and "max_depth" outputs of histogram and histogram.merge.
+std::vector<PortSpec> histogram_extremes_outputs();
 // The optional "size_of" input of histogram and histogram.partial.
 PortSpec histogram_size_of_input();
 // The params; with resolution "auto", the size of the "size_of" input when `has_size_of`, else 1024x1024.

@@ -21,8 +21,8 @@ NodeSpec spec() {
       "must be those the shards were computed with. " +
       histogram_doc();
   s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
-               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"},
-               histogram_extremes_output()};
+               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
+  for (PortSpec& port : histogram_extremes_outputs()) s.outputs.push_back(std::move(port));
   s.params = histogram_param_specs();
   s.params.push_back(
       {"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 #include <map>
+#include <span>
 #include <sstream>
 #include <tuple>
 
@@ -53,7 +55,7 @@ std::shared_ptr<test::TestSamples> swinging_prism(size_t frames) {
 
 std::string bytes_of(const HistogramResult& r) {
   std::string out;
-  for (const auto* tiles : {&r.image, &r.direction})
+  for (const auto* tiles : {&r.image, &r.direction, &r.extremes})
     for (const ImageTile& t : *tiles) {
       out += std::to_string(t.udim) + ":";
       out.append(reinterpret_cast<const char*>(t.buffer.pixels.data()),
@@ -123,6 +125,106 @@ TEST(MergeableSums, TexelSplitsMergeToTheBytesOfOnePass) {
     const std::string one = bytes_of(imaging::histogram(*stream->contacts(), p));
     for (size_t parts : {1, 2, 3, 7}) EXPECT_EQ(split_bytes(*stream, p, parts), one) << parts << " parts";
   }
+}
+
+// Sums over `parts` consecutive ranges from the stream's own per-texel sums (texel mode), each through
+// its binary form, merged in range order.
+std::string split_uv_sum_bytes(const ContactStream& s, const HistogramParams& p, size_t parts) {
+  const auto* source = dynamic_cast<const imaging::UvSumSource*>(&s);
+  if (!source) return "not a UvSumSource";
+  const size_t n = s.time_count();
+  HistogramAccumulator total(p);
+  for (size_t k = 0; k < parts; ++k) {
+    HistogramAccumulator acc(p);
+    source->uv_sums(n * k / parts, n * (k + 1) / parts, p.weight, p.direction,
+                    [&](std::span<const imaging::UvSums> batch) { acc.add(batch); }, {});
+    std::stringstream wire;
+    acc.serialize(wire);
+    total.merge(HistogramAccumulator::read(wire));
+  }
+  return bytes_of(total.result());
+}
+
+// Texel mode sums its contacts per texel: the histogram of those sums is the histogram of the contact
+// list, byte for byte, for every weight, with and without direction and extremes, a histogram grid
+// other than the texel grid, on 1, 2 and 4 threads and over 1, 2, 3 and 7 parts.
+TEST(MergeableSums, TexelSumsGiveTheBytesOfTheContactListOnAnyThreadsAndSplit) {
+  auto samples = swinging_prism(12);
+  proximity::TexelSettings cfg;
+  cfg.threshold = 1.0f, cfg.width = 32, cfg.height = 24;
+  cfg.chunk_times = 2;  // several chunks per part and per thread
+  auto list = proximity::texel_contact_stream(samples, cfg).contacts->contacts();
+  ASSERT_GT(list->size(), 300u);
+  for (HistogramParams p : all_params()) {
+    if (p.splat == Splat::Bilinear) continue;  // not pre-summable: histogram streams the contacts
+    for (bool direction : {false, true}) {
+      p.direction = direction, p.extremes = true;
+      SCOPED_TRACE(testing::Message()
+                   << "weight " << int(p.weight) << " splat " << int(p.splat) << " direction " << direction);
+      const std::string one = bytes_of(imaging::histogram(*list, p));
+      for (int threads : {1, 2, 4}) {
+        tbb::task_arena arena(threads);
+        arena.execute([&] {
+          auto stream = proximity::texel_contact_stream(samples, cfg).contacts;
+          for (size_t parts : {1, 2, 3, 7})
+            EXPECT_EQ(split_uv_sum_bytes(*stream, p, parts), one)
+                << threads << " threads, " << parts << " parts";
+        });
+      }
+    }
+  }
+}
+
+// The extremes against a plain loop over the contact list: per texel of the histogram grid, the least
+// distance and the greatest depth of the contacts in it; +inf and 0 where there is none.
+TEST(MergeableSums, TexelExtremesMatchAPerTexelLoopOverTheContacts) {
+  auto samples = swinging_prism(12);
+  proximity::TexelSettings cfg;
+  cfg.threshold = 1.0f, cfg.width = 32, cfg.height = 24;
+  auto stream = proximity::texel_contact_stream(samples, cfg).contacts;
+  auto list = stream->contacts();
+  HistogramParams p;
+  p.width = 32, p.height = 24, p.direction = false, p.extremes = true;
+  std::map<std::tuple<int, int, int>, std::pair<float, float>> ref;
+  for (size_t i = 0; i < list->size(); ++i) {
+    const double u = list->uv[i].x, v = list->uv[i].y;
+    const int tu = int(std::floor(u)), tv = int(std::floor(v));
+    const int x = std::min(int((u - tu) * p.width), p.width - 1);
+    const int y = p.height - 1 - std::min(int((v - tv) * p.height), p.height - 1);
+    auto [it, fresh] = ref.try_emplace({1001 + tu + 10 * tv, x, y}, list->distance[i], list->depth[i]);
+    if (!fresh)
+      it->second = {std::min(it->second.first, list->distance[i]),
+                    std::max(it->second.second, list->depth[i])};
+  }
+  const auto* source = dynamic_cast<const imaging::UvSumSource*>(stream.get());
+  ASSERT_NE(source, nullptr);
+  HistogramAccumulator acc(p);
+  source->uv_sums(0, stream->time_count(), p.weight, false,
+                  [&](std::span<const imaging::UvSums> b) { acc.add(b); }, {});
+  const HistogramResult r = acc.result();
+  ASSERT_EQ(r.extremes.size(), r.image.size());
+  size_t seen = 0, deep = 0;
+  for (const ImageTile& t : r.extremes)
+    for (int y = 0; y < p.height; ++y)
+      for (int x = 0; x < p.width; ++x) {
+        const size_t k = size_t(y) * size_t(p.width) + size_t(x);
+        const float lo = t.buffer.pixels[2 * k], hi = t.buffer.pixels[2 * k + 1];
+        auto it = ref.find({t.udim, x, y});
+        if (it == ref.end()) {
+          EXPECT_EQ(lo, std::numeric_limits<float>::infinity()) << t.udim << " " << x << "," << y;
+          EXPECT_EQ(hi, 0.f);
+          continue;
+        }
+        ++seen;
+        deep += hi > 0.5f;
+        EXPECT_EQ(lo, it->second.first) << t.udim << " " << x << "," << y;
+        EXPECT_EQ(hi, it->second.second) << t.udim << " " << x << "," << y;
+        EXPECT_LE(lo, cfg.threshold);
+        // depth = threshold - distance (contact_math.h), so the deepest is the nearest.
+        EXPECT_EQ(hi, cfg.threshold - lo);
+      }
+  EXPECT_EQ(seen, ref.size());
+  EXPECT_GT(deep, 0u) << "the prism should come within half the threshold somewhere";
 }
 
 TEST(MergeableSums, SameBytesOnOneAndTwoThreads) {
