@@ -3,11 +3,13 @@
 // Box arm: a 1 x 1 x 4 box of 448 triangles hangs from a pivot 4 units above a 10 x 10 plate of 800
 // triangles, leaning 30 degrees, and sweeps an arc of 120 degrees about the plate's normal over 256
 // frames; its lower end passes 0.54 above the plate. Texel mode at 1024 x 1024, thresholds 1 and 2:
-//   BM_TexelStreamed      streamed into the histogram (what the graph does now)
-//   BM_TexelMaterialized  the contact list made whole, then the histogram (the path before)
+//   BM_TexelSummed        contacts summed per texel by the bake, the sums into the histogram (what
+//                         the graph does: same bytes)
+//   BM_TexelStreamed      the contacts streamed into the histogram chunk by chunk (the path before)
+//   BM_TexelMaterialized  the contact list made whole, then the histogram (the path before that)
 // Time in-process (2 threads); peak RSS of one run in a child process (`bench_memory --child ...`,
-// VmHWM), so one case's pages never count against another's. BM_TexelStreamedChild: 4096 x 4096 at
-// threshold 2, one run in a child (wall time and peak RSS).
+// VmHWM), so one case's pages never count against another's. BM_TexelSummedChild and
+// BM_TexelStreamedChild: 4096 x 4096 at threshold 2, one run in a child (wall time and peak RSS).
 //
 // The thesis' case (a 226-vertex prism swinging over a 20 x 20 plate, 256 frames, threshold 1.5) from a
 // glTF file to contacts through the graph (scene.load, animation.sample, proximity.filter; a fresh
@@ -27,6 +29,7 @@
 #include <cstring>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
+#include <span>
 #include <string>
 
 #include "image/histogram.h"
@@ -188,12 +191,26 @@ imaging::HistogramParams hist_params(int res) {
   return p;
 }
 
-// One texel run: streamed (true) or materialized; returns the contact count.
-size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, int res, bool streamed) {
+enum TexelPath { Materialized = 0, Streamed = 1, Summed = 2 };
+
+// One texel run along `path`; returns the contact count.
+size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, int res, int path) {
   proximity::TexelSettings cfg;
   cfg.threshold = threshold, cfg.width = cfg.height = res;
   size_t contacts = 0;
-  if (streamed) {
+  if (path == Summed) {
+    auto stream = proximity::texel_contact_stream(s, cfg).contacts;
+    const auto& sums = dynamic_cast<const imaging::UvSumSource&>(*stream);
+    const imaging::HistogramParams hp = hist_params(res);
+    imaging::HistogramAccumulator acc(hp);
+    sums.uv_sums(0, stream->time_count(), hp.weight, hp.direction,
+                 [&](std::span<const imaging::UvSums> batch) {
+                   for (const auto& e : batch) contacts += e.contacts;
+                   acc.add(batch);
+                 },
+                 {});
+    benchmark::DoNotOptimize(acc.result());
+  } else if (path == Streamed) {
     auto stream = proximity::texel_contact_stream(s, cfg).contacts;
     imaging::HistogramAccumulator acc(hist_params(res));
     stream->stream(0, stream->time_count(), [&](const Contacts& c, size_t first) {
@@ -245,29 +262,32 @@ double child_peak_mb(const std::string& args) {
   return kb < 0 ? -1 : double(kb) / 1024.0;
 }
 
-// Args: threshold x 10, resolution, streamed (1) or materialized (0), measure memory (1).
-void texel_bench(benchmark::State& state, bool streamed) {
+// Args: threshold x 10, resolution, measure memory (1).
+void texel_bench(benchmark::State& state, int path) {
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
   static auto s = box_arm();
   const float threshold = float(state.range(0)) / 10.f;
   const int res = int(state.range(1));
   size_t contacts = 0;
-  for (auto _ : state) contacts = texel_run(s, threshold, res, streamed);
+  for (auto _ : state) contacts = texel_run(s, threshold, res, path);
   state.counters["contacts"] = double(contacts);
   if (state.range(2))
     state.counters["peak_rss_MB"] = child_peak_mb("texel " + std::to_string(threshold) + " " +
-                                                  std::to_string(res) + " " + (streamed ? "1" : "0"));
+                                                  std::to_string(res) + " " + std::to_string(path));
 }
-void BM_TexelStreamed(benchmark::State& state) { texel_bench(state, true); }
-// Args: threshold x 10, resolution. One streamed run in a child: its wall time and peak RSS.
-void BM_TexelStreamedChild(benchmark::State& state) {
+void BM_TexelSummed(benchmark::State& state) { texel_bench(state, Summed); }
+void BM_TexelStreamed(benchmark::State& state) { texel_bench(state, Streamed); }
+void BM_TexelMaterialized(benchmark::State& state) { texel_bench(state, Materialized); }
+// Args: threshold x 10, resolution. One run in a child: its wall time and peak RSS.
+void texel_child(benchmark::State& state, int path) {
   double mb = 0;
   for (auto _ : state)
     mb = child_peak_mb("texel " + std::to_string(float(state.range(0)) / 10.f) + " " +
-                       std::to_string(state.range(1)) + " 1");
+                       std::to_string(state.range(1)) + " " + std::to_string(path));
   state.counters["peak_rss_MB"] = mb;
 }
-void BM_TexelMaterialized(benchmark::State& state) { texel_bench(state, false); }
+void BM_TexelSummedChild(benchmark::State& state) { texel_child(state, Summed); }
+void BM_TexelStreamedChild(benchmark::State& state) { texel_child(state, Streamed); }
 
 // Arg: frames. Time of one run in the child; peak RSS of the child.
 void BM_SurfaceFrames(benchmark::State& state) {
@@ -279,12 +299,19 @@ void BM_SurfaceFrames(benchmark::State& state) {
 
 }  // namespace
 
+BENCHMARK(BM_TexelSummed)
+    ->Args({10, 1024, 1})
+    ->Args({20, 1024, 1})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TexelStreamed)
     ->Args({10, 1024, 1})
     ->Args({20, 1024, 1})
     ->Iterations(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelSummedChild)->Args({20, 4096})->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TexelStreamedChild)
     ->Args({20, 4096})
     ->Iterations(1)
@@ -310,7 +337,7 @@ int main(int argc, char** argv) {
   if (argc >= 3 && std::strcmp(argv[1], "--child") == 0) {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
     if (std::strcmp(argv[2], "texel") == 0 && argc == 6)
-      texel_run(box_arm(), std::stof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]) != 0);
+      texel_run(box_arm(), std::stof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
     else if (std::strcmp(argv[2], "surface") == 0 && argc == 4)
       surface_run(size_t(std::atol(argv[3])));
     else
