@@ -8,3 +8,9 @@ if(TARGET test_files)
   add_dependencies(test_files graphrun)
   target_compile_definitions(test_files PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
 endif()
+
+# A few seconds: graphrun under prlimit --as with a texel bake the system cannot allocate (exit 3, one line
+# naming the node, no std::bad_alloc, nothing written).
+add_test(NAME address_limit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/address_limit_test.sh $<TARGET_FILE:graphrun>
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(address_limit PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "files;asan_slow")

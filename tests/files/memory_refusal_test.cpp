@@ -48,6 +48,29 @@ TEST(MemoryRefusal, TexelBakeAboveTheBudgetIsRefusedNamingResolution) {
   EXPECT_EQ(files_under(out), 0u) << r.output;
 }
 
+TEST(MemoryRefusal, TexelSumsAboveTheBudgetAreRefusedNamingResolutionAndThreads) {
+  TempDir dir("memory-texel-sums");
+  const fs::path out = dir / "out";
+  // The per-texel sums for wear with direction: a least distance and a count (8 bytes) and three 16-byte
+  // sums per texel, per thread: 2 x 2048 x 2048 x 56 bytes = 448.0 MiB > 400 MiB. The texel list
+  // (112.0 MiB) and the histogram's tiles (2048 x 2048 x (60 + 16) bytes = 304.0 MiB) fit.
+  const CommandResult r = run_graphrun(
+      dir.path(),
+      "scratch_texels.json --no-cache -q --threads 2 --set resolution=[2048,2048] --set hist.weight=wear "
+      "--set hist.direction=true --max-memory 400M --out " +
+          out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  // The bake runs as the histogram sums it: the line names the histogram node and the texel bake.
+  expect_has(r.output, "node 'hist' param 'resolution'");
+  expect_has(r.output,
+             "proximity.texels would need 448.0 MiB for per-texel sums of 4194304 texels (resolution "
+             "2048x2048) x 2 thread(s)");
+  expect_has(r.output, "lower 'resolution' or the thread count, or raise --max-memory (budget 400.0 MiB)");
+  EXPECT_EQ(error_lines(r.output), 1u) << r.output;
+  EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+  EXPECT_EQ(files_under(out), 0u) << r.output;
+}
+
 TEST(MemoryRefusal, HistogramTilesAboveTheBudgetAreRefusedNamingResolution) {
   TempDir dir("memory-histogram");
   const fs::path out = dir / "out";
