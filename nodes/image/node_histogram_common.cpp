@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "image/buffer.h"
 #include "image/node_common.h"
 #include "texgraph/contacts.h"
 
@@ -16,7 +17,9 @@ std::string histogram_doc() {
          "tile present, always 1001. Contacts with u outside [0, 10) or v outside [0, 100) are dropped. "
          "'direction' holds sum w*(cos 2t, sin 2t) of each texel's sliding directions (UV space, angle t "
          "from "
-         "+U towards +V): the axial mean direction is 0.5*atan2(G, R).";
+         "+U towards +V): the axial mean direction is 0.5*atan2(G, R). With 'extremes', 'min_distance' "
+         "and 'max_depth' hold, per texel, the least distance (+infinity where there is no contact) and the "
+         "greatest depth (0 where there is none) of the contacts the texel contains.";
 }
 
 std::vector<ParamSpec> histogram_param_specs() {
@@ -44,7 +47,19 @@ std::vector<ParamSpec> histogram_param_specs() {
       {"direction", ParamType::Bool, true,
        "also sum the 'direction' map (two more channels: three times the memory); false leaves "
        "'direction' without tiles"},
+      {"extremes", ParamType::Bool, false,
+       "also keep each texel's least distance and greatest depth (the 'extremes' map, 16 more bytes "
+       "per texel); false leaves 'extremes' without tiles"},
   };
+}
+
+std::vector<PortSpec> histogram_extremes_outputs() {
+  return {{"min_distance", "image",
+           "with 'extremes', 1 channel per tile: the least distance of a contact in the texel (+inf where "
+           "there is none) (data)"},
+          {"max_depth", "image",
+           "with 'extremes', 1 channel per tile: the greatest depth of a contact in the texel (0 where "
+           "there is none) (data)"}};
 }
 
 PortSpec histogram_size_of_input() {
@@ -61,6 +76,7 @@ HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of) {
   hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
   hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;
   hp.direction = p.get_bool("direction");
+  hp.extremes = p.get_bool("extremes");
   return hp;
 }
 
@@ -77,19 +93,31 @@ std::shared_ptr<const HistogramPartial> accumulate_contacts(ComputeContext& ctx,
   ctx.progress(0.0);
   // Streamed contacts are summed chunk by chunk as they are produced: the list never exists whole.
   size_t summed = 0;
+  // A stream that sums its own contacts per UV (texel mode) gives the same sums without listing them.
+  const auto* sums = dynamic_cast<const UvSumSource*>(stream.get());
+  const bool presummed = sums && hp.splat != Splat::Bilinear;
   HistogramAccumulator acc = blame("weight", [&] {
     HistogramAccumulator a(hp, ctx.memory_budget());
-    if (stream)
+    const auto progress = [&](double f) {
+      ctx.check_cancelled();
+      ctx.progress(0.95 * f);
+    };
+    if (presummed)
+      sums->uv_sums(
+          range ? range->begin : 0, range ? range->end : stream->time_count(), hp.weight, hp.direction,
+          [&](std::span<const UvSums> batch) {
+            for (const UvSums& e : batch) summed += e.contacts;
+            a.add(batch);
+          },
+          progress);
+    else if (stream)
       stream->stream(
           range ? range->begin : 0, range ? range->end : stream->time_count(),
           [&](const Contacts& chunk, size_t first) {
             summed += chunk.size() - first;
             a.add(chunk, first);
           },
-          [&](double f) {
-            ctx.check_cancelled();
-            ctx.progress(0.95 * f);
-          });
+          progress);
     else {
       a.add(*contacts);
       summed = contacts->size();
@@ -108,11 +136,26 @@ void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc)
   HistogramResult r = acc.result();
   auto image = std::make_shared<Image>();
   auto direction = std::make_shared<Image>();
-  image->role = direction->role = ImageRole::Data;
+  auto min_distance = std::make_shared<Image>();
+  auto max_depth = std::make_shared<Image>();
+  image->role = direction->role = min_distance->role = max_depth->role = ImageRole::Data;
   image->tiles = std::move(r.image);
   direction->tiles = std::move(r.direction);
+  // One map each: a 2-channel image would be written as luminance and alpha.
+  for (const ImageTile& t : r.extremes) {
+    ImageTile lo{t.udim, make_buffer(t.buffer.width, t.buffer.height, 1)};
+    ImageTile hi{t.udim, make_buffer(t.buffer.width, t.buffer.height, 1)};
+    const size_t n = size_t(t.buffer.width) * size_t(t.buffer.height);
+    for (size_t k = 0; k < n; ++k)
+      lo.buffer.pixels[k] = t.buffer.pixels[2 * k], hi.buffer.pixels[k] = t.buffer.pixels[2 * k + 1];
+    min_distance->tiles.push_back(std::move(lo));
+    max_depth->tiles.push_back(std::move(hi));
+  }
+  r.extremes.clear();
   ctx.set_output("image", image);
   ctx.set_output("direction", direction);
+  ctx.set_output("min_distance", min_distance);
+  ctx.set_output("max_depth", max_depth);
   ctx.progress(1.0);
 }
 
