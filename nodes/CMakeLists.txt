@@ -37,3 +37,6 @@ add_library(texgraph SHARED)
 add_library(texgraph::texgraph ALIAS texgraph)
 target_link_libraries(texgraph PUBLIC texgraph_framework ${families})
 set_target_properties(texgraph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+# Only texgraph's own symbols are exported (tests/api checks the list: api_exported_symbols).
+target_link_options(texgraph PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libtexgraph.map")
+set_property(TARGET texgraph APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libtexgraph.map)

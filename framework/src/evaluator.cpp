@@ -2,7 +2,6 @@
 // then a dependency-counted task graph on oneTBB. Kernels may use TBB inside their node: they run in
 // the same arena, so --threads bounds everything and nothing oversubscribes.
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -18,6 +17,9 @@
 #include <string_view>
 #include <thread>
 
+#include "evaluate_async.h"
+#include "logger.h"
+#include "port_checks.h"
 #include "texgraph/cache.h"
 #include "texgraph/contacts.h"
 #include "texgraph/evaluate.h"
@@ -136,7 +138,9 @@ class Context final : public ComputeContext {
           if (auto* lazy = dynamic_cast<const LazyValue*>(v.get())) v = produce(*lazy, src, s.port);
         out.push_back(std::move(v));
       }
+      return out;
     }
+    check_input_port(*self_.node->type, port);  // an unconnected optional port, or a mistake
     return out;
   }
   std::vector<ValuePtr> inputs(const std::string& port) const override { return inputs(port, true); }
@@ -164,9 +168,7 @@ class Context final : public ComputeContext {
     }
   }
   void set_output(const std::string& port, ValuePtr value) override {
-    bool known = false;
-    for (auto& o : self_.node->type->spec.outputs) known |= o.name == port;
-    if (!known) throw std::logic_error("node type " + self_.node->type->spec.type + " has no output " + port);
+    check_output_value(*self_.node->type, port, value.get());
     outputs_[port] = std::move(value);
   }
   void progress(double f) override {
@@ -399,6 +401,7 @@ std::filesystem::path Evaluator::default_cache_dir() {
 }
 
 EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
+  if (opt.callbacks_on_calling_thread) return evaluate_delivering_callbacks(*this, g, opt);
   auto t0 = Clock::now();
   Cache& cache = *cache_;
 
@@ -573,7 +576,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
             ValuePtr v = cache.disk_load(n.port_keys[p], &problem);
             if (!v) {
               if (!problem.empty())
-                spdlog::warn("cache entry for node '{}' recomputed ({})", n.node->id, problem);
+                logger().warn("cache entry for node '{}' recomputed ({})", n.node->id, problem);
               replan = true;
               return;
             }
@@ -603,6 +606,12 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       if (auto list = std::dynamic_pointer_cast<const WarningList>(v)) n->warnings = list->warnings;
     }
 
+    if (opt.on_node)
+      for (auto& n : nodes)
+        if (!n->computed && (n->status == Status::Memory || n->status == Status::Disk))
+          opt.on_node({NodeEvent::Kind::Finished, n->node->id, n->node->type->spec.type, n->seconds, false,
+                       n->source});
+
     // 5. Compute what is left, as a task graph.
     std::vector<size_t> roots;
     for (size_t i = 0; i < nodes.size(); ++i) {
@@ -618,6 +627,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
       NodeState& n = *nodes[i];
       if (abort || (opt.cancel && opt.cancel->cancelled())) return;
       const NodeSpec& spec = n.node->type->spec;
+      if (opt.on_node) opt.on_node({NodeEvent::Kind::Started, n.node->id, spec.type, 0, false, ""});
       auto t = Clock::now();
       try {
         std::vector<Warning> own;
@@ -627,7 +637,7 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
         n.source = "computed";
         for (size_t d : n.deps) append_new(n.warnings, nodes[d]->warnings);
         append_new(n.warnings, own);
-        for (auto& w : own) spdlog::debug("{} ({}) warned: {}", w.node, w.type, w.message);
+        for (auto& w : own) logger().debug("{} ({}) warned: {}", w.node, w.type, w.message);
         if (spec.cache != CachePolicy::None) {
           for (size_t p = 0; p < spec.outputs.size(); ++p) {
             const ValuePtr& v = n.values[spec.outputs[p].name];
@@ -671,7 +681,19 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
               format_node_error(g, n.node->id, "", fmt::format("{} failed: {}", spec.type, e.what()))));
         abort = true;
         return;
+      } catch (...) {  // `throw 42;` in a host's node: reported, never std::terminate
+        std::lock_guard lock(error_mutex);
+        if (!first_error)
+          first_error = std::make_exception_ptr(ComputeError(
+              n.node->id, "",
+              format_node_error(
+                  g, n.node->id, "",
+                  fmt::format("{} failed: it threw something that is not a std::exception", spec.type))));
+        abort = true;
+        return;
       }
+      if (opt.on_node)
+        opt.on_node({NodeEvent::Kind::Finished, n.node->id, spec.type, n.seconds, true, "computed"});
       for (size_t c : n.consumers) {
         NodeState& cn = *nodes[c];
         if (cn.status == Status::Compute && --cn.pending == 0) tg.run([&run, c] { run(c); });

@@ -383,7 +383,9 @@ json Graph::parse_set_value(const std::string& text) {
   }
 }
 
-void Graph::set(const std::string& name, const json& value) {
+void Graph::set(const std::string& name, const json& value) { set(name, value, file_); }
+
+void Graph::set(const std::string& name, const json& value, const std::string& origin) {
   auto dot = name.find('.');
   if (dot == std::string::npos) {
     auto it = parameters_.find(name);
@@ -392,12 +394,13 @@ void Graph::set(const std::string& name, const json& value) {
       for (auto& [k, _] : parameters_) names.push_back(k);
       std::string hint = did_you_mean(name, names);
       throw GraphError(
-          {{"--set", "", "", name,
+          {{origin, "", "", name,
             fmt::format("'{}' is not a parameter of {}{}; parameters: {}; use node.param for node params",
                         name, file_, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
                         names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", ")))}});
     }
     it->second.value = value;
+    set_origins_[name] = origin;
     return;
   }
   std::string node = name.substr(0, dot), param = name.substr(dot + 1);
@@ -405,11 +408,12 @@ void Graph::set(const std::string& name, const json& value) {
     std::vector<std::string> ids;
     for (auto& [k, _] : nodes_) ids.push_back(k);
     std::string hint = did_you_mean(node, ids);
-    throw GraphError({{"--set", "", node, param,
+    throw GraphError({{origin, "", node, param,
                        fmt::format("{} has no node '{}'{}", file_, node,
                                    hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))}});
   }
   set_node_params_[node][param] = value;
+  set_origins_[name] = origin;
 }
 
 void Graph::set_assignment(const std::string& assignment) {
@@ -429,7 +433,7 @@ void Graph::set_assignment(const std::string& assignment) {
     }
     throw GraphError(diags);
   }
-  set(name, value);
+  set(name, value, "--set");
 }
 
 void Graph::set_outputs(std::vector<std::string> outputs) {

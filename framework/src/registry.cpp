@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 
 namespace texgraph {
@@ -13,6 +14,7 @@ struct NodeRegistry {
   std::mutex mutex;
   std::map<std::string, std::unique_ptr<NodeType>> types;
   std::vector<std::unique_ptr<NodeType>> replaced;
+  std::set<std::string> port_types;  // declared by hosts
 };
 NodeRegistry& node_registry() {
   static NodeRegistry r;
@@ -75,15 +77,73 @@ json param_schema(const ParamSpec& p) {
 }
 }  // namespace
 
-void register_node_type(NodeSpec spec, ComputeFn fn) {
+namespace {
+// Port type names: every built-in's, "any", and those a host declared with register_port_type.
+std::set<std::string> known_port_types(const NodeRegistry& r) {
+  std::set<std::string> names = r.port_types;
+  // The framework's own value types, known even before the built-ins register (static initialisation).
+  names.insert({"any", "image", "number", "contacts", "uvlayout", "files", "json", "parts"});
+  for (auto& [_, t] : r.types)
+    if (t->builtin)
+      for (auto* ports : {&t->spec.inputs, &t->spec.outputs})
+        for (auto& p : *ports) names.insert(p.type);
+  return names;
+}
+
+void check_port_types(const NodeRegistry& r, const NodeSpec& spec) {
+  const std::set<std::string> known = known_port_types(r);
+  for (auto* ports : {&spec.inputs, &spec.outputs})
+    for (auto& p : *ports)
+      if (!known.count(p.type) && !find_value_reader(p.type)) {
+        std::string hint = did_you_mean(p.type, {known.begin(), known.end()});
+        throw std::invalid_argument(fmt::format(
+            "node type {} port '{}': unknown port type '{}'{}; types: {} (register_port_type declares "
+            "a new one)",
+            spec.type, p.name, p.type, hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint),
+            fmt::join(known, ", ")));
+      }
+}
+
+void add_type(NodeRegistry& r, std::unique_ptr<NodeType> type, bool replace) {
+  const std::string name = type->spec.type;
+  if (type->spec.outputs.empty()) throw std::invalid_argument("node type " + name + " declares no output");
+  auto old = r.types.find(name);
+  if (old != r.types.end() && !replace)
+    throw std::invalid_argument(
+        fmt::format("node type {} is already registered{}; pass replace to override it", name,
+                    old->second->builtin ? " (a built-in)" : ""));
+  // Graphs resolved earlier still point at the old type, so it is kept alive, never destroyed.
+  if (old != r.types.end()) r.replaced.push_back(std::move(old->second));
+  r.types[name] = std::move(type);
+}
+}  // namespace
+
+void register_builtin_node_type(NodeSpec spec, ComputeFn fn) {
   auto& r = node_registry();
   std::lock_guard lock(r.mutex);
-  if (spec.outputs.empty()) throw std::logic_error("node type " + spec.type + " declares no output");
-  std::string name = spec.type;
-  // A host may register a type again (a Blender user re-running a script): graphs resolved earlier still
-  // point at the old one, so it is kept alive, never destroyed.
-  if (auto old = r.types.find(name); old != r.types.end()) r.replaced.push_back(std::move(old->second));
-  r.types[name] = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
+  auto type = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
+  type->identity = std::string("builtin:") + build_id();
+  type->builtin = true;
+  add_type(r, std::move(type), false);
+}
+
+void register_node_type(NodeSpec spec, ComputeFn fn, const HostTypeOptions& options) {
+  auto& r = node_registry();
+  std::lock_guard lock(r.mutex);
+  if (options.persist && options.salt.empty())
+    throw std::invalid_argument("node type " + spec.type +
+                                ": persist (disk caching) needs a salt that changes with the implementation");
+  check_port_types(r, spec);
+  if (!options.persist && spec.cache == CachePolicy::Disk) spec.cache = CachePolicy::Memory;
+  auto type = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
+  type->identity = "host:" + options.salt;
+  add_type(r, std::move(type), options.replace);
+}
+
+void register_port_type(const std::string& name) {
+  auto& r = node_registry();
+  std::lock_guard lock(r.mutex);
+  r.port_types.insert(name);
 }
 
 const NodeType* find_node_type(const std::string& type) {

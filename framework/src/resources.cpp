@@ -1,6 +1,6 @@
-// Finding the graphs and resources shipped with the runtime: next to the installed library
-// (<prefix>/lib/libtexgraph.so -> <prefix>/share/texgraph/graphs, so an install is relocatable),
-// then $TEXGRAPH_GRAPHS_DIR, then the source tree this library was built from.
+// Finding the graphs shipped with the runtime: $TEXGRAPH_GRAPHS_DIR, then next to the library
+// (<prefix>/lib/libtexgraph.so -> <prefix>/share/texgraph/graphs, so an install is relocatable; the build
+// tree has the same layout). Never the source tree the library was built from.
 #include <dlfcn.h>
 
 #include <cstdlib>
@@ -34,9 +34,6 @@ std::vector<std::filesystem::path> shipped_graph_dirs() {
       }
     }
   }
-#ifdef TEXGRAPH_SOURCE_GRAPHS_DIR
-  if (std::filesystem::is_directory(TEXGRAPH_SOURCE_GRAPHS_DIR)) dirs.emplace_back(TEXGRAPH_SOURCE_GRAPHS_DIR);
-#endif
   return dirs;
 }
 

@@ -14,6 +14,7 @@ namespace {
 // Where a node param's value came from, so a message points at what the user wrote.
 struct Origin {
   std::string file, pointer;
+  bool set = false;  // given through Graph::set (or --set), not written in the graph
 };
 
 std::string kind_of(const json& v) {
@@ -142,7 +143,8 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
   }
   for (auto& [name, gp] : parameters_) {
     bool from_set = gp.value != gp.default_value;
-    std::string pfile = from_set ? "--set" : file_;
+    const auto set_by = set_origins_.find(name);
+    std::string pfile = !from_set ? file_ : set_by != set_origins_.end() ? set_by->second : file_;
     std::string pptr = from_set ? "" : "/parameters/" + json_pointer_token(name) + "/default";
     size_t problems_before = diags.size();
     if (gp.min || gp.max) {
@@ -172,13 +174,15 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
       }
       if (refused) continue;
       params[node][param] = gp.value;
-      origin[node][param] = {pfile, from_set ? "" : fmt::format("/parameters/{}", json_pointer_token(name))};
+      origin[node][param] = {pfile, from_set ? "" : fmt::format("/parameters/{}", json_pointer_token(name)),
+                             from_set};
     }
   }
   for (auto& [node, ps] : set_node_params_.items())
     for (auto& [param, v] : ps.items()) {
       params[node][param] = v;
-      origin[node][param] = {"--set", ""};
+      const auto set_by = set_origins_.find(node + "." + param);
+      origin[node][param] = {set_by != set_origins_.end() ? set_by->second : file_, "", true};
     }
 
   // 2. Each node: its type, params and inputs.
@@ -244,7 +248,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
         // Paths written in the graph are relative to the graph's folder; paths given with --set (or
         // Graph::set) are relative to the working folder, where the user typed them.
         std::filesystem::path fp(s);
-        if (fp.is_relative()) fp = (o.file == "--set" ? std::filesystem::current_path() : base_dir_) / fp;
+        if (fp.is_relative()) fp = (o.set ? std::filesystem::current_path() : base_dir_) / fp;
         fp = fp.lexically_normal();
         resolved[p.name] = fp.string();
         if (s.find('#') == std::string::npos &&
@@ -408,10 +412,14 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir_in, bool allow
     err(file_, "/outputs", "", "", "the graph has no outputs to evaluate");
   if (!diags.empty()) throw GraphError(diags);
 
-  // 4. Local part of each cache key: type, version, resolved params, node-specific extras.
+  // 4. Local part of each cache key: type, version, implementation identity, resolved params, node-specific
+  // extras.
   for (auto& [id, rn] : rg.nodes) {
     Hasher h;
-    h.str(rn.type->spec.type).u64(uint64_t(rn.type->spec.version)).str(rn.params.dump());
+    h.str(rn.type->spec.type)
+        .u64(uint64_t(rn.type->spec.version))
+        .str(rn.type->identity)
+        .str(rn.params.dump());
     if (rn.type->spec.hash_extra) h.str(rn.type->spec.hash_extra(ParamView(rn.params, rn.type->spec, id)));
     Hash128 hh = h.finish();
     rn.local_hash_lo = hh.lo;

@@ -1,12 +1,24 @@
 # Embedding tests. They link the shared libtexgraph only and include only <texgraph/...> headers,
 # as a host application does (not texgraph_add_test, which links the framework objects directly).
 add_executable(api_tests api_eval_test.cpp api_host_node_test.cpp api_cancel_test.cpp api_errors_test.cpp
-  api_log_test.cpp host_nodes.cpp)
+  api_log_test.cpp api_callbacks_test.cpp api_host_errors_test.cpp api_builder_test.cpp host_nodes.cpp)
 target_link_libraries(api_tests PRIVATE texgraph GTest::gtest GTest::gtest_main)
 target_compile_options(api_tests PRIVATE ${TEXGRAPH_WARNINGS})
-target_compile_definitions(api_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
+target_compile_definitions(api_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>"
+  TEXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(api_tests graphrun)
 gtest_discover_tests(api_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS api)
+# The host's own spdlog logger next to texgraph's (api_log_test).
+target_link_libraries(api_tests PRIVATE spdlog::spdlog)
+
+# Replacing a built-in node type: its own process, so no other test sees the replacement.
+add_executable(api_override_tests api_override_test.cpp)
+target_link_libraries(api_override_tests PRIVATE texgraph GTest::gtest GTest::gtest_main)
+target_compile_options(api_override_tests PRIVATE ${TEXGRAPH_WARNINGS})
+target_compile_definitions(api_override_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
+add_dependencies(api_override_tests graphrun)
+add_test(NAME api_override COMMAND api_override_tests)
+set_tests_properties(api_override PROPERTIES TIMEOUT 120 LABELS api)
 
 # Sanitizer builds: Python must load the sanitizer runtime first (and libstdc++ with it, or ASan's
 # __cxa_throw interceptor finds nothing to forward to), and the consumer must link it.
@@ -33,6 +45,11 @@ add_test(NAME api_install
     -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_MODULE=${_api_module} -DPYTHON_PRELOAD=${_api_preload}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(api_install PROPERTIES TIMEOUT 600 LABELS "api;install")
+
+# libtexgraph exports texgraph's symbols only (nm -D; binutils is part of the toolchain).
+add_test(NAME api_exported_symbols
+  COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:texgraph> -P ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.cmake)
+set_tests_properties(api_exported_symbols PROPERTIES TIMEOUT 60 LABELS api)
 
 # Prints an image evaluated through the C++ API, for the Python tests to compare pixels with.
 add_executable(api_dump_image dump_image.cpp)

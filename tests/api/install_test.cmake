@@ -124,6 +124,30 @@ check_graphrun(${prefix})
 file(RENAME ${prefix} ${moved})
 check_graphrun(${moved})
 
+# 6. The installed library knows no source tree: without its share/ folder a bare graph name is not found
+#    (however near the sources are), and TEXGRAPH_GRAPHS_DIR names another folder.
+file(GLOB _installed_libs ${moved}/lib/libtexgraph.so.*.*)
+foreach(_lib IN LISTS _installed_libs)
+  file(STRINGS ${_lib} _source_paths REGEX "${SOURCE_DIR}/graphs")
+  if(_source_paths)
+    message(FATAL_ERROR "${_lib} names the source tree's graphs: ${_source_paths}")
+  endif()
+endforeach()
+file(RENAME ${moved}/share/texgraph/graphs ${WORK_DIR}/graphs-elsewhere)
+execute_process(
+  COMMAND ${CMAKE_COMMAND} -E env --unset=TEXGRAPH_GRAPHS_DIR ${unset_library_path}
+          ${moved}/bin/graphrun scratch_default.json --dry-run --no-cache
+  WORKING_DIRECTORY ${SOURCE_DIR}/tools RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "the installed graphrun found scratch_default.json without share/texgraph/graphs:\n${out}${err}")
+endif()
+message(STATUS "ok: without share/texgraph/graphs the installed graphrun finds no shipped graph (${rc})")
+run("TEXGRAPH_GRAPHS_DIR names the graphs folder" out DIR ${elsewhere}
+    COMMAND ${CMAKE_COMMAND} -E env TEXGRAPH_GRAPHS_DIR=${WORK_DIR}/graphs-elsewhere
+            ${moved}/bin/graphrun scratch_default.json --dry-run --no-cache)
+expect_contains("TEXGRAPH_GRAPHS_DIR" "${out}" "plan for ${WORK_DIR}/graphs-elsewhere/scratch_default.json")
+file(RENAME ${WORK_DIR}/graphs-elsewhere ${moved}/share/texgraph/graphs)
+
 run("pkg-config after the move" out
     COMMAND ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${moved}/lib/pkgconfig pkg-config --variable=prefix texgraph)
 string(STRIP "${out}" pc_prefix)

@@ -23,13 +23,16 @@ const bool registered = [] {
   s.outputs = {{"out", "number", "in + add"}};
   s.params = {{"message", ParamType::String, "", "warning to give; empty gives none"},
               {"add", ParamType::Float, 0.0, "added to the input"}};
-  texgraph::register_node_type(s, [](texgraph::ComputeContext& ctx) {
-    const auto in = ctx.input_as<texgraph::Number>("in");
-    const std::string message = ctx.params().get_string("message");
-    if (!message.empty()) ctx.warn(message);
-    ctx.set_output("out",
-                   std::make_shared<texgraph::Number>((in ? in->value : 0) + ctx.params().get_float("add")));
-  });
+  texgraph::register_node_type(
+      s,
+      [](texgraph::ComputeContext& ctx) {
+        const auto in = ctx.input_as<texgraph::Number>("in");
+        const std::string message = ctx.params().get_string("message");
+        if (!message.empty()) ctx.warn(message);
+        ctx.set_output(
+            "out", std::make_shared<texgraph::Number>((in ? in->value : 0) + ctx.params().get_float("add")));
+      },
+      {.salt = "test.warn 1", .persist = true});  // persisted: the replay from the disk cache is tested
   return true;
 }();
 

@@ -37,7 +37,7 @@ void apply_set_file(texgraph::Graph& graph, const std::string& file,
   for (auto& [name, value] : values.items()) {
     if (targets_removed(name, removed_nodes)) continue;
     try {
-      graph.set(name, value);
+      graph.set(name, value, "--set");
     } catch (const texgraph::GraphError& e) {
       for (auto d : e.diagnostics()) {
         d.message += " (in --set-file " + file + ")";

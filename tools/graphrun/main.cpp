@@ -165,6 +165,17 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_logger_mt("graphrun"));
   spdlog::set_pattern("graphrun: %l: %v");
   spdlog::set_level(quiet ? spdlog::level::err : verbose ? spdlog::level::debug : spdlog::level::info);
+  // The library logs through its own logger: its messages join graphrun's, at graphrun's level.
+  texgraph::set_log_callback([](texgraph::LogLevel l, const std::string& message) {
+    spdlog::log(l == texgraph::LogLevel::Error     ? spdlog::level::err
+                : l == texgraph::LogLevel::Warning ? spdlog::level::warn
+                : l == texgraph::LogLevel::Info    ? spdlog::level::info
+                                                   : spdlog::level::debug,
+                "{}", message);
+  });
+  texgraph::set_log_level(quiet     ? texgraph::LogLevel::Error
+                          : verbose ? texgraph::LogLevel::Debug
+                                    : texgraph::LogLevel::Info);
 
   if (version) return std::printf("graphrun (texgraph) %s\n", texgraph::version()), 0;
   if (!info_scene.empty()) return graphrun::print_scene_info(info_scene, info_json);

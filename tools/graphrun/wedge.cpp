@@ -86,7 +86,7 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
       label += (label.empty() ? "" : " ") + a.name + "=" + v;
       dir += (dir.empty() ? "" : "__") + safe_label(a.name + "=" + v);
       try {
-        g.set(a.name, texgraph::Graph::parse_set_value(v));
+        g.set(a.name, texgraph::Graph::parse_set_value(v), "--set");
       } catch (const texgraph::GraphError& e) {
         problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
       }

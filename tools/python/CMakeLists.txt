@@ -12,7 +12,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 # NO_EXTRAS: no LTO (the module is a thin layer over libtexgraph; LTO only slows the link).
-pybind11_add_module(texgraph_python MODULE NO_EXTRAS module.cpp convert.cpp errors.cpp evaluate.cpp nodes.cpp scene.cpp)
+pybind11_add_module(texgraph_python MODULE NO_EXTRAS module.cpp convert.cpp errors.cpp evaluate.cpp nodes.cpp scene.cpp builder.cpp)
 target_link_libraries(texgraph_python PRIVATE texgraph)
 target_compile_options(texgraph_python PRIVATE ${TEXGRAPH_WARNINGS})
 set_target_properties(texgraph_python PROPERTIES

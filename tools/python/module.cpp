@@ -7,6 +7,7 @@
 
 #include <atomic>
 
+#include "builder.h"
 #include "convert.h"
 #include "errors.h"
 #include "evaluate.h"
@@ -106,6 +107,7 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
   bind_values(m);
   bind_nodes(m);
   bind_scene(m);
+  bind_builder(m);
 
   py::class_<CancelToken>(m, "CancelToken",
                           "Cancel an evaluation from any thread; it stops within about a second.")

@@ -125,6 +125,29 @@ void run_python_compute(const PyRef& fn, ComputeContext& ctx) {
   }
 }
 
+// The parts of a code object that decide what it computes: bytecode, names, constants (nested code, such
+// as a lambda's, recursively). Not marshal's bytes: they depend on reference counts at the time.
+void append_code(py::handle code, std::string& out) {
+  out += code.attr("co_code").cast<std::string>();
+  out += py::repr(code.attr("co_names")).cast<std::string>();
+  for (py::handle c : code.attr("co_consts")) {
+    if (py::hasattr(c, "co_code"))
+      append_code(c, out);
+    else
+      out += py::repr(c).cast<std::string>() + "\x1f";
+  }
+}
+
+// A stable hash of a Python function's code ("" for a callable without __code__). Python's own hash() of
+// code is randomised per process.
+std::string code_salt(const py::object& compute) {
+  if (!py::hasattr(compute, "__code__")) return "";
+  std::string text;
+  append_code(compute.attr("__code__"), text);
+  py::object digest = py::module_::import("hashlib").attr("sha256")(py::bytes(text));
+  return "py:" + digest.attr("hexdigest")().cast<std::string>().substr(0, 32);
+}
+
 }  // namespace
 
 void bind_nodes(py::module_& m) {
@@ -175,7 +198,8 @@ void bind_nodes(py::module_& m) {
   m.def(
       "register_node_type",
       [](const std::string& type, py::object compute, py::list inputs, py::list outputs, py::list params,
-         const std::string& doc, int version, const std::string& cache) {
+         const std::string& doc, int version, const std::string& cache, std::optional<std::string> salt,
+         bool replace, bool persist) {
         if (!PyCallable_Check(compute.ptr())) throw py::type_error("texgraph: compute must be callable");
         NodeSpec spec;
         spec.type = type;
@@ -186,21 +210,36 @@ void bind_nodes(py::module_& m) {
         for (auto p : outputs) spec.outputs.push_back(port_spec(p));
         for (auto p : params) spec.params.push_back(param_spec(p));
         if (spec.outputs.empty()) throw py::value_error("texgraph: a node type needs at least one output");
-        register_node_type(std::move(spec), [fn = PyRef(std::move(compute))](ComputeContext& ctx) {
-          run_python_compute(fn, ctx);
-        });
+        HostTypeOptions options;
+        options.salt = salt ? *salt : code_salt(compute);
+        options.replace = replace;
+        options.persist = persist;
+        try {
+          register_node_type(
+              std::move(spec),
+              [fn = PyRef(std::move(compute))](ComputeContext& ctx) { run_python_compute(fn, ctx); },
+              options);
+        } catch (const std::invalid_argument& e) {
+          throw py::value_error(std::string("texgraph: ") + e.what());
+        }
       },
       py::arg("type"), py::arg("compute"), py::kw_only(), py::arg("inputs") = py::list(),
       py::arg("outputs") = py::list(), py::arg("params") = py::list(), py::arg("doc") = "",
-      py::arg("version") = 1, py::arg("cache") = "memory",
+      py::arg("version") = 1, py::arg("cache") = "memory", py::arg("salt") = py::none(),
+      py::arg("replace") = false, py::arg("persist") = false,
       R"doc(Registers a node type implemented in Python, usable from graph files like a built-in one.
 
 compute(ctx) gets a texgraph.ComputeContext and must set every output. Ports are (name, type[, doc])
 or dicts {name, type, doc, required, multi}; params are (name, type, default[, doc]) or dicts
 {name, type, default, doc, min, max, choices, size}, type one of bool int float string enum input_path
-output_path int_pair float_list string_list json. Bump `version` when compute's results change: the
-cache key includes the type, version, params and inputs, not the Python code. cache is 'memory'
-(default), 'disk' or 'none'. Registering a type again replaces it.)doc");
+output_path int_pair float_list string_list json. cache is 'memory' (default), 'disk' or 'none'.
+
+The cache key includes the type, version, params, inputs and `salt`, the identity of the implementation:
+by default a SHA-256 of compute's code object (its bytecode and constants, not the functions it calls or
+globals it reads), so editing compute's body invalidates its cached values; pass a salt (your plug-in's
+version) to decide yourself. Values are cached in memory only unless persist=True (then cache='disk'
+reaches the disk cache other processes share). Registering an existing type name raises ValueError
+unless replace=True.)doc");
 }
 
 }  // namespace texgraph::python

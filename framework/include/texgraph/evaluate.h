@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -29,9 +30,10 @@ class CancelToken {
 
 struct NodeStats {
   std::string id, type;
-  double seconds = 0;   // compute or load time in this evaluation
-  bool computed = false;  // false = cache hit (in memory, on disk, or not needed because downstream was a hit)
-  std::string source;     // "computed", "memory", "disk", "skipped"
+  double seconds = 0;  // compute or load time in this evaluation
+  // false = cache hit (in memory, on disk, or not needed because downstream was a hit)
+  bool computed = false;
+  std::string source;  // "computed", "memory", "disk", "skipped"
   size_t bytes = 0;
   std::string summary;
 };
@@ -62,9 +64,28 @@ struct CacheOptions {
   uint64_t memory_budget_bytes = 0;          // 0 = a quarter of physical memory
 };
 
+// What happened to one node during an evaluation (EvalOptions::on_node). Every node the requested outputs
+// need gets one Finished event; a computed node gets a Started event before it.
+struct NodeEvent {
+  enum class Kind { Started, Finished };
+  Kind kind = Kind::Started;
+  std::string node, type;  // node id and type
+  double seconds = 0;      // Finished: compute or load time
+  bool computed = false;   // Finished: computed in this evaluation (false: a cache hit)
+  std::string source;      // Finished: "computed", "memory" or "disk"
+};
+
 struct EvalOptions {
   int threads = 0;  // 0 = all cores
+  // Callbacks and their threads. By default `progress` and `on_node` are called on the thread that runs
+  // the node: a oneTBB worker thread, or the thread that called evaluate(); independent nodes run
+  // concurrently, so the callbacks must be thread-safe. Cache hits are reported from the thread that called
+  // evaluate(). With callbacks_on_calling_thread, every call happens on the thread that called evaluate(),
+  // one at a time, in the order the events happened (progress coalesced to the latest fraction of each
+  // node); the evaluation then runs on a helper thread while that thread delivers them.
   std::function<void(const std::string& node, double fraction)> progress;
+  std::function<void(const NodeEvent& event)> on_node;
+  bool callbacks_on_calling_thread = false;
   const CancelToken* cancel = nullptr;
   int64_t max_image_pixels = int64_t(1) << 28;  // ceiling checked before allocation (256 Mpixel)
   bool dry_run = false;                         // plan only: stats say what would be a hit
@@ -73,10 +94,33 @@ struct EvalOptions {
   uint64_t max_memory_bytes = 0;
 };
 
+// A running evaluate_async(): a future for its result that can also cancel it.
+class PendingEvaluation {
+ public:
+  PendingEvaluation(PendingEvaluation&&) noexcept = default;
+  PendingEvaluation& operator=(PendingEvaluation&&) noexcept = default;
+  // Cancels and waits if the result was not taken: the evaluation never outlives its handle.
+  ~PendingEvaluation();
+  // Waits for the result; throws what evaluate() throws (CancelledError after cancel()). Once only.
+  EvalResult get();
+  bool ready() const;
+  bool wait_for(std::chrono::milliseconds timeout) const;  // true when the result is ready
+  // Asks the evaluation to stop (it ends within about a second); get() then throws CancelledError,
+  // unless it had already finished.
+  void cancel();
+
+ private:
+  friend class Evaluator;
+  PendingEvaluation() = default;
+  std::shared_ptr<CancelToken> token_;
+  std::future<EvalResult> future_;
+};
+
 // Three quarters of physical memory (or of the cgroup's limit, when lower).
 uint64_t default_max_memory();
 
 class Cache;
+class PendingEvaluation;
 
 // Owns the in-process cache; evaluations through one Evaluator share it (thread-safe).
 class Evaluator {
@@ -88,6 +132,10 @@ class Evaluator {
 
   // Throws ComputeError (a node failed) or CancelledError.
   EvalResult evaluate(const ResolvedGraph& graph, const EvalOptions& options = {});
+  // Starts evaluate() on a thread of its own and returns at once. The evaluation has its own CancelToken
+  // (options.cancel must be null) and copies the graph; the Evaluator must outlive it. Throws
+  // std::invalid_argument for options.cancel or callbacks_on_calling_thread (nobody waits to deliver).
+  PendingEvaluation evaluate_async(ResolvedGraph graph, EvalOptions options = {});
 
   Cache& cache();
   static std::filesystem::path default_cache_dir();

@@ -46,7 +46,7 @@ struct ResolvedNode {
   json params;
   std::vector<std::pair<std::string, std::vector<Source>>> inputs;  // in the spec's port order
   std::vector<std::string> input_files;  // resolved InputPath files (not builtin), fingerprinted into the key
-  uint64_t local_hash_lo = 0, local_hash_hi = 0;  // hash of type, version, params, hash_extra
+  uint64_t local_hash_lo = 0, local_hash_hi = 0;  // hash of type, version, identity, params, hash_extra
 };
 
 struct ResolvedGraph {
@@ -76,9 +76,13 @@ class Graph {
   const json& tool_keys() const { return tool_keys_; }
 
   // Sets a graph parameter (NAME) or any node param (node.param). Throws GraphError if the name is unknown
-  // (with a did-you-mean). Value types and ranges are checked by resolve().
+  // (with a did-you-mean). Value types and ranges are checked by resolve(). Problems with the value are
+  // reported against `origin` (Diagnostic::file); by default the graph's file. A relative InputPath set
+  // here is relative to the working folder.
   void set(const std::string& name, const json& value);
-  // "NAME=VALUE" as given to --set: VALUE parsed as JSON, or taken as a bare string if it is not JSON.
+  void set(const std::string& name, const json& value, const std::string& origin);
+  // "NAME=VALUE" as given to graphrun's --set (and reported as "--set"): VALUE parsed as JSON, or taken as
+  // a bare string if it is not JSON.
   void set_assignment(const std::string& assignment);
   static json parse_set_value(const std::string& text);
   // Restricts evaluation to these nodes (default: the graph's outputs).
@@ -97,8 +101,9 @@ class Graph {
   std::vector<std::string> outputs_;
   bool outputs_explicit_ = false;
   json tool_keys_ = json::object();
-  json set_node_params_ = json::object();  // node.param overrides: {"node": {"param": value}}
-  std::vector<Diagnostic> pending_;        // problems found by set() that resolve() reports too
+  json set_node_params_ = json::object();           // node.param overrides: {"node": {"param": value}}
+  std::map<std::string, std::string> set_origins_;  // NAME or node.param -> what set it, for messages
+  std::vector<Diagnostic> pending_;                 // problems found by set() that resolve() reports too
   friend class GraphLoader;
 };
 

@@ -1,5 +1,7 @@
 #pragma once
-// Where texgraph's messages go: stderr by default, or an embedding application's logger.
+// Where texgraph's messages go: its own logger, to stderr ("texgraph: warning: ...") by default, or to an
+// embedding application's callback. Only texgraph's messages are affected: spdlog's default logger and
+// the host's own loggers, sinks and levels are left as the host set them.
 #include <functional>
 #include <string>
 
@@ -8,8 +10,10 @@ namespace texgraph {
 enum class LogLevel { Debug, Info, Warning, Error };
 using LogCallback = std::function<void(LogLevel, const std::string&)>;
 
-// Routes every message to `callback` (nullptr restores stderr). Not thread-safe against concurrent logging.
+// Routes texgraph's messages to `callback` (nullptr restores stderr). Safe against concurrent logging;
+// the callback is called from the thread that logs (often a worker thread), one message at a time.
 void set_log_callback(LogCallback callback);
+// The lowest level texgraph passes on (default Info).
 void set_log_level(LogLevel level);
 
 }  // namespace texgraph

@@ -221,10 +221,34 @@ void check_memory_budget(uint64_t budget, double bytes, const std::string& node_
 // "11.6 GiB", "512.0 MiB", "12.0 KiB".
 std::string format_bytes(double bytes);
 
-void register_node_type(NodeSpec spec, ComputeFn fn);
+// How a host application's node type is registered.
+struct HostTypeOptions {
+  // The identity of the implementation, folded into every cache key of the type's nodes next to its type
+  // name and version: a plug-in's version and build, or a hash of its code. Two host types of one name and
+  // version with different salts never share cached values, and none shares the built-ins' values.
+  std::string salt;
+  // Replaces a type already registered under this name (a built-in or an earlier registration). Without
+  // it, registering an existing name throws std::invalid_argument.
+  bool replace = false;
+  // Lets the type's values into the disk cache, which graphrun and other processes share. Without it a
+  // host type is cached in memory only (a declared CachePolicy::Disk acts as Memory). Needs a salt that
+  // changes whenever compute's results do: values on disk outlive the process that made them.
+  bool persist = false;
+};
+
+// Registers a node type of the host application; usable from graphs like a built-in one. Throws
+// std::invalid_argument for a name already registered (unless options.replace), a spec without outputs,
+// an unknown port type name, or persist without a salt. Graphs resolved before a replacement keep the
+// type they resolved.
+void register_node_type(NodeSpec spec, ComputeFn fn, const HostTypeOptions& options = {});
+
+// The library's own node types (TEXGRAPH_REGISTER_NODE): their identity is the library's build id.
+void register_builtin_node_type(NodeSpec spec, ComputeFn fn);
 
 struct NodeTypeRegistrar {
-  NodeTypeRegistrar(NodeSpec spec, ComputeFn fn) { register_node_type(std::move(spec), std::move(fn)); }
+  NodeTypeRegistrar(NodeSpec spec, ComputeFn fn) {
+    register_builtin_node_type(std::move(spec), std::move(fn));
+  }
 };
 #define TEXGRAPH_REGISTER_NODE(spec_expr, fn) \
   static ::texgraph::NodeTypeRegistrar TEXGRAPH_CONCAT(texgraph_node_reg_, __LINE__)(spec_expr, fn)

@@ -10,7 +10,18 @@ namespace texgraph {
 struct NodeType {
   NodeSpec spec;
   ComputeFn compute;
+  // Identity of the implementation, part of every cache key: "builtin:<build_id()>" for the library's
+  // own types, "host:<salt>" for a host's.
+  std::string identity;
+  bool builtin = false;
 };
+
+// The library's version and a hash of the sources it was built from, e.g. "0.1.0+3f2a9c01d4e5b6a7".
+const char* build_id();
+
+// Declares a value type name a host's ports may use (its own Value subclass's type_name()); the built-ins'
+// names and "any" are known already.
+void register_port_type(const std::string& name);
 
 // nullptr if unknown.
 const NodeType* find_node_type(const std::string& type);

@@ -13,6 +13,7 @@
 #include "texgraph/errors.h"
 #include "texgraph/evaluate.h"
 #include "texgraph/graph.h"
+#include "texgraph/graph_builder.h"
 #include "texgraph/image.h"
 #include "texgraph/json_value.h"
 #include "texgraph/log.h"
@@ -20,7 +21,9 @@
 #include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 #include "texgraph/value.h"
+#include "texgraph/version.h"
 
 namespace texgraph {
+// The library's version at run time ("0.1.0"); TEXGRAPH_VERSION_* are the headers' at compile time.
 const char* version();
-}
+}  // namespace texgraph

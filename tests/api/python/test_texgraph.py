@@ -436,5 +436,108 @@ class Errors(unittest.TestCase):
             graph(CHAIN).set("a.value", object())
 
 
+class Registration(unittest.TestCase):
+    def test_an_existing_name_needs_replace(self):
+        box = texgraph.node_types()
+        self.assertIn("filter.box", box)
+        with self.assertRaises(ValueError) as cm:
+            texgraph.register_node_type("filter.box", lambda ctx: None, inputs=[("image", "image")],
+                                        outputs=[("image", "image")])
+        self.assertIn("filter.box is already registered (a built-in)", str(cm.exception))
+        texgraph.register_node_type("pyreg.twice", lambda ctx: ctx.set_output("out", 1.0), outputs=[("out", "number")])
+        with self.assertRaises(ValueError):
+            texgraph.register_node_type("pyreg.twice", lambda ctx: ctx.set_output("out", 2.0),
+                                        outputs=[("out", "number")])
+        texgraph.register_node_type("pyreg.twice", lambda ctx: ctx.set_output("out", 2.0),
+                                    outputs=[("out", "number")], replace=True)
+        result = memory_evaluator().evaluate(graph({"t": {"type": "pyreg.twice"}}))
+        self.assertEqual(result["t"], 2.0)
+
+    def test_a_port_type_typo_is_refused_at_registration(self):
+        with self.assertRaises(ValueError) as cm:
+            texgraph.register_node_type("pyreg.typo", lambda ctx: None, inputs=[("image", "imagee")],
+                                        outputs=[("out", "number")])
+        self.assertIn("port 'image': unknown port type 'imagee' (did you mean 'image'?)", str(cm.exception))
+
+    def test_the_code_is_the_salt_of_a_persisted_type(self):
+        """Same name and version, other code: never the other's value from the disk cache."""
+        nodes = {"t": {"type": "pyreg.persisted"}}
+        with tempfile.TemporaryDirectory() as cache:
+            def run():
+                result = texgraph.Evaluator(cache_dir=cache).evaluate(graph(nodes))
+                return result["t"], result.computed
+
+            def one(ctx):
+                ctx.set_output("out", 1.0)
+
+            def two(ctx):
+                ctx.set_output("out", 2.0)
+
+            for compute, expected in ((one, (1.0, ["t"])), (two, (2.0, ["t"])), (one, (1.0, []))):
+                texgraph.register_node_type("pyreg.persisted", compute, outputs=[("out", "number")],
+                                            cache="disk", persist=True, replace=True)
+                self.assertEqual(run(), expected, compute.__name__)
+
+    def test_host_types_stay_off_the_disk_unless_persisted(self):
+        texgraph.register_node_type("pyreg.memory", lambda ctx: ctx.set_output("out", 4.0),
+                                    outputs=[("out", "number")], cache="disk")
+        with tempfile.TemporaryDirectory() as cache:
+            for _ in range(2):  # a fresh evaluator each time: nothing in memory
+                result = texgraph.Evaluator(cache_dir=cache).evaluate(graph({"t": {"type": "pyreg.memory"}}))
+                self.assertEqual(result.computed, ["t"])
+
+    def test_an_unknown_input_port_is_an_error_naming_node_and_port(self):
+        texgraph.register_node_type("pyreg.typo_input", lambda ctx: ctx.set_output("out", ctx.input("valeu")),
+                                    inputs=[("value", "number")], outputs=[("out", "number")])
+        g = graph({"c": {"type": "const.number", "params": {"value": 1}},
+                   "t": {"type": "pyreg.typo_input", "inputs": {"value": "c"}}})
+        with self.assertRaises(texgraph.ComputeError) as cm:
+            memory_evaluator().evaluate(g)
+        self.assertEqual(str(cm.exception), "<string>: node 't': pyreg.typo_input has no input port 'valeu' "
+                                            "(did you mean 'value'?); inputs: value")
+
+    def test_a_value_of_the_wrong_type_is_an_error_at_set_output(self):
+        texgraph.register_node_type("pyreg.wrong", lambda ctx: ctx.set_output("image", 3.0),
+                                    outputs=[("image", "image")])
+        with self.assertRaises(texgraph.ComputeError) as cm:
+            memory_evaluator().evaluate(graph({"t": {"type": "pyreg.wrong"}}))
+        self.assertIn("node 't': pyreg.wrong set output port 'image' (type image) to a value of type number",
+                      str(cm.exception))
+
+
+class Builder(unittest.TestCase):
+    def test_builds_the_twin_of_a_shipped_graph(self):
+        twin = json.loads((HERE.parents[2] / "graphs" / "wear_mesh.json").read_text())
+        b = texgraph.GraphBuilder()
+        b.describe(twin["description"])
+        for name, p in twin["parameters"].items():
+            extra = {k: v for k, v in p.items() if k not in ("default", "bind", "doc")}
+            b.parameter(name, p["default"], p["bind"], p["doc"], extra)
+        scene = b.add("scene.load", {"source": "builtin:pendulum"}, id="scene")
+        sample = b.add("animation.sample", {"density": 100}, id="sample")
+        b.document(sample, "as in scratch_default.json")
+        b.connect(scene, sample)
+        contacts = b.add("proximity.filter", id="contacts")
+        b.connect(sample, contacts)
+        write = b.add("wear.write_glb", {"path": "wear_mesh.glb"}, id="write_wear")
+        b.connect(sample, write, "samples")
+        b.connect(contacts.out("contacts"), write, "contacts")
+        b.output(write)
+        self.assertEqual(b.to_json(), twin)
+        self.assertEqual(b.build().outputs, ["write_wear"])
+
+    def test_evaluates_and_validates_like_json(self):
+        b = texgraph.GraphBuilder()
+        a = b.add("const.number", {"value": 40})
+        s = b.add("math.add", {"offset": 2})
+        b.connect(a, s)
+        b.connect("number", s)  # "node" or "node.port" strings work too
+        self.assertEqual(memory_evaluator().evaluate(b.build())["add"], 82.0)
+        b.add("filter.box", {"radius": "big"})
+        with self.assertRaises(texgraph.GraphError) as cm:
+            memory_evaluator().evaluate(b.build())
+        self.assertIn("node 'box' param 'radius'", str(cm.exception))
+
+
 if __name__ == "__main__":
     unittest.main()

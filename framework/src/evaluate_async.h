@@ -1,0 +1,12 @@
+#pragma once
+// Evaluations whose callbacks reach the calling thread, and evaluations on a thread of their own.
+#include "texgraph/evaluate.h"
+
+namespace texgraph {
+
+// Evaluator::evaluate with options.callbacks_on_calling_thread: the evaluation runs on a helper thread
+// while this one delivers its progress and node events.
+EvalResult evaluate_delivering_callbacks(Evaluator& evaluator, const ResolvedGraph& graph,
+                                         const EvalOptions& options);
+
+}  // namespace texgraph
