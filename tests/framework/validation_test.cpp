@@ -590,8 +590,12 @@ TEST(Validation, ParamsCheckedTogetherSeeValuesFromSet) {
   g.set("r.span", json::array({9, 1}));
   auto d = graph_errors([&] { g.resolve(dir / "out"); });
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].file, "--set");
+  EXPECT_EQ(d[0].file, g.file());  // set through the API: reported against the graph, not a CLI option
   EXPECT_EQ(d[0].param, "span");
+  g.set_assignment("r.span=[9, 1]");  // graphrun's --set
+  auto cli = graph_errors([&] { g.resolve(dir / "out"); });
+  ASSERT_EQ(cli.size(), 1u);
+  EXPECT_EQ(cli[0].file, "--set");
 }
 
 }  // namespace
