@@ -106,7 +106,7 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
     have += (i ? ", " : "") + std::to_string(i) +
             (mesh.uv_set_names[i].empty() ? "" : " '" + mesh.uv_set_names[i] + "'");
   // "auto": the set the material shows its base colour texture through, so contacts land on the texels the
-  // artist painted (contract section 5); the first set when the material names none.
+  // artist painted (docs/conventions.md); the first set when the material names none.
   if (want == "auto")
     return mesh.texture_uv_set >= 0 && size_t(mesh.texture_uv_set) < mesh.uv_sets.size() ? mesh.texture_uv_set
                                                                                          : 0;

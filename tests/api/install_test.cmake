@@ -95,9 +95,9 @@ file(WRITE ${WORK_DIR}/probe.json [[{
     "write": { "type": "util.write_number", "inputs": { "in": "b" }, "params": { "path": "answer.txt" } }
   }
 }]])
-# Small enough to take seconds; every output file of the contract is still produced.
+# Small enough to take seconds; every output file of the default graph is still produced.
 set(small --set "resolution=[64,64]" --set "frames=[1,32]")
-set(contract_outputs counts.exr density.exr heatmap.png overlay.png albedo.png height.png normal.png)
+set(default_graph_outputs counts.exr density.exr heatmap.png overlay.png albedo.png height.png normal.png)
 
 macro(check_graphrun where)
   set(graphrun ${where}/bin/graphrun)
@@ -113,7 +113,7 @@ macro(check_graphrun where)
   expect_contains("bare graph name" "${out}" "plan for ${where}/share/texgraph/graphs/scratch_default.json")
   run("graphrun scratch_default.json (${where})" out DIR ${elsewhere}
       COMMAND ${graphrun} scratch_default.json ${small} --no-cache -q --out ${where}-out/default)
-  foreach(f IN LISTS contract_outputs)
+  foreach(f IN LISTS default_graph_outputs)
     if(NOT EXISTS ${where}-out/default/${f})
       message(FATAL_ERROR "scratch_default.json run from ${where} did not write ${f}")
     endif()

@@ -102,7 +102,7 @@ struct Run {
 };
 
 // The chain through the public API. `source` is written into the graph text, relative: params in a graph
-// resolve against its folder (contract section 1), here `dir`. (A path given to Graph::set resolves against
+// resolve against its folder (docs/graph-format.md), here `dir`. (A path given to Graph::set resolves against
 // the working folder instead, like graphrun's --set.)
 Run run_chain(const fs::path& dir, const std::string& source, const std::string& scratcher, int first,
               int last, const std::string& uv_set = "") {
@@ -132,7 +132,7 @@ Run run_chain(const fs::path& dir, const std::string& source, const std::string&
           std::dynamic_pointer_cast<const Image>(r.value("hist", "image"))};
 }
 
-// Texel (x, y), row 0 at the top, of a glTF UV: contract section 5 with glTF's V-down convention.
+// Texel (x, y), row 0 at the top, of a glTF UV: docs/conventions.md with glTF's V-down convention.
 std::pair<int, int> texel_of_gltf_uv(double u, double v_gltf) {
   return {int(std::floor(u * kW)), int(std::floor(v_gltf * kH))};
 }
@@ -221,7 +221,7 @@ TEST(UvChain, ObjSequenceContactsAlongTheFrames) {
 namespace texgraph::files {
 namespace {
 
-// Contract section 5: "texel (x, y) of an output is the texel of the scratchee's base texture that the
+// docs/conventions.md: "texel (x, y) of an output is the texel of the scratchee's base texture that the
 // scene's material shows at that point". Here the material reads its texture through TEXCOORD_1, so at
 // frame 12 that is the texel (5, 0) derived above, not TEXCOORD_0's (floor(0.1 * 8), floor(0.7 * 7)) = (0,
 // 4). Nothing in the graph names a UV set: animation.sample's uv_set "auto" follows the material.

@@ -1,4 +1,4 @@
-// graphrun as users run it (contract section 3): the informational commands, exit codes, stats,
+// graphrun as users run it (docs/graphrun.md): the informational commands, exit codes, stats,
 // and what an invalid graph, a failing node or an interrupt leaves behind.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -155,7 +155,7 @@ TEST(Graphrun, DryRunShowsCacheHits) {
   EXPECT_EQ(read_text(dir / "out" / "result.txt"), "6\n");  // the earlier output is untouched
 }
 
-TEST(Graphrun, StatsJsonFollowsTheContract) {
+TEST(Graphrun, StatsJsonHasTheDocumentedFields) {
   TempDir dir;
   auto graph = write_graph(dir, chain_graph());
   auto r = graphrun(run_args(dir, graph, {"--stats-json", (dir / "stats.json").string()}), dir.path());

@@ -1,4 +1,4 @@
-// Every validation error of contract section 1: each is reported with file, node, param or port and a
+// Every validation error of a graph file (docs/graph-format.md): each is reported with file, node, param or port and a
 // JSON pointer, all problems of a graph are collected, and nothing is computed.
 #include <gtest/gtest.h>
 

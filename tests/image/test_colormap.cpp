@@ -107,7 +107,7 @@ TEST(Colormap, PerceptualMapsMatchPublishedEndpoints) {
 }
 
 // The default graph colours the smoothed histogram but masks it with the raw one: a texel with no contact
-// must be (0, 0, 0, 0) even where smoothing spread density into it (contract section 4).
+// must be (0, 0, 0, 0) even where smoothing spread density into it (docs/graphrun.md: the default outputs).
 TEST(Colormap, ContactMaskClearsTexelsWithoutContacts) {
   texgraph::ImageBuffer rgba(2, 1, 4, 0.5f), mask(2, 1, 1, 0.f);
   mask.at(1, 0) = 3.f;  // a contact in texel 1 only

@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""The bad-input corpus: runs graphrun on every case of corpus/cases.json and checks the contract.
+"""The bad-input corpus: runs graphrun on every case of corpus/cases.json and checks what graphrun promises for bad input.
 
 For each case, in a fresh work folder (graph copied there, generated inputs beside it):
   - graphrun runs with --out holding a pre-existing sentinel file and a fresh --cache;
-  - the exit code is the expected one (contract section 3: 2 invalid, 3 a node failed);
+  - the exit code is the expected one (docs/graphrun.md: 2 invalid, 3 a node failed);
   - stderr is exactly one line (unless the case says otherwise) matching the case's regex and naming
     the file, the node ('node 'ID'') and the param ('param 'P'') the case lists;
   - nothing new appears in --out, the work folder or the folder outside --out; the sentinel is unchanged;

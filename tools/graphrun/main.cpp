@@ -1,4 +1,4 @@
-// graphrun: runs a texgraph graph file from the command line (contract section 3).
+// graphrun: runs a texgraph graph file from the command line (docs/graphrun.md).
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
   // by the default action (the evaluation that follows sees the token and stops at once).
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  CLI::App app{"graphrun: evaluate a texgraph graph file (contract section 3)", "graphrun"};
+  CLI::App app{"graphrun: evaluate a texgraph graph file (docs/graphrun.md)", "graphrun"};
   std::string graph_arg, out_dir, cache_dir, stats_json, describe, set_file;
   std::vector<std::string> sets, wedges, only;
   int threads = 0;
