@@ -5,16 +5,31 @@ add_library(texgraph_framework OBJECT
   src/contacts.cpp
   src/huge_page_allocator.cpp
   src/node.cpp
+  src/node_values.cpp
+  src/output_file.cpp
   src/registry.cpp
   src/graph_loader.cpp
-  src/validate.cpp
-  src/diagnostics.cpp
+  src/graph_resolve.cpp
+  src/resolve_params.cpp
+  src/resolve_inputs.cpp
+  src/topological_order.cpp
+  src/param_check.cpp
+  src/errors.cpp
   src/cache.cpp
+  src/cache_key.cpp
   src/evaluator.cpp
+  src/eval_nodes.cpp
+  src/eval_keys.cpp
+  src/eval_plan.cpp
+  src/eval_load.cpp
+  src/eval_schedule.cpp
+  src/eval_dry_run.cpp
+  src/eval_result.cpp
+  src/node_compute.cpp
   src/warning_list.cpp
   src/atomic_file.cpp
   src/resources.cpp
-  src/session.cpp
+  src/log.cpp
   src/version.cpp
   src/json_value.cpp
   src/part_set.cpp

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <istream>
 #include <memory>
@@ -49,9 +50,15 @@ uint64_t physical_memory() {
 }
 }  // namespace
 
+std::filesystem::path default_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "texgraph";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "texgraph";
+  return std::filesystem::temp_directory_path() / "texgraph-cache";
+}
+
 Cache::Cache(CacheOptions options) : options_(std::move(options)) {
   if (options_.memory_budget_bytes == 0) options_.memory_budget_bytes = physical_memory() / 4;
-  if (options_.disk_dir.empty()) options_.disk_dir = Evaluator::default_cache_dir();
+  if (options_.disk_dir.empty()) options_.disk_dir = default_cache_dir();
 }
 
 ValuePtr Cache::memory_get(const Hash128& key) {

@@ -300,10 +300,7 @@ void Graph::add_semantic_problems(const Graph& g, const json& doc, std::vector<D
     for (const Diagnostic& d : e.diagnostics()) {
       if (reported.count(d.node) || reported_owners.count(owner(d.pointer)) || d.pointer == "/outputs")
         continue;
-      bool about_dropped = false;
-      for (const std::string& id : dropped)
-        about_dropped |= d.message.find("'" + id + "'") != std::string::npos;
-      if (!about_dropped) diags.push_back(d);
+      if (!dropped.count(d.node) && !dropped.count(d.refers_to)) diags.push_back(d);
     }
   } catch (const std::exception&) {
     // Whatever resolve() could not make of a broken graph: the structural problems already say enough.

@@ -118,7 +118,7 @@ texgraph::Hash128 shard_identity(const texgraph::ResolvedGraph& g,
   for (const std::string& id : g.topo_order) {
     if (!upstream.count(id)) continue;
     const texgraph::ResolvedNode& n = g.nodes.at(id);
-    h.str(id).u64(n.local_hash_lo).u64(n.local_hash_hi);
+    h.str(id).u64(n.local_key.lo).u64(n.local_key.hi);
     for (auto& [port, sources] : n.inputs) {
       h.str(port).u64(sources.size());
       for (auto& s : sources) h.str(s.node).str(s.port);

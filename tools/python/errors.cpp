@@ -78,8 +78,6 @@ void bind_errors(py::module_& m) {
       raise("ComputeError", classes()["ComputeError"](e.what(), e.node(), e.param()));
     } catch (const CancelledError& e) {
       raise("Cancelled", classes()["Cancelled"](e.what()));
-    } catch (const Cancelled& e) {
-      raise("Cancelled", classes()["Cancelled"](e.what()));
     } catch (const NodeError& e) {
       raise("NodeError", classes()["NodeError"](e.what(), e.param()));
     }

@@ -114,7 +114,7 @@ void run_python_compute(const PyRef& fn, ComputeContext& ctx) {
   try {
     fn.get()(pyctx);
   } catch (py::error_already_set& e) {
-    if (e.matches(error_class("Cancelled"))) throw Cancelled();
+    if (e.matches(error_class("Cancelled"))) throw CancelledError();
     std::string message = py::str(e.value());
     if (e.matches(error_class("NodeError"))) {
       std::string param = py::hasattr(e.value(), "param") ? py::str(e.value().attr("param")) : py::str("");

@@ -8,7 +8,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "texgraph/evaluate.h"
+#include "texgraph/cache_options.h"
 #include "texgraph/hash.h"
 #include "texgraph/value.h"
 

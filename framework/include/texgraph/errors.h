@@ -14,6 +14,9 @@ struct Diagnostic {
   std::string node;     // node id, if any
   std::string param;    // param or port name, if any
   std::string message;
+  // Another node the problem is about (a missing source, a bind's missing target), if any: the loader
+  // drops problems about nodes it could not load by this field.
+  std::string refers_to;
   std::string format() const;  // "<file>: node 'x' param 'p' (/nodes/x/params/p): message"
 };
 
@@ -42,7 +45,8 @@ class ComputeError : public std::runtime_error {
   std::string node_, param_;
 };
 
-// Evaluation was cancelled (SIGINT or a host's token). graphrun exits 130.
+// Evaluation was cancelled (SIGINT or a host's token). graphrun exits 130. Nodes throw it through
+// ComputeContext::check_cancelled(); never catch it in a node.
 class CancelledError : public std::runtime_error {
  public:
   CancelledError() : std::runtime_error("interrupted") {}

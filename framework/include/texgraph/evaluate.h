@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/cache_options.h"
 #include "texgraph/graph.h"
 #include "texgraph/value.h"
 
@@ -29,9 +30,10 @@ class CancelToken {
 
 struct NodeStats {
   std::string id, type;
-  double seconds = 0;   // compute or load time in this evaluation
-  bool computed = false;  // false = cache hit (in memory, on disk, or not needed because downstream was a hit)
-  std::string source;     // "computed", "memory", "disk", "skipped"
+  double seconds = 0;  // compute or load time in this evaluation
+  bool computed =
+      false;           // false = cache hit (in memory, on disk, or not needed because downstream was a hit)
+  std::string source;  // "computed", "memory", "disk", "skipped"
   size_t bytes = 0;
   std::string summary;
 };
@@ -53,13 +55,6 @@ struct EvalResult {
   size_t computed_count() const;
   // The value on `port` of an output node; with no port, on the node's first declared output.
   ValuePtr value(const std::string& node, const std::string& port = "") const;
-};
-
-struct CacheOptions {
-  bool use_disk = true;
-  std::filesystem::path disk_dir;            // empty = $XDG_CACHE_HOME/texgraph or ~/.cache/texgraph
-  uint64_t disk_budget_bytes = 20ull << 30;  // LRU eviction above this
-  uint64_t memory_budget_bytes = 0;          // 0 = a quarter of physical memory
 };
 
 struct EvalOptions {
@@ -90,7 +85,7 @@ class Evaluator {
   EvalResult evaluate(const ResolvedGraph& graph, const EvalOptions& options = {});
 
   Cache& cache();
-  static std::filesystem::path default_cache_dir();
+  static std::filesystem::path default_cache_dir() { return texgraph::default_cache_dir(); }
 
  private:
   std::unique_ptr<Cache> cache_;

@@ -1,5 +1,5 @@
 #pragma once
-// A graph document (format 1, contract section 1): load it, inspect and set its parameters, and
+// A graph document (format 1, docs/graph-format.md): load it, inspect and set its parameters, and
 // resolve it into a validated, ready-to-evaluate form. Every problem is collected into one GraphError.
 #include <filesystem>
 #include <map>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "texgraph/errors.h"
+#include "texgraph/hash.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -25,7 +26,6 @@ struct NodeInstance {
   std::string type;
   json params = json::object();  // as written in the file (plus bound parameters and --set)
   std::map<std::string, std::vector<Source>> inputs;
-  bool input_is_list = false;
   std::string doc;
 };
 
@@ -46,7 +46,7 @@ struct ResolvedNode {
   json params;
   std::vector<std::pair<std::string, std::vector<Source>>> inputs;  // in the spec's port order
   std::vector<std::string> input_files;  // resolved InputPath files (not builtin), fingerprinted into the key
-  uint64_t local_hash_lo = 0, local_hash_hi = 0;  // hash of type, version, params, hash_extra
+  Hash128 local_key;  // the node alone: type, version, params, hash_extra (docs/architecture.md)
 };
 
 struct ResolvedGraph {

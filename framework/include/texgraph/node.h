@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/errors.h"
 #include "texgraph/value.h"
 
 namespace texgraph {
@@ -129,12 +130,6 @@ class NodeError : public std::runtime_error {
   std::string param_;
 };
 
-// Thrown from check_cancelled(); never catch it in a node.
-class Cancelled : public std::exception {
- public:
-  const char* what() const noexcept override { return "cancelled"; }
-};
-
 class ComputeContext {
  public:
   virtual ~ComputeContext() = default;
@@ -152,7 +147,7 @@ class ComputeContext {
   virtual void warn(std::string message) = 0;
   virtual bool cancelled() const = 0;
   void check_cancelled() const {
-    if (cancelled()) throw Cancelled();
+    if (cancelled()) throw CancelledError();
   }
   // Ceiling on pixels per image, checked by nodes before they allocate (throws NodeError naming the size).
   virtual void check_image_size(const std::string& param, int64_t width, int64_t height,

@@ -1,0 +1,20 @@
+#pragma once
+// Sources the runtime supplies itself instead of a file, named where an InputPath param takes a path:
+// compiled-in resources ("builtin:NAME": scenes and textures) and scenes a host application registered
+// ("host:NAME").
+#include <string_view>
+
+namespace texgraph {
+
+inline constexpr std::string_view kBuiltinPrefix = "builtin:";
+inline constexpr std::string_view kHostSourcePrefix = "host:";
+
+inline bool is_builtin(std::string_view source) { return source.starts_with(kBuiltinPrefix); }
+// "builtin:robot" -> "robot".
+inline std::string_view builtin_name(std::string_view source) { return source.substr(kBuiltinPrefix.size()); }
+// Neither kind is a file: resolution leaves them as written and fingerprints nothing.
+inline bool is_runtime_source(std::string_view source) {
+  return is_builtin(source) || source.starts_with(kHostSourcePrefix);
+}
+
+}  // namespace texgraph
