@@ -1,23 +1,7 @@
 # Node types, one family per folder. A family's CMakeLists.txt calls texgraph_node_family() with its
 # sources; adding a node type is one new .cpp there plus its line in that list.
-option(TEXGRAPH_SKIP_MISSING_SOURCES "Developers only: skip listed sources that do not exist yet" OFF)
-
 function(texgraph_node_family name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
-  if(TEXGRAPH_SKIP_MISSING_SOURCES)
-    set(present "")
-    foreach(src ${F_SOURCES})
-      if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-        list(APPEND present ${src})
-      else()
-        message(WARNING "texgraph_node_family(${name}): ${src} does not exist; skipped")
-      endif()
-    endforeach()
-    set(F_SOURCES ${present})
-    if(NOT F_SOURCES)
-      return()
-    endif()
-  endif()
   add_library(texgraph_nodes_${name} OBJECT ${F_SOURCES})
   target_link_libraries(texgraph_nodes_${name} PUBLIC texgraph_framework ${F_LIBS})
   target_include_directories(texgraph_nodes_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/nodes>)
@@ -26,9 +10,7 @@ function(texgraph_node_family name)
 endfunction()
 
 foreach(family util scene proximity image analysis export)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt)
-    add_subdirectory(${family})
-  endif()
+  add_subdirectory(${family})
 endforeach()
 
 # The runtime library: framework plus every node family.

@@ -1,7 +1,7 @@
 // json.write: writes a JSON value to a file, atomically.
-#include "texgraph/atomic_file.h"
 #include "texgraph/json_value.h"
 #include "texgraph/node.h"
+#include "texgraph/output_file.h"
 
 namespace texgraph {
 namespace {
@@ -19,15 +19,7 @@ NodeSpec spec() {
 
 void compute(ComputeContext& ctx) {
   auto v = ctx.input_as<JsonValue>("value");
-  std::string path = ctx.params().get_path("path");
-  try {
-    write_file_atomically(path, v->doc.dump(int(ctx.params().get_int("indent"))) + "\n");
-  } catch (const std::exception& e) {
-    throw NodeError("path", e.what());
-  }
-  auto files = std::make_shared<WrittenFiles>();
-  files->files.push_back(fingerprint_file(path));
-  ctx.set_output("files", files);
+  write_output_file(ctx, "path", [&] { return v->doc.dump(int(ctx.params().get_int("indent"))) + "\n"; });
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);

@@ -9,6 +9,9 @@
 namespace texgraph::gltf {
 namespace {
 
+// Sampler codes (the OpenGL enums glTF 2.0 reuses).
+constexpr int kLinear = 9729, kLinearMipmapLinear = 9987, kRepeat = 10497;
+
 void pad_to_4(std::string& s, char fill) {
   while (s.size() % 4) s.push_back(fill);
 }
@@ -132,8 +135,9 @@ int Builder::add_indices(const std::vector<uint32_t>& indices) {
 
 int Builder::add_png_texture(const std::string& png_bytes, const std::string& name) {
   if (sampler_ < 0)
-    sampler_ =
-        add("samplers", {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}});
+    sampler_ = add(
+        "samplers",
+        {{"magFilter", kLinear}, {"minFilter", kLinearMipmapLinear}, {"wrapS", kRepeat}, {"wrapT", kRepeat}});
   const int view = add_buffer_view(png_bytes.data(), png_bytes.size());
   const int image = add("images", {{"bufferView", view}, {"mimeType", "image/png"}, {"name", name}});
   return add("textures", {{"sampler", sampler_}, {"source", image}, {"name", name}});

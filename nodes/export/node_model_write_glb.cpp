@@ -8,10 +8,10 @@
 #include "scene/part_select.h"
 #include "scene/samples.h"
 #include "scene/scene_model.h"
-#include "texgraph/atomic_file.h"
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 #include "texgraph/node.h"
+#include "texgraph/output_file.h"
 #include "texgraph/texgraph.h"
 
 namespace texgraph {
@@ -137,15 +137,7 @@ void compute(ComputeContext& ctx) {
     throw NodeError(ctx.input("layout") ? "layout" : "samples", e.what());
   }
   ctx.check_cancelled();
-  const std::string path = p.get_path("path");
-  try {
-    write_file_atomically(path, b.glb());
-  } catch (const std::exception& e) {
-    throw NodeError("path", e.what());
-  }
-  auto files = std::make_shared<WrittenFiles>();
-  files->files.push_back(fingerprint_file(path));
-  ctx.set_output("files", files);
+  write_output_file(ctx, "path", [&] { return b.glb(); });
 }
 
 }  // namespace

@@ -4,10 +4,10 @@
 
 #include "export/uv_layout_glb.h"
 #include "scene/samples.h"
-#include "texgraph/atomic_file.h"
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 #include "texgraph/node.h"
+#include "texgraph/output_file.h"
 #include "texgraph/texgraph.h"
 
 namespace texgraph {
@@ -87,21 +87,13 @@ void compute(ComputeContext& ctx) {
     out.base_color = &img->first();
   }
   ctx.check_cancelled();
-  const std::string path = ctx.params().get_path("path");
   std::string bytes;
   try {
     bytes = gltf::uv_layout_glb(out, std::string("texgraph ") + version());
   } catch (const std::invalid_argument& e) {
     throw NodeError(ctx.input("layout") ? "layout" : "samples", e.what());
   }
-  try {
-    write_file_atomically(path, bytes);
-  } catch (const std::exception& e) {
-    throw NodeError("path", e.what());
-  }
-  auto files = std::make_shared<WrittenFiles>();
-  files->files.push_back(fingerprint_file(path));
-  ctx.set_output("files", files);
+  write_output_file(ctx, "path", [&] { return std::move(bytes); });
 }
 
 }  // namespace

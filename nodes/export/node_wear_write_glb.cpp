@@ -9,9 +9,9 @@
 #include "image/colormap.h"
 #include "image/srgb.h"
 #include "scene/samples.h"
-#include "texgraph/atomic_file.h"
 #include "texgraph/contacts.h"
 #include "texgraph/node.h"
+#include "texgraph/output_file.h"
 #include "texgraph/texgraph.h"
 
 namespace texgraph {
@@ -158,15 +158,8 @@ void compute(ComputeContext& ctx) {
     out.colors[v] = {imaging::srgb_to_linear(d[0]), imaging::srgb_to_linear(d[1]),
                      imaging::srgb_to_linear(d[2])};
   }
-  const std::string path = p.get_path("path");
-  try {
-    write_file_atomically(path, gltf::wear_mesh_glb(out, std::string("texgraph ") + version()));
-  } catch (const std::exception& e) {
-    throw NodeError("path", e.what());
-  }
-  auto files = std::make_shared<WrittenFiles>();
-  files->files.push_back(fingerprint_file(path));
-  ctx.set_output("files", files);
+  write_output_file(ctx, "path",
+                    [&] { return gltf::wear_mesh_glb(out, std::string("texgraph ") + version()); });
 }
 
 }  // namespace

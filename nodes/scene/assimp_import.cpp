@@ -335,7 +335,7 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
     declared_unit(ai, ext, *scene);
   }
   scene->fps_from_file = file_fps > 0;
-  scene->fps = options.fps > 0 ? options.fps : (file_fps > 0 ? file_fps : 24.0);
+  scene->fps = options.fps > 0 ? options.fps : (file_fps > 0 ? file_fps : kDefaultFps);
   validate_scene(*scene, "source");
   return scene;
 }

@@ -39,7 +39,7 @@ struct PendulumGeometry {
   double penetration = 0.1;             // depth of the lowest vertices below the plate (noise 0)
   double swing_amplitude_deg = 60.0;
   double swing_period_frames = 512.0;
-  double fps = 24.0;  // default frame rate
+  double fps = kDefaultFps;  // default frame rate
 
   // Pivot height: the lowest vertices (inner lower edge) end `penetration` below y = 0.
   double pivot_y() const;
@@ -62,7 +62,7 @@ struct PendulumParams {
   int frame_count = 256;
   double noise_amplitude_deg = 30.0;  // peak of the lift envelope, degrees
   uint64_t seed = 0;
-  double fps = 24.0;
+  double fps = kDefaultFps;
 };
 
 // Vertex count of the arm for a subdivision level.

@@ -38,7 +38,7 @@ struct RobotParams {
   int frame_count = 256;
   double noise_amplitude_deg = 30.0;
   uint64_t seed = 0;
-  double fps = 24.0;
+  double fps = kDefaultFps;
 };
 
 std::shared_ptr<Scene> make_robot_scene(const RobotParams& params, const RobotGeometry& geometry = {});

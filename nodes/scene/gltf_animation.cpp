@@ -54,6 +54,10 @@ std::vector<unsigned char> decode_base64(std::string_view s) {
 
 namespace {
 
+// glTF accessor componentType codes (the OpenGL enums glTF 2.0 reuses).
+constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123, kUnsignedInt = 5125,
+              kFloat = 5126;
+
 [[noreturn]] void fail(const fs::path& file, const std::string& msg) {
   throw NodeError("source", file.filename().string() + ": " + msg);
 }
@@ -215,7 +219,7 @@ class AccessorReader {
           if (vi >= views.size())
             fail(file_, what + ": sparse bufferView " + std::to_string(vi) + " missing");
           const uint64_t size = std::string(part) == "indices"
-                                    ? component_size(p.value("componentType", 5125))
+                                    ? component_size(p.value("componentType", kUnsignedInt))
                                     : csize * uint64_t(components);
           if (number(p, "byteOffset", what) + n * size > number(views[vi], "byteLength", what))
             fail(file_, what + ": sparse " + part + " run past the end of bufferView " + std::to_string(vi));
@@ -239,41 +243,41 @@ class AccessorReader {
   }
   size_t component_size(int ctype) const {
     switch (ctype) {
-      case 5120:
-      case 5121:
+      case kByte:
+      case kUnsignedByte:
         return 1;
-      case 5122:
-      case 5123:
+      case kShort:
+      case kUnsignedShort:
         return 2;
-      case 5125:
-      case 5126:
+      case kUnsignedInt:
+      case kFloat:
         return 4;
     }
     fail(file_, "unknown accessor componentType " + std::to_string(ctype));
   }
   static double decode(const char* p, int ctype, bool normalized) {
     switch (ctype) {
-      case 5126: {
+      case kFloat: {
         float f;
         std::memcpy(&f, p, 4);
         return f;
       }
-      case 5120: {
+      case kByte: {
         int8_t v;
         std::memcpy(&v, p, 1);
         return normalized ? std::max(v / 127.0, -1.0) : v;
       }
-      case 5121: {
+      case kUnsignedByte: {
         uint8_t v;
         std::memcpy(&v, p, 1);
         return normalized ? v / 255.0 : v;
       }
-      case 5122: {
+      case kShort: {
         int16_t v;
         std::memcpy(&v, p, 2);
         return normalized ? std::max(v / 32767.0, -1.0) : v;
       }
-      case 5123: {
+      case kUnsignedShort: {
         uint16_t v;
         std::memcpy(&v, p, 2);
         return normalized ? v / 65535.0 : v;
@@ -329,7 +333,7 @@ class AccessorReader {
     const json& vbv = view(val.at("bufferView").get<int>());
     const std::string& ib = buffer(ibv.value("buffer", 0));
     const std::string& vb = buffer(vbv.value("buffer", 0));
-    const int itype = ind.value("componentType", 5125);
+    const int itype = ind.value("componentType", kUnsignedInt);
     const size_t isz = component_size(itype), vsz = component_size(ctype);
     const size_t ioff = ibv.value("byteOffset", size_t(0)) + ind.value("byteOffset", size_t(0));
     const size_t voff = vbv.value("byteOffset", size_t(0)) + val.value("byteOffset", size_t(0));

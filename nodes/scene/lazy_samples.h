@@ -107,7 +107,7 @@ class LazySamples final : public Samples {
   LazySamples() = default;
   ScenePtr scene_;
   SampleSettings settings_;
-  double fps_ = 24;
+  double fps_ = kDefaultFps;
   int64_t first_ = 0, last_ = 0;
   std::vector<std::string> warnings_;
   std::vector<double> times_, frames_;
@@ -119,7 +119,6 @@ class LazySamples final : public Samples {
   bool layout_generated_ = false, layout_reused_ = false;  // the scratchee's UV layout (summary only)
   // by_scratchee(): the indices of this value's pairs among those the settings make (empty: all).
   std::vector<uint64_t> subset_;
-  int uv_index_ = 0;
 };
 
 }  // namespace texgraph::scene

@@ -200,7 +200,7 @@ std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const Import
 
   auto scene = std::make_shared<Scene>();
   scene->source = pattern.string();
-  scene->fps = options.fps > 0 ? options.fps : 24.0;
+  scene->fps = options.fps > 0 ? options.fps : kDefaultFps;
   const ObjFile first = parse_obj(files[0].path, stem);
   if (first.objects.empty()) throw NodeError("source", files[0].path.filename().string() + " has no faces");
   for (const ObjObject& o : first.objects) {

@@ -8,8 +8,8 @@
 #include "scene/builtin_robot.h"
 #include "scene/gltf_animation.h"
 #include "scene/length_units.h"
-#include "scene/length_units.h"
 #include "scene/obj_sequence.h"
+#include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
 namespace texgraph::scene {
@@ -44,15 +44,15 @@ std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOp
   if (source.empty()) throw NodeError("source", "no scene given");
   if (!(o.fps >= 0) || !std::isfinite(o.fps))
     throw NodeError("fps", "must be >= 0 (0 = the file's frame rate)");
-  if (source.rfind("builtin:", 0) == 0) {
-    const std::string name = source.substr(8);
+  if (is_builtin(source)) {
+    const std::string name(builtin_name(source));
     if (name == "pendulum") {
       PendulumParams p;
       p.subdivisions = o.subdivisions;
       p.frame_count = o.frame_count;
       p.noise_amplitude_deg = o.noise_amplitude_deg;
       p.seed = o.seed;
-      p.fps = o.fps > 0 ? o.fps : 24.0;
+      p.fps = o.fps > 0 ? o.fps : kDefaultFps;
       return make_pendulum_scene(p);
     }
     if (name == "robot") {
@@ -61,11 +61,12 @@ std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOp
       p.frame_count = o.frame_count;
       p.noise_amplitude_deg = o.noise_amplitude_deg;
       p.seed = o.seed;
-      p.fps = o.fps > 0 ? o.fps : 24.0;
+      p.fps = o.fps > 0 ? o.fps : kDefaultFps;
       return make_robot_scene(p);
     }
     std::string list;
-    for (const auto& n : builtin_scene_names()) list += (list.empty() ? "" : ", ") + ("builtin:" + n);
+    for (const auto& n : builtin_scene_names())
+      list += (list.empty() ? "" : ", ") + (std::string(kBuiltinPrefix) + n);
     throw NodeError("source", "unknown built-in scene '" + source + "' (available: " + list + ")");
   }
   ImportOptions io;
@@ -96,7 +97,7 @@ void fingerprint_line(std::string& out, const fs::path& p) {
 
 std::string source_fingerprint(const std::string& source) {
   std::string out;
-  if (source.rfind("builtin:", 0) == 0) return out;
+  if (is_builtin(source)) return out;
   try {
     if (is_sequence_pattern(source)) {
       for (const auto& f : find_sequence_files(source)) fingerprint_line(out, f.path);

@@ -19,6 +19,9 @@
 
 namespace texgraph::scene {
 
+// Frames per second where neither the scene file nor a param says: the film rate most DCC tools default to.
+inline constexpr double kDefaultFps = 24.0;
+
 // glTF's three modes. Linear rotation tracks slerp; CubicSpline is glTF's Hermite form.
 enum class Interpolation : uint8_t { Step = 0, Linear = 1, CubicSpline = 2 };
 const char* interpolation_name(Interpolation i);
@@ -98,7 +101,7 @@ struct SceneMesh {
 class Scene final : public Value {
  public:
   std::string source;                       // file path or builtin:NAME (for messages)
-  double fps = 24.0;                        // frames per second for frame numbers
+  double fps = kDefaultFps;                 // frames per second for frame numbers
   bool fps_from_file = false;               // the file stated its frame rate
   double time_begin = 0.0, time_end = 0.0;  // span of all keys (or of the sequence), seconds
   // Length of one scene unit in metres as the file declares it (glTF: 1; FBX: UnitScaleFactor cm;

@@ -27,7 +27,7 @@ void velocity_window(const Scene& scene, double t, double& before, double& after
 // Node world matrices at t and their time derivatives.
 struct PoseRate {
   double time = 0.0;
-  double fps = 24.0;  // frames per second used to map time to OBJ sequence frame numbers
+  double fps = kDefaultFps;  // frames per second used to map time to OBJ sequence frame numbers
   std::vector<glm::dmat4> world, world_rate;
 };
 void evaluate_pose(const Scene& scene, double t, double fps, PoseRate& out);

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "texgraph/atomic_file.h"
 #include "texgraph/node.h"
+#include "texgraph/output_file.h"
 
 namespace texgraph {
 namespace {
@@ -24,15 +24,7 @@ NodeSpec spec() {
 void compute(ComputeContext& ctx) {
   auto in = ctx.input_as<Number>("in");
   if (!in) throw NodeError("in", "expects a number");
-  std::string path = ctx.params().get_path("path");
-  try {
-    write_file_atomically(path, fmt::format("{}\n", in->value));
-  } catch (const std::exception& e) {
-    throw NodeError("path", e.what());
-  }
-  auto files = std::make_shared<WrittenFiles>();
-  files->files.push_back(fingerprint_file(path));
-  ctx.set_output("files", files);
+  write_output_file(ctx, "path", [&] { return fmt::format("{}\n", in->value); });
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
