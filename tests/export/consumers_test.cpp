@@ -144,12 +144,7 @@ std::string skinned_parts_glb() {
   texgraph::files::GltfBuilder g;
   g.doc["materials"] = json::array();
   for (const char* m : {"left_mat", "right_mat", "tip_mat"}) g.doc["materials"].push_back({{"name", m}});
-  struct Prim {
-    std::vector<Vec3> pos;
-    std::vector<Vec2> uv;
-    std::vector<uint16_t> tris;
-    std::vector<uint16_t> joint;  // per vertex
-  };
+  using Prim = texgraph::files::GltfBuilder::SkinnedPrimitive;
   const std::vector<Vec2> quad_uv = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
   const std::vector<Prim> prims = {
       {{{-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}}, quad_uv, {0, 2, 1, 0, 3, 2}, {0, 0, 0, 0}},
@@ -163,27 +158,7 @@ std::string skinned_parts_glb() {
        {{0, 0}, {0.5f, 0}, {0.25f, 1}, {0.5f, 0}, {1, 0}, {0.75f, 1}},
        {0, 1, 2, 3, 4, 5},
        {1, 1, 1, 0, 0, 0}}};
-  json list = json::array();
-  for (size_t k = 0; k < prims.size(); ++k) {
-    const Prim& p = prims[k];
-    std::vector<float> pos, uv, w;
-    std::vector<uint16_t> j;
-    for (auto& q : p.pos) pos.insert(pos.end(), q.begin(), q.end());
-    for (auto& q : p.uv) uv.insert(uv.end(), q.begin(), q.end());
-    for (size_t v = 0; v < p.pos.size(); ++v) {
-      j.insert(j.end(), {p.joint[v], 0, 0, 0});
-      w.insert(w.end(), {1.f, 0.f, 0.f, 0.f});
-    }
-    list.push_back({{"attributes",
-                     {{"POSITION", g.add_floats(pos, 3)},
-                      {"TEXCOORD_0", g.add_floats(uv, 2)},
-                      {"JOINTS_0", g.add_u16(j, "VEC4")},
-                      {"WEIGHTS_0", g.add_floats(w, 4)}}},
-                    {"indices", g.add_indices(p.tris)},
-                    {"material", int(k)},
-                    {"mode", 4}});
-  }
-  g.doc["meshes"].push_back({{"name", "robot"}, {"primitives", list}});
+  g.add_skinned_mesh("robot", prims);
   const std::vector<float> ibm = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
                                   1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   const int ibm_acc = g.add_floats(ibm, 16);

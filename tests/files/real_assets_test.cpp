@@ -36,43 +36,18 @@ std::string robot_gltf() {
   GltfBuilder b;
   b.doc["materials"] = json::array();
   for (const char* m : {"plate_mat", "pin_mat", "pad_mat"}) b.doc["materials"].push_back({{"name", m}});
-  struct Part {
-    std::vector<Vec3> pos;
-    std::vector<Vec2> uv;
-    std::vector<uint16_t> tris;
-    uint16_t joint;
-  };
+  using Part = GltfBuilder::SkinnedPrimitive;
   const std::vector<Part> parts = {
       {{{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}},
        {{0, 1}, {1, 1}, {1, 0}, {0, 0}},
        {0, 2, 1, 0, 3, 2},
-       0},
-      {{{-0.05f, 1, -0.05f}, {0.05f, 1, -0.05f}, {0, 1, 0.05f}}, {{0, 0}, {1, 0}, {0.5f, 1}}, {0, 1, 2}, 1},
+       {0}},
+      {{{-0.05f, 1, -0.05f}, {0.05f, 1, -0.05f}, {0, 1, 0.05f}}, {{0, 0}, {1, 0}, {0.5f, 1}}, {0, 1, 2}, {1}},
       {{{0.5f, 0.01f, 0}, {0.6f, 0.01f, 0}, {0.55f, 0.01f, 0.1f}},
        {{0, 0}, {1, 0}, {0.5f, 1}},
        {0, 1, 2},
-       0}};
-  json prims = json::array();
-  for (size_t k = 0; k < parts.size(); ++k) {
-    const Part& p = parts[k];
-    std::vector<float> pos, uv, w;
-    std::vector<uint16_t> j;
-    for (auto& q : p.pos) pos.insert(pos.end(), q.begin(), q.end());
-    for (auto& q : p.uv) uv.insert(uv.end(), q.begin(), q.end());
-    for (size_t v = 0; v < p.pos.size(); ++v) {
-      j.insert(j.end(), {p.joint, 0, 0, 0});
-      w.insert(w.end(), {1.f, 0.f, 0.f, 0.f});
-    }
-    prims.push_back({{"attributes",
-                      {{"POSITION", b.add_floats(pos, 3)},
-                       {"TEXCOORD_0", b.add_floats(uv, 2)},
-                       {"JOINTS_0", b.add_u16(j, "VEC4")},
-                       {"WEIGHTS_0", b.add_floats(w, 4)}}},
-                     {"indices", b.add_indices(p.tris)},
-                     {"material", int(k)},
-                     {"mode", 4}});
-  }
-  b.doc["meshes"].push_back({{"name", "body"}, {"primitives", prims}});
+       {0}}};
+  b.add_skinned_mesh("body", parts);
   // Inverse bind matrices (column-major): hip at the origin, knee 1 m up in the bind pose.
   std::vector<float> ibm = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1};

@@ -137,6 +137,40 @@ class GltfBuilder {
     return int(doc["accessors"].size()) - 1;
   }
 
+  // One primitive of a skinned test mesh; every vertex is bound, with weight 1, to one joint.
+  struct SkinnedPrimitive {
+    std::vector<Vec3> pos;
+    std::vector<Vec2> uv;  // glTF's convention (V runs down the image)
+    std::vector<uint16_t> tris;
+    std::vector<uint16_t> joints;  // per vertex, or one for every vertex
+  };
+  // Mesh `name` of these primitives, primitive k with material k, skinned through JOINTS_0/WEIGHTS_0 (the
+  // skin itself and its joint nodes are the caller's). Returns the mesh's index.
+  int add_skinned_mesh(const std::string& name, const std::vector<SkinnedPrimitive>& prims) {
+    json list = json::array();
+    for (size_t k = 0; k < prims.size(); ++k) {
+      const SkinnedPrimitive& p = prims[k];
+      std::vector<float> pos, uv, w;
+      std::vector<uint16_t> j;
+      for (auto& q : p.pos) pos.insert(pos.end(), q.begin(), q.end());
+      for (auto& q : p.uv) uv.insert(uv.end(), q.begin(), q.end());
+      for (size_t v = 0; v < p.pos.size(); ++v) {
+        j.insert(j.end(), {p.joints[p.joints.size() == 1 ? 0 : v], 0, 0, 0});
+        w.insert(w.end(), {1.f, 0.f, 0.f, 0.f});
+      }
+      list.push_back({{"attributes",
+                       {{"POSITION", add_floats(pos, 3)},
+                        {"TEXCOORD_0", add_floats(uv, 2)},
+                        {"JOINTS_0", add_u16(j, "VEC4")},
+                        {"WEIGHTS_0", add_floats(w, 4)}}},
+                      {"indices", add_indices(p.tris)},
+                      {"material", int(k)},
+                      {"mode", 4}});
+    }
+    doc["meshes"].push_back({{"name", name}, {"primitives", list}});
+    return int(doc["meshes"].size()) - 1;
+  }
+
   // A triangle mesh; `uv` in glTF's convention (V runs down the image), empty for none.
   int add_mesh(const std::string& name, const std::vector<Vec3>& pos, const std::vector<Vec2>& uv,
                const std::vector<uint16_t>& tris) {

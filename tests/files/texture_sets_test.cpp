@@ -25,42 +25,17 @@ std::string bench_gltf() {
   b.doc["materials"] = json::array();
   for (const char* m : {"left_mat", "right_mat", "tip_mat", "pad_mat"})
     b.doc["materials"].push_back({{"name", m}});
-  struct Part {
-    std::vector<Vec3> pos;
-    std::vector<Vec2> uv;
-    std::vector<uint16_t> tris;
-    uint16_t joint;
-  };
+  using Part = GltfBuilder::SkinnedPrimitive;
   const std::vector<Vec2> quad_uv = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
   const std::vector<Part> parts = {
-      {{{-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}}, quad_uv, {0, 2, 1, 0, 3, 2}, 0},
-      {{{-1, 0, 0}, {1, 0, 0}, {1, 0, 1}, {-1, 0, 1}}, quad_uv, {0, 2, 1, 0, 3, 2}, 0},
-      {{{-0.05f, 1, -0.05f}, {0.05f, 1, -0.05f}, {0, 1, 0.05f}}, {{0, 0}, {1, 0}, {0.5f, 1}}, {0, 1, 2}, 1},
+      {{{-1, 0, -1}, {1, 0, -1}, {1, 0, 0}, {-1, 0, 0}}, quad_uv, {0, 2, 1, 0, 3, 2}, {0}},
+      {{{-1, 0, 0}, {1, 0, 0}, {1, 0, 1}, {-1, 0, 1}}, quad_uv, {0, 2, 1, 0, 3, 2}, {0}},
+      {{{-0.05f, 1, -0.05f}, {0.05f, 1, -0.05f}, {0, 1, 0.05f}}, {{0, 0}, {1, 0}, {0.5f, 1}}, {0, 1, 2}, {1}},
       {{{-0.05f, 0.98f, 0.45f}, {0.05f, 0.98f, 0.45f}, {0, 0.98f, 0.55f}},
        {{0, 0}, {1, 0}, {0.5f, 1}},
        {0, 1, 2},
-       1}};
-  json prims = json::array();
-  for (size_t k = 0; k < parts.size(); ++k) {
-    const Part& p = parts[k];
-    std::vector<float> pos, uv, w;
-    std::vector<uint16_t> j;
-    for (auto& q : p.pos) pos.insert(pos.end(), q.begin(), q.end());
-    for (auto& q : p.uv) uv.insert(uv.end(), q.begin(), q.end());
-    for (size_t v = 0; v < p.pos.size(); ++v) {
-      j.insert(j.end(), {p.joint, 0, 0, 0});
-      w.insert(w.end(), {1.f, 0.f, 0.f, 0.f});
-    }
-    prims.push_back({{"attributes",
-                      {{"POSITION", b.add_floats(pos, 3)},
-                       {"TEXCOORD_0", b.add_floats(uv, 2)},
-                       {"JOINTS_0", b.add_u16(j, "VEC4")},
-                       {"WEIGHTS_0", b.add_floats(w, 4)}}},
-                     {"indices", b.add_indices(p.tris)},
-                     {"material", int(k)},
-                     {"mode", 4}});
-  }
-  b.doc["meshes"].push_back({{"name", "body"}, {"primitives", prims}});
+       {1}}};
+  b.add_skinned_mesh("body", parts);
   std::vector<float> ibm = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
                             1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
   const int ibm_acc = b.add_floats(ibm, 16);
