@@ -1,6 +1,6 @@
-#include <fmt/format.h>
-
 #include "texgraph/errors.h"
+
+#include <fmt/format.h>
 
 namespace texgraph {
 

@@ -1,12 +1,13 @@
 // The nodes an evaluation needs. Ids are looked up once, through a hash index by position in
 // topo_order: string-keyed trees cost more than the rest of a cached run.
 #include "eval_nodes.h"
-#include "texgraph/registry.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include <string_view>
+
+#include "texgraph/registry.h"
 
 namespace texgraph {
 namespace {

@@ -1,10 +1,10 @@
 // Routing texgraph's log messages into an embedding application's logger.
+#include "texgraph/log.h"
+
 #include <spdlog/sinks/base_sink.h>
 #include <spdlog/spdlog.h>
 
 #include <mutex>
-
-#include "texgraph/log.h"
 
 namespace texgraph {
 namespace {
@@ -30,7 +30,8 @@ class CallbackSink final : public spdlog::sinks::base_sink<std::mutex> {
 void set_log_callback(LogCallback callback) {
   // The logger in place before any callback (stderr), restored by nullptr.
   static const std::shared_ptr<spdlog::logger> original = spdlog::default_logger();
-  auto logger = callback ? std::make_shared<spdlog::logger>("texgraph", std::make_shared<CallbackSink>(std::move(callback)))
+  auto logger = callback ? std::make_shared<spdlog::logger>(
+                               "texgraph", std::make_shared<CallbackSink>(std::move(callback)))
                          : original;
   spdlog::set_default_logger(logger);
   spdlog::set_level(spdlog::level::debug);

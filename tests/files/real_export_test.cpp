@@ -116,9 +116,9 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
     EXPECT_EQ(p.width, 1024) << f;
     EXPECT_EQ(p.height, 1024) << f;
   }
-  // The heat map is transparent where no contact (docs/graphrun.md, the default outputs). Every texel with a contact is opaque (colormap.h:
-  // alpha 1 for any positive value); a texel that no contact reaches, even through the 3-texel box
-  // filter, is transparent (whether the heat map is masked by the raw counts or not).
+  // The heat map is transparent where no contact (docs/graphrun.md, the default outputs). Every texel with a
+  // contact is opaque (colormap.h: alpha 1 for any positive value); a texel that no contact reaches, even
+  // through the 3-texel box filter, is transparent (whether the heat map is masked by the raw counts or not).
   const Picture heat = read_picture(out / "heatmap.png");
   ASSERT_EQ(heat.channels, 4);
   size_t bad_opaque = 0, bad_clear = 0;

@@ -1,5 +1,5 @@
-// Every validation error of a graph file (docs/graph-format.md): each is reported with file, node, param or port and a
-// JSON pointer, all problems of a graph are collected, and nothing is computed.
+// Every validation error of a graph file (docs/graph-format.md): each is reported with file, node, param or
+// port and a JSON pointer, all problems of a graph are collected, and nothing is computed.
 #include <gtest/gtest.h>
 
 #include <sstream>

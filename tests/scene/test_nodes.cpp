@@ -80,7 +80,8 @@ TEST(SceneNodes, SpecsMatchTheAgreedInterface) {
   EXPECT_EQ(param(sample->spec, "substeps")->default_value, 1);
   EXPECT_EQ(param(sample->spec, "substeps")->min, 1.0);
   EXPECT_EQ(param(sample->spec, "sampling")->choices, (std::vector<std::string>{"vertices", "surface"}));
-  EXPECT_EQ(param(sample->spec, "uv_set")->default_value, "auto");  // follows the material (docs/conventions.md)
+  EXPECT_EQ(param(sample->spec, "uv_set")->default_value,
+            "auto");  // follows the material (docs/conventions.md)
   for (const char* p : {"fps", "density", "seed"}) EXPECT_TRUE(param(sample->spec, p)) << p;
   ASSERT_NE(find_value_reader("scene"), nullptr);
   ASSERT_NE(find_value_reader("samples"), nullptr);
