@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/cache_options.h"
 #include "texgraph/graph.h"
 #include "texgraph/value.h"
 
@@ -55,13 +56,6 @@ struct EvalResult {
   size_t computed_count() const;
   // The value on `port` of an output node; with no port, on the node's first declared output.
   ValuePtr value(const std::string& node, const std::string& port = "") const;
-};
-
-struct CacheOptions {
-  bool use_disk = true;
-  std::filesystem::path disk_dir;            // empty = $XDG_CACHE_HOME/texgraph or ~/.cache/texgraph
-  uint64_t disk_budget_bytes = 20ull << 30;  // LRU eviction above this
-  uint64_t memory_budget_bytes = 0;          // 0 = a quarter of physical memory
 };
 
 // What happened to one node during an evaluation (EvalOptions::on_node). Every node the requested outputs
@@ -138,7 +132,7 @@ class Evaluator {
   PendingEvaluation evaluate_async(ResolvedGraph graph, EvalOptions options = {});
 
   Cache& cache();
-  static std::filesystem::path default_cache_dir();
+  static std::filesystem::path default_cache_dir() { return texgraph::default_cache_dir(); }
 
  private:
   std::unique_ptr<Cache> cache_;
