@@ -20,6 +20,8 @@ set(IMAGE_KERNELS
   material_presets.cpp
   builtin_textures.cpp
   png_writer.cpp
+  exr_file.cpp
+  oiio_module.cpp
   image_io.cpp
 )
 set(IMAGE_NODES
@@ -40,7 +42,24 @@ set(IMAGE_NODES
   node_image_read.cpp
   node_image_write.cpp
 )
-# zlib: the parallel PNG encoder (png_writer.cpp); a dependency of OpenImageIO anyway.
+# zlib: the parallel PNG encoder (png_writer.cpp). OpenEXR: EXR files (exr_file.cpp). OpenImageIO is
+# not linked: it costs every process ~0.3 s of start-up, so the formats and kernels that need it live in
+# the texgraph_oiio module below, loaded with dlopen on first use (oiio_module.cpp).
 find_package(ZLIB REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
 texgraph_node_family(image SOURCES ${IMAGE_KERNELS} ${IMAGE_NODES}
-  LIBS OpenImageIO::OpenImageIO TBB::tbb ZLIB::ZLIB)
+  LIBS TBB::tbb ZLIB::ZLIB OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
+
+# The OpenImageIO module: beside libtexgraph in texgraph/ (build tree: nodes/texgraph/, install:
+# lib/texgraph/); it links no texgraph code (oiio_module_api.h).
+add_library(texgraph_oiio MODULE oiio_module_impl.cpp)
+target_link_libraries(texgraph_oiio PRIVATE OpenImageIO::OpenImageIO)
+target_include_directories(texgraph_oiio PRIVATE ${PROJECT_SOURCE_DIR}/nodes)
+target_compile_options(texgraph_oiio PRIVATE ${TEXGRAPH_WARNINGS})
+set_target_properties(texgraph_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/nodes/texgraph)
+set_source_files_properties(oiio_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TEXGRAPH_OIIO_MODULE_NAME=\"texgraph_oiio.so\";TEXGRAPH_OIIO_MODULE_BUILD_PATH=\"${PROJECT_BINARY_DIR}/nodes/texgraph/texgraph_oiio.so\"")
+# Whatever links the image nodes can load the module, so building them builds it.
+add_dependencies(texgraph_nodes_image texgraph_oiio)
+install(TARGETS texgraph_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texgraph)

@@ -1,14 +1,12 @@
 #include "image/dilate.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "image/buffer.h"
+#include "image/oiio_module.h"
 #include "image/parallel.h"
 
 namespace texgraph::imaging {
@@ -169,11 +167,10 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
     return dst;
   }
   // Push-pull: OIIO wants an alpha channel marking the known texels, with colour premultiplied (0 in holes).
-  using namespace OIIO;
-  ImageSpec spec(W, H, C + 1, TypeDesc::FLOAT);
-  spec.alpha_channel = C;
-  ImageBuf in(spec);
-  float* p = static_cast<float*>(in.localpixels());
+  const oiio::Api& oiio = oiio_module("push-pull hole filling (dilate with pixels = 0)");
+  std::vector<float> known;
+  assign_large(known, size_t(W) * size_t(H) * size_t(C + 1));
+  float* p = known.data();
   parallel_rows(
       0, H, threads,
       [&](int y0, int y1) {
@@ -185,11 +182,9 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
         }
       },
       64);
-  ImageBuf out = ImageBufAlgo::fillholes_pushpull(in, {}, threads);
-  if (out.has_error()) throw std::runtime_error("fillholes_pushpull: " + out.geterror());
   std::vector<float> filled;
   assign_large(filled, size_t(W) * size_t(H) * size_t(C + 1));
-  out.get_pixels(ROI(0, W, 0, H, 0, 1, 0, C + 1), TypeDesc::FLOAT, filled.data());
+  oiio.fillholes_pushpull(known.data(), W, H, C + 1, filled.data(), threads);
   parallel_rows(
       0, H, threads,
       [&](int y0, int y1) {

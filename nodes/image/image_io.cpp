@@ -1,6 +1,5 @@
 #include "image/image_io.h"
 
-#include <OpenImageIO/imageio.h>
 #include <sys/stat.h>
 #include <tbb/task_group.h>
 
@@ -14,6 +13,8 @@
 #include <stdexcept>
 
 #include "image/buffer.h"
+#include "image/exr_file.h"
+#include "image/oiio_module.h"
 #include "image/parallel.h"
 #include "image/png_writer.h"
 #include "image/srgb.h"
@@ -56,18 +57,9 @@ bool says_linear(const std::string& cs) {
 
 // One file -> one buffer.
 ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int threads, ImageRole& role_out) {
-  using namespace OIIO;
-  // Straight alpha stays straight (OIIO would premultiply PNG/TIFF alpha on read); EXR's premultiplied
-  // colour is divided out below.
-  ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = ImageInput::open(path, &config);
-  if (!in) {
-    std::string err = OIIO::geterror();
-    throw std::runtime_error("cannot read '" + path + "': " + (err.empty() ? "unknown format" : err));
-  }
-  const ImageSpec spec = in->spec();
-  const int W = spec.width, H = spec.height, NC = spec.nchannels;
+  std::unique_ptr<oiio::FileReader> in = oiio_module("reading '" + path + "'").open(path);
+  const oiio::FileSpec& spec = in->spec();
+  const int W = spec.width, H = spec.height, NC = spec.channels;
   if (W <= 0 || H <= 0 || NC <= 0) throw std::runtime_error("'" + path + "' has no pixels");
   // Channel selection.
   std::vector<int> sel;
@@ -77,13 +69,13 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
     for (const std::string& name : opt.channels) {
       int idx = -1;
       for (int c = 0; c < NC; ++c)
-        if (spec.channel_name(c) == name) idx = c;
+        if (spec.channel_names[size_t(c)] == name) idx = c;
       if (idx < 0 && !name.empty() && std::all_of(name.begin(), name.end(), ::isdigit)) idx = std::stoi(name);
       if (idx < 0 || idx >= NC) {
         std::string have;
         for (int c = 0; c < NC; ++c) {
           if (c) have += ",";
-          have += spec.channel_name(c);
+          have += spec.channel_names[size_t(c)];
         }
         throw std::invalid_argument("'" + path + "' has no channel '" + name + "' (channels: " + have + ")");
       }
@@ -91,9 +83,8 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
     }
   }
   const int C = int(sel.size());
-  const TypeDesc::BASETYPE bt = TypeDesc::BASETYPE(spec.format.basetype);
-  const bool u8 = bt == TypeDesc::UINT8, u16 = bt == TypeDesc::UINT16;
-  const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
+  const bool u8 = spec.sample == oiio::Sample::U8, u16 = spec.sample == oiio::Sample::U16;
+  const std::string& cs = spec.colorspace;
   const std::string ext = lower_ext(path);
 
   ImageRole role;
@@ -112,8 +103,7 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
 
   ImageBuffer b = make_buffer(W, H, C);
   const size_t n = size_t(W) * size_t(H);
-  const TypeDesc rt = u8 ? TypeDesc::UINT8 : u16 ? TypeDesc::UINT16 : TypeDesc::FLOAT;
-  const size_t bytes = rt.size();
+  const size_t bytes = u8 ? 1 : u16 ? 2 : sizeof(float);
   const float* lut8 = srgb8_decode_table();
   const float* lut16 = u16 ? srgb16_decode_table() : nullptr;
   // Decoding (libpng / libtiff / OpenEXR on this thread) is pipelined with the conversion to linear
@@ -148,9 +138,14 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
     int k = 0;
     for (int y0 = 0; y0 < H; y0 += chunk_rows, k ^= 1) {
       const int y1 = std::min(H, y0 + chunk_rows);
-      const bool ok = in->read_scanlines(0, 0, y0, y1, 0, 0, NC, rt, raw[k].data());
+      std::exception_ptr failed;
+      try {
+        in->read_rows(y0, y1, raw[k].data());
+      } catch (...) {
+        failed = std::current_exception();
+      }
       pending.wait();  // the conversion of the previous chunk (the other buffer) is done
-      if (!ok) throw std::runtime_error("cannot read '" + path + "': " + in->geterror());
+      if (failed) std::rethrow_exception(failed);
       const unsigned char* data = raw[k].data();
       if (threads == 1)
         convert(data, y0, y1);
@@ -159,7 +154,7 @@ ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int thread
     }
     pending.wait();
   }
-  in->close();
+  in.reset();
   // EXR colour with alpha: premultiplied on disk -> straight inside.
   int alpha_k = -1;
   for (int k = 0; k < C; ++k)
@@ -244,7 +239,6 @@ Bits auto_bits(const std::string& path, ImageRole role, int channels) {
 
 WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::string& path,
                          const WriteOptions& opt, int threads) {
-  using namespace OIIO;
   const std::string ext = lower_ext(path);
   if (src.width <= 0 || src.height <= 0 || src.channels <= 0) throw std::invalid_argument("image is empty");
   Bits bits = opt.bits == Bits::Auto ? auto_bits(path, role, src.channels) : opt.bits;
@@ -271,8 +265,14 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   if (is_exr(ext) && (bits == Bits::U8 || bits == Bits::U16))
     throw UnsupportedBits(std::string("EXR files are half or float; bits=") + name(bits) +
                           " needs .png or .tif");
-  auto out = ImageOutput::create(path);
-  if (!out) throw std::invalid_argument("no image writer for '" + path + "' (use .png, .jpg, .tif or .exr)");
+  const bool own_png = is_png(ext) && opt.png_encoder == WriteOptions::PngEncoder::Texgraph;
+  // PNG and EXR are written here; every other format through OpenImageIO, loaded for it.
+  const oiio::Api* module = nullptr;
+  if (!own_png && !is_exr(ext)) {
+    module = &oiio_module("writing '" + path + "'");
+    if (!module->can_write(path))
+      throw std::invalid_argument("no image writer for '" + path + "' (use .png, .jpg, .tif or .exr)");
+  }
 
   // JPEG has no alpha: drop it.
   int C = src.channels;
@@ -283,36 +283,35 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
     throw std::invalid_argument("PNG files hold at most 4 channels, image has " + std::to_string(C));
   const int alpha = has_alpha && OC == C ? C - 1 : -1;
 
-  TypeDesc fmt = bits == Bits::U8     ? TypeDesc::UINT8
-                 : bits == Bits::U16  ? TypeDesc::UINT16
-                 : bits == Bits::Half ? TypeDesc::HALF
-                                      : TypeDesc::FLOAT;
-  ImageSpec spec(src.width, src.height, OC, fmt);
-  spec.channelnames.clear();
+  oiio::FileWrite spec;
+  spec.width = src.width;
+  spec.height = src.height;
+  spec.sample = bits == Bits::U8     ? oiio::Sample::U8
+                : bits == Bits::U16  ? oiio::Sample::U16
+                : bits == Bits::Half ? oiio::Sample::Half
+                                     : oiio::Sample::Float;
   static const char* names[4][4] = {{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
   for (int c = 0; c < OC; ++c)
-    spec.channelnames.push_back(OC <= 4 ? names[OC - 1][c] : "channel" + std::to_string(c));
+    spec.channel_names.push_back(OC <= 4 ? names[OC - 1][c] : "channel" + std::to_string(c));
   spec.alpha_channel = alpha;
   const bool integer = bits == Bits::U8 || bits == Bits::U16;
   const bool encode = role == ImageRole::Color && integer;
-  if (role == ImageRole::Color) spec.attribute("oiio:ColorSpace", integer ? "sRGB" : "Linear");
+  if (role == ImageRole::Color) spec.colorspace = integer ? "sRGB" : "Linear";
   // OpenEXR output stamps the wall-clock time unless DateTime is set: outputs must be byte-identical for the
   // same graph, so the stamp is SOURCE_DATE_EPOCH (the reproducible-builds convention) or the epoch.
-  if (is_exr(ext)) spec.attribute("DateTime", reproducible_datetime());
-  if (alpha >= 0 && !is_exr(ext)) spec.attribute("oiio:UnassociatedAlpha", 1);  // our pixels are straight
+  if (is_exr(ext)) spec.datetime = reproducible_datetime();
+  spec.unassociated_alpha = alpha >= 0 && !is_exr(ext);  // our pixels are straight
   if (is_png(ext)) {
-    spec.attribute("png:compressionLevel",
-                   opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel);
+    spec.png_level = opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel;
     // OIIO's png:filter flags for the default up filter.
-    spec.attribute("png:filter", opt.png_filter >= 0 ? opt.png_filter : 32);
+    spec.png_filter = opt.png_filter >= 0 ? opt.png_filter : 32;
   }
   if ((is_exr(ext) || is_tiff(ext)) && opt.compression >= 0)
-    spec.attribute("compression", opt.compression == 0
-                                      ? std::string("none")
-                                      : "zip:" + std::to_string(std::min(opt.compression, 9)));
-  if (is_jpeg(ext)) spec.attribute("CompressionQuality", std::clamp(opt.quality, 1, 100));
+    spec.compression =
+        opt.compression == 0 ? std::string("none") : "zip:" + std::to_string(std::min(opt.compression, 9));
+  if (is_jpeg(ext)) spec.jpeg_quality = std::clamp(opt.quality, 1, 100);
 
-  if (is_png(ext) && opt.png_encoder == WriteOptions::PngEncoder::Texgraph && OC == C) {
+  if (own_png && OC == C) {
     PngEncodeOptions po;
     po.bits = bits == Bits::U16 ? 16 : 8;
     po.level = opt.compression >= 0 ? std::min(opt.compression, 9) : kDefaultPngLevel;
@@ -336,7 +335,8 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   // Convert to the file's representation.
   const size_t n = size_t(src.width) * size_t(src.height);
   const bool premultiply = is_exr(ext) && role == ImageRole::Color && alpha >= 0;
-  std::vector<unsigned char> buf(n * size_t(OC) * (integer ? fmt.size() : sizeof(float)));
+  const size_t sample_bytes = bits == Bits::U8 ? 1 : bits == Bits::U16 ? 2 : sizeof(float);
+  std::vector<unsigned char> buf(n * size_t(OC) * sample_bytes);
   parallel_ranges(0, int64_t(n), threads, 1 << 15, [&](int64_t a, int64_t e) {
     for (size_t i = size_t(a); i < size_t(e); ++i) {
       const float* p = src.pixels.data() + i * size_t(C);
@@ -356,12 +356,14 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
   const fs::path dest(path);
   if (!dest.parent_path().empty()) fs::create_directories(dest.parent_path());
   AtomicFile file(dest);
-  if (!out->open(file.temp_path(), spec))
-    throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
-  const TypeDesc bt = integer ? fmt : TypeDesc(TypeDesc::FLOAT);
-  if (!out->write_image(bt, buf.data()))
-    throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
-  if (!out->close()) throw std::runtime_error("cannot write '" + path + "': " + out->geterror());
+  try {
+    if (module)
+      module->write(path, file.temp_path(), spec, buf.data());
+    else
+      write_exr(file.temp_path(), spec, reinterpret_cast<const float*>(buf.data()), threads);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("cannot write '" + path + "': " + e.what());
+  }
   file.commit();
   return {dest.string(), uint64_t(fs::file_size(dest)), mtime_ns(dest)};
 }

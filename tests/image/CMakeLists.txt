@@ -14,4 +14,4 @@ texgraph_add_test(image_tests
     test_png_writer.cpp
     test_image_io.cpp
     test_nodes.cpp
-  LIBS texgraph_nodes_image)
+  LIBS texgraph_nodes_image OpenImageIO::OpenImageIO)

@@ -1,12 +1,11 @@
 #include "wedge.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include <cstdio>
 #include <filesystem>
 
+#include "image/oiio_module.h"
 #include "texgraph/atomic_file.h"
 
 namespace graphrun {
@@ -103,8 +102,12 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
   // Variants share the evaluator, so everything upstream of the wedged params is computed once.
   const int cell = 256, label_h = 20;
   const int cols = int(axes[0].values.size()), rows = int(count) / cols;
-  OIIO::ImageBuf sheet(OIIO::ImageSpec(cols * cell, rows * (cell + label_h), 3, OIIO::TypeDesc::UINT8));
-  OIIO::ImageBufAlgo::fill(sheet, {0.12f, 0.12f, 0.12f});
+  texgraph::imaging::oiio::ContactSheet sheet;
+  sheet.width = cols * cell;
+  sheet.height = rows * (cell + label_h);
+  sheet.cell = cell;
+  sheet.label_height = label_h;
+  sheet.font = label_font();
   for (size_t k = 0; k < variants.size(); ++k) {
     auto& [label, resolved] = variants[k];
     auto r = evaluator.evaluate(resolved, options);
@@ -114,30 +117,17 @@ int run_wedges(const texgraph::Graph& graph, const std::vector<std::string>& wed
     if (!quiet)
       std::fprintf(stderr, "graphrun: wedge %zu/%zu %s: %zu nodes computed in %.2f s\n", k + 1,
                    variants.size(), label.c_str(), r.computed_count(), r.total_seconds);
-    int x = int(k % size_t(cols)) * cell, y = int(k / size_t(cols)) * (cell + label_h);
-    OIIO::ImageBuf img((resolved.out_dir / sheet_image).string());
-    if (img.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-      OIIO::ImageBuf rgb = img;
-      if (img.nchannels() == 4) {
-        // Show transparent texels over the sheet's grey instead of black.
-        OIIO::ImageBuf bg(img.spec());
-        OIIO::ImageBufAlgo::fill(bg, {0.12f, 0.12f, 0.12f, 1.f});
-        rgb = OIIO::ImageBufAlgo::over(img, bg);
-      }
-      int ch[3] = {0, 1, 2};
-      if (rgb.nchannels() < 3) ch[1] = ch[2] = 0;
-      rgb = OIIO::ImageBufAlgo::channels(rgb, 3, ch);
-      OIIO::ImageBuf small = OIIO::ImageBufAlgo::resize(rgb, "", 0, OIIO::ROI(0, cell, 0, cell, 0, 1, 0, 3));
-      OIIO::ImageBufAlgo::paste(sheet, x, y + label_h, 0, 0, small);
-    }
-    OIIO::ImageBufAlgo::render_text(sheet, x + 4, y + 15, label, 13, label_font(), {0.9f, 0.9f, 0.9f});
+    sheet.cells.push_back({(resolved.out_dir / sheet_image).string(), label, int(k % size_t(cols)) * cell,
+                           int(k / size_t(cols)) * (cell + label_h)});
   }
   auto sheet_path = std::filesystem::path(out_dir) / "contact_sheet.png";
   std::filesystem::create_directories(sheet_path.parent_path());
   texgraph::AtomicFile file(sheet_path);
-  if (!sheet.write(file.temp_path())) {
-    std::fprintf(stderr, "graphrun: error: cannot write %s: %s\n", sheet_path.string().c_str(),
-                 sheet.geterror().c_str());
+  try {
+    // The labels need a font renderer: OpenImageIO's, loaded for the sheet.
+    texgraph::imaging::oiio_module("the contact sheet").contact_sheet(sheet, file.temp_path());
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "graphrun: error: cannot write %s: %s\n", sheet_path.string().c_str(), e.what());
     return 3;
   }
   file.commit();

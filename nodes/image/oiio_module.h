@@ -1,0 +1,19 @@
+#pragma once
+// Loads texgraph's OpenImageIO module (oiio_module_api.h) the first time something needs it. It is
+// looked for at $TEXGRAPH_OIIO_MODULE, then in texgraph/ beside the library (or program) this code is
+// linked into (the installed layout: lib/libtexgraph.so and lib/texgraph/texgraph_oiio.so), then in the
+// build tree this code was built in (tests that link the node objects directly).
+#include <string>
+
+#include "image/oiio_module_api.h"
+
+namespace texgraph::imaging {
+
+// Throws std::runtime_error saying what needed OpenImageIO (`purpose`, e.g. "reading 'a.jpg'"), where
+// the module was looked for and why it did not load.
+const oiio::Api& oiio_module(const std::string& purpose);
+
+// True once the module is loaded (for tests and --verbose: a PNG/EXR-only run never loads it).
+bool oiio_module_loaded();
+
+}  // namespace texgraph::imaging
