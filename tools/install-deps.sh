@@ -6,7 +6,9 @@ SUDO=""
 if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
 PKGS=(
   build-essential cmake ninja-build pkg-config git clang-format
-  libopenimageio-dev openimageio-tools python3-openimageio zlib1g-dev
+  # PNG and EXR are read and written with libpng and OpenEXR directly; OpenImageIO (the other formats,
+  # resampling, the contact sheet) is a module loaded only when a graph needs it
+  libpng-dev libopenexr-dev libopenimageio-dev openimageio-tools python3-openimageio zlib1g-dev
   nlohmann-json3-dev libembree-dev libglm-dev libspdlog-dev libfmt-dev
   libtbb-dev libcli11-dev libassimp-dev
   # the automatic UV layout flattens charts with CGAL (header-only) on Eigen; CGAL needs GMP and MPFR

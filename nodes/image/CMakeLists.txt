@@ -21,6 +21,7 @@ set(IMAGE_KERNELS
   builtin_textures.cpp
   png_writer.cpp
   exr_file.cpp
+  file_readers.cpp
   oiio_module.cpp
   image_io.cpp
 )
@@ -47,8 +48,9 @@ set(IMAGE_NODES
 # the texgraph_oiio module below, loaded with dlopen on first use (oiio_module.cpp).
 find_package(ZLIB REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)
 texgraph_node_family(image SOURCES ${IMAGE_KERNELS} ${IMAGE_NODES}
-  LIBS TBB::tbb ZLIB::ZLIB OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
+  LIBS TBB::tbb ZLIB::ZLIB PNG::PNG OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
 
 # The OpenImageIO module: beside libtexgraph in texgraph/ (build tree: nodes/texgraph/, install:
 # lib/texgraph/); it links no texgraph code (oiio_module_api.h).
@@ -56,10 +58,10 @@ add_library(texgraph_oiio MODULE oiio_module_impl.cpp)
 target_link_libraries(texgraph_oiio PRIVATE OpenImageIO::OpenImageIO)
 target_include_directories(texgraph_oiio PRIVATE ${PROJECT_SOURCE_DIR}/nodes)
 target_compile_options(texgraph_oiio PRIVATE ${TEXGRAPH_WARNINGS})
-set_target_properties(texgraph_oiio PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+set_target_properties(texgraph_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/nodes/texgraph)
 set_source_files_properties(oiio_module.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TEXGRAPH_OIIO_MODULE_NAME=\"texgraph_oiio.so\";TEXGRAPH_OIIO_MODULE_BUILD_PATH=\"${PROJECT_BINARY_DIR}/nodes/texgraph/texgraph_oiio.so\"")
+  "TEXGRAPH_OIIO_MODULE_NAME=\"libtexgraph_oiio.so\";TEXGRAPH_OIIO_MODULE_BUILD_PATH=\"${PROJECT_BINARY_DIR}/nodes/texgraph/libtexgraph_oiio.so\"")
 # Whatever links the image nodes can load the module, so building them builds it.
 add_dependencies(texgraph_nodes_image texgraph_oiio)
 install(TARGETS texgraph_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/texgraph)

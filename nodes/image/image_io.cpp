@@ -14,6 +14,7 @@
 
 #include "image/buffer.h"
 #include "image/exr_file.h"
+#include "image/file_readers.h"
 #include "image/oiio_module.h"
 #include "image/parallel.h"
 #include "image/png_writer.h"
@@ -57,7 +58,9 @@ bool says_linear(const std::string& cs) {
 
 // One file -> one buffer.
 ImageBuffer read_one(const std::string& path, const ReadOptions& opt, int threads, ImageRole& role_out) {
-  std::unique_ptr<oiio::FileReader> in = oiio_module("reading '" + path + "'").open(path);
+  // PNG and EXR are read here; every other format through OpenImageIO, loaded for it.
+  std::unique_ptr<oiio::FileReader> in = open_png_or_exr(path);
+  if (!in) in = oiio_module("reading '" + path + "'").open(path);
   const oiio::FileSpec& spec = in->spec();
   const int W = spec.width, H = spec.height, NC = spec.channels;
   if (W <= 0 || H <= 0 || NC <= 0) throw std::runtime_error("'" + path + "' has no pixels");

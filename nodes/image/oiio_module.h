@@ -1,7 +1,7 @@
 #pragma once
 // Loads texgraph's OpenImageIO module (oiio_module_api.h) the first time something needs it. It is
 // looked for at $TEXGRAPH_OIIO_MODULE, then in texgraph/ beside the library (or program) this code is
-// linked into (the installed layout: lib/libtexgraph.so and lib/texgraph/texgraph_oiio.so), then in the
+// linked into (the installed layout: lib/libtexgraph.so and lib/texgraph/libtexgraph_oiio.so), then in the
 // build tree this code was built in (tests that link the node objects directly).
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// What texgraph's OpenImageIO module (texgraph_oiio.so) offers. Linking OpenImageIO costs every process
+// What texgraph's OpenImageIO module (libtexgraph_oiio.so) offers. Linking OpenImageIO costs every process
 // about 0.3 s of start-up (Debian's build pulls in some 260 shared libraries), so the runtime reads and
 // writes PNG and EXR itself and loads this module (oiio_module.h) only when a file format, a resampling
 // or a hole filling needs OpenImageIO. Only standard-library types cross: the module links no texgraph

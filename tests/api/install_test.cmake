@@ -95,6 +95,14 @@ file(WRITE ${WORK_DIR}/probe.json [[{
     "write": { "type": "util.write_number", "inputs": { "in": "b" }, "params": { "path": "answer.txt" } }
   }
 }]])
+# A JPEG needs OpenImageIO, which the runtime loads on demand from lib/texgraph/ beside itself.
+file(WRITE ${WORK_DIR}/jpeg.json [[{
+  "texgraph": 1,
+  "nodes": {
+    "g":     { "type": "util.gradient", "params": { "resolution": [16, 8] } },
+    "write": { "type": "image.write", "inputs": { "image": "g" }, "params": { "path": "g.jpg" } }
+  }
+}]])
 # Small enough to take seconds; every output file of the contract is still produced.
 set(small --set "resolution=[64,64]" --set "frames=[1,32]")
 set(contract_outputs counts.exr density.exr heatmap.png overlay.png albedo.png height.png normal.png)
@@ -107,6 +115,13 @@ macro(check_graphrun where)
   file(READ ${where}-out/probe/answer.txt answer)
   if(NOT answer STREQUAL "42\n")
     message(FATAL_ERROR "probe graph wrote '${answer}', expected 42")
+  endif()
+  run("graphrun writes a JPEG through the OpenImageIO module (${where})" out DIR ${elsewhere}
+      COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files ${graphrun} ${WORK_DIR}/jpeg.json --no-cache -q
+              --out ${where}-out/jpeg)
+  expect_contains("module loaded from the prefix" "${out}" "${where}/lib/texgraph/libtexgraph_oiio.so")
+  if(NOT EXISTS ${where}-out/jpeg/g.jpg)
+    message(FATAL_ERROR "the JPEG graph run from ${where} did not write g.jpg")
   endif()
   run("graphrun finds scratch_default.json under ${where}" out DIR ${elsewhere}
       COMMAND ${graphrun} scratch_default.json --dry-run --no-cache)
