@@ -1,5 +1,6 @@
 #include "image/exr_file.h"
 
+#include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 namespace texgraph::imaging {
 
@@ -48,11 +50,21 @@ void write_exr(const std::string& path, const oiio::FileWrite& w, const float* p
   const int nthreads = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
   try {
     Imf::OutputFile file(path.c_str(), header, nthreads);
+    // OpenEXR converts types when reading only: half channels are given half samples (rounded to
+    // nearest, as OpenImageIO converts).
+    std::vector<half> halves;
+    char* base = reinterpret_cast<char*>(const_cast<float*>(pixels));
+    size_t bytes = sizeof(float);
+    if (type == Imf::HALF) {
+      halves.resize(size_t(w.width) * size_t(w.height) * size_t(C));
+      for (size_t i = 0; i < halves.size(); ++i) halves[i] = half(pixels[i]);
+      base = reinterpret_cast<char*>(halves.data());
+      bytes = sizeof(half);
+    }
     Imf::FrameBuffer fb;
-    const size_t xs = sizeof(float) * size_t(C), ys = xs * size_t(w.width);
+    const size_t xs = bytes * size_t(C), ys = xs * size_t(w.width);
     for (int c = 0; c < C; ++c)
-      fb.insert(w.channel_names[size_t(c)],
-                Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(pixels + c)), xs, ys));
+      fb.insert(w.channel_names[size_t(c)], Imf::Slice(type, base + size_t(c) * bytes, xs, ys));
     file.setFrameBuffer(fb);
     file.writePixels(w.height);
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <png.h>
+#include <strings.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +13,6 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
-#include <strings.h>
 #include <thread>
 
 namespace texgraph::imaging {
@@ -30,6 +30,23 @@ void png_error_fn(png_structp png, png_const_charp msg) {
 }
 void png_warning_fn(png_structp, png_const_charp) {}
 
+// The setjmp targets live in these functions, which hold no C++ objects a longjmp could skip.
+bool png_read_header(png_structp png, png_infop info, std::FILE* file) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_init_io(png, file);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_swap(png);  // 16-bit samples in host (little-endian) order
+  png_read_update_info(png, info);
+  return true;
+}
+
+bool png_read_rows(png_structp png, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  return true;
+}
+
 // PNG rows are decoded in order, so the image is decoded whole on the first read (interlaced files
 // need every pass anyway) and handed out by rows.
 class PngReader final : public oiio::FileReader {
@@ -40,12 +57,7 @@ class PngReader final : public oiio::FileReader {
     png_ = png_create_read_struct(PNG_LIBPNG_VER_STRING, &errors_, png_error_fn, png_warning_fn);
     if (png_) info_ = png_create_info_struct(png_);
     if (!png_ || !info_) fail("out of memory");
-    if (setjmp(png_jmpbuf(png_))) fail(errors_.message);
-    png_init_io(png_, file_);
-    png_read_info(png_, info_);
-    png_set_expand(png_);
-    png_set_swap(png_);  // 16-bit samples in host (little-endian) order
-    png_read_update_info(png_, info_);
+    if (!png_read_header(png_, info_, file_)) fail(errors_.message);
     spec_.width = int(png_get_image_width(png_, info_));
     spec_.height = int(png_get_image_height(png_, info_));
     spec_.channels = png_get_channels(png_, info_);
@@ -79,20 +91,22 @@ class PngReader final : public oiio::FileReader {
   const oiio::FileSpec& spec() const override { return spec_; }
 
   void read_rows(int y0, int y1, void* dest) override {
-    const size_t row = size_t(spec_.width) * size_t(spec_.channels) * (spec_.sample == oiio::Sample::U16 ? 2 : 1);
+    const size_t row =
+        size_t(spec_.width) * size_t(spec_.channels) * (spec_.sample == oiio::Sample::U16 ? 2 : 1);
     if (pixels_.empty()) decode(row);
     std::memcpy(dest, pixels_.data() + size_t(y0) * row, size_t(y1 - y0) * row);
   }
 
  private:
-  [[noreturn]] void fail(const std::string& why) { throw std::runtime_error("cannot read '" + path_ + "': " + why); }
+  [[noreturn]] void fail(const std::string& why) {
+    throw std::runtime_error("cannot read '" + path_ + "': " + why);
+  }
 
   void decode(size_t row) {
     std::vector<unsigned char> pixels(row * size_t(spec_.height));
     std::vector<png_bytep> rows(size_t(spec_.height));
     for (size_t y = 0; y < rows.size(); ++y) rows[y] = pixels.data() + y * row;
-    if (setjmp(png_jmpbuf(png_))) fail(errors_.message);
-    png_read_image(png_, rows.data());
+    if (!png_read_rows(png_, rows.data())) fail(errors_.message);
     pixels_ = std::move(pixels);
   }
 
@@ -121,11 +135,12 @@ std::vector<std::string> oiio_channel_order(const Imf::ChannelList& list) {
     c.suffix = dot == std::string::npos ? c.full : c.full.substr(dot + 1);
     chans.push_back(c);
   }
-  std::stable_sort(chans.begin(), chans.end(), [](const Chan& a, const Chan& b) { return a.layer < b.layer; });
-  static const char* usual[] = {"R",  "Red", "G",  "Green", "B",  "Blue", "Y",     "real", "imag", "A", "Alpha",
-                                "AR", "RA",  "AG", "GA",    "AB", "BA",   "Z",     "Depth", "Zback"};
-  static const char* xyz[] = {"R",   "Red",   "G",  "Green", "B",  "Blue", "X",  "Y",  "Z",     "real",
-                              "imag", "A",    "Alpha", "AR", "RA", "AG", "GA", "AB", "BA", "Depth", "Zback"};
+  std::stable_sort(chans.begin(), chans.end(),
+                   [](const Chan& a, const Chan& b) { return a.layer < b.layer; });
+  static const char* usual[] = {"R",     "Red", "G",  "Green", "B",  "Blue", "Y",  "real", "imag",  "A",
+                                "Alpha", "AR",  "RA", "AG",    "GA", "AB",   "BA", "Z",    "Depth", "Zback"};
+  static const char* xyz[] = {"R", "Red",   "G",  "Green", "B",  "Blue", "X",  "Y",  "Z",     "real", "imag",
+                              "A", "Alpha", "AR", "RA",    "AG", "GA",   "AB", "BA", "Depth", "Zback"};
   for (size_t b = 0; b < chans.size();) {
     size_t e = b + 1;
     while (e < chans.size() && chans[e].layer == chans[b].layer) ++e;
@@ -171,7 +186,8 @@ class ExrReader final : public oiio::FileReader {
       const std::string& n = names[size_t(c)];
       const size_t dot = n.rfind('.');
       const std::string suffix = dot == std::string::npos ? n : n.substr(dot + 1);
-      if (spec_.alpha_channel < 0 && (strcasecmp(suffix.c_str(), "A") == 0 || strcasecmp(suffix.c_str(), "Alpha") == 0))
+      if (spec_.alpha_channel < 0 &&
+          (strcasecmp(suffix.c_str(), "A") == 0 || strcasecmp(suffix.c_str(), "Alpha") == 0))
         spec_.alpha_channel = c;
     }
     spec_.channel_names = std::move(names);
@@ -181,7 +197,8 @@ class ExrReader final : public oiio::FileReader {
     const size_t C = size_t(spec_.channels), xs = sizeof(float) * C, ys = xs * size_t(spec_.width);
     // The slice base is where texel (0, 0) of the data window would be: OpenEXR addresses absolute
     // coordinates.
-    char* base = static_cast<char*>(dest) - (ptrdiff_t(y0_) + y0) * ptrdiff_t(ys) - ptrdiff_t(x0_) * ptrdiff_t(xs);
+    char* base =
+        static_cast<char*>(dest) - (ptrdiff_t(y0_) + y0) * ptrdiff_t(ys) - ptrdiff_t(x0_) * ptrdiff_t(xs);
     Imf::FrameBuffer fb;
     for (size_t c = 0; c < C; ++c)
       fb.insert(spec_.channel_names[c], Imf::Slice(Imf::FLOAT, base + c * sizeof(float), xs, ys));
@@ -203,7 +220,8 @@ class ExrReader final : public oiio::FileReader {
 std::unique_ptr<oiio::FileReader> open_exr(const std::string& path) {
   std::unique_ptr<Imf::InputFile> file;
   try {
-    file = std::make_unique<Imf::InputFile>(path.c_str(), int(std::max(1u, std::thread::hardware_concurrency())));
+    file = std::make_unique<Imf::InputFile>(path.c_str(),
+                                            int(std::max(1u, std::thread::hardware_concurrency())));
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot read '" + path + "': " + e.what());
   }
@@ -224,8 +242,10 @@ std::unique_ptr<oiio::FileReader> open_png_or_exr(const std::string& path) {
   if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
     const size_t n = std::fread(magic, 1, sizeof magic, f);
     std::fclose(f);
-    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0) return std::make_unique<PngReader>(path);
-    if (n >= 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01) return open_exr(path);
+    if (n == sizeof magic && png_sig_cmp(magic, 0, sizeof magic) == 0)
+      return std::make_unique<PngReader>(path);
+    if (n >= 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)
+      return open_exr(path);
   }
   return nullptr;
 }

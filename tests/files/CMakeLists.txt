@@ -8,3 +8,9 @@ if(TARGET test_files)
   add_dependencies(test_files graphrun)
   target_compile_definitions(test_files PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
 endif()
+
+# OpenImageIO stays unloaded unless a format needs it (start-up; see the script).
+add_test(NAME graphrun_lazy_oiio
+  COMMAND ${CMAKE_COMMAND} -DGRAPHRUN=$<TARGET_FILE:graphrun> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lazy_oiio_test -P ${CMAKE_CURRENT_SOURCE_DIR}/lazy_oiio_test.cmake)
+set_tests_properties(graphrun_lazy_oiio PROPERTIES TIMEOUT 300 LABELS "files;startup")
