@@ -138,7 +138,8 @@ class Renames:
         return got
 
 
-changes = {"padding": (lambda i: 0.25 + 0.01 * i, 0.050), "threshold": (lambda i: 1.45 + 0.01 * i, 0.300)}
+# Values the graph has not evaluated yet (never the defaults 0.2 and 1.5), so every change recomputes.
+changes = {"padding": (lambda i: 0.25 + 0.013 * i, 0.050), "threshold": (lambda i: 1.5 + 0.013 * (i + 1), 0.300)}
 rows = []
 for name, (value, goal) in changes.items():
     cache = os.path.join(T, "watch-cache-" + name)
