@@ -11,6 +11,7 @@
 #include "evaluate_async.h"
 #include "texgraph/cache.h"
 #include "texgraph/evaluate.h"
+#include "texgraph/registry.h"
 
 namespace texgraph {
 namespace {

@@ -14,3 +14,8 @@ endif()
 add_test(NAME address_limit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/address_limit_test.sh $<TARGET_FILE:graphrun>
   ${PROJECT_SOURCE_DIR})
 set_tests_properties(address_limit PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "files;asan_slow")
+# OpenImageIO stays unloaded unless a format needs it (start-up; see the script).
+add_test(NAME graphrun_lazy_oiio
+  COMMAND ${CMAKE_COMMAND} -DGRAPHRUN=$<TARGET_FILE:graphrun> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/lazy_oiio_test -P ${CMAKE_CURRENT_SOURCE_DIR}/lazy_oiio_test.cmake)
+set_tests_properties(graphrun_lazy_oiio PROPERTIES TIMEOUT 300 LABELS "files;startup")
