@@ -63,8 +63,8 @@ TEST(ApiBuilder, BuildsTheTwinOfAShippedGraph) {
   ResolvedGraph a = from_code.resolve(tmp.path() / "out"), f = from_file.resolve(tmp.path() / "out");
   ASSERT_EQ(a.topo_order, f.topo_order);
   for (auto& [id, n] : f.nodes) {
-    EXPECT_EQ(a.nodes.at(id).local_hash_lo, n.local_hash_lo) << id;
-    EXPECT_EQ(a.nodes.at(id).local_hash_hi, n.local_hash_hi) << id;
+    EXPECT_EQ(a.nodes.at(id).local_key.lo, n.local_key.lo) << id;
+    EXPECT_EQ(a.nodes.at(id).local_key.hi, n.local_key.hi) << id;
   }
 }
 
