@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "texgraph/errors.h"
-#include "texgraph/hash.h"
+#include "texgraph/hash128.h"
 #include "texgraph/node.h"
 
 namespace texgraph {

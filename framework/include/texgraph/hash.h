@@ -6,14 +6,9 @@
 #include <string>
 #include <string_view>
 
-namespace texgraph {
+#include "texgraph/hash128.h"
 
-struct Hash128 {
-  uint64_t lo = 0, hi = 0;
-  bool operator==(const Hash128&) const = default;
-  std::string hex() const;  // 32 lowercase hex digits
-  static bool from_hex(std::string_view s, Hash128& out);
-};
+namespace texgraph {
 
 // Streaming hasher. Word-at-a-time so checksumming a 64 MiB cache entry runs near memory speed.
 class Hasher {
