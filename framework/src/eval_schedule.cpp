@@ -79,7 +79,8 @@ void compute_planned(EvalNodes& nodes, EvalRun& run, tbb::task_arena& arena) {
     EvalNode& n = nodes[i];
     if (run.cancel_requested()) return;
     const NodeSpec& spec = n.node->type->spec;
-    if (run.options.on_node) run.options.on_node({NodeEvent::Kind::Started, n.node->id, spec.type, 0, false, ""});
+    if (run.options.on_node)
+      run.options.on_node({NodeEvent::Kind::Started, n.node->id, spec.type, 0, false, ""});
     const auto t = std::chrono::steady_clock::now();
     try {
       std::vector<Warning> own;

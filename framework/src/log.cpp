@@ -1,4 +1,6 @@
 // texgraph's own logger and the routing of its messages into an embedding application's logger.
+#include "texgraph/log.h"
+
 #include <spdlog/sinks/base_sink.h>
 #include <spdlog/sinks/dist_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
@@ -6,7 +8,6 @@
 #include <mutex>
 
 #include "logger.h"
-#include "texgraph/log.h"
 
 namespace texgraph {
 namespace {

@@ -40,8 +40,7 @@ void check_parameter(const std::string& name, const GraphParameter& gp, const st
 }  // namespace
 
 MergedParams merge_params(const ResolveInput& in, const std::map<std::string, GraphParameter>& parameters,
-                          const json& set_node_params,
-                          const std::map<std::string, std::string>& set_origins,
+                          const json& set_node_params, const std::map<std::string, std::string>& set_origins,
                           std::vector<Diagnostic>& diags) {
   MergedParams m;
   for (auto& [id, n] : in.nodes) {

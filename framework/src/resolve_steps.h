@@ -31,8 +31,8 @@ struct ResolveInput {
 };
 
 MergedParams merge_params(const ResolveInput& in, const std::map<std::string, GraphParameter>& parameters,
-                          const json& set_node_params,
-                          const std::map<std::string, std::string>& set_origins, std::vector<Diagnostic>& diags);
+                          const json& set_node_params, const std::map<std::string, std::string>& set_origins,
+                          std::vector<Diagnostic>& diags);
 
 // A node's params: checked against the spec, defaults filled, InputPaths against the graph's folder
 // (and fingerprinted when they name a file), OutputPaths against out_dir (and kept inside it), then
