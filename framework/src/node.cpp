@@ -1,6 +1,7 @@
 #include "texgraph/node.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <filesystem>
 
@@ -38,6 +39,15 @@ const json& ParamView::raw(const std::string& name) const {
   auto it = params_.find(name);
   if (it == params_.end()) throw NodeError(name, "param is not set (node type declares no default)");
   return *it;
+}
+
+void ParamView::throw_unknown_choice(const std::string& name, const std::string& value) const {
+  std::vector<std::string> names;
+  for (const ParamSpec& p : spec_.params)
+    if (p.name == name) names = p.choices;
+  throw NodeError(
+      name, fmt::format("unknown choice '{}' (the node reads one of {})", value,
+                        names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
 }
 
 std::pair<int64_t, int64_t> ParamView::get_int_pair(const std::string& name) const {

@@ -6,15 +6,24 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "json.write";
-  s.doc = "Writes a JSON value (a report) to a file under --out, atomically (temporary file, then rename).";
-  s.inputs = {{"value", "json", "the document"}};
-  s.outputs = {{"files", "files", "the file written"}};
-  s.params = {{"path", ParamType::OutputPath, nullptr, "file to write, relative to --out"},
-              {"indent", ParamType::Int, 2, "spaces of indentation (-1 = one line)", -1.0, 8.0}};
-  s.writes_files = true;
-  return s;
+  return {
+      .type = "json.write",
+      .doc =
+          "Writes a JSON value (a report) to a file under --out, atomically (temporary file, then rename).",
+      .inputs = {{.name = "value", .type = "json", .doc = "the document"}},
+      .outputs = {{.name = "files", .type = "files", .doc = "the file written"}},
+      .params = {{.name = "path",
+                  .type = ParamType::OutputPath,
+                  .default_value = nullptr,
+                  .doc = "file to write, relative to --out"},
+                 {.name = "indent",
+                  .type = ParamType::Int,
+                  .default_value = 2,
+                  .doc = "spaces of indentation (-1 = one line)",
+                  .min = -1.0,
+                  .max = 8.0}},
+      .writes_files = true,
+  };
 }
 
 void compute(ComputeContext& ctx) {

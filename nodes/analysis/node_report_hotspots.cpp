@@ -5,26 +5,44 @@
 
 namespace texgraph {
 namespace {
+// What a contact weighs in the 3D positions: 1 (count), or one of its values.
+constexpr Choice<HugePageVector<float> Contacts::*> kWeights[] = {
+    {"count", nullptr}, {"depth", &Contacts::depth}, {"wear", &Contacts::wear}};
+
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "report.hotspots";
-  s.doc =
-      "The hottest regions of a wear or density map as JSON: peak UV and texel, 3D position on the part, "
-      "share of the total. Peaks are picked greedily; each claims the texels within `radius` of it.";
-  s.inputs = {{"image", "image", "wear or density map (first channel, UDIM tile 1001)"},
-              {"contacts", "contacts", "the contacts the map was made from (for 3D positions)"}};
-  s.outputs = {{"report", "json",
-                "{\"total\", \"hotspots\": [{\"uv\", \"texel\", \"position\", \"share\", \"peak\"}]}"}};
-  s.params = {{"count", ParamType::Int, 5, "number of regions", 1.0, 1000.0},
-              {"radius", ParamType::Float, 0.05, "region radius, fraction of the map width", 0.001, 0.5},
-              {"weight",
-               ParamType::Enum,
-               "wear",
-               "per-contact weight for 3D positions",
-               {},
-               {},
-               {"count", "depth", "wear"}}};
-  return s;
+  return {
+      .type = "report.hotspots",
+      .doc =
+          "The hottest regions of a wear or density map as JSON: peak UV and texel, 3D position on the part, "
+          "share of the total. Peaks are picked greedily; each claims the texels within `radius` of it.",
+      .inputs = {{.name = "image",
+                  .type = "image",
+                  .doc = "wear or density map (first channel, UDIM tile 1001)"},
+                 {.name = "contacts",
+                  .type = "contacts",
+                  .doc = "the contacts the map was made from (for 3D positions)"}},
+      .outputs =
+          {{.name = "report",
+            .type = "json",
+            .doc = "{\"total\", \"hotspots\": [{\"uv\", \"texel\", \"position\", \"share\", \"peak\"}]}"}},
+      .params = {{.name = "count",
+                  .type = ParamType::Int,
+                  .default_value = 5,
+                  .doc = "number of regions",
+                  .min = 1.0,
+                  .max = 1000.0},
+                 {.name = "radius",
+                  .type = ParamType::Float,
+                  .default_value = 0.05,
+                  .doc = "region radius, fraction of the map width",
+                  .min = 0.001,
+                  .max = 0.5},
+                 {.name = "weight",
+                  .type = ParamType::Enum,
+                  .default_value = "wear",
+                  .doc = "per-contact weight for 3D positions",
+                  .choices = choice_names(kWeights)}},
+  };
 }
 
 void compute(ComputeContext& ctx) {
@@ -35,10 +53,8 @@ void compute(ComputeContext& ctx) {
   HotspotOptions opt;
   opt.count = int(ctx.params().get_int("count"));
   opt.radius = ctx.params().get_float("radius");
-  std::string weight = ctx.params().get_string("weight");
   std::span<const float> w;  // empty: every contact counts once
-  if (weight == "wear") w = contacts->wear;
-  if (weight == "depth") w = contacts->depth;
+  if (const auto weight = ctx.params().get_enum("weight", kWeights)) w = (*contacts).*weight;
   auto spots = find_hotspots(map, *contacts, w, opt);
   double total = 0;
   for (float v : map.pixels) total += std::max(0.f, v);

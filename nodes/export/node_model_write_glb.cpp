@@ -18,52 +18,75 @@ namespace texgraph {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "model.write_glb";
-  s.version = 2;
-  s.doc =
-      "Writes the scene as a binary glTF (.glb) that any glTF viewer plays: the node hierarchy, every mesh "
-      "(with skins and morph targets), the keyframed animation as it is in the scene (STEP, LINEAR and "
-      "CUBICSPLINE keys kept), and on the scratchee a metallic-roughness material carrying the maps: "
-      "base_color as baseColorTexture (sRGB), normal as normalTexture, and occlusion, roughness and metallic "
-      "packed into one texture's R, G and B (glTF's occlusionTexture and metallicRoughnessTexture). The "
-      "scratchee's TEXCOORD_0 is the UV layout the maps were made in ('layout' from proximity.filter or "
-      "proximity.texels, else the samples' UV set), flipped to glTF's convention (UV 0,0 at the image's "
-      "top-left). A scratchee picked by a selector (material:, primitive:, joint:, mesh:) takes only its own "
-      "triangles: a mesh it shares is split into the scratchee's triangles and the rest, with the same skin "
-      "and morph targets. Other meshes and triangles get a plain grey material and their own UV sets. "
-      "Written atomically.";
-  s.inputs = {
-      {"scene", "scene", "the scene to write"},
-      {"samples", "samples", "which part is the scratchee (pair 0's), and its UVs when 'layout' is absent"},
-      {"layout", "uvlayout", "the UV layout the maps were made in (proximity's 'layout')", false},
-      {"base_color", "image", "base colour map (albedo)", false},
-      {"normal", "image", "tangent-space normal map, OpenGL convention (+Y up the image)", false},
-      {"occlusion", "image", "ambient occlusion map (channel 0)", false},
-      {"roughness", "image", "roughness map (channel 0)", false},
-      {"metallic", "image", "metallic map (channel 0)", false},
-      {"heatmap", "image",
-       "a second look for the scratchee (the heat map over the base, say): with it, the file has two "
-       "material variants, 'albedo' (the maps) and 'heatmap' (this image as base colour), switchable "
-       "in viewers that support KHR_materials_variants",
-       false}};
-  s.outputs = {{"files", "files", "the file written"}};
-  s.params = {
-      {"path", ParamType::OutputPath, "model.glb", "file to write, relative to --out"},
-      {"animation", ParamType::Bool, true, "write the scene's animation"},
-      {"roughness", ParamType::Float, 0.5, "the scratchee's roughness where no roughness map is connected",
-       0.0, 1.0},
-      {"metallic", ParamType::Float, 0.0, "the scratchee's metallic where no metallic map is connected", 0.0,
-       1.0},
-      {"normal_scale",
-       ParamType::Float,
-       1.0,
-       "glTF normalTexture.scale: strength of the normal map",
-       0.0,
-       {}},
+  return {
+      .type = "model.write_glb",
+      .version = 2,
+      .doc =
+          "Writes the scene as a binary glTF (.glb) that any glTF viewer plays: the node hierarchy, every "
+          "mesh (with skins and morph targets), the keyframed animation as it is in the scene (STEP, LINEAR "
+          "and CUBICSPLINE keys kept), and on the scratchee a metallic-roughness material carrying the maps: "
+          "base_color as baseColorTexture (sRGB), normal as normalTexture, and occlusion, roughness and "
+          "metallic packed into one texture's R, G and B (glTF's occlusionTexture and "
+          "metallicRoughnessTexture). The scratchee's TEXCOORD_0 is the UV layout the maps were made in "
+          "('layout' from proximity.filter or proximity.texels, else the samples' UV set), flipped to glTF's "
+          "convention (UV 0,0 at the image's top-left). A scratchee picked by a selector (material:, "
+          "primitive:, joint:, mesh:) takes only its own triangles: a mesh it shares is split into the "
+          "scratchee's triangles and the rest, with the same skin and morph targets. Other meshes and "
+          "triangles get a plain grey material and their own UV sets. Written atomically.",
+      .inputs =
+          {{.name = "scene", .type = "scene", .doc = "the scene to write"},
+           {.name = "samples",
+            .type = "samples",
+            .doc = "which part is the scratchee (pair 0's), and its UVs when 'layout' is absent"},
+           {.name = "layout",
+            .type = "uvlayout",
+            .doc = "the UV layout the maps were made in (proximity's 'layout')",
+            .required = false},
+           {.name = "base_color", .type = "image", .doc = "base colour map (albedo)", .required = false},
+           {.name = "normal",
+            .type = "image",
+            .doc = "tangent-space normal map, OpenGL convention (+Y up the image)",
+            .required = false},
+           {.name = "occlusion",
+            .type = "image",
+            .doc = "ambient occlusion map (channel 0)",
+            .required = false},
+           {.name = "roughness", .type = "image", .doc = "roughness map (channel 0)", .required = false},
+           {.name = "metallic", .type = "image", .doc = "metallic map (channel 0)", .required = false},
+           {.name = "heatmap",
+            .type = "image",
+            .doc = "a second look for the scratchee (the heat map over the base, say): with it, the file has "
+                   "two material variants, 'albedo' (the maps) and 'heatmap' (this image as base colour), "
+                   "switchable in viewers that support KHR_materials_variants",
+            .required = false}},
+      .outputs = {{.name = "files", .type = "files", .doc = "the file written"}},
+      .params = {{.name = "path",
+                  .type = ParamType::OutputPath,
+                  .default_value = "model.glb",
+                  .doc = "file to write, relative to --out"},
+                 {.name = "animation",
+                  .type = ParamType::Bool,
+                  .default_value = true,
+                  .doc = "write the scene's animation"},
+                 {.name = "roughness",
+                  .type = ParamType::Float,
+                  .default_value = 0.5,
+                  .doc = "the scratchee's roughness where no roughness map is connected",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "metallic",
+                  .type = ParamType::Float,
+                  .default_value = 0.0,
+                  .doc = "the scratchee's metallic where no metallic map is connected",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "normal_scale",
+                  .type = ParamType::Float,
+                  .default_value = 1.0,
+                  .doc = "glTF normalTexture.scale: strength of the normal map",
+                  .min = 0.0}},
+      .writes_files = true,
   };
-  s.writes_files = true;
-  return s;
 }
 
 const ImageBuffer* map_input(const ComputeContext& ctx, const char* port) {

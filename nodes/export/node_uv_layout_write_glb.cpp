@@ -14,23 +14,34 @@ namespace texgraph {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "uv_layout.write_glb";
-  s.version = 1;
-  s.doc =
-      "Writes the scratchee (pair 0's) alone as a binary glTF (.glb), in its place at the first sampled "
-      "time, with the UV layout the maps were made in as TEXCOORD_0 (glTF's convention: UV 0,0 at the "
-      "image's top-left): for a part without UVs, the generated layout, so the maps can be applied in any "
-      "program. 'layout' from proximity.filter or proximity.texels, else the samples' UV set; the "
-      "layout's name (\"generated\" or the file's UV set) is in the primitive's extras. With 'base_color' "
-      "the maps show on the part (baseColorTexture, sRGB).";
-  s.inputs = {{"samples", "samples", "the scratchee (pair 0's) and its UVs when 'layout' is absent"},
-              {"layout", "uvlayout", "the UV layout the maps were made in (proximity's 'layout')", false},
-              {"base_color", "image", "base colour map shown on the part (albedo)", false}};
-  s.outputs = {{"files", "files", "the file written"}};
-  s.params = {{"path", ParamType::OutputPath, "uv_layout.glb", "file to write, relative to --out"}};
-  s.writes_files = true;
-  return s;
+  return {
+      .type = "uv_layout.write_glb",
+      .version = 1,
+      .doc =
+          "Writes the scratchee (pair 0's) alone as a binary glTF (.glb), in its place at the first sampled "
+          "time, with the UV layout the maps were made in as TEXCOORD_0 (glTF's convention: UV 0,0 at the "
+          "image's top-left): for a part without UVs, the generated layout, so the maps can be applied in "
+          "any program. 'layout' from proximity.filter or proximity.texels, else the samples' UV set; the "
+          "layout's name (\"generated\" or the file's UV set) is in the primitive's extras. With "
+          "'base_color' the maps show on the part (baseColorTexture, sRGB).",
+      .inputs = {{.name = "samples",
+                  .type = "samples",
+                  .doc = "the scratchee (pair 0's) and its UVs when 'layout' is absent"},
+                 {.name = "layout",
+                  .type = "uvlayout",
+                  .doc = "the UV layout the maps were made in (proximity's 'layout')",
+                  .required = false},
+                 {.name = "base_color",
+                  .type = "image",
+                  .doc = "base colour map shown on the part (albedo)",
+                  .required = false}},
+      .outputs = {{.name = "files", .type = "files", .doc = "the file written"}},
+      .params = {{.name = "path",
+                  .type = ParamType::OutputPath,
+                  .default_value = "uv_layout.glb",
+                  .doc = "file to write, relative to --out"}},
+      .writes_files = true,
+  };
 }
 
 void compute(ComputeContext& ctx) {

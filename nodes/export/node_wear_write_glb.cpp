@@ -17,39 +17,44 @@
 namespace texgraph {
 namespace {
 
+// The per-vertex sum that COLOR_0 shows.
+constexpr Choice<std::vector<float> gltf::VertexWear::*> kColorBy[] = {
+    {"contacts", &gltf::VertexWear::contacts},
+    {"depth", &gltf::VertexWear::depth},
+    {"wear", &gltf::VertexWear::wear}};
+
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "wear.write_glb";
-  s.version = 1;
-  s.doc =
-      "Wear on the scratchee's vertices, independent of UVs: each contact is shared among the corners of the "
-      "triangle it landed on by its barycentric weights (vertices at the same position count as one, so "
-      "seams do not split the wear). Writes the scratchee as a .glb in its place at the first sampled time, "
-      "with per-vertex float attributes _CONTACTS (sum of weights: contacts), _DEPTH (sum of weight x depth) "
-      "and _WEAR (sum of weight x Archard wear), and COLOR_0 = heat colours of 'color_by' (t = value / max; "
-      "vertices with nothing are light grey) so any glTF viewer shows them.";
-  s.inputs = {{"samples", "samples", "the scratchee (pair 0's) and its motion"},
-              {"contacts", "contacts", "contacts from proximity.filter or proximity.texels"}};
-  s.outputs = {{"files", "files", "the file written"}};
-  s.params = {
-      {"path", ParamType::OutputPath, "wear_mesh.glb", "file to write, relative to --out"},
-      {"color_by",
-       ParamType::Enum,
-       "wear",
-       "what COLOR_0 shows: contacts, depth or wear",
-       {},
-       {},
-       {"contacts", "depth", "wear"}},
-      {"map",
-       ParamType::Enum,
-       "inferno",
-       "colour ramp of COLOR_0",
-       {},
-       {},
-       {"thesis", "viridis", "inferno", "magma", "turbo"}},
+  return {
+      .type = "wear.write_glb",
+      .version = 1,
+      .doc =
+          "Wear on the scratchee's vertices, independent of UVs: each contact is shared among the corners of "
+          "the triangle it landed on by its barycentric weights (vertices at the same position count as one, "
+          "so seams do not split the wear). Writes the scratchee as a .glb in its place at the first sampled "
+          "time, with per-vertex float attributes _CONTACTS (sum of weights: contacts), _DEPTH (sum of "
+          "weight x depth) and _WEAR (sum of weight x Archard wear), and COLOR_0 = heat colours of "
+          "'color_by' (t = value / max; vertices with nothing are light grey) so any glTF viewer shows them.",
+      .inputs = {{.name = "samples", .type = "samples", .doc = "the scratchee (pair 0's) and its motion"},
+                 {.name = "contacts",
+                  .type = "contacts",
+                  .doc = "contacts from proximity.filter or proximity.texels"}},
+      .outputs = {{.name = "files", .type = "files", .doc = "the file written"}},
+      .params = {{.name = "path",
+                  .type = ParamType::OutputPath,
+                  .default_value = "wear_mesh.glb",
+                  .doc = "file to write, relative to --out"},
+                 {.name = "color_by",
+                  .type = ParamType::Enum,
+                  .default_value = "wear",
+                  .doc = "what COLOR_0 shows: contacts, depth or wear",
+                  .choices = choice_names(kColorBy)},
+                 {.name = "map",
+                  .type = ParamType::Enum,
+                  .default_value = "inferno",
+                  .doc = "colour ramp of COLOR_0",
+                  .choices = choice_names(imaging::kColormaps)}},
+      .writes_files = true,
   };
-  s.writes_files = true;
-  return s;
 }
 
 // Index of the sampled time nearest to `t` (contacts carry their time as float).
@@ -106,8 +111,7 @@ void compute(ComputeContext& ctx) {
   if (!samples || samples->pair_count() == 0) throw NodeError("samples", "the 'samples' input has no pairs");
   auto contacts = ctx.input_as<Contacts>("contacts");
   if (!contacts) throw NodeError("contacts", "the 'contacts' input is not contacts");
-  imaging::ColormapName map;
-  if (!imaging::parse_colormap(p.get_string("map"), map)) throw NodeError("map", "unknown map");
+  const imaging::ColormapName map = p.get_enum("map", imaging::kColormaps);
 
   const TriMesh& mesh = samples->scratchee_mesh(0);
   const auto located = locate(ctx, *samples, *contacts);
@@ -142,10 +146,7 @@ void compute(ComputeContext& ctx) {
     out.wear.depth[v] = per_point.depth[id[v]];
     out.wear.wear[v] = per_point.wear[id[v]];
   }
-  const std::string by = p.get_string("color_by");
-  const std::vector<float>& shown = by == "contacts" ? out.wear.contacts
-                                    : by == "depth"  ? out.wear.depth
-                                                     : out.wear.wear;
+  const std::vector<float>& shown = out.wear.*p.get_enum("color_by", kColorBy);
   const float top = shown.empty() ? 0.f : *std::max_element(shown.begin(), shown.end());
   out.colors.resize(n);
   const float grey = imaging::srgb_to_linear(0.8f);  // light grey: apart from every ramp's low end

@@ -1,7 +1,6 @@
 # Image family: the image half of the pipeline (thesis 3.3-3.4). Pure kernels in <family>.h/.cpp, one
 # node type per node_*.cpp (thin adapters over the kernels).
 set(IMAGE_KERNELS
-  edge.cpp
   srgb.cpp
   histogram.cpp
   histogram_shard.cpp

@@ -101,34 +101,6 @@ double select_rank(const std::vector<const ImageBuffer*>& tiles, double p, int t
 
 }  // namespace
 
-bool parse_colormap(const std::string& s, ColormapName& out) {
-  if (s == "thesis")
-    out = ColormapName::Thesis;
-  else if (s == "viridis")
-    out = ColormapName::Viridis;
-  else if (s == "inferno")
-    out = ColormapName::Inferno;
-  else if (s == "magma")
-    out = ColormapName::Magma;
-  else if (s == "turbo")
-    out = ColormapName::Turbo;
-  else
-    return false;
-  return true;
-}
-
-bool parse_normalize(const std::string& s, Normalize& out) {
-  if (s == "max")
-    out = Normalize::Max;
-  else if (s == "percentile")
-    out = Normalize::Percentile;
-  else if (s == "fixed")
-    out = Normalize::Fixed;
-  else
-    return false;
-  return true;
-}
-
 std::array<float, 3> colormap_display(ColormapName m, float t) {
   t = std::clamp(t, 0.f, 1.f);
   if (m == ColormapName::Thesis) return {t, 1.f - t, 0.f};

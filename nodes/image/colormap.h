@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/choice.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {
@@ -21,8 +22,13 @@ enum class Normalize {
   Fixed,       // a given value
 };
 
-bool parse_colormap(const std::string& s, ColormapName& out);
-bool parse_normalize(const std::string& s, Normalize& out);
+inline constexpr Choice<ColormapName> kColormaps[] = {{"thesis", ColormapName::Thesis},
+                                                      {"viridis", ColormapName::Viridis},
+                                                      {"inferno", ColormapName::Inferno},
+                                                      {"magma", ColormapName::Magma},
+                                                      {"turbo", ColormapName::Turbo}};
+inline constexpr Choice<Normalize> kNormalizations[] = {
+    {"max", Normalize::Max}, {"percentile", Normalize::Percentile}, {"fixed", Normalize::Fixed}};
 
 // Display-referred colour of t (clamped to [0, 1]).
 std::array<float, 3> colormap_display(ColormapName map, float t);

@@ -1,6 +1,6 @@
 #pragma once
 // What a filter sees beyond the image border.
-#include <string>
+#include "texgraph/choice.h"
 
 namespace texgraph::imaging {
 
@@ -33,8 +33,7 @@ inline int edge_index(int i, int n, Edge e) {
   return -1;
 }
 
-// Parses "clamp" | "zero" | "mirror" | "wrap"; returns false if unknown.
-bool parse_edge(const std::string& s, Edge& out);
-const char* edge_name(Edge e);
+inline constexpr Choice<Edge> kEdges[] = {
+    {"clamp", Edge::Clamp}, {"zero", Edge::Zero}, {"mirror", Edge::Mirror}, {"wrap", Edge::Wrap}};
 
 }  // namespace texgraph::imaging

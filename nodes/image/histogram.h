@@ -21,17 +21,22 @@
 #include <span>
 #include <vector>
 
+#include "texgraph/choice.h"
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {
 
 enum class HistWeight { Count, Depth, Wear };
+inline constexpr Choice<HistWeight> kHistWeights[] = {
+    {"count", HistWeight::Count}, {"depth", HistWeight::Depth}, {"wear", HistWeight::Wear}};
 enum class Splat {
   Nearest,   // the thesis: the whole weight into the texel containing the contact
   Bilinear,  // split over the 4 texels around the contact by bilinear weights (texel centres)
   Segment,   // spread along the stroke from Contacts::previous[i] to the contact, by length inside each texel
 };
+inline constexpr Choice<Splat> kSplats[] = {
+    {"nearest", Splat::Nearest}, {"bilinear", Splat::Bilinear}, {"segment", Splat::Segment}};
 
 struct HistogramParams {
   int width = 1024, height = 1024;

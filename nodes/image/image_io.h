@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/choice.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {
@@ -21,6 +22,8 @@ enum class RoleChoice {
   Color,  // colour: integer files are sRGB-decoded unless their metadata says linear
   Data,   // numbers as stored (integers scaled to [0, 1])
 };
+inline constexpr Choice<RoleChoice> kRoleChoices[] = {
+    {"auto", RoleChoice::Auto}, {"color", RoleChoice::Color}, {"data", RoleChoice::Data}};
 
 struct ReadOptions {
   RoleChoice role = RoleChoice::Auto;
@@ -32,6 +35,8 @@ struct ReadOptions {
 Image read_image_file(const std::string& path, const ReadOptions& options = {}, int threads = 0);
 
 enum class Bits { Auto, U8, U16, Half, Float };
+inline constexpr Choice<Bits> kBits[] = {
+    {"auto", Bits::Auto}, {"8", Bits::U8}, {"16", Bits::U16}, {"half", Bits::Half}, {"float", Bits::Float}};
 
 struct WriteOptions {
   Bits bits =

@@ -12,6 +12,7 @@ enum class LumaSpace {
   Srgb,  // luminance of the sRGB-encoded (display) values, as an editor desaturating the image does (thesis)
   Linear,  // luminance of the linear-light values (physically meaningful relative luminance)
 };
+inline constexpr Choice<LumaSpace> kLumaSpaces[] = {{"srgb", LumaSpace::Srgb}, {"linear", LumaSpace::Linear}};
 
 // L = 0.2126 R + 0.7152 G + 0.0722 B (grey images: the grey value; alpha is ignored), taken of the
 // encoded values when `space` is Srgb and the image is a colour image (data images are used as they are);

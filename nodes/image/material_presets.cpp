@@ -30,6 +30,12 @@ std::vector<std::string> material_preset_names() {
   return out;
 }
 
+std::vector<std::string> material_choices() {
+  std::vector<std::string> c = {"custom"};
+  for (auto& n : material_preset_names()) c.push_back(n);
+  return c;
+}
+
 double scratch_severity(double scratcher, double scratchee) {
   return std::clamp((scratcher - scratchee) / 3.0, 0.05, 1.5);
 }

@@ -22,6 +22,8 @@ struct MaterialPreset {
 // null if `name` is not a preset.
 const MaterialPreset* find_material_preset(const std::string& name);
 std::vector<std::string> material_preset_names();
+// A 'material' param's choices: "custom" (the node's own params), then the presets.
+std::vector<std::string> material_choices();
 
 // How readily a scratcher of hardness `scratcher` marks a scratchee of hardness `scratchee`:
 // clamp((scratcher - scratchee) / 3, 0.05, 1.5); 1 for a steel tool (6) on paint (3).

@@ -8,55 +8,53 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "colormap";
-  s.version = 2;
-  s.doc =
-      "Heat map of channel 0: t = value / norm clamped to [0, 1]. 'thesis' is the thesis' ramp: red = t, "
-      "green = 1 - t, blue = 0; viridis, inferno, magma (Zucker's polynomial fits of matplotlib's maps) and "
-      "turbo (Google's polynomial fit) are perceptual maps. Colours are display values: they are stored "
-      "decoded to linear light, so an 8-bit PNG written by image.write shows exactly red = round(255 t). "
-      "Texels <= 0 are transparent with no colour (0, 0, 0, 0); all others have alpha 1. norm is shared by "
-      "all UDIM tiles.";
-  s.inputs = {
-      {"image", "image", "scalar image (e.g. the filtered histogram)"},
-      {"mask", "image",
-       "optional: texels where its channel 0 is <= 0 are transparent (the raw histogram, so the heat map "
-       "is transparent exactly where there was no contact)",
-       false}};
-  s.outputs = {{"image", "image", "RGBA heat map (colour, straight alpha)"}};
-  s.params = {
-      {"map",
-       ParamType::Enum,
-       "thesis",
-       "colour ramp",
-       {},
-       {},
-       {"thesis", "viridis", "inferno", "magma", "turbo"}},
-      {"normalize",
-       ParamType::Enum,
-       "max",
-       "what maps to t = 1: max (the thesis), percentile (of the non-zero texels, "
-       "robust to a few hot texels) or fixed (`value`)",
-       {},
-       {},
-       {"max", "percentile", "fixed"}},
-      {"percentile", ParamType::Float, 99.5,
-       "for normalize = percentile: nearest-rank percentile of the positive texels", 0.0, 100.0},
-      {"value", ParamType::Float, 1.0, "for normalize = fixed: the value shown as t = 1", 0.0, {}},
+  return {
+      .type = "colormap",
+      .version = 2,
+      .doc =
+          "Heat map of channel 0: t = value / norm clamped to [0, 1]. 'thesis' is the thesis' ramp: red = t, "
+          "green = 1 - t, blue = 0; viridis, inferno, magma (Zucker's polynomial fits of matplotlib's maps) "
+          "and turbo (Google's polynomial fit) are perceptual maps. Colours are display values: they are "
+          "stored decoded to linear light, so an 8-bit PNG written by image.write shows exactly red = "
+          "round(255 t). Texels <= 0 are transparent with no colour (0, 0, 0, 0); all others have alpha 1. "
+          "norm is shared by all UDIM tiles.",
+      .inputs = {{.name = "image", .type = "image", .doc = "scalar image (e.g. the filtered histogram)"},
+                 {.name = "mask",
+                  .type = "image",
+                  .doc = "optional: texels where its channel 0 is <= 0 are transparent (the raw histogram, "
+                         "so the heat map is transparent exactly where there was no contact)",
+                  .required = false}},
+      .outputs = {{.name = "image", .type = "image", .doc = "RGBA heat map (colour, straight alpha)"}},
+      .params = {{.name = "map",
+                  .type = ParamType::Enum,
+                  .default_value = "thesis",
+                  .doc = "colour ramp",
+                  .choices = choice_names(kColormaps)},
+                 {.name = "normalize",
+                  .type = ParamType::Enum,
+                  .default_value = "max",
+                  .doc = "what maps to t = 1: max (the thesis), percentile (of the non-zero texels, robust "
+                         "to a few hot texels) or fixed (`value`)",
+                  .choices = choice_names(kNormalizations)},
+                 {.name = "percentile",
+                  .type = ParamType::Float,
+                  .default_value = 99.5,
+                  .doc = "for normalize = percentile: nearest-rank percentile of the positive texels",
+                  .min = 0.0,
+                  .max = 100.0},
+                 {.name = "value",
+                  .type = ParamType::Float,
+                  .default_value = 1.0,
+                  .doc = "for normalize = fixed: the value shown as t = 1",
+                  .min = 0.0}},
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto in = image_input(ctx, "image");
-  ColormapName map;
-  Normalize mode;
-  if (!parse_colormap(p.get_string("map"), map))
-    throw NodeError("map", "unknown map '" + p.get_string("map") + "'");
-  if (!parse_normalize(p.get_string("normalize"), mode))
-    throw NodeError("normalize", "unknown normalize '" + p.get_string("normalize") + "'");
+  const ColormapName map = p.get_enum("map", kColormaps);
+  const Normalize mode = p.get_enum("normalize", kNormalizations);
   if (mode == Normalize::Fixed && !(p.get_float("value") > 0))
     throw NodeError("value", "normalize = fixed needs value > 0");
   std::vector<const ImageBuffer*> tiles;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "image/edge.h"
+#include "image/material_presets.h"
 #include "texgraph/image.h"
 #include "texgraph/node.h"
 
@@ -35,13 +36,6 @@ auto blame(const std::string& param, F&& f) -> decltype(f()) {
   }
 }
 
-inline Edge edge_param(const ParamView& p, const std::string& name = "edge") {
-  Edge e;
-  if (!parse_edge(p.get_string(name), e))
-    throw NodeError(name, "unknown edge mode '" + p.get_string(name) + "'");
-  return e;
-}
-
 inline std::pair<int, int> resolution_param(const ComputeContext& ctx, const std::string& name,
                                             int64_t channels) {
   const auto [w, h] = ctx.params().get_int_pair(name);
@@ -50,12 +44,21 @@ inline std::pair<int, int> resolution_param(const ComputeContext& ctx, const std
   return {int(w), int(h)};
 }
 
+// The preset a 'material' param (choices material_choices()) names; null for "custom".
+inline const MaterialPreset* material_param(const ParamView& p) {
+  const std::string name = p.get_string("material");
+  const MaterialPreset* m = find_material_preset(name);
+  if (!m && name != "custom") throw NodeError("material", "unknown material '" + name + "'");
+  return m;
+}
+
 // The size of builtin textures, and of maps when nothing else gives one.
 inline constexpr std::pair<int, int> kDefaultMapSize{1024, 1024};
 
 // A 'resolution' param that may also be "auto" (the maps follow another image's size).
 inline ParamSpec auto_resolution_spec(const std::string& doc) {
-  return {"resolution", ParamType::Json, json::array({1024, 1024}), doc};
+  return {
+      .name = "resolution", .type = ParamType::Json, .default_value = json::array({1024, 1024}), .doc = doc};
 }
 
 inline bool resolution_is_auto(const ParamView& p) {
@@ -97,11 +100,6 @@ inline const ImageBuffer* find_tile(const Image& img, int udim) {
 
 inline std::string size_text(const ImageBuffer& b) {
   return std::to_string(b.width) + "x" + std::to_string(b.height);
-}
-
-inline const std::vector<std::string>& edge_choices() {
-  static const std::vector<std::string> c = {"clamp", "zero", "mirror", "wrap"};
-  return c;
 }
 
 }  // namespace texgraph::imaging::nodes

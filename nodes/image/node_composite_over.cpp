@@ -9,39 +9,44 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "composite.over";
-  s.version = 1;
-  s.doc =
-      "Alpha-over of 'fg' onto 'bg' in linear light. With a 'mask' (the heat map) it is the thesis' scratch "
-      "blend: fg's alpha is min(mask red + padding, 1) (times fg's own alpha, if it has one), 0 where the "
-      "heat "
-      "map is empty (red and green 0, or alpha 0); red is the heat map's display value (value / max), read "
-      "from "
-      "a colour mask through the sRGB curve. Then C_o = C_a a_a + C_b a_b (1 - a_a), a_o = a_a + a_b (1 - "
-      "a_a), "
-      "straight alpha. Without a mask: Porter-Duff over of straight or premultiplied images (e.g. the heat "
-      "map "
-      "over the base texture, the thesis' preview). The result has bg's size, tiles and role; an opaque bg "
-      "gives an opaque result. fg and mask of another size are resampled (bilinear) unless resize = false.";
-  s.inputs = {{"fg", "image", "the image on top (the scratches, or the heat map for a preview)"},
-              {"bg", "image", "the image below (the base texture)"},
-              {"mask", "image", "heat map whose red drives fg's alpha (the thesis' blend)", false}};
-  s.outputs = {{"image", "image", "the composite"}};
-  s.params = {
-      {"padding", ParamType::Float, 0.2,
-       "added to the mask's red before it becomes alpha: higher = more opaque scratches", 0.0, 1.0},
-      {"mode",
-       ParamType::Enum,
-       "straight",
-       "how colours relate to alpha without a mask: straight (PNG) or "
-       "premultiplied (EXR); the masked blend is always straight",
-       {},
-       {},
-       {"straight", "premultiplied"}},
-      {"resize", ParamType::Bool, true, "resample fg and mask to bg's size when they differ (false: refuse)"},
+  return {
+      .type = "composite.over",
+      .version = 1,
+      .doc =
+          "Alpha-over of 'fg' onto 'bg' in linear light. With a 'mask' (the heat map) it is the thesis' "
+          "scratch blend: fg's alpha is min(mask red + padding, 1) (times fg's own alpha, if it has one), 0 "
+          "where the heat map is empty (red and green 0, or alpha 0); red is the heat map's display value "
+          "(value / max), read from a colour mask through the sRGB curve. Then C_o = C_a a_a + C_b a_b (1 - "
+          "a_a), a_o = a_a + a_b (1 - a_a), straight alpha. Without a mask: Porter-Duff over of straight or "
+          "premultiplied images (e.g. the heat map over the base texture, the thesis' preview). The result "
+          "has bg's size, tiles and role; an opaque bg gives an opaque result. fg and mask of another size "
+          "are resampled (bilinear) unless resize = false.",
+      .inputs = {{.name = "fg",
+                  .type = "image",
+                  .doc = "the image on top (the scratches, or the heat map for a preview)"},
+                 {.name = "bg", .type = "image", .doc = "the image below (the base texture)"},
+                 {.name = "mask",
+                  .type = "image",
+                  .doc = "heat map whose red drives fg's alpha (the thesis' blend)",
+                  .required = false}},
+      .outputs = {{.name = "image", .type = "image", .doc = "the composite"}},
+      .params = {{.name = "padding",
+                  .type = ParamType::Float,
+                  .default_value = 0.2,
+                  .doc = "added to the mask's red before it becomes alpha: higher = more opaque scratches",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "mode",
+                  .type = ParamType::Enum,
+                  .default_value = "straight",
+                  .doc = "how colours relate to alpha without a mask: straight (PNG) or premultiplied (EXR); "
+                         "the masked blend is always straight",
+                  .choices = choice_names(kAlphaModes)},
+                 {.name = "resize",
+                  .type = ParamType::Bool,
+                  .default_value = true,
+                  .doc = "resample fg and mask to bg's size when they differ (false: refuse)"}},
   };
-  return s;
 }
 
 // `img`'s tile for `udim`: the same udim, else its only tile; null if it has neither.
@@ -62,7 +67,7 @@ void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto fg = image_input(ctx, "fg"), bg = image_input(ctx, "bg"), mask = image_input(ctx, "mask", false);
   const float padding = float(p.get_float("padding"));
-  const bool premult = p.get_string("mode") == "premultiplied";
+  const bool premult = p.get_enum("mode", kAlphaModes) == AlphaMode::Premultiplied;
   const bool allow = p.get_bool("resize");
   if (mask && premult)
     throw NodeError("mode", "the masked (thesis) blend works on straight alpha; use mode = straight");

@@ -10,21 +10,29 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "dilate";
-  s.version = 1;
-  s.doc =
-      "Fills texels outside the UV islands from the islands (edge padding), so mipmaps and bilinear lookups "
-      "near island borders do not pull in the background. Islands come from 'layout' (conservatively "
-      "rasterized) or, without it, from the image's alpha (> 0). pixels = N: texels within N texels "
-      "(Euclidean) copy their nearest island texel (exact, O(texels)); pixels = 0: everything outside is "
-      "filled by OpenImageIO's push-pull hole filling. Island texels are never changed.";
-  s.inputs = {{"image", "image", "image to pad"},
-              {"layout", "uvlayout", "the UV layout whose islands are kept (else the image's alpha)", false}};
-  s.outputs = {{"image", "image", "padded image, same role and tiles"}};
-  s.params = {{"pixels", ParamType::Int, 16, "padding width in texels; 0 = fill everything (push-pull)", 0.0,
-               65536.0}};
-  return s;
+  return {
+      .type = "dilate",
+      .version = 1,
+      .doc =
+          "Fills texels outside the UV islands from the islands (edge padding), so mipmaps and bilinear "
+          "lookups near island borders do not pull in the background. Islands come from 'layout' "
+          "(conservatively rasterized) or, without it, from the image's alpha (> 0). pixels = N: texels "
+          "within N texels (Euclidean) copy their nearest island texel (exact, O(texels)); pixels = 0: "
+          "everything outside is filled by OpenImageIO's push-pull hole filling. Island texels are never "
+          "changed.",
+      .inputs = {{.name = "image", .type = "image", .doc = "image to pad"},
+                 {.name = "layout",
+                  .type = "uvlayout",
+                  .doc = "the UV layout whose islands are kept (else the image's alpha)",
+                  .required = false}},
+      .outputs = {{.name = "image", .type = "image", .doc = "padded image, same role and tiles"}},
+      .params = {{.name = "pixels",
+                  .type = ParamType::Int,
+                  .default_value = 16,
+                  .doc = "padding width in texels; 0 = fill everything (push-pull)",
+                  .min = 0.0,
+                  .max = 65536.0}},
+  };
 }
 
 void compute(ComputeContext& ctx) {

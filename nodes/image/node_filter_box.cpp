@@ -12,43 +12,51 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "filter.box";
-  s.version = 2;
-  s.doc =
-      "Mean over a (2 radius + 1) square window (the thesis' box filter). Cost does not depend on the radius "
-      "(running sums); sums are exact to float rounding and empty windows give exactly 0. With island_aware "
-      "and a 'layout', each texel averages only the window texels of its own UV island (normalized "
-      "convolution), so nothing bleeds across islands; texels outside every island are left as they are.";
-  s.inputs = {{"image", "image", "image to smooth (any channels, every UDIM tile)"},
-              {"layout", "uvlayout",
-               "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware", false}};
-  s.outputs = {{"image", "image", "smoothed image, same role and tiles"}};
-  s.params = {
-      {"radius", ParamType::Int, 3, "window half-size in texels (0 copies)", 0.0, 4096.0},
-      {"radius_uv", ParamType::Float, 0.0,
-       "if > 0: the window half-size in UV units, round(radius_uv * the tile's larger side) texels, "
-       "replacing "
-       "radius, so the same graph looks the same at any resolution",
-       0.0, 1.0},
-      {"edge",
-       ParamType::Enum,
-       "clamp",
-       "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)",
-       {},
-       {},
-       edge_choices()},
-      {"island_aware", ParamType::Bool, false,
-       "restrict each texel's window to its UV island (needs 'layout')"},
+  return {
+      .type = "filter.box",
+      .version = 2,
+      .doc =
+          "Mean over a (2 radius + 1) square window (the thesis' box filter). Cost does not depend on the "
+          "radius (running sums); sums are exact to float rounding and empty windows give exactly 0. With "
+          "island_aware and a 'layout', each texel averages only the window texels of its own UV island "
+          "(normalized convolution), so nothing bleeds across islands; texels outside every island are left "
+          "as they are.",
+      .inputs = {{.name = "image", .type = "image", .doc = "image to smooth (any channels, every UDIM tile)"},
+                 {.name = "layout",
+                  .type = "uvlayout",
+                  .doc = "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware",
+                  .required = false}},
+      .outputs = {{.name = "image", .type = "image", .doc = "smoothed image, same role and tiles"}},
+      .params = {{.name = "radius",
+                  .type = ParamType::Int,
+                  .default_value = 3,
+                  .doc = "window half-size in texels (0 copies)",
+                  .min = 0.0,
+                  .max = 4096.0},
+                 {.name = "radius_uv",
+                  .type = ParamType::Float,
+                  .default_value = 0.0,
+                  .doc = "if > 0: the window half-size in UV units, round(radius_uv * the tile's larger "
+                         "side) texels, replacing radius, so the same graph looks the same at any resolution",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "edge",
+                  .type = ParamType::Enum,
+                  .default_value = "clamp",
+                  .doc = "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)",
+                  .choices = choice_names(kEdges)},
+                 {.name = "island_aware",
+                  .type = ParamType::Bool,
+                  .default_value = false,
+                  .doc = "restrict each texel's window to its UV island (needs 'layout')"}},
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto in = image_input(ctx, "image");
   const double radius_uv = p.get_float("radius_uv");
-  const Edge edge = edge_param(p);
+  const Edge edge = p.get_enum("edge", kEdges);
   const bool islands = p.get_bool("island_aware");
   auto layout = ctx.input_as<UvLayout>("layout");
   if (islands && !layout) throw NodeError("island_aware", "island_aware needs the 'layout' input connected");

@@ -10,35 +10,41 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "filter.gaussian";
-  s.version = 1;
-  s.doc =
-      "Separable Gaussian blur (kernel radius ceil(3 sigma), weights normalized to 1). Same edge modes and "
-      "island_aware option as filter.box.";
-  s.inputs = {{"image", "image", "image to smooth"},
-              {"layout", "uvlayout", "the scratchee's UV layout, for island_aware", false}};
-  s.outputs = {{"image", "image", "smoothed image, same role and tiles"}};
-  s.params = {
-      {"sigma", ParamType::Float, 2.0, "standard deviation in texels (0 copies)", 0.0, 1000.0},
-      {"edge",
-       ParamType::Enum,
-       "clamp",
-       "beyond the border: clamp, zero, mirror, wrap",
-       {},
-       {},
-       edge_choices()},
-      {"island_aware", ParamType::Bool, false,
-       "restrict the kernel to the centre texel's UV island (needs 'layout')"},
+  return {
+      .type = "filter.gaussian",
+      .version = 1,
+      .doc =
+          "Separable Gaussian blur (kernel radius ceil(3 sigma), weights normalized to 1). Same edge modes "
+          "and island_aware option as filter.box.",
+      .inputs = {{.name = "image", .type = "image", .doc = "image to smooth"},
+                 {.name = "layout",
+                  .type = "uvlayout",
+                  .doc = "the scratchee's UV layout, for island_aware",
+                  .required = false}},
+      .outputs = {{.name = "image", .type = "image", .doc = "smoothed image, same role and tiles"}},
+      .params = {{.name = "sigma",
+                  .type = ParamType::Float,
+                  .default_value = 2.0,
+                  .doc = "standard deviation in texels (0 copies)",
+                  .min = 0.0,
+                  .max = 1000.0},
+                 {.name = "edge",
+                  .type = ParamType::Enum,
+                  .default_value = "clamp",
+                  .doc = "beyond the border: clamp, zero, mirror, wrap",
+                  .choices = choice_names(kEdges)},
+                 {.name = "island_aware",
+                  .type = ParamType::Bool,
+                  .default_value = false,
+                  .doc = "restrict the kernel to the centre texel's UV island (needs 'layout')"}},
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto in = image_input(ctx, "image");
   const double sigma = p.get_float("sigma");
-  const Edge edge = edge_param(p);
+  const Edge edge = p.get_enum("edge", kEdges);
   const bool islands = p.get_bool("island_aware");
   auto layout = ctx.input_as<UvLayout>("layout");
   if (islands && !layout) throw NodeError("island_aware", "island_aware needs the 'layout' input connected");

@@ -7,17 +7,15 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "histogram";
-  s.version = 5;  // 5: 'extremes'; texel-mode contacts summed per texel
-  s.doc = histogram_doc();
-  s.inputs = {{"contacts", "contacts", "contacts in the scratchee's UV space"}, histogram_size_of_input()};
-  s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
-               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
-  for (PortSpec& port : histogram_extremes_outputs()) s.outputs.push_back(std::move(port));
-  s.params = histogram_param_specs();
-  s.check_params = check_auto_resolution;
-  return s;
+  return {
+      .type = "histogram",
+      .version = 5,  // 5: 'extremes'; texel-mode contacts summed per texel
+      .doc = histogram_doc(),
+      .inputs = histogram_inputs("contacts in the scratchee's UV space"),
+      .outputs = histogram_outputs(),
+      .params = histogram_param_specs(),
+      .check_params = check_auto_resolution,
+  };
 }
 
 void compute(ComputeContext& ctx) {

@@ -22,49 +22,58 @@ std::string histogram_doc() {
          "greatest depth (0 where there is none) of the contacts the texel contains.";
 }
 
-std::vector<ParamSpec> histogram_param_specs() {
-  return {
+std::vector<ParamSpec> histogram_param_specs(std::vector<ParamSpec> extra) {
+  std::vector<ParamSpec> params = {
       auto_resolution_spec("[width, height] of each tile, or \"auto\": the size of 'size_of' (1024x1024 "
                            "when it is not connected)"),
-      {"weight",
-       ParamType::Enum,
-       "count",
-       "what a contact adds: count (1, the thesis), depth (threshold - distance) "
-       "or wear (depth x sliding distance, Archard-style)",
-       {},
-       {},
-       {"count", "depth", "wear"}},
-      {"splat",
-       ParamType::Enum,
-       "nearest",
-       "nearest: the texel containing the contact (the thesis); bilinear: split "
-       "between the 4 nearest texel centres (less grain); segment: spread along "
-       "the stroke from the same point's previous contact (continuous scratches "
-       "under fast motion)",
-       {},
-       {},
-       {"nearest", "bilinear", "segment"}},
-      {"direction", ParamType::Bool, true,
-       "also sum the 'direction' map (two more channels: three times the memory); false leaves "
-       "'direction' without tiles"},
-      {"extremes", ParamType::Bool, false,
-       "also keep each texel's least distance and greatest depth (the 'extremes' map, 16 more bytes "
-       "per texel); false leaves 'extremes' without tiles"},
+      {.name = "weight",
+       .type = ParamType::Enum,
+       .default_value = "count",
+       .doc = "what a contact adds: count (1, the thesis), depth (threshold - distance) or wear (depth x "
+              "sliding distance, Archard-style)",
+       .choices = choice_names(kHistWeights)},
+      {.name = "splat",
+       .type = ParamType::Enum,
+       .default_value = "nearest",
+       .doc = "nearest: the texel containing the contact (the thesis); bilinear: split between the 4 nearest "
+              "texel centres (less grain); segment: spread along the stroke from the same point's previous "
+              "contact (continuous scratches under fast motion)",
+       .choices = choice_names(kSplats)},
+      {.name = "direction",
+       .type = ParamType::Bool,
+       .default_value = true,
+       .doc = "also sum the 'direction' map (two more channels: three times the memory); false leaves "
+              "'direction' without tiles"},
+      {.name = "extremes",
+       .type = ParamType::Bool,
+       .default_value = false,
+       .doc = "also keep each texel's least distance and greatest depth (the 'extremes' map, 16 more bytes "
+              "per texel); false leaves 'extremes' without tiles"},
   };
+  for (ParamSpec& p : extra) params.push_back(std::move(p));
+  return params;
 }
 
-std::vector<PortSpec> histogram_extremes_outputs() {
-  return {{"min_distance", "image",
-           "with 'extremes', 1 channel per tile: the least distance of a contact in the texel (+inf where "
-           "there is none) (data)"},
-          {"max_depth", "image",
-           "with 'extremes', 1 channel per tile: the greatest depth of a contact in the texel (0 where "
-           "there is none) (data)"}};
+std::vector<PortSpec> histogram_outputs() {
+  return {
+      {.name = "image", .type = "image", .doc = "1 channel per tile: the sum of weights (data)"},
+      {.name = "direction", .type = "image", .doc = "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"},
+      {.name = "min_distance",
+       .type = "image",
+       .doc = "with 'extremes', 1 channel per tile: the least distance of a contact in the texel (+inf where "
+              "there is none) (data)"},
+      {.name = "max_depth",
+       .type = "image",
+       .doc = "with 'extremes', 1 channel per tile: the greatest depth of a contact in the texel (0 where "
+              "there is none) (data)"}};
 }
 
-PortSpec histogram_size_of_input() {
-  return {"size_of", "image",
-          "optional: with resolution \"auto\", the tiles take this image's size (its first tile)", false};
+std::vector<PortSpec> histogram_inputs(const std::string& contacts_doc) {
+  return {{.name = "contacts", .type = "contacts", .doc = contacts_doc},
+          {.name = "size_of",
+           .type = "image",
+           .doc = "optional: with resolution \"auto\", the tiles take this image's size (its first tile)",
+           .required = false}};
 }
 
 HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of) {
@@ -72,9 +81,8 @@ HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of) {
   HistogramParams hp;
   const auto like = has_size_of && resolution_is_auto(p) ? image_input(ctx, "size_of", false) : nullptr;
   std::tie(hp.width, hp.height) = auto_resolution_param(ctx, 3, like.get(), kDefaultMapSize);
-  const std::string w = p.get_string("weight"), sp = p.get_string("splat");
-  hp.weight = w == "depth" ? HistWeight::Depth : w == "wear" ? HistWeight::Wear : HistWeight::Count;
-  hp.splat = sp == "bilinear" ? Splat::Bilinear : sp == "segment" ? Splat::Segment : Splat::Nearest;
+  hp.weight = p.get_enum("weight", kHistWeights);
+  hp.splat = p.get_enum("splat", kSplats);
   hp.direction = p.get_bool("direction");
   hp.extremes = p.get_bool("extremes");
   return hp;

@@ -10,12 +10,14 @@
 
 namespace texgraph::imaging::nodes {
 
-std::vector<ParamSpec> histogram_param_specs();
+// The params every histogram form reads, then `extra` (a form's own).
+std::vector<ParamSpec> histogram_param_specs(std::vector<ParamSpec> extra = {});
 std::string histogram_doc();
-// The "min_distance" and "max_depth" outputs of histogram and histogram.merge.
-std::vector<PortSpec> histogram_extremes_outputs();
-// The optional "size_of" input of histogram and histogram.partial.
-PortSpec histogram_size_of_input();
+// The outputs of histogram and histogram.merge: "image", "direction", "min_distance", "max_depth".
+std::vector<PortSpec> histogram_outputs();
+// The inputs of histogram and histogram.partial: "contacts" (documented by `contacts_doc`) and the
+// optional "size_of".
+std::vector<PortSpec> histogram_inputs(const std::string& contacts_doc);
 // The params; with resolution "auto", the size of the "size_of" input when `has_size_of`, else 1024x1024.
 HistogramParams histogram_params(const ComputeContext& ctx, bool has_size_of);
 

@@ -12,24 +12,26 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "histogram.merge";
-  s.version = 3;  // 3: 'extremes'
-  s.doc =
-      "A 'histogram' from the partial sums of all shards of its sampled times (files written by graphrun "
-      "--shard), merged in the order given: the same bytes as one histogram over all of them. The params "
-      "must be those the shards were computed with. " +
-      histogram_doc();
-  s.outputs = {{"image", "image", "1 channel per tile: the sum of weights (data)"},
-               {"direction", "image", "2 channels per tile: sum w cos 2t, sum w sin 2t (data)"}};
-  for (PortSpec& port : histogram_extremes_outputs()) s.outputs.push_back(std::move(port));
-  s.params = histogram_param_specs();
-  s.params.push_back(
-      {"parts", ParamType::StringList, json::array(), "the shards' partial-sum files, in shard order"});
-  s.params.push_back({"digest", ParamType::String, "",
-                      "a hash of the parts' content (their paths alone do not key the cache)"});
-  s.check_params = check_auto_resolution;
-  return s;
+  return {
+      .type = "histogram.merge",
+      .version = 3,  // 3: 'extremes'
+      .doc =
+          "A 'histogram' from the partial sums of all shards of its sampled times (files written by graphrun "
+          "--shard), merged in the order given: the same bytes as one histogram over all of them. The params "
+          "must be those the shards were computed with. " +
+          histogram_doc(),
+      .outputs = histogram_outputs(),
+      .params = histogram_param_specs(
+          {{.name = "parts",
+            .type = ParamType::StringList,
+            .default_value = json::array(),
+            .doc = "the shards' partial-sum files, in shard order"},
+           {.name = "digest",
+            .type = ParamType::String,
+            .default_value = "",
+            .doc = "a hash of the parts' content (their paths alone do not key the cache)"}}),
+      .check_params = check_auto_resolution,
+  };
 }
 
 bool same_params(const HistogramParams& a, const HistogramParams& b) {

@@ -9,26 +9,30 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "histogram.partial";
-  s.version = 4;  // 4: 'extremes'; texel-mode contacts summed per texel
-  s.doc =
-      "The exact sums of a 'histogram' over shard K of N of its contact stream's sampled times (contiguous "
-      "runs, every sampled time in exactly one shard): histogram.merge of all N gives the histogram's bytes. "
-      "What graphrun --shard K/N evaluates in place of each histogram node. " +
-      histogram_doc();
-  s.inputs = {{"contacts", "contacts", "a contact stream in the scratchee's UV space"},
-              histogram_size_of_input()};
-  s.outputs = {{"partial", "histogram_partial", "the shard's sums, mergeable"}};
-  s.params = histogram_param_specs();
-  s.params.push_back(
-      {"shard", ParamType::IntPair, json::array({0, 1}), "[K, N]: shard K (0-based) of N", 0.0, 1e9});
-  s.check_params = [](const ParamView& p) {
-    check_auto_resolution(p);
-    const auto [k, n] = p.get_int_pair("shard");
-    if (n < 1 || k >= n) throw NodeError("shard", fmt::format("shard [{}, {}]: K must be below N", k, n));
+  return {
+      .type = "histogram.partial",
+      .version = 4,  // 4: 'extremes'; texel-mode contacts summed per texel
+      .doc =
+          "The exact sums of a 'histogram' over shard K of N of its contact stream's sampled times "
+          "(contiguous runs, every sampled time in exactly one shard): histogram.merge of all N gives the "
+          "histogram's bytes. What graphrun --shard K/N evaluates in place of each histogram node. " +
+          histogram_doc(),
+      .inputs = histogram_inputs("a contact stream in the scratchee's UV space"),
+      .outputs = {{.name = "partial", .type = "histogram_partial", .doc = "the shard's sums, mergeable"}},
+      .params = histogram_param_specs({{.name = "shard",
+                                        .type = ParamType::IntPair,
+                                        .default_value = json::array({0, 1}),
+                                        .doc = "[K, N]: shard K (0-based) of N",
+                                        .min = 0.0,
+                                        .max = 1e9}}),
+      .check_params =
+          [](const ParamView& p) {
+            check_auto_resolution(p);
+            const auto [k, n] = p.get_int_pair("shard");
+            if (n < 1 || k >= n)
+              throw NodeError("shard", fmt::format("shard [{}, {}]: K must be below N", k, n));
+          },
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {

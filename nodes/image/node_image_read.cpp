@@ -12,65 +12,65 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "image.read";
-  s.version = 1;
-  s.doc =
-      "Reads PNG, JPEG, TIFF, EXR (anything OpenImageIO reads). 8/16-bit colour files are sRGB and are "
-      "decoded "
-      "to linear light (unless their oiio:ColorSpace says linear); float/half files (EXR) are linear; EXR "
-      "colour with alpha is un-premultiplied. role = auto treats 3-4 channel images as colour and 1-2 "
-      "channel "
-      "images as data. A path containing <UDIM> reads every matching tile file. Builtin textures, at "
-      "`resolution`: builtin:painted_metal (procedural painted metal), builtin:blue (the thesis' plain "
-      "blue), builtin:procedural (pattern.scratches' default strokes, RGBA).";
-  s.outputs = {{"image", "image", "the image"}};
-  s.params = {
-      {"path", ParamType::InputPath, "builtin:painted_metal",
-       "file to read, or builtin:painted_metal | builtin:blue | builtin:procedural"},
-      {"role",
-       ParamType::Enum,
-       "auto",
-       "auto, color (linear light) or data (numbers as stored)",
-       {},
-       {},
-       {"auto", "color", "data"}},
-      auto_resolution_spec("[width, height] of builtin textures (files keep their own, and are said to "
-                           "differ from it); \"auto\": builtin textures at 1024x1024, files as they are"),
-      {"channels", ParamType::StringList, json::array(),
-       "channels to keep, by name (R, A) or index; empty = all"},
+  return {
+      .type = "image.read",
+      .version = 1,
+      .doc =
+          "Reads PNG, JPEG, TIFF, EXR (anything OpenImageIO reads). 8/16-bit colour files are sRGB and are "
+          "decoded to linear light (unless their oiio:ColorSpace says linear); float/half files (EXR) are "
+          "linear; EXR colour with alpha is un-premultiplied. role = auto treats 3-4 channel images as "
+          "colour and 1-2 channel images as data. A path containing <UDIM> reads every matching tile file. "
+          "Builtin textures, at `resolution`: builtin:painted_metal (procedural painted metal), builtin:blue "
+          "(the thesis' plain blue), builtin:procedural (pattern.scratches' default strokes, RGBA).",
+      .outputs = {{.name = "image", .type = "image", .doc = "the image"}},
+      .params = {{.name = "path",
+                  .type = ParamType::InputPath,
+                  .default_value = "builtin:painted_metal",
+                  .doc = "file to read, or builtin:painted_metal | builtin:blue | builtin:procedural"},
+                 {.name = "role",
+                  .type = ParamType::Enum,
+                  .default_value = "auto",
+                  .doc = "auto, color (linear light) or data (numbers as stored)",
+                  .choices = choice_names(kRoleChoices)},
+                 auto_resolution_spec(
+                     "[width, height] of builtin textures (files keep their own, and are said to "
+                     "differ from it); \"auto\": builtin textures at 1024x1024, files as they are"),
+                 {.name = "channels",
+                  .type = ParamType::StringList,
+                  .default_value = json::array(),
+                  .doc = "channels to keep, by name (R, A) or index; empty = all"}},
+      // <UDIM> paths are not single files: their tiles' sizes and times go into the cache key.
+      .hash_extra =
+          [](const ParamView& p) {
+            const std::string path = p.get_path("path");
+            if (path.find("<UDIM>") == std::string::npos) return std::string();
+            std::ostringstream key;
+            const size_t at = path.find("<UDIM>");
+            for (int u = 1001; u <= 1999; ++u) {
+              std::string f = path;
+              f.replace(at, 6, std::to_string(u));
+              struct stat st {};
+              if (::stat(f.c_str(), &st) == 0)
+                key << u << ':' << st.st_size << ':' << st.st_mtim.tv_sec << '.' << st.st_mtim.tv_nsec << ';';
+            }
+            return key.str();
+          },
+      .check_params = check_auto_resolution,
   };
-  // <UDIM> paths are not single files: their tiles' sizes and times go into the cache key.
-  s.hash_extra = [](const ParamView& p) {
-    const std::string path = p.get_path("path");
-    if (path.find("<UDIM>") == std::string::npos) return std::string();
-    std::ostringstream key;
-    const size_t at = path.find("<UDIM>");
-    for (int u = 1001; u <= 1999; ++u) {
-      std::string f = path;
-      f.replace(at, 6, std::to_string(u));
-      struct stat st {};
-      if (::stat(f.c_str(), &st) == 0)
-        key << u << ':' << st.st_size << ':' << st.st_mtim.tv_sec << '.' << st.st_mtim.tv_nsec << ';';
-    }
-    return key.str();
-  };
-  s.check_params = check_auto_resolution;
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   const std::string path = p.get_path("path");
-  const std::string role = p.get_string("role");
+  const RoleChoice role = p.get_enum("role", kRoleChoices);
   Image img;
   if (path.rfind("builtin:", 0) == 0) {
     const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
     img = blame("path", [&] { return builtin_texture(path.substr(8), w, h); });
-    if (role == "data") img.role = ImageRole::Data;
+    if (role == RoleChoice::Data) img.role = ImageRole::Data;
   } else {
     ReadOptions o;
-    o.role = role == "color" ? RoleChoice::Color : role == "data" ? RoleChoice::Data : RoleChoice::Auto;
+    o.role = role;
     o.channels = p.get_strings("channels");
     try {
       img = read_image_file(path, o);

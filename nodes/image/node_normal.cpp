@@ -8,56 +8,54 @@ namespace texgraph::imaging::nodes {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "normal.from_height";
-  s.version = 2;
-  s.doc =
-      "Tangent-space normal map of channel 0 of a height map: n = normalize(-strength dh/dx, -strength "
-      "dh/dy, 1) "
-      "with slopes per texel, x to the right and y up the image (+V). A height ramp of 1/strength per texel "
-      "tilts the normal 45 degrees. convention = opengl has +Y up (green = up, glTF/Blender), directx flips "
-      "green. Output RGB data image n * 0.5 + 0.5.";
-  s.inputs = {{"image", "image", "height map (channel 0 is used)"}};
-  s.outputs = {{"image", "image", "normal map, 3 channels (data)"}};
-  s.params = {
-      {"strength", ParamType::Float, 2.0, "slope multiplier", 0.0, 1000.0},
-      {"reference_width", ParamType::Int, 0,
-       "if > 0: strength is meant for a map this many texels wide, and a map W texels wide uses strength * W "
-       "/ "
-       "reference_width, so features sized in UV units tilt the normals equally at any resolution",
-       0.0, 1048576.0},
-      {"method",
-       ParamType::Enum,
-       "sobel",
-       "slope estimate: sobel (3x3, smoother) or central differences",
-       {},
-       {},
-       {"sobel", "central"}},
-      {"convention",
-       ParamType::Enum,
-       "opengl",
-       "green channel: opengl (+Y up) or directx (+Y down)",
-       {},
-       {},
-       {"opengl", "directx"}},
-      {"edge",
-       ParamType::Enum,
-       "clamp",
-       "beyond the border: clamp, zero, mirror, wrap (tiling textures)",
-       {},
-       {},
-       edge_choices()},
+  return {
+      .type = "normal.from_height",
+      .version = 2,
+      .doc =
+          "Tangent-space normal map of channel 0 of a height map: n = normalize(-strength dh/dx, -strength "
+          "dh/dy, 1) with slopes per texel, x to the right and y up the image (+V). A height ramp of "
+          "1/strength per texel tilts the normal 45 degrees. convention = opengl has +Y up (green = up, "
+          "glTF/Blender), directx flips green. Output RGB data image n * 0.5 + 0.5.",
+      .inputs = {{.name = "image", .type = "image", .doc = "height map (channel 0 is used)"}},
+      .outputs = {{.name = "image", .type = "image", .doc = "normal map, 3 channels (data)"}},
+      .params = {{.name = "strength",
+                  .type = ParamType::Float,
+                  .default_value = 2.0,
+                  .doc = "slope multiplier",
+                  .min = 0.0,
+                  .max = 1000.0},
+                 {.name = "reference_width",
+                  .type = ParamType::Int,
+                  .default_value = 0,
+                  .doc = "if > 0: strength is meant for a map this many texels wide, and a map W texels wide "
+                         "uses strength * W / reference_width, so features sized in UV units tilt the "
+                         "normals equally at any resolution",
+                  .min = 0.0,
+                  .max = 1048576.0},
+                 {.name = "method",
+                  .type = ParamType::Enum,
+                  .default_value = "sobel",
+                  .doc = "slope estimate: sobel (3x3, smoother) or central differences",
+                  .choices = choice_names(kNormalMethods)},
+                 {.name = "convention",
+                  .type = ParamType::Enum,
+                  .default_value = "opengl",
+                  .doc = "green channel: opengl (+Y up) or directx (+Y down)",
+                  .choices = choice_names(kNormalConventions)},
+                 {.name = "edge",
+                  .type = ParamType::Enum,
+                  .default_value = "clamp",
+                  .doc = "beyond the border: clamp, zero, mirror, wrap (tiling textures)",
+                  .choices = choice_names(kEdges)}},
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto in = image_input(ctx, "image");
-  const NormalMethod m = p.get_string("method") == "central" ? NormalMethod::Central : NormalMethod::Sobel;
-  const NormalConvention c =
-      p.get_string("convention") == "directx" ? NormalConvention::DirectX : NormalConvention::OpenGL;
-  const Edge e = edge_param(p);
+  const NormalMethod m = p.get_enum("method", kNormalMethods);
+  const NormalConvention c = p.get_enum("convention", kNormalConventions);
+  const Edge e = p.get_enum("edge", kEdges);
   auto out = std::make_shared<Image>();
   out->role = ImageRole::Data;
   const int64_t ref = p.get_int("reference_width");

@@ -20,128 +20,173 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-std::vector<std::string> material_choices() {
-  std::vector<std::string> c = {"custom"};
-  for (auto& n : material_preset_names()) c.push_back(n);
-  return c;
-}
+// Lengths in UV units, or with a unit in the world (true).
+constexpr Choice<bool> kWorldUnits[] = {{"uv", false}, {"world", true}};
 
 NodeSpec spec() {
-  ScratchParams d;
-  NodeSpec s;
-  s.type = "pattern.scratches";
-  s.version = 3;  // 3: world units, groove depth from the contact depth
-  s.doc =
-      "Seeded thin strokes of bare metal: an RGBA colour image (alpha = stroke coverage, so a base texture "
-      "shows between strokes when composite.over blends it) and a height map (1 = intact, grooves lower) for "
-      "the bump. Sizes are in UV units, so the look does not depend on the resolution; the images tile. With "
-      "a "
-      "'direction' input (histogram's direction output) strokes turn to follow the local sliding direction "
-      "and end where it has turned more than max_turn from their start (a reversal of the motion: no hooks). "
-      "With a 'mask' "
-      "(the heat map) strokes follow the wear: a stroke starts with probability = the wear there, is deeper, "
-      "wider and longer where the wear is higher, and ends where the contact track ends (wear 0). 'source' "
-      "= a file uses that image instead (resampled to 'resolution', kept only where the mask has wear), "
-      "with height = 1 - depth * its alpha. units = world (with 'samples', and 'layout' when the maps were "
-      "made "
-      "in a layout of proximity's) sizes strokes in the scene: length, width and spacing are lengths in "
-      "scene units or with a unit (\"2mm\"), density is per square scene unit, each UV island gets "
-      "strokes of the same world size and as many per world area whatever its texel density. With "
-      "'contact_depth' and 'contact_count' (histograms of the same contacts weighted by depth and by "
-      "count) the grooves are as deep and wide as the scratcher pressed in, the start probability still "
-      "follows the wear.";
-  s.inputs = {
-      {"direction", "image", "axial direction map (histogram 'direction'); tile 1001 or the first is used",
-       false},
-      {"size_of", "image",
-       "optional: the outputs take this image's size (its first tile), drawn at 'resolution' and resampled "
-       "(the base texture, so the albedo, height and normal maps share its size)",
-       false},
-      {"mask", "image",
-       "wear: the heat map (its red read as the thesis' blend reads it) or 1 channel in [0, 1]; tile 1001 "
-       "or the first is used",
-       false},
-      {"samples", "samples", "units = world: the scratchee (pair 0's) whose world size the strokes take",
-       false},
-      {"layout", "uvlayout",
-       "units = world: the UV layout the maps were made in (proximity's 'layout'); without it the "
-       "scratchee's own UV set",
-       false},
-      {"contact_depth", "image", "histogram of the contacts weighted by depth (tile 1001)", false},
-      {"contact_count", "image", "histogram of the same contacts' counts (tile 1001)", false}};
-  s.outputs = {{"image", "image", "RGBA scratches (colour, straight alpha)"},
-               {"height", "image", "1 channel (data)"}};
-  s.params = {
-      {"source", ParamType::InputPath, "builtin:procedural",
-       "builtin:procedural (strokes drawn here) or a file of scratch imagery"},
-      auto_resolution_spec("[width, height] the strokes are drawn at; \"auto\": the size of 'size_of' "
-                           "(1024x1024 when it is not connected)"),
-      {"seed", ParamType::Int, 1, "random seed", 0.0, {}},
-      {"density", ParamType::Float, d.density,
-       "strokes per unit UV area (units = world: per square scene unit)", 0.0, 1e7},
-      {"units",
-       ParamType::Enum,
-       "uv",
-       "uv: length, width and density in UV units; world: in the scene's units (needs 'samples')",
-       {},
-       {},
-       {"uv", "world"}},
-      {"length", ParamType::Json, d.length,
-       "mean stroke length (strokes vary 0.4x to 1.6x): UV units, or with units = world scene units or "
-       "a length with a unit (\"5mm\")"},
-      {"width", ParamType::Json, d.width_uv,
-       "mean stroke width (strokes vary 0.5x to 1.5x), in the units of 'length'"},
-      {"spacing", ParamType::Json, 0.0,
-       "units = world: mean distance between stroke starts (a length as for 'length'): density = "
-       "1 / spacing^2; 0 uses 'density'"},
-      {"depth", ParamType::Float, d.depth, "groove depth in the height map (strokes vary 0.4x to 1x)", 0.0,
-       1.0},
-      {"profile",
-       ParamType::Enum,
-       "v",
-       "groove cross-section: v, u (rounded) or flat",
-       {},
-       {},
-       {"v", "u", "flat"}},
-      {"curvature", ParamType::Float, d.curvature, "largest turn along a stroke, radians", 0.0, 10.0},
-      {"angle", ParamType::Float, 0.0, "mean stroke direction, degrees from +U towards +V", -360.0, 360.0},
-      {"spread", ParamType::Float, 180.0,
-       "stroke directions spread over angle +- spread/2 degrees (180: any)", 0.0, 360.0},
-      {"follow", ParamType::Float, d.follow, "0..1: how strongly strokes turn towards the direction map", 0.0,
-       1.0},
-      {"material",
-       ParamType::Enum,
-       "custom",
-       "custom (the params as given) or a preset whose exposed colour, groove profile and hardness replace "
-       "profile and scratchee_hardness",
-       {},
-       {},
-       material_choices()},
-      {"scratcher_hardness", ParamType::Float, 6.0,
-       "Mohs hardness of the scratcher (6: hardened steel): a harder scratcher cuts more, deeper scratches",
-       0.0, 10.0},
-      {"scratchee_hardness", ParamType::Float, 3.0,
-       "Mohs hardness of the scratched surface (3: a paint film); strokes start with probability and cut to "
-       "depth "
-       "times clamp((scratcher - scratchee) / 3, 0.05, 1.5), the first capped at 1",
-       0.0, 10.0},
-      {"max_turn", ParamType::Float, 45.0,
-       "degrees: with follow = 1, a stroke ends where the direction map has turned more than this from the "
-       "stroke's start (no hooks where the motion reverses)",
-       0.0, 180.0},
+  const ScratchParams d;
+  return {
+      .type = "pattern.scratches",
+      .version = 3,  // 3: world units, groove depth from the contact depth
+      .doc =
+          "Seeded thin strokes of bare metal: an RGBA colour image (alpha = stroke coverage, so a base "
+          "texture shows between strokes when composite.over blends it) and a height map (1 = intact, "
+          "grooves lower) for the bump. Sizes are in UV units, so the look does not depend on the "
+          "resolution; the images tile. With a 'direction' input (histogram's direction output) strokes turn "
+          "to follow the local sliding direction and end where it has turned more than max_turn from their "
+          "start (a reversal of the motion: no hooks). With a 'mask' (the heat map) strokes follow the wear: "
+          "a stroke starts with probability = the wear there, is deeper, wider and longer where the wear is "
+          "higher, and ends where the contact track ends (wear 0). 'source' = a file uses that image instead "
+          "(resampled to 'resolution', kept only where the mask has wear), with height = 1 - depth * its "
+          "alpha. units = world (with 'samples', and 'layout' when the maps were made in a layout of "
+          "proximity's) sizes strokes in the scene: length, width and spacing are lengths in scene units or "
+          "with a unit (\"2mm\"), density is per square scene unit, each UV island gets strokes of the same "
+          "world size and as many per world area whatever its texel density. With 'contact_depth' and "
+          "'contact_count' (histograms of the same contacts weighted by depth and by count) the grooves are "
+          "as deep and wide as the scratcher pressed in, the start probability still follows the wear.",
+      .inputs =
+          {{.name = "direction",
+            .type = "image",
+            .doc = "axial direction map (histogram 'direction'); tile 1001 or the first is used",
+            .required = false},
+           {.name = "size_of",
+            .type = "image",
+            .doc = "optional: the outputs take this image's size (its first tile), drawn at 'resolution' and "
+                   "resampled (the base texture, so the albedo, height and normal maps share its size)",
+            .required = false},
+           {.name = "mask",
+            .type = "image",
+            .doc = "wear: the heat map (its red read as the thesis' blend reads it) or 1 channel in [0, 1]; "
+                   "tile 1001 or the first is used",
+            .required = false},
+           {.name = "samples",
+            .type = "samples",
+            .doc = "units = world: the scratchee (pair 0's) whose world size the strokes take",
+            .required = false},
+           {.name = "layout",
+            .type = "uvlayout",
+            .doc = "units = world: the UV layout the maps were made in (proximity's 'layout'); without it "
+                   "the scratchee's own UV set",
+            .required = false},
+           {.name = "contact_depth",
+            .type = "image",
+            .doc = "histogram of the contacts weighted by depth (tile 1001)",
+            .required = false},
+           {.name = "contact_count",
+            .type = "image",
+            .doc = "histogram of the same contacts' counts (tile 1001)",
+            .required = false}},
+      .outputs = {{.name = "image", .type = "image", .doc = "RGBA scratches (colour, straight alpha)"},
+                  {.name = "height", .type = "image", .doc = "1 channel (data)"}},
+      .params =
+          {{.name = "source",
+            .type = ParamType::InputPath,
+            .default_value = "builtin:procedural",
+            .doc = "builtin:procedural (strokes drawn here) or a file of scratch imagery"},
+           auto_resolution_spec("[width, height] the strokes are drawn at; \"auto\": the size of 'size_of' "
+                                "(1024x1024 when it is not connected)"),
+           {.name = "seed", .type = ParamType::Int, .default_value = 1, .doc = "random seed", .min = 0.0},
+           {.name = "density",
+            .type = ParamType::Float,
+            .default_value = d.density,
+            .doc = "strokes per unit UV area (units = world: per square scene unit)",
+            .min = 0.0,
+            .max = 1e7},
+           {.name = "units",
+            .type = ParamType::Enum,
+            .default_value = "uv",
+            .doc = "uv: length, width and density in UV units; world: in the scene's units (needs 'samples')",
+            .choices = choice_names(kWorldUnits)},
+           {.name = "length",
+            .type = ParamType::Json,
+            .default_value = d.length,
+            .doc = "mean stroke length (strokes vary 0.4x to 1.6x): UV units, or with units = world scene "
+                   "units or a length with a unit (\"5mm\")"},
+           {.name = "width",
+            .type = ParamType::Json,
+            .default_value = d.width_uv,
+            .doc = "mean stroke width (strokes vary 0.5x to 1.5x), in the units of 'length'"},
+           {.name = "spacing",
+            .type = ParamType::Json,
+            .default_value = 0.0,
+            .doc = "units = world: mean distance between stroke starts (a length as for 'length'): density = "
+                   "1 / spacing^2; 0 uses 'density'"},
+           {.name = "depth",
+            .type = ParamType::Float,
+            .default_value = d.depth,
+            .doc = "groove depth in the height map (strokes vary 0.4x to 1x)",
+            .min = 0.0,
+            .max = 1.0},
+           {.name = "profile",
+            .type = ParamType::Enum,
+            .default_value = "v",
+            .doc = "groove cross-section: v, u (rounded) or flat",
+            .choices = choice_names(kScratchProfiles)},
+           {.name = "curvature",
+            .type = ParamType::Float,
+            .default_value = d.curvature,
+            .doc = "largest turn along a stroke, radians",
+            .min = 0.0,
+            .max = 10.0},
+           {.name = "angle",
+            .type = ParamType::Float,
+            .default_value = 0.0,
+            .doc = "mean stroke direction, degrees from +U towards +V",
+            .min = -360.0,
+            .max = 360.0},
+           {.name = "spread",
+            .type = ParamType::Float,
+            .default_value = 180.0,
+            .doc = "stroke directions spread over angle +- spread/2 degrees (180: any)",
+            .min = 0.0,
+            .max = 360.0},
+           {.name = "follow",
+            .type = ParamType::Float,
+            .default_value = d.follow,
+            .doc = "0..1: how strongly strokes turn towards the direction map",
+            .min = 0.0,
+            .max = 1.0},
+           {.name = "material",
+            .type = ParamType::Enum,
+            .default_value = "custom",
+            .doc = "custom (the params as given) or a preset whose exposed colour, groove profile and "
+                   "hardness replace profile and scratchee_hardness",
+            .choices = material_choices()},
+           {.name = "scratcher_hardness",
+            .type = ParamType::Float,
+            .default_value = 6.0,
+            .doc = "Mohs hardness of the scratcher (6: hardened steel): a harder scratcher cuts more, deeper "
+                   "scratches",
+            .min = 0.0,
+            .max = 10.0},
+           {.name = "scratchee_hardness",
+            .type = ParamType::Float,
+            .default_value = 3.0,
+            .doc =
+                "Mohs hardness of the scratched surface (3: a paint film); strokes start with probability "
+                "and cut to depth times clamp((scratcher - scratchee) / 3, 0.05, 1.5), the first capped at 1",
+            .min = 0.0,
+            .max = 10.0},
+           {.name = "max_turn",
+            .type = ParamType::Float,
+            .default_value = 45.0,
+            .doc = "degrees: with follow = 1, a stroke ends where the direction map has turned more than "
+                   "this from the stroke's start (no hooks where the motion reverses)",
+            .min = 0.0,
+            .max = 180.0}},
+      .check_params =
+          [](const ParamView& p) {
+            check_auto_resolution(p);
+            const bool world = p.get_enum("units", kWorldUnits);
+            for (const char* name : {"length", "width", "spacing"}) {
+              const json& v = p.raw(name);
+              if (!world && !v.is_number())
+                throw NodeError(name, "with units = uv expected a number (UV units), got " + v.dump());
+              const scene::Length l = scene::parse_length(v, name);
+              if (std::string(name) != "spacing" && !(l.value > 0)) throw NodeError(name, "must be > 0");
+            }
+          },
   };
-  s.check_params = [](const ParamView& p) {
-    check_auto_resolution(p);
-    const bool world = p.get_string("units") == "world";
-    for (const char* name : {"length", "width", "spacing"}) {
-      const json& v = p.raw(name);
-      if (!world && !v.is_number())
-        throw NodeError(name, "with units = uv expected a number (UV units), got " + v.dump());
-      const scene::Length l = scene::parse_length(v, name);
-      if (std::string(name) != "spacing" && !(l.value > 0)) throw NodeError(name, "must be > 0");
-    }
-  };
-  return s;
 }
 
 // A file of scratch imagery at the pattern's size as RGBA, kept only where the mask has wear; its alpha is
@@ -222,7 +267,7 @@ void compute(ComputeContext& ctx) {
   };
   sp.seed = uint64_t(p.get_int("seed"));
   sp.density = p.get_float("density");
-  const bool world = p.get_string("units") == "world";
+  const bool world = p.get_enum("units", kWorldUnits);
   std::shared_ptr<const Samples> samples;
   if (world) {
     samples = ctx.input_as<Samples>("samples");
@@ -240,15 +285,14 @@ void compute(ComputeContext& ctx) {
     sp.density = 1.0 / (spacing * spacing);
   }
   sp.depth = p.get_float("depth");
-  const std::string prof = p.get_string("profile");
-  sp.profile = prof == "u" ? ScratchProfile::U : prof == "flat" ? ScratchProfile::Flat : ScratchProfile::V;
+  sp.profile = p.get_enum("profile", kScratchProfiles);
   sp.curvature = p.get_float("curvature");
   sp.angle = p.get_float("angle") * kDeg;
   sp.spread = p.get_float("spread") * kDeg;
   sp.follow = p.get_float("follow");
   sp.max_turn = p.get_float("max_turn") * kDeg;
   double scratchee = p.get_float("scratchee_hardness");
-  if (const MaterialPreset* m = find_material_preset(p.get_string("material"))) {
+  if (const MaterialPreset* m = material_param(p)) {
     for (int c = 0; c < 3; ++c) sp.metal[size_t(c)] = m->exposed[size_t(c)];
     sp.profile = m->profile;
     scratchee = m->hardness;

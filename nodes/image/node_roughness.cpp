@@ -11,41 +11,59 @@
 namespace texgraph::imaging::nodes {
 namespace {
 
-std::vector<std::string> material_choices() {
-  std::vector<std::string> c = {"custom"};
-  for (auto& n : material_preset_names()) c.push_back(n);
-  return c;
-}
-
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "roughness.from_mask";
-  s.version = 2;
-  s.doc =
-      "PBR maps that line up with composite.over's scratch blend: the scratch coverage is the alpha that "
-      "blend "
-      "gives the scratches (min(mask red + padding, 1), 0 where the heat map is empty, times the scratch "
-      "image's own alpha if 'scratches' is connected). roughness = base + (scratched - base) * coverage, and "
-      "likewise metallic: where scratches expose bare metal the surface becomes metallic.";
-  s.inputs = {{"mask", "image", "the heat map (or any mask; channel 0 is red)"},
-              {"scratches", "image", "the scratch image whose alpha shapes the strokes", false}};
-  s.outputs = {{"roughness", "image", "1 channel (data)"}, {"metallic", "image", "1 channel (data)"}};
-  s.params = {
-      {"padding", ParamType::Float, 0.2, "as composite.over's padding", 0.0, 1.0},
-      {"base", ParamType::Float, 0.55, "roughness of the intact (painted) surface", 0.0, 1.0},
-      {"scratched", ParamType::Float, 0.3, "roughness of scratched bare metal", 0.0, 1.0},
-      {"metallic_base", ParamType::Float, 0.0, "metallic of the intact surface", 0.0, 1.0},
-      {"metallic_scratched", ParamType::Float, 1.0, "metallic of scratched bare metal", 0.0, 1.0},
-      {"material",
-       ParamType::Enum,
-       "custom",
-       "custom (the four values as given) or a preset whose roughness and metallic of the intact and the "
-       "scratched surface replace them",
-       {},
-       {},
-       material_choices()},
+  return {
+      .type = "roughness.from_mask",
+      .version = 2,
+      .doc =
+          "PBR maps that line up with composite.over's scratch blend: the scratch coverage is the alpha that "
+          "blend gives the scratches (min(mask red + padding, 1), 0 where the heat map is empty, times the "
+          "scratch image's own alpha if 'scratches' is connected). roughness = base + (scratched - base) * "
+          "coverage, and likewise metallic: where scratches expose bare metal the surface becomes metallic.",
+      .inputs = {{.name = "mask", .type = "image", .doc = "the heat map (or any mask; channel 0 is red)"},
+                 {.name = "scratches",
+                  .type = "image",
+                  .doc = "the scratch image whose alpha shapes the strokes",
+                  .required = false}},
+      .outputs = {{.name = "roughness", .type = "image", .doc = "1 channel (data)"},
+                  {.name = "metallic", .type = "image", .doc = "1 channel (data)"}},
+      .params = {{.name = "padding",
+                  .type = ParamType::Float,
+                  .default_value = 0.2,
+                  .doc = "as composite.over's padding",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "base",
+                  .type = ParamType::Float,
+                  .default_value = 0.55,
+                  .doc = "roughness of the intact (painted) surface",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "scratched",
+                  .type = ParamType::Float,
+                  .default_value = 0.3,
+                  .doc = "roughness of scratched bare metal",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "metallic_base",
+                  .type = ParamType::Float,
+                  .default_value = 0.0,
+                  .doc = "metallic of the intact surface",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "metallic_scratched",
+                  .type = ParamType::Float,
+                  .default_value = 1.0,
+                  .doc = "metallic of scratched bare metal",
+                  .min = 0.0,
+                  .max = 1.0},
+                 {.name = "material",
+                  .type = ParamType::Enum,
+                  .default_value = "custom",
+                  .doc = "custom (the four values as given) or a preset whose roughness and metallic of the "
+                         "intact and the scratched surface replace them",
+                  .choices = material_choices()}},
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
@@ -59,7 +77,7 @@ void compute(ComputeContext& ctx) {
                    float(p.get_float("metallic_scratched")),
                    ScratchProfile::V,
                    0.f};
-  if (const MaterialPreset* m = find_material_preset(p.get_string("material"))) v = *m;
+  if (const MaterialPreset* m = material_param(p)) v = *m;
   auto rough = std::make_shared<Image>(), metal = std::make_shared<Image>();
   rough->role = metal->role = ImageRole::Data;
   for (const ImageTile& t : mask->tiles) {

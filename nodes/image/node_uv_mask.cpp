@@ -10,35 +10,39 @@
 namespace texgraph::imaging::nodes {
 namespace {
 
+// A 0/1 mask of the islands, or each texel's island id (true).
+constexpr Choice<bool> kIdOutput[] = {{"mask", false}, {"id", true}};
+
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "uv.mask";
-  s.version = 1;
-  s.doc =
-      "Rasterizes the UV layout's triangles (conservatively: a texel is in if a triangle overlaps it with "
-      "positive area) into a 1-channel data image per UDIM tile the layout touches (always 1001): "
-      "output = mask gives 1 inside an island and 0 outside; output = id gives island id + 1 (0 outside).";
-  s.inputs = {{"layout", "uvlayout", "the scratchee's UV layout"}};
-  s.outputs = {{"image", "image", "mask or island ids (data)"}};
-  s.params = {
-      {"resolution", ParamType::IntPair, json::array({1024, 1024}), "[width, height] of each tile", 1.0,
-       65536.0},
-      {"output",
-       ParamType::Enum,
-       "mask",
-       "mask (0/1) or id (island id + 1, 0 outside)",
-       {},
-       {},
-       {"mask", "id"}},
+  return {
+      .type = "uv.mask",
+      .version = 1,
+      .doc =
+          "Rasterizes the UV layout's triangles (conservatively: a texel is in if a triangle overlaps it "
+          "with positive area) into a 1-channel data image per UDIM tile the layout touches (always 1001): "
+          "output = mask gives 1 inside an island and 0 outside; output = id gives island id + 1 (0 "
+          "outside).",
+      .inputs = {{.name = "layout", .type = "uvlayout", .doc = "the scratchee's UV layout"}},
+      .outputs = {{.name = "image", .type = "image", .doc = "mask or island ids (data)"}},
+      .params = {{.name = "resolution",
+                  .type = ParamType::IntPair,
+                  .default_value = json::array({1024, 1024}),
+                  .doc = "[width, height] of each tile",
+                  .min = 1.0,
+                  .max = 65536.0},
+                 {.name = "output",
+                  .type = ParamType::Enum,
+                  .default_value = "mask",
+                  .doc = "mask (0/1) or id (island id + 1, 0 outside)",
+                  .choices = choice_names(kIdOutput)}},
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
   auto layout = ctx.input_as<UvLayout>("layout");
   if (!layout) throw NodeError("layout", "expects a uvlayout");
   const auto [W, H] = resolution_param(ctx, "resolution", 1);
-  const bool ids = ctx.params().get_string("output") == "id";
+  const bool ids = ctx.params().get_enum("output", kIdOutput);
   std::set<int> udims = {1001};
   for (const glm::uvec3& t : layout->triangles) {
     if (t.x >= layout->uv.size() || t.y >= layout->uv.size() || t.z >= layout->uv.size()) continue;

@@ -15,6 +15,10 @@ enum class NormalMethod {
   Sobel,    // 3x3 Sobel, weights (1 2 1) across, scaled by 1/8 so a ramp gives the same slope as central
 };
 enum class NormalConvention { OpenGL, DirectX };
+inline constexpr Choice<NormalMethod> kNormalMethods[] = {{"sobel", NormalMethod::Sobel},
+                                                          {"central", NormalMethod::Central}};
+inline constexpr Choice<NormalConvention> kNormalConventions[] = {{"opengl", NormalConvention::OpenGL},
+                                                                  {"directx", NormalConvention::DirectX}};
 
 ImageBuffer normal_from_height(const ImageBuffer& height, float strength, NormalMethod method,
                                NormalConvention convention, Edge edge = Edge::Clamp, int threads = 0);

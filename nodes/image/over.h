@@ -12,6 +12,8 @@ enum class AlphaMode {
   Straight,       // colours are not multiplied by alpha (PNG convention); so is the result
   Premultiplied,  // colours are multiplied by alpha (OpenEXR convention); so is the result
 };
+inline constexpr Choice<AlphaMode> kAlphaModes[] = {{"straight", AlphaMode::Straight},
+                                                    {"premultiplied", AlphaMode::Premultiplied}};
 
 // fg over bg, same size (std::invalid_argument otherwise).
 //   straight:      a_o = a_f + a_b (1 - a_f),  C_o = (C_f a_f + C_b a_b (1 - a_f)) / a_o  (0 where a_o = 0)

@@ -26,6 +26,8 @@
 namespace texgraph::imaging {
 
 enum class ScratchProfile { V, U, Flat };
+inline constexpr Choice<ScratchProfile> kScratchProfiles[] = {
+    {"v", ScratchProfile::V}, {"u", ScratchProfile::U}, {"flat", ScratchProfile::Flat}};
 
 struct ScratchParams {
   int width = 1024, height = 1024;

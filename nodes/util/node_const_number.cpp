@@ -4,15 +4,18 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "const.number";
-  s.doc = "A constant number. Utility node for wiring parameters and for tests.";
-  s.outputs = {{"value", "number", "the number"}};
-  s.params = {{"value", ParamType::Float, 0.0, "the number to output"}};
-  s.cache = CachePolicy::Memory;
-  return s;
+  return {
+      .type = "const.number",
+      .doc = "A constant number. Utility node for wiring parameters and for tests.",
+      .outputs = {{.name = "value", .type = "number", .doc = "the number"}},
+      .params =
+          {{.name = "value", .type = ParamType::Float, .default_value = 0.0, .doc = "the number to output"}},
+      .cache = CachePolicy::Memory,
+  };
 }
-void compute(ComputeContext& ctx) { ctx.set_output("value", std::make_shared<Number>(ctx.params().get_float("value"))); }
+void compute(ComputeContext& ctx) {
+  ctx.set_output("value", std::make_shared<Number>(ctx.params().get_float("value")));
+}
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
 }  // namespace texgraph

@@ -4,14 +4,16 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "math.add";
-  s.doc = "Sum of the numbers on its inputs plus `offset`. Utility node (tests, framework benchmarks).";
-  s.inputs = {{"values", "number", "numbers to add", false, true}};
-  s.outputs = {{"sum", "number", "the sum"}};
-  s.params = {{"offset", ParamType::Float, 0.0, "added to the sum"}};
-  s.cache = CachePolicy::Memory;
-  return s;
+  return {
+      .type = "math.add",
+      .doc = "Sum of the numbers on its inputs plus `offset`. Utility node (tests, framework benchmarks).",
+      .inputs =
+          {{.name = "values", .type = "number", .doc = "numbers to add", .required = false, .multi = true}},
+      .outputs = {{.name = "sum", .type = "number", .doc = "the sum"}},
+      .params =
+          {{.name = "offset", .type = ParamType::Float, .default_value = 0.0, .doc = "added to the sum"}},
+      .cache = CachePolicy::Memory,
+  };
 }
 void compute(ComputeContext& ctx) {
   double sum = ctx.params().get_float("offset");

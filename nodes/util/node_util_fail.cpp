@@ -4,14 +4,19 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "util.fail";
-  s.doc = "Fails while computing with `message`. For tests: a node error must leave outputs and cache intact.";
-  s.inputs = {{"in", "any", "anything (ignored)", false}};
-  s.outputs = {{"out", "number", "never produced"}};
-  s.params = {{"message", ParamType::String, "deliberate failure", "the error message"}};
-  s.cache = CachePolicy::None;
-  return s;
+  return {
+      .type = "util.fail",
+      .doc =
+          "Fails while computing with `message`. For tests: a node error must leave outputs and cache "
+          "intact.",
+      .inputs = {{.name = "in", .type = "any", .doc = "anything (ignored)", .required = false}},
+      .outputs = {{.name = "out", .type = "number", .doc = "never produced"}},
+      .params = {{.name = "message",
+                  .type = ParamType::String,
+                  .default_value = "deliberate failure",
+                  .doc = "the error message"}},
+      .cache = CachePolicy::None,
+  };
 }
 void compute(ComputeContext& ctx) { throw NodeError("message", ctx.params().get_string("message")); }
 }  // namespace

@@ -20,23 +20,39 @@ ImageBuffer uv_gradient(int width, int height, int channels) {
 }
 
 namespace {
+constexpr Choice<ImageRole> kRoles[] = {{"data", ImageRole::Data}, {"color", ImageRole::Color}};
+
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "util.gradient";
-  s.doc =
-      "An image whose texels hold their own texture coordinates: u, v (V up), a texel index ramp and 1. "
-      "Utility node for tests of pixel layout and of embedding.";
-  s.outputs = {{"image", "image", "the gradient"}};
-  s.params = {{"resolution", ParamType::IntPair, json::array({8, 8}), "[width, height]", 1.0, 65536.0},
-              {"channels", ParamType::Int, 3, "channels: u, v, index ramp, 1", 1.0, 4.0},
-              {"role", ParamType::Enum, "data", "data or color (linear light)", {}, {}, {"data", "color"}}};
-  return s;
+  return {
+      .type = "util.gradient",
+      .doc =
+          "An image whose texels hold their own texture coordinates: u, v (V up), a texel index ramp and 1. "
+          "Utility node for tests of pixel layout and of embedding.",
+      .outputs = {{.name = "image", .type = "image", .doc = "the gradient"}},
+      .params = {{.name = "resolution",
+                  .type = ParamType::IntPair,
+                  .default_value = json::array({8, 8}),
+                  .doc = "[width, height]",
+                  .min = 1.0,
+                  .max = 65536.0},
+                 {.name = "channels",
+                  .type = ParamType::Int,
+                  .default_value = 3,
+                  .doc = "channels: u, v, index ramp, 1",
+                  .min = 1.0,
+                  .max = 4.0},
+                 {.name = "role",
+                  .type = ParamType::Enum,
+                  .default_value = "data",
+                  .doc = "data or color (linear light)",
+                  .choices = choice_names(kRoles)}},
+  };
 }
 void compute(ComputeContext& ctx) {
   auto [w, h] = ctx.params().get_int_pair("resolution");
   const int64_t c = ctx.params().get_int("channels");
   ctx.check_image_size("resolution", w, h, c);
-  auto role = ctx.params().get_string("role") == "color" ? ImageRole::Color : ImageRole::Data;
+  const ImageRole role = ctx.params().get_enum("role", kRoles);
   ctx.set_output("image", std::make_shared<Image>(uv_gradient(int(w), int(h), int(c)), role));
 }
 }  // namespace

@@ -8,17 +8,32 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "util.image";
-  s.doc =
-      "A float image of `width` x `height` x `channels` with every sample equal to `value`. Utility node "
-      "for tests and benchmarks.";
-  s.outputs = {{"image", "image", "the constant image (data role)"}};
-  s.params = {{"width", ParamType::Int, 64, "pixels across", 1.0, 65536.0},
-              {"height", ParamType::Int, 64, "pixels down", 1.0, 65536.0},
-              {"channels", ParamType::Int, 1, "channels per pixel", 1.0, 4.0},
-              {"value", ParamType::Float, 0.0, "every sample"}};
-  return s;
+  return {
+      .type = "util.image",
+      .doc =
+          "A float image of `width` x `height` x `channels` with every sample equal to `value`. Utility node "
+          "for tests and benchmarks.",
+      .outputs = {{.name = "image", .type = "image", .doc = "the constant image (data role)"}},
+      .params = {{.name = "width",
+                  .type = ParamType::Int,
+                  .default_value = 64,
+                  .doc = "pixels across",
+                  .min = 1.0,
+                  .max = 65536.0},
+                 {.name = "height",
+                  .type = ParamType::Int,
+                  .default_value = 64,
+                  .doc = "pixels down",
+                  .min = 1.0,
+                  .max = 65536.0},
+                 {.name = "channels",
+                  .type = ParamType::Int,
+                  .default_value = 1,
+                  .doc = "channels per pixel",
+                  .min = 1.0,
+                  .max = 4.0},
+                 {.name = "value", .type = ParamType::Float, .default_value = 0.0, .doc = "every sample"}},
+  };
 }
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();

@@ -12,14 +12,17 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "util.read_number";
-  s.doc =
-      "Reads one number from a text file (surrounding whitespace allowed). Utility node for tests of "
-      "file-dependent caching.";
-  s.outputs = {{"value", "number", "the number in the file"}};
-  s.params = {{"path", ParamType::InputPath, json(), "text file holding one number"}};
-  return s;
+  return {
+      .type = "util.read_number",
+      .doc =
+          "Reads one number from a text file (surrounding whitespace allowed). Utility node for tests of "
+          "file-dependent caching.",
+      .outputs = {{.name = "value", .type = "number", .doc = "the number in the file"}},
+      .params = {{.name = "path",
+                  .type = ParamType::InputPath,
+                  .default_value = json(),
+                  .doc = "text file holding one number"}},
+  };
 }
 void compute(ComputeContext& ctx) {
   std::string path = ctx.params().get_path("path");

@@ -10,16 +10,19 @@
 namespace texgraph {
 namespace {
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "util.write_number";
-  s.doc =
-      "Writes the number on `in` to a text file (shortest round-trip form, then a newline), atomically. "
-      "Utility node for tests of file outputs.";
-  s.inputs = {{"in", "number", "the number to write"}};
-  s.outputs = {{"files", "files", "the file written"}};
-  s.params = {{"path", ParamType::OutputPath, "number.txt", "file to write, relative to --out"}};
-  s.writes_files = true;
-  return s;
+  return {
+      .type = "util.write_number",
+      .doc =
+          "Writes the number on `in` to a text file (shortest round-trip form, then a newline), atomically. "
+          "Utility node for tests of file outputs.",
+      .inputs = {{.name = "in", .type = "number", .doc = "the number to write"}},
+      .outputs = {{.name = "files", .type = "files", .doc = "the file written"}},
+      .params = {{.name = "path",
+                  .type = ParamType::OutputPath,
+                  .default_value = "number.txt",
+                  .doc = "file to write, relative to --out"}},
+      .writes_files = true,
+  };
 }
 void compute(ComputeContext& ctx) {
   auto in = ctx.input_as<Number>("in");

@@ -48,17 +48,17 @@ texgraph::json heat_legend(const texgraph::ResolvedGraph& graph, const texgraph:
   if (!input) return nullptr;
   const std::string map_name = param_or<std::string>(node->params, "map", "thesis");
   const std::string mode_name = param_or<std::string>(node->params, "normalize", "max");
-  im::ColormapName map;
-  im::Normalize mode;
-  if (!im::parse_colormap(map_name, map) || !im::parse_normalize(mode_name, mode)) return nullptr;
+  const im::ColormapName* map = texgraph::find_choice(im::kColormaps, map_name);
+  const im::Normalize* mode = texgraph::find_choice(im::kNormalizations, mode_name);
+  if (!map || !mode) return nullptr;
   const double percentile = param_or<double>(node->params, "percentile", 99.5);
   std::vector<const texgraph::ImageBuffer*> tiles;
   for (auto& t : input->tiles) tiles.push_back(&t.buffer);
   const double norm =
-      im::normalization(tiles, mode, percentile, param_or<double>(node->params, "value", 1.0));
+      im::normalization(tiles, *mode, percentile, param_or<double>(node->params, "value", 1.0));
   texgraph::json stops = texgraph::json::array();
   for (int i = 0; i < kStops; ++i) {
-    const auto c = im::colormap_display(map, float(i) / float(kStops - 1));
+    const auto c = im::colormap_display(*map, float(i) / float(kStops - 1));
     auto byte = [](float v) { return int(std::lround(std::clamp(v, 0.f, 1.f) * 255.f)); };
     stops.push_back(fmt::format("#{:02x}{:02x}{:02x}", byte(c[0]), byte(c[1]), byte(c[2])));
   }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/choice.h"
 #include "texgraph/errors.h"
 #include "texgraph/value.h"
 
@@ -39,6 +40,8 @@ enum class ParamType {
 
 const char* param_type_name(ParamType t);
 
+// Declared with designated initializers, the fields a spec does not need left out:
+//   {.name = "radius", .type = ParamType::Float, .default_value = 2.0, .doc = "...", .min = 0.0}
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::Float;
@@ -49,6 +52,7 @@ struct ParamSpec {
   size_t size = 0;                   // FloatList: required length (0 = any)
 };
 
+//   {.name = "image", .type = "image", .doc = "...", .required = false}
 struct PortSpec {
   std::string name;
   std::string type;  // value type name: "image", "contacts", "scene", "samples", "uvlayout", "number", "any"
@@ -74,6 +78,9 @@ using HashExtraFn = std::function<std::string(const ParamView&)>;
 // param's file and JSON pointer. Single-param limits belong in ParamSpec (min, max, choices).
 using ParamCheckFn = std::function<void(const ParamView&)>;
 
+// Declared as one designated initializer, fields in this order (see docs/embedding.md):
+//   return {.type = "filter.box", .version = 2, .doc = "...", .inputs = {...}, .outputs = {...},
+//           .params = {...}, .check_params = ...};
 struct NodeSpec {
   std::string type;  // "filter.box"
   int version = 1;   // bump when compute() changes its results: invalidates cached values
@@ -101,6 +108,15 @@ class ParamView {
   int64_t get_int(const std::string& name) const { return raw(name).get<int64_t>(); }
   double get_float(const std::string& name) const { return raw(name).get<double>(); }
   std::string get_string(const std::string& name) const { return raw(name).get<std::string>(); }
+  // The value an Enum param's choice stands for. The graph's value was checked against the spec's choices
+  // when the graph was resolved; a choice missing from `choices` (a spec that lists another table) throws
+  // NodeError(name) rather than falling back to a default.
+  template <class E, size_t N>
+  E get_enum(const std::string& name, const Choice<E> (&choices)[N]) const {
+    const std::string v = get_string(name);
+    if (const E* e = find_choice(choices, v)) return *e;
+    throw_unknown_choice(name, v);
+  }
   std::pair<int64_t, int64_t> get_int_pair(const std::string& name) const;
   std::vector<double> get_floats(const std::string& name) const;
   std::vector<std::string> get_strings(
@@ -112,6 +128,7 @@ class ParamView {
   const json& all() const { return params_; }
 
  private:
+  [[noreturn]] void throw_unknown_choice(const std::string& name, const std::string& value) const;
   const json& params_;
   const NodeSpec& spec_;
   std::string node_id_;
