@@ -13,12 +13,11 @@ using namespace api_test;
 // A host type whose compute is `fn`, on one image input and one image output.
 void register_host_type(const std::string& type, ComputeFn fn) {
   if (find_node_type(type)) return;  // gtest may repeat a test in one process
-  NodeSpec s;
-  s.type = type;
-  s.doc = "A host node of the embedding tests.";
-  s.inputs = {{"image", "image", "image in"}};
-  s.outputs = {{"image", "image", "image out"}};
-  register_node_type(s, std::move(fn), {.salt = type});
+  register_node_type({.type = type,
+                      .doc = "A host node of the embedding tests.",
+                      .inputs = {{.name = "image", .type = "image", .doc = "image in"}},
+                      .outputs = {{.name = "image", .type = "image", .doc = "image out"}}},
+                     std::move(fn), {.salt = type});
 }
 
 // Evaluates grad -> `type` and returns the ComputeError's message ("" if none).

@@ -19,15 +19,23 @@ std::atomic<int>& scale_compute_calls() {
 namespace {
 
 NodeSpec scale_spec() {
-  NodeSpec s;
-  s.type = "apitest.scale";
-  s.doc = "Multiplies every sample of an image by `factor`. Defined by the embedding tests.";
-  s.inputs = {{"image", "image", "image to scale"}};
-  s.outputs = {{"image", "image", "scaled image"}};
-  s.params = {{"factor", ParamType::Float, 1.0, "multiplier", 0.0, 1000.0},
-              {"fail", ParamType::Bool, false, "throw a NodeError about `factor` instead"}};
-  s.cache = CachePolicy::Memory;
-  return s;
+  return {
+      .type = "apitest.scale",
+      .doc = "Multiplies every sample of an image by `factor`. Defined by the embedding tests.",
+      .inputs = {{.name = "image", .type = "image", .doc = "image to scale"}},
+      .outputs = {{.name = "image", .type = "image", .doc = "scaled image"}},
+      .params = {{.name = "factor",
+                  .type = ParamType::Float,
+                  .default_value = 1.0,
+                  .doc = "multiplier",
+                  .min = 0.0,
+                  .max = 1000.0},
+                 {.name = "fail",
+                  .type = ParamType::Bool,
+                  .default_value = false,
+                  .doc = "throw a NodeError about `factor` instead"}},
+      .cache = CachePolicy::Memory,
+  };
 }
 
 void scale_compute(ComputeContext& ctx) {
@@ -42,14 +50,17 @@ void scale_compute(ComputeContext& ctx) {
 }
 
 NodeSpec write_spec() {
-  NodeSpec s;
-  s.type = "apitest.write_text";
-  s.doc = "Writes the number on `in` to a text file. Defined by the embedding tests.";
-  s.inputs = {{"in", "number", "number to write"}};
-  s.outputs = {{"files", "files", "the file written"}};
-  s.params = {{"path", ParamType::OutputPath, "value.txt", "file to write, relative to the out folder"}};
-  s.writes_files = true;
-  return s;
+  return {
+      .type = "apitest.write_text",
+      .doc = "Writes the number on `in` to a text file. Defined by the embedding tests.",
+      .inputs = {{.name = "in", .type = "number", .doc = "number to write"}},
+      .outputs = {{.name = "files", .type = "files", .doc = "the file written"}},
+      .params = {{.name = "path",
+                  .type = ParamType::OutputPath,
+                  .default_value = "value.txt",
+                  .doc = "file to write, relative to the out folder"}},
+      .writes_files = true,
+  };
 }
 
 void write_compute(ComputeContext& ctx) {
@@ -61,12 +72,12 @@ void write_compute(ComputeContext& ctx) {
 }
 
 NodeSpec spin_spec() {
-  NodeSpec s;
-  s.type = "apitest.spin";
-  s.doc = "Works until cancelled (checking the token every millisecond). Defined by the embedding tests.";
-  s.outputs = {{"out", "number", "never produced"}};
-  s.cache = CachePolicy::None;
-  return s;
+  return {
+      .type = "apitest.spin",
+      .doc = "Works until cancelled (checking the token every millisecond). Defined by the embedding tests.",
+      .outputs = {{.name = "out", .type = "number", .doc = "never produced"}},
+      .cache = CachePolicy::None,
+  };
 }
 
 void spin_compute(ComputeContext& ctx) {

@@ -29,14 +29,19 @@ std::mutex g_log_mutex;
 std::vector<NodeRun> g_log;
 
 NodeSpec record_spec() {
-  NodeSpec s;
-  s.type = "test.record";
-  s.doc = "Test node: sleeps, outputs 1 + sum of inputs, logs its start and end.";
-  s.inputs = {{"in", "number", "numbers", false, true}};
-  s.outputs = {{"out", "number", "1 + sum"}};
-  s.params = {{"ms", ParamType::Int, 0, "sleep", 0.0, 10000.0}};
-  s.cache = texgraph::CachePolicy::None;
-  return s;
+  return {
+      .type = "test.record",
+      .doc = "Test node: sleeps, outputs 1 + sum of inputs, logs its start and end.",
+      .inputs = {{.name = "in", .type = "number", .doc = "numbers", .required = false, .multi = true}},
+      .outputs = {{.name = "out", .type = "number", .doc = "1 + sum"}},
+      .params = {{.name = "ms",
+                  .type = ParamType::Int,
+                  .default_value = 0,
+                  .doc = "sleep",
+                  .min = 0.0,
+                  .max = 10000.0}},
+      .cache = texgraph::CachePolicy::None,
+  };
 }
 void record_compute(ComputeContext& ctx) {
   NodeRun r{ctx.node_id(), Clock::now(), {}};
@@ -52,12 +57,12 @@ TEXGRAPH_REGISTER_NODE(record_spec(), record_compute);
 
 // test.throw: fails with an exception that is not a NodeError (a bug in a node).
 NodeSpec throw_spec() {
-  NodeSpec s;
-  s.type = "test.throw";
-  s.doc = "Test node: throws std::runtime_error.";
-  s.outputs = {{"out", "number", "never"}};
-  s.cache = texgraph::CachePolicy::None;
-  return s;
+  return {
+      .type = "test.throw",
+      .doc = "Test node: throws std::runtime_error.",
+      .outputs = {{.name = "out", .type = "number", .doc = "never"}},
+      .cache = texgraph::CachePolicy::None,
+  };
 }
 TEXGRAPH_REGISTER_NODE(throw_spec(),
                        [](ComputeContext&) { throw std::runtime_error("vector index out of range"); });

@@ -554,17 +554,21 @@ namespace {
 
 // test.range: a node whose params are checked together (first <= last), as animation.sample checks frames.
 texgraph::NodeSpec range_spec() {
-  texgraph::NodeSpec s;
-  s.type = "test.range";
-  s.doc = "Test node: refuses a reversed [first, last] before anything runs.";
-  s.outputs = {{"out", "number", "last - first"}};
-  s.params = {{"span", texgraph::ParamType::IntPair, json::array({1, 2}), "[first, last]"}};
-  s.cache = texgraph::CachePolicy::None;
-  s.check_params = [](const texgraph::ParamView& p) {
-    auto [first, last] = p.get_int_pair("span");
-    if (first > last) throw texgraph::NodeError("span", "first must not be after last");
+  return {
+      .type = "test.range",
+      .doc = "Test node: refuses a reversed [first, last] before anything runs.",
+      .outputs = {{.name = "out", .type = "number", .doc = "last - first"}},
+      .params = {{.name = "span",
+                  .type = texgraph::ParamType::IntPair,
+                  .default_value = json::array({1, 2}),
+                  .doc = "[first, last]"}},
+      .cache = texgraph::CachePolicy::None,
+      .check_params =
+          [](const texgraph::ParamView& p) {
+            auto [first, last] = p.get_int_pair("span");
+            if (first > last) throw texgraph::NodeError("span", "first must not be after last");
+          },
   };
-  return s;
 }
 void range_compute(texgraph::ComputeContext& ctx) {
   auto [first, last] = ctx.params().get_int_pair("span");

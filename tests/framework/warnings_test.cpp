@@ -19,10 +19,13 @@ const bool registered = [] {
   NodeSpec s;
   s.type = "test.warn";
   s.doc = "Adds `add` to its input and warns `message` (a test node).";
-  s.inputs = {{"in", "number", "a number", false}};
-  s.outputs = {{"out", "number", "in + add"}};
-  s.params = {{"message", ParamType::String, "", "warning to give; empty gives none"},
-              {"add", ParamType::Float, 0.0, "added to the input"}};
+  s.inputs = {{.name = "in", .type = "number", .doc = "a number", .required = false}};
+  s.outputs = {{.name = "out", .type = "number", .doc = "in + add"}};
+  s.params = {{.name = "message",
+               .type = ParamType::String,
+               .default_value = "",
+               .doc = "warning to give; empty gives none"},
+              {.name = "add", .type = ParamType::Float, .default_value = 0.0, .doc = "added to the input"}};
   texgraph::register_node_type(
       s,
       [](texgraph::ComputeContext& ctx) {

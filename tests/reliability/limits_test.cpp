@@ -10,15 +10,15 @@ namespace {
 
 // reliability.ask_image: asks for a width x height x channels float image, then allocates it.
 NodeSpec ask_spec() {
-  NodeSpec s;
-  s.type = "reliability.ask_image";
-  s.doc = "Test node: checks an image size with the context, then allocates it.";
-  s.outputs = {{"image", "image", "the image"}};
-  s.params = {{"width", ParamType::Int, 8, "pixels across"},
-              {"height", ParamType::Int, 8, "pixels down"},
-              {"channels", ParamType::Int, 1, "channels"}};
-  s.cache = CachePolicy::None;
-  return s;
+  return {
+      .type = "reliability.ask_image",
+      .doc = "Test node: checks an image size with the context, then allocates it.",
+      .outputs = {{.name = "image", .type = "image", .doc = "the image"}},
+      .params = {{.name = "width", .type = ParamType::Int, .default_value = 8, .doc = "pixels across"},
+                 {.name = "height", .type = ParamType::Int, .default_value = 8, .doc = "pixels down"},
+                 {.name = "channels", .type = ParamType::Int, .default_value = 1, .doc = "channels"}},
+      .cache = CachePolicy::None,
+  };
 }
 void ask_compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();

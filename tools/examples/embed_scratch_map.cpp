@@ -19,14 +19,18 @@ namespace {
 // framework validates params, caches the result under a key that covers them, and reports errors
 // as "<graph>: node '<id>' param '<p>': <message>".
 texgraph::NodeSpec coverage_spec() {
-  texgraph::NodeSpec s;
-  s.type = "host.coverage";
-  s.doc = "Share of the texels of channel 0 above `level` (how much of the part is scratched).";
-  s.inputs = {{"image", "image", "a density or count map"}};
-  s.outputs = {{"share", "number", "fraction of texels above level, in [0, 1]"}};
-  s.params = {{"level", texgraph::ParamType::Float, 0.0, "texels above this count as scratched", 0.0, {}}};
-  s.cache = texgraph::CachePolicy::Memory;  // cheap: never worth a disk entry
-  return s;
+  return {
+      .type = "host.coverage",
+      .doc = "Share of the texels of channel 0 above `level` (how much of the part is scratched).",
+      .inputs = {{.name = "image", .type = "image", .doc = "a density or count map"}},
+      .outputs = {{.name = "share", .type = "number", .doc = "fraction of texels above level, in [0, 1]"}},
+      .params = {{.name = "level",
+                  .type = texgraph::ParamType::Float,
+                  .default_value = 0.0,
+                  .doc = "texels above this count as scratched",
+                  .min = 0.0}},
+      .cache = texgraph::CachePolicy::Memory,  // cheap: never worth a disk entry
+  };
 }
 
 void coverage(texgraph::ComputeContext& ctx) {

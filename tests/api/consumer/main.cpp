@@ -21,13 +21,12 @@ void triple(texgraph::ComputeContext& ctx) {
 }  // namespace
 
 int main() {
-  texgraph::NodeSpec spec;
-  spec.type = "consumer.triple";
-  spec.doc = "Three times its input.";
-  spec.inputs = {{"in", "number", "a number"}};
-  spec.outputs = {{"out", "number", "three times it"}};
-  spec.cache = texgraph::CachePolicy::Memory;
-  texgraph::register_node_type(spec, triple);
+  texgraph::register_node_type({.type = "consumer.triple",
+                                .doc = "Three times its input.",
+                                .inputs = {{.name = "in", .type = "number", .doc = "a number"}},
+                                .outputs = {{.name = "out", .type = "number", .doc = "three times it"}},
+                                .cache = texgraph::CachePolicy::Memory},
+                               triple);
 
   try {
     auto graph = texgraph::Graph::load_string(R"({
