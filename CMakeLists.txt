@@ -17,9 +17,8 @@ include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TexgraphDependencies)
 
-# -Wno-missing-field-initializers: node specs use aggregate initialisation with trailing defaults.
 # -Wno-restrict: GCC 12 reports false positives inside std::string's operator+ (GCC bug 105651).
-set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter -Wno-missing-field-initializers)
+set(TEXGRAPH_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND TEXGRAPH_WARNINGS -Wno-restrict)  # a GCC-only flag: clang would warn about it
 endif()

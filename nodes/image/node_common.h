@@ -91,6 +91,20 @@ inline std::pair<int, int> auto_resolution_param(const ComputeContext& ctx, int6
   return resolution_param(ctx, "resolution", channels);
 }
 
+// An image of role `role` whose tiles are f(tile) for each tile of `in`, in order; cancellation is checked
+// and progress reported after each tile.
+template <class F>
+std::shared_ptr<Image> map_tiles(ComputeContext& ctx, const Image& in, ImageRole role, F&& f) {
+  auto out = std::make_shared<Image>();
+  out->role = role;
+  for (size_t i = 0; i < in.tiles.size(); ++i) {
+    out->tiles.push_back({in.tiles[i].udim, f(in.tiles[i])});
+    ctx.check_cancelled();
+    ctx.progress(double(i + 1) / double(in.tiles.size()));
+  }
+  return out;
+}
+
 // The tile of `img` with this udim, or null.
 inline const ImageBuffer* find_tile(const Image& img, int udim) {
   for (const ImageTile& t : img.tiles)

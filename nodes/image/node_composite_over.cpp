@@ -67,9 +67,9 @@ void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto fg = image_input(ctx, "fg"), bg = image_input(ctx, "bg"), mask = image_input(ctx, "mask", false);
   const float padding = float(p.get_float("padding"));
-  const bool premult = p.get_enum("mode", kAlphaModes) == AlphaMode::Premultiplied;
+  const AlphaMode mode = p.get_enum("mode", kAlphaModes);
   const bool allow = p.get_bool("resize");
-  if (mask && premult)
+  if (mask && mode == AlphaMode::Premultiplied)
     throw NodeError("mode", "the masked (thesis) blend works on straight alpha; use mode = straight");
   auto out = std::make_shared<Image>();
   out->role = bg->role;
@@ -89,9 +89,7 @@ void compute(ComputeContext& ctx) {
         return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding);
       });
     } else {
-      o = blame("fg", [&] {
-        return over(fgb, bt.buffer, premult ? AlphaMode::Premultiplied : AlphaMode::Straight);
-      });
+      o = blame("fg", [&] { return over(fgb, bt.buffer, mode); });
     }
     out->tiles.push_back({bt.udim, std::move(o)});
     ctx.check_cancelled();

@@ -4,9 +4,7 @@
 #include <memory>
 
 #include "image/box_filter.h"
-#include "image/island_map.h"
-#include "image/node_common.h"
-#include "texgraph/contacts.h"
+#include "image/node_island_filter.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -57,30 +55,17 @@ void compute(ComputeContext& ctx) {
   auto in = image_input(ctx, "image");
   const double radius_uv = p.get_float("radius_uv");
   const Edge edge = p.get_enum("edge", kEdges);
-  const bool islands = p.get_bool("island_aware");
-  auto layout = ctx.input_as<UvLayout>("layout");
-  if (islands && !layout) throw NodeError("island_aware", "island_aware needs the 'layout' input connected");
-  auto out = std::make_shared<Image>();
-  out->role = in->role;
-  for (size_t i = 0; i < in->tiles.size(); ++i) {
-    const ImageTile& t = in->tiles[i];
-    const int r = radius_uv > 0
-                      ? int(std::lround(radius_uv * double(std::max(t.buffer.width, t.buffer.height))))
-                      : int(p.get_int("radius"));
-    ImageBuffer b;
-    if (islands) {
-      const IslandMap m = blame(
-          "layout", [&] { return rasterize_islands(*layout, t.buffer.width, t.buffer.height, t.udim); });
-      ctx.check_cancelled();
-      b = blame("radius", [&] { return box_filter(t.buffer, m, r, edge); });
-    } else {
-      b = blame("radius", [&] { return box_filter(t.buffer, r, edge); });
-    }
-    out->tiles.push_back({t.udim, std::move(b)});
-    ctx.check_cancelled();
-    ctx.progress(double(i + 1) / double(in->tiles.size()));
-  }
-  ctx.set_output("image", out);
+  const auto layout = island_layout(ctx);
+  ctx.set_output("image", map_tiles(ctx, *in, in->role, [&](const ImageTile& t) {
+                   const int r =
+                       radius_uv > 0
+                           ? int(std::lround(radius_uv * double(std::max(t.buffer.width, t.buffer.height))))
+                           : int(p.get_int("radius"));
+                   if (!layout) return blame("radius", [&] { return box_filter(t.buffer, r, edge); });
+                   const IslandMap m = tile_islands(*layout, t);
+                   ctx.check_cancelled();
+                   return blame("radius", [&] { return box_filter(t.buffer, m, r, edge); });
+                 }));
 }
 
 }  // namespace
