@@ -121,23 +121,9 @@ void run(const ImageBuffer& src, const IslandMap* islands, int r, Edge edge, Ima
   const std::vector<Region> regions = detail::regions_for(src, islands, threads);
   const int32_t* ids = islands ? islands->id.data() : nullptr;
   detail::for_region_chunks(regions, chunk_rows_for(r), threads, [&](const Region& g, int ya, int yb) {
-    switch (src.channels) {
-      case 1:
-        box_chunk<Masked, 1>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      case 2:
-        box_chunk<Masked, 2>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      case 3:
-        box_chunk<Masked, 3>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      case 4:
-        box_chunk<Masked, 4>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      default:
-        box_chunk<Masked, 0>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-    }
+    detail::with_channel_count(src.channels, [&](auto ct) {
+      box_chunk<Masked, decltype(ct)::value>(src, ids, g, ya, yb, r, edge, dst);
+    });
   });
 }
 

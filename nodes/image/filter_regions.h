@@ -3,6 +3,7 @@
 // box), the column map of a region's "virtual" columns (the region widened by the filter radius, each
 // mapped to a source column through the edge mode) and the fixed task layout.
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "image/edge.h"
@@ -61,6 +62,24 @@ void for_region_chunks(const std::vector<Region>& regions, int chunk_rows, int t
     for (int64_t t = a; t < b; ++t)
       f(regions[tasks[size_t(t)].region], tasks[size_t(t)].ya, tasks[size_t(t)].yb);
   });
+}
+
+// Calls f(std::integral_constant<int, C>{}) with C = channels for 1 to 4 channels, else C = 0 (any count):
+// the filters' inner loops are compiled for the common channel counts.
+template <class F>
+void with_channel_count(int channels, F&& f) {
+  switch (channels) {
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
+    default:
+      return f(std::integral_constant<int, 0>{});
+  }
 }
 
 }  // namespace texgraph::imaging::detail

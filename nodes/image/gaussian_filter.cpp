@@ -88,23 +88,9 @@ void run(const ImageBuffer& src, const IslandMap* islands, const std::vector<flo
   const std::vector<Region> regions = detail::regions_for(src, islands, threads);
   const int32_t* ids = islands ? islands->id.data() : nullptr;
   detail::for_region_chunks(regions, kChunkRows, threads, [&](const Region& g, int ya, int yb) {
-    switch (src.channels) {
-      case 1:
-        gauss_chunk<Masked, 1>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      case 2:
-        gauss_chunk<Masked, 2>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      case 3:
-        gauss_chunk<Masked, 3>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      case 4:
-        gauss_chunk<Masked, 4>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      default:
-        gauss_chunk<Masked, 0>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-    }
+    detail::with_channel_count(src.channels, [&](auto ct) {
+      gauss_chunk<Masked, decltype(ct)::value>(src, ids, g, ya, yb, k, edge, dst);
+    });
   });
 }
 
