@@ -25,6 +25,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 add_subdirectory(framework)
+add_subdirectory(domain)
 add_subdirectory(nodes)
 add_subdirectory(tools)
 if(TEXGRAPH_BUILD_PYTHON)

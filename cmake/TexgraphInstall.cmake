@@ -2,6 +2,7 @@
 #
 #   <dir>/lib/libtexgraph.so*              the runtime (framework + every node family)
 #   <dir>/include/texgraph/*.h             the public API (needs only nlohmann-json and glm)
+#   <dir>/include/texgraph/domain/*.h      the domain value types (contacts, UV layouts, samples, meshes)
 #   <dir>/bin/graphrun                     finds libtexgraph through RPATH $ORIGIN/../lib
 #   <dir>/share/texgraph/graphs/*.json     the shipped graphs (`graphrun scratch_default.json`)
 #   <dir>/lib/cmake/texgraph/              find_package(texgraph CONFIG) -> texgraph::texgraph, texgraph::graphrun
@@ -56,14 +57,13 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/include/texgraph
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
   PATTERN "cache.h" EXCLUDE PATTERN "hash.h" EXCLUDE PATTERN "atomic_file.h" EXCLUDE
   PATTERN "output_file.h" EXCLUDE)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/domain/include/texgraph/domain
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texgraph FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/texgraph/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texgraph)
 
-# Shipped graphs and resource files (resources compiled into the library need nothing here).
+# Shipped graphs (resources such as the built-in scenes and textures are compiled into the library).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/graphs/
   DESTINATION ${TEXGRAPH_INSTALL_DATADIR}/graphs FILES_MATCHING PATTERN "*.json")
-if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/resources)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION ${TEXGRAPH_INSTALL_DATADIR}/resources)
-endif()
 
 install(EXPORT texgraphTargets NAMESPACE texgraph:: DESTINATION ${TEXGRAPH_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/texgraphConfig.cmake.in

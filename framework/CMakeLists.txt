@@ -2,7 +2,6 @@ add_library(texgraph_framework OBJECT
   src/hash.cpp
   src/value.cpp
   src/image.cpp
-  src/contacts.cpp
   src/huge_page_allocator.cpp
   src/node.cpp
   src/node_values.cpp
@@ -50,6 +49,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${PROJECT_BINARY_DIR}/in
 file(GLOB_RECURSE _texgraph_id_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/framework/src/*.cpp ${PROJECT_SOURCE_DIR}/framework/src/*.h
   ${PROJECT_SOURCE_DIR}/framework/include/*.h
+  ${PROJECT_SOURCE_DIR}/domain/*.cpp ${PROJECT_SOURCE_DIR}/domain/*.h
   ${PROJECT_SOURCE_DIR}/nodes/*.cpp ${PROJECT_SOURCE_DIR}/nodes/*.h)
 string(REPLACE ";" "\n" _texgraph_id_list "${_texgraph_id_sources}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_id_sources.txt CONTENT "${_texgraph_id_list}\n")

@@ -3,7 +3,7 @@
 function(texgraph_node_family name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   add_library(texgraph_nodes_${name} OBJECT ${F_SOURCES})
-  target_link_libraries(texgraph_nodes_${name} PUBLIC texgraph_framework ${F_LIBS})
+  target_link_libraries(texgraph_nodes_${name} PUBLIC texgraph_framework texgraph_domain ${F_LIBS})
   target_include_directories(texgraph_nodes_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/nodes>)
   target_compile_options(texgraph_nodes_${name} PRIVATE ${TEXGRAPH_WARNINGS})
   set_property(GLOBAL APPEND PROPERTY TEXGRAPH_NODE_FAMILIES texgraph_nodes_${name})
@@ -13,11 +13,11 @@ foreach(family util scene proximity image analysis export)
   add_subdirectory(${family})
 endforeach()
 
-# The runtime library: framework plus every node family.
+# The runtime library: framework, domain types and every node family.
 get_property(families GLOBAL PROPERTY TEXGRAPH_NODE_FAMILIES)
 add_library(texgraph SHARED)
 add_library(texgraph::texgraph ALIAS texgraph)
-target_link_libraries(texgraph PUBLIC texgraph_framework ${families})
+target_link_libraries(texgraph PUBLIC texgraph_framework texgraph_domain ${families})
 set_target_properties(texgraph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # Only texgraph's own symbols are exported (tests/api checks the list: api_exported_symbols).
 target_link_options(texgraph PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libtexgraph.map")

@@ -7,7 +7,7 @@ include(GoogleTest)
 function(texgraph_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE texgraph_framework ${T_LIBS} GTest::gtest GTest::gtest_main TBB::tbb)
+  target_link_libraries(${name} PRIVATE texgraph_framework texgraph_domain ${T_LIBS} GTest::gtest GTest::gtest_main TBB::tbb)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/nodes ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${TEXGRAPH_WARNINGS})
   target_compile_definitions(${name} PRIVATE

@@ -68,12 +68,17 @@ std::string format_bytes(double b) {
   return fmt::format("{:.1f} KiB", b / kib);
 }
 
+std::string memory_refusal(uint64_t budget, double bytes, const std::string& node_type,
+                           const std::string& what, const std::string& lower) {
+  if (!(bytes > double(budget))) return "";
+  return fmt::format("{} would need {} for {}; lower {}, or raise --max-memory (budget {})", node_type,
+                     format_bytes(bytes), what, lower, format_bytes(double(budget)));
+}
+
 void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type,
                          const std::string& param, const std::string& what, const std::string& lower) {
-  if (!(bytes > double(budget))) return;
-  throw NodeError(
-      param, fmt::format("{} would need {} for {}; lower {}, or raise --max-memory (budget {})", node_type,
-                         format_bytes(bytes), what, lower, format_bytes(double(budget))));
+  std::string refusal = memory_refusal(budget, bytes, node_type, what, lower);
+  if (!refusal.empty()) throw NodeError(param, refusal);
 }
 
 void ComputeContext::check_memory(const std::string& param, double bytes, const std::string& what,

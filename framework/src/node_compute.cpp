@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "port_checks.h"
-#include "texgraph/contacts.h"
 #include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 
@@ -78,11 +77,10 @@ ValuePtr NodeComputeContext::produce(const LazyValue& lazy, const EvalNode& src,
                                      const std::string& port) const {
   try {
     ValuePtr v = lazy.materialize();
-    // An empty contact stream is known to be empty only now; its producer left the warning to us.
-    if (auto* stream = dynamic_cast<const ContactStream*>(&lazy); stream && stream->when_empty)
-      if (auto* c = dynamic_cast<const Contacts*>(v.get()); c && c->size() == 0)
-        for (auto& w : stream->when_empty())
-          warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(w)});
+    // What only making the value tells (an empty stream, say); its producer left the warning to us.
+    if (v)
+      for (auto& w : lazy.warnings_about(*v))
+        warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(w)});
     return v;
   } catch (...) {
     const auto& outs = src.node->type->spec.outputs;

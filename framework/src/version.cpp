@@ -1,5 +1,7 @@
+#include "texgraph/version.h"
+
 #include "build_id.h"
-#include "texgraph/texgraph.h"
+#include "texgraph/registry.h"
 
 namespace texgraph {
 const char* version() { return TEXGRAPH_VERSION; }

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
 #include "texgraph/image.h"
 
 namespace texgraph {

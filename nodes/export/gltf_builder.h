@@ -15,6 +15,7 @@ using json = nlohmann::json;
 // glTF's numeric codes.
 enum class Component : int { UnsignedByte = 5121, UnsignedShort = 5123, UnsignedInt = 5125, Float = 5126 };
 enum class Target : int { None = 0, ArrayBuffer = 34962, ElementArrayBuffer = 34963 };
+enum class PrimitiveMode : int { Triangles = 4 };
 
 // "SCALAR", "VEC2", "VEC3", "VEC4" or "MAT4" for 1, 2, 3, 4 or 16 components.
 const char* accessor_type(int components);

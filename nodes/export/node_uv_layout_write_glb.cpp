@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "export/uv_layout_glb.h"
-#include "scene/samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/samples.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/image.h"
 #include "texgraph/node.h"
 #include "texgraph/output_file.h"

@@ -155,7 +155,9 @@ json primitive(Builder& b, const SceneMesh& m, const PrimitiveSpec& spec,
     attributes["JOINTS_0"] = b.add_uints(joints.data(), n, 4, Component::UnsignedShort, Target::ArrayBuffer);
     attributes["WEIGHTS_0"] = b.add_floats(weights.data(), n, 4);
   }
-  json p = {{"attributes", attributes}, {"indices", b.add_indices(indices)}, {"mode", 4}};
+  json p = {{"attributes", attributes},
+            {"indices", b.add_indices(indices)},
+            {"mode", int(PrimitiveMode::Triangles)}};
   if (spec.material >= 0) p["material"] = spec.material;
   if (corners && corners->variant_materials && !corners->variant_materials->empty()) {
     json mappings = json::array();

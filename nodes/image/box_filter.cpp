@@ -51,25 +51,23 @@ void box_chunk(const ImageBuffer& src, const int32_t* ids, const Region& g, int 
         if (nz[k] == 0) sum[k] = 0.0;
       }
     };
-    for (int j = 0; j < cm.run_begin; ++j)
-      if (cm.src[size_t(j)] >= 0) column(j, cm.src[size_t(j)]);
-    if constexpr (!Masked) {
-      // The contiguous stretch as one flat, vectorizable loop.
-      const size_t len = size_t(cm.run_end - cm.run_begin) * size_t(C);
-      const float* p = row + size_t(cm.run_src) * size_t(C);
-      double* sp = sum.data() + size_t(cm.run_begin) * size_t(C);
-      int32_t* zp = nz.data() + size_t(cm.run_begin) * size_t(C);
-      for (size_t k = 0; k < len; ++k) {
-        const float v = p[k];
-        const int32_t z = zp[k] + sign * int32_t(v != 0.f);
-        zp[k] = z;
-        sp[k] = z == 0 ? 0.0 : sp[k] + s * double(v);
+    cm.visit(column, [&] {
+      if constexpr (!Masked) {
+        // The contiguous stretch as one flat, vectorizable loop.
+        const size_t len = size_t(cm.run_end - cm.run_begin) * size_t(C);
+        const float* p = row + size_t(cm.run_src) * size_t(C);
+        double* sp = sum.data() + size_t(cm.run_begin) * size_t(C);
+        int32_t* zp = nz.data() + size_t(cm.run_begin) * size_t(C);
+        for (size_t k = 0; k < len; ++k) {
+          const float v = p[k];
+          const int32_t z = zp[k] + sign * int32_t(v != 0.f);
+          zp[k] = z;
+          sp[k] = z == 0 ? 0.0 : sp[k] + s * double(v);
+        }
+      } else {
+        for (int j = cm.run_begin; j < cm.run_end; ++j) column(j, cm.run_src + (j - cm.run_begin));
       }
-    } else {
-      for (int j = cm.run_begin; j < cm.run_end; ++j) column(j, cm.run_src + (j - cm.run_begin));
-    }
-    for (int j = cm.run_end; j < VW; ++j)
-      if (cm.src[size_t(j)] >= 0) column(j, cm.src[size_t(j)]);
+    });
   };
 
   for (int y = ya - r; y <= ya + r; ++y) update(y, +1);
@@ -118,27 +116,11 @@ void box_chunk(const ImageBuffer& src, const int32_t* ids, const Region& g, int 
 
 template <bool Masked>
 void run(const ImageBuffer& src, const IslandMap* islands, int r, Edge edge, ImageBuffer& dst, int threads) {
-  const std::vector<Region> regions = detail::regions_for(src, islands, threads);
   const int32_t* ids = islands ? islands->id.data() : nullptr;
-  detail::for_region_chunks(regions, chunk_rows_for(r), threads, [&](const Region& g, int ya, int yb) {
-    switch (src.channels) {
-      case 1:
-        box_chunk<Masked, 1>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      case 2:
-        box_chunk<Masked, 2>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      case 3:
-        box_chunk<Masked, 3>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      case 4:
-        box_chunk<Masked, 4>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-      default:
-        box_chunk<Masked, 0>(src, ids, g, ya, yb, r, edge, dst);
-        break;
-    }
-  });
+  detail::filter_chunks(src, islands, chunk_rows_for(r), threads,
+                        [&](const Region& g, int ya, int yb, auto ct) {
+                          box_chunk<Masked, decltype(ct)::value>(src, ids, g, ya, yb, r, edge, dst);
+                        });
 }
 
 void check(const ImageBuffer& src, int radius) {
@@ -159,10 +141,7 @@ ImageBuffer box_filter(const ImageBuffer& src, int radius, Edge edge, int thread
 
 ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int radius, Edge edge, int threads) {
   check(src, radius);
-  if (islands.width != src.width || islands.height != src.height)
-    throw std::invalid_argument("island map is " + std::to_string(islands.width) + "x" +
-                                std::to_string(islands.height) + ", image is " + std::to_string(src.width) +
-                                "x" + std::to_string(src.height));
+  detail::check_island_map_size(src, islands);
   ImageBuffer dst = copy_buffer(src);
   if (radius == 0 || src.pixels.empty()) return dst;
   run<true>(src, &islands, radius, edge, dst, threads);

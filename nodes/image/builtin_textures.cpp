@@ -9,6 +9,7 @@
 #include "image/parallel.h"
 #include "image/scratch_pattern.h"
 #include "image/srgb.h"
+#include "texgraph/builtin_source.h"
 
 namespace texgraph::imaging {
 
@@ -87,8 +88,9 @@ Image builtin_texture(const std::string& name, int W, int H, int threads) {
     return Image(scratch_pattern(p, nullptr, threads).color, ImageRole::Color);
   }
   std::string known;
-  for (const auto& n : builtin_texture_names()) known += (known.empty() ? "" : ", ") + ("builtin:" + n);
-  throw std::invalid_argument("unknown builtin texture 'builtin:" + name + "' (known: " + known + ")");
+  for (const auto& n : builtin_texture_names()) known += (known.empty() ? "" : ", ") + builtin_source(n);
+  throw std::invalid_argument("unknown builtin texture '" + builtin_source(name) + "' (known: " + known +
+                              ")");
 }
 
 }  // namespace texgraph::imaging

@@ -16,18 +16,4 @@ bool parse_edge(const std::string& s, Edge& out) {
   return true;
 }
 
-const char* edge_name(Edge e) {
-  switch (e) {
-    case Edge::Clamp:
-      return "clamp";
-    case Edge::Zero:
-      return "zero";
-    case Edge::Mirror:
-      return "mirror";
-    case Edge::Wrap:
-      return "wrap";
-  }
-  return "?";
-}
-
 }  // namespace texgraph::imaging

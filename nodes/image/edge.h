@@ -35,6 +35,5 @@ inline int edge_index(int i, int n, Edge e) {
 
 // Parses "clamp" | "zero" | "mirror" | "wrap"; returns false if unknown.
 bool parse_edge(const std::string& s, Edge& out);
-const char* edge_name(Edge e);
 
 }  // namespace texgraph::imaging

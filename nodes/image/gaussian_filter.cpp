@@ -47,18 +47,16 @@ void gauss_chunk(const ImageBuffer& src, const int32_t* ids, const Region& g, in
         for (int c = 0; c < C; ++c)
           col[size_t(j) * size_t(C) + size_t(c)] += m * row[size_t(x) * size_t(C) + size_t(c)];
       };
-      for (int j = 0; j < cm.run_begin; ++j)
-        if (cm.src[size_t(j)] >= 0) column(j, cm.src[size_t(j)]);
-      if constexpr (!Masked) {
-        const size_t len = size_t(cm.run_end - cm.run_begin) * size_t(C);
-        const float* p = row + size_t(cm.run_src) * size_t(C);
-        float* q = col.data() + size_t(cm.run_begin) * size_t(C);
-        for (size_t i = 0; i < len; ++i) q[i] += w * p[i];
-      } else {
-        for (int j = cm.run_begin; j < cm.run_end; ++j) column(j, cm.run_src + (j - cm.run_begin));
-      }
-      for (int j = cm.run_end; j < VW; ++j)
-        if (cm.src[size_t(j)] >= 0) column(j, cm.src[size_t(j)]);
+      cm.visit(column, [&] {
+        if constexpr (!Masked) {
+          const size_t len = size_t(cm.run_end - cm.run_begin) * size_t(C);
+          const float* p = row + size_t(cm.run_src) * size_t(C);
+          float* q = col.data() + size_t(cm.run_begin) * size_t(C);
+          for (size_t i = 0; i < len; ++i) q[i] += w * p[i];
+        } else {
+          for (int j = cm.run_begin; j < cm.run_end; ++j) column(j, cm.run_src + (j - cm.run_begin));
+        }
+      });
     }
     // Horizontal pass.
     float* out = dst.pixels.data() + (size_t(y) * size_t(W) + size_t(g.x0)) * size_t(C);
@@ -85,26 +83,9 @@ void gauss_chunk(const ImageBuffer& src, const int32_t* ids, const Region& g, in
 template <bool Masked>
 void run(const ImageBuffer& src, const IslandMap* islands, const std::vector<float>& k, Edge edge,
          ImageBuffer& dst, int threads) {
-  const std::vector<Region> regions = detail::regions_for(src, islands, threads);
   const int32_t* ids = islands ? islands->id.data() : nullptr;
-  detail::for_region_chunks(regions, kChunkRows, threads, [&](const Region& g, int ya, int yb) {
-    switch (src.channels) {
-      case 1:
-        gauss_chunk<Masked, 1>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      case 2:
-        gauss_chunk<Masked, 2>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      case 3:
-        gauss_chunk<Masked, 3>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      case 4:
-        gauss_chunk<Masked, 4>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-      default:
-        gauss_chunk<Masked, 0>(src, ids, g, ya, yb, k, edge, dst);
-        break;
-    }
+  detail::filter_chunks(src, islands, kChunkRows, threads, [&](const Region& g, int ya, int yb, auto ct) {
+    gauss_chunk<Masked, decltype(ct)::value>(src, ids, g, ya, yb, k, edge, dst);
   });
 }
 
@@ -137,10 +118,7 @@ ImageBuffer gaussian_filter(const ImageBuffer& src, double sigma, Edge edge, int
 ImageBuffer gaussian_filter(const ImageBuffer& src, const IslandMap& islands, double sigma, Edge edge,
                             int threads) {
   check(src);
-  if (islands.width != src.width || islands.height != src.height)
-    throw std::invalid_argument("island map is " + std::to_string(islands.width) + "x" +
-                                std::to_string(islands.height) + ", image is " + std::to_string(src.width) +
-                                "x" + std::to_string(src.height));
+  detail::check_island_map_size(src, islands);
   const std::vector<float> k = gaussian_kernel(sigma);
   ImageBuffer dst = copy_buffer(src);
   if (k.size() == 1 || src.pixels.empty()) return dst;

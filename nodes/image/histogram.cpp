@@ -232,16 +232,6 @@ class Binner {
 
 }  // namespace
 
-bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y) {
-  int tu, tv;
-  if (!tile_of(u, v, tu, tv)) return false;
-  const double lu = double(u) - tu, lv = double(v) - tv;
-  udim = 1001 + tu + 10 * tv;
-  x = std::clamp(int(std::floor(lu * width)), 0, width - 1);
-  y = height - 1 - std::clamp(int(std::floor(lv * height)), 0, height - 1);
-  return true;
-}
-
 HistogramAccumulator::HistogramAccumulator(const HistogramParams& p, uint64_t memory_budget)
     : params_(p), memory_budget_(memory_budget) {
   if (p.width <= 0 || p.height <= 0) throw std::invalid_argument("resolution must be positive");

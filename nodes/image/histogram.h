@@ -21,7 +21,7 @@
 #include <span>
 #include <vector>
 
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {
@@ -55,10 +55,6 @@ struct HistogramResult {
   std::vector<ImageTile> extremes;
   size_t dropped = 0;  // contacts outside the UDIM range
 };
-
-// Tile and texel of a UV; false if outside the UDIM range. Computed in double so that u = x/W exactly
-// (representable) lands in texel x.
-bool texel_of(float u, float v, int width, int height, int& udim, int& x, int& y);
 
 __extension__ typedef __int128 FixedSum;  // a sum of contributions in units of 2^-48
 

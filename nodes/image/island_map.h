@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "texgraph/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 
 namespace texgraph::imaging {
 

@@ -65,22 +65,18 @@ void compute(ComputeContext& ctx) {
     tiles.push_back(&t.buffer);
   }
   const double norm = normalization(tiles, mode, p.get_float("percentile"), p.get_float("value"));
-  auto out = std::make_shared<Image>();
-  out->role = ImageRole::Color;
   auto mask = ctx.input_as<Image>("mask");
-  for (size_t i = 0; i < in->tiles.size(); ++i) {
-    out->tiles.push_back({in->tiles[i].udim, colormap(in->tiles[i].buffer, map, norm)});
-    if (mask) {
-      const ImageBuffer* m = nullptr;
-      for (const ImageTile& t : mask->tiles)
-        if (t.udim == in->tiles[i].udim) m = &t.buffer;
-      if (!m || !apply_contact_mask(out->tiles.back().buffer, *m))
-        throw NodeError("mask", "the mask must have the image's size and UDIM tiles");
-    }
-    ctx.check_cancelled();
-    ctx.progress(double(i + 1) / double(in->tiles.size()));
-  }
-  ctx.set_output("image", out);
+  ctx.set_output("image", map_tiles(ctx, *in, ImageRole::Color, [&](const ImageTile& t) {
+                   ImageBuffer b = colormap(t.buffer, map, norm);
+                   if (mask) {
+                     const ImageBuffer* m = nullptr;
+                     for (const ImageTile& mt : mask->tiles)
+                       if (mt.udim == t.udim) m = &mt.buffer;
+                     if (!m || !apply_contact_mask(b, *m))
+                       throw NodeError("mask", "the mask must have the image's size and UDIM tiles");
+                   }
+                   return b;
+                 }));
 }
 
 }  // namespace

@@ -104,4 +104,23 @@ inline const std::vector<std::string>& edge_choices() {
   return c;
 }
 
+// The 'edge' param of the filters: what lies beyond the border.
+inline ParamSpec edge_param_spec(const std::string& doc) {
+  return {"edge", ParamType::Enum, "clamp", doc, {}, {}, edge_choices()};
+}
+
+// An image made tile by tile from `in`: f(tile) gives the new tile's buffer, under the same UDIM, in
+// the same order; between tiles the compute can be cancelled, and progress counts tiles.
+template <class F>
+std::shared_ptr<Image> map_tiles(ComputeContext& ctx, const Image& in, ImageRole role, F&& f) {
+  auto out = std::make_shared<Image>();
+  out->role = role;
+  for (size_t i = 0; i < in.tiles.size(); ++i) {
+    out->tiles.push_back({in.tiles[i].udim, f(in.tiles[i])});
+    ctx.check_cancelled();
+    ctx.progress(double(i + 1) / double(in.tiles.size()));
+  }
+  return out;
+}
+
 }  // namespace texgraph::imaging::nodes

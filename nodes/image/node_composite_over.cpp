@@ -66,33 +66,24 @@ void compute(ComputeContext& ctx) {
   const bool allow = p.get_bool("resize");
   if (mask && premult)
     throw NodeError("mode", "the masked (thesis) blend works on straight alpha; use mode = straight");
-  auto out = std::make_shared<Image>();
-  out->role = bg->role;
-  for (size_t i = 0; i < bg->tiles.size(); ++i) {
-    const ImageTile& bt = bg->tiles[i];
-    ctx.check_image_size("bg", bt.buffer.width, bt.buffer.height, 4);
-    const ImageBuffer* f = matching_tile(*fg, bt.udim);
-    if (!f) throw NodeError("fg", "has no tile " + std::to_string(bt.udim) + " to put over bg's");
-    const ImageBuffer fgb = fit(*f, bt.buffer, allow, "fg");
-    ImageBuffer o;
-    if (mask) {
-      const ImageBuffer* m = find_tile(*mask, bt.udim);
-      // No heat map for this tile: nothing is scratched there.
-      const ImageBuffer mb =
-          m ? fit(*m, bt.buffer, allow, "mask") : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
-      o = blame("fg", [&] {
-        return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding);
-      });
-    } else {
-      o = blame("fg", [&] {
-        return over(fgb, bt.buffer, premult ? AlphaMode::Premultiplied : AlphaMode::Straight);
-      });
-    }
-    out->tiles.push_back({bt.udim, std::move(o)});
-    ctx.check_cancelled();
-    ctx.progress(double(i + 1) / double(bg->tiles.size()));
-  }
-  ctx.set_output("image", out);
+  ctx.set_output("image", map_tiles(ctx, *bg, bg->role, [&](const ImageTile& bt) {
+                   ctx.check_image_size("bg", bt.buffer.width, bt.buffer.height, 4);
+                   const ImageBuffer* f = matching_tile(*fg, bt.udim);
+                   if (!f)
+                     throw NodeError("fg", "has no tile " + std::to_string(bt.udim) + " to put over bg's");
+                   const ImageBuffer fgb = fit(*f, bt.buffer, allow, "fg");
+                   if (!mask)
+                     return blame("fg", [&] {
+                       return over(fgb, bt.buffer, premult ? AlphaMode::Premultiplied : AlphaMode::Straight);
+                     });
+                   const ImageBuffer* m = find_tile(*mask, bt.udim);
+                   // No heat map for this tile: nothing is scratched there.
+                   const ImageBuffer mb = m ? fit(*m, bt.buffer, allow, "mask")
+                                            : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+                   return blame("fg", [&] {
+                     return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding);
+                   });
+                 }));
 }
 
 }  // namespace

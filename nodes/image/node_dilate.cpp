@@ -4,7 +4,7 @@
 #include "image/dilate.h"
 #include "image/island_map.h"
 #include "image/node_common.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 
 namespace texgraph::imaging::nodes {
 namespace {

@@ -4,9 +4,7 @@
 #include <memory>
 
 #include "image/box_filter.h"
-#include "image/island_map.h"
-#include "image/node_common.h"
-#include "texgraph/contacts.h"
+#include "image/node_filter_common.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -21,8 +19,7 @@ NodeSpec spec() {
       "and a 'layout', each texel averages only the window texels of its own UV island (normalized "
       "convolution), so nothing bleeds across islands; texels outside every island are left as they are.";
   s.inputs = {{"image", "image", "image to smooth (any channels, every UDIM tile)"},
-              {"layout", "uvlayout",
-               "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware", false}};
+              layout_input_spec("the scratchee's UV layout (proximity.filter's 'layout'), for island_aware")};
   s.outputs = {{"image", "image", "smoothed image, same role and tiles"}};
   s.params = {
       {"radius", ParamType::Int, 3, "window half-size in texels (0 copies)", 0.0, 4096.0},
@@ -31,48 +28,24 @@ NodeSpec spec() {
        "replacing "
        "radius, so the same graph looks the same at any resolution",
        0.0, 1.0},
-      {"edge",
-       ParamType::Enum,
-       "clamp",
-       "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)",
-       {},
-       {},
-       edge_choices()},
-      {"island_aware", ParamType::Bool, false,
-       "restrict each texel's window to its UV island (needs 'layout')"},
+      edge_param_spec("beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)"),
+      island_aware_spec("restrict each texel's window to its UV island (needs 'layout')"),
   };
   return s;
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
-  auto in = image_input(ctx, "image");
   const double radius_uv = p.get_float("radius_uv");
   const Edge edge = edge_param(p);
-  const bool islands = p.get_bool("island_aware");
-  auto layout = ctx.input_as<UvLayout>("layout");
-  if (islands && !layout) throw NodeError("island_aware", "island_aware needs the 'layout' input connected");
-  auto out = std::make_shared<Image>();
-  out->role = in->role;
-  for (size_t i = 0; i < in->tiles.size(); ++i) {
-    const ImageTile& t = in->tiles[i];
+  compute_filter(ctx, [&](const ImageTile& t, const IslandMap* islands) {
     const int r = radius_uv > 0
                       ? int(std::lround(radius_uv * double(std::max(t.buffer.width, t.buffer.height))))
                       : int(p.get_int("radius"));
-    ImageBuffer b;
-    if (islands) {
-      const IslandMap m = blame(
-          "layout", [&] { return rasterize_islands(*layout, t.buffer.width, t.buffer.height, t.udim); });
-      ctx.check_cancelled();
-      b = blame("radius", [&] { return box_filter(t.buffer, m, r, edge); });
-    } else {
-      b = blame("radius", [&] { return box_filter(t.buffer, r, edge); });
-    }
-    out->tiles.push_back({t.udim, std::move(b)});
-    ctx.check_cancelled();
-    ctx.progress(double(i + 1) / double(in->tiles.size()));
-  }
-  ctx.set_output("image", out);
+    return blame("radius", [&] {
+      return islands ? box_filter(t.buffer, *islands, r, edge) : box_filter(t.buffer, r, edge);
+    });
+  });
 }
 
 }  // namespace

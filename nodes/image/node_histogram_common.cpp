@@ -4,7 +4,7 @@
 
 #include "image/buffer.h"
 #include "image/node_common.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
 
 namespace texgraph::imaging::nodes {
 

@@ -7,6 +7,7 @@
 #include "image/builtin_textures.h"
 #include "image/image_io.h"
 #include "image/node_common.h"
+#include "texgraph/builtin_source.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -40,10 +41,11 @@ NodeSpec spec() {
       {"channels", ParamType::StringList, json::array(),
        "channels to keep, by name (R, A) or index; empty = all"},
   };
+  s.params[0].is_pattern = is_udim_pattern;
   // <UDIM> paths are not single files: their tiles' sizes and times go into the cache key.
   s.hash_extra = [](const ParamView& p) {
     const std::string path = p.get_path("path");
-    if (path.find("<UDIM>") == std::string::npos) return std::string();
+    if (!is_udim_pattern(path)) return std::string();
     std::ostringstream key;
     const size_t at = path.find("<UDIM>");
     for (int u = 1001; u <= 1999; ++u) {
@@ -64,9 +66,9 @@ void compute(ComputeContext& ctx) {
   const std::string path = p.get_path("path");
   const std::string role = p.get_string("role");
   Image img;
-  if (path.rfind("builtin:", 0) == 0) {
+  if (is_builtin(path)) {
     const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
-    img = blame("path", [&] { return builtin_texture(path.substr(8), w, h); });
+    img = blame("path", [&] { return builtin_texture(std::string(builtin_name(path)), w, h); });
     if (role == "data") img.role = ImageRole::Data;
   } else {
     ReadOptions o;

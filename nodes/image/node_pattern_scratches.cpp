@@ -11,9 +11,10 @@
 #include "image/resample.h"
 #include "image/scratch_pattern.h"
 #include "image/texel_density.h"
-#include "scene/length_units.h"
-#include "scene/samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/builtin_source.h"
+#include "texgraph/domain/length_units.h"
+#include "texgraph/domain/samples.h"
+#include "texgraph/domain/uv_layout.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -130,6 +131,7 @@ NodeSpec spec() {
        "stroke's start (no hooks where the motion reverses)",
        0.0, 180.0},
   };
+  s.params[0].is_pattern = is_udim_pattern;
   s.check_params = [](const ParamView& p) {
     check_auto_resolution(p);
     const bool world = p.get_string("units") == "world";
@@ -137,7 +139,7 @@ NodeSpec spec() {
       const json& v = p.raw(name);
       if (!world && !v.is_number())
         throw NodeError(name, "with units = uv expected a number (UV units), got " + v.dump());
-      const scene::Length l = scene::parse_length(v, name);
+      const Length l = parse_length(v, name);
       if (std::string(name) != "spacing" && !(l.value > 0)) throw NodeError(name, "must be > 0");
     }
   };
@@ -231,7 +233,7 @@ void compute(ComputeContext& ctx) {
   }
   const double metres = samples ? samples->metres_per_unit() : 0.0;
   auto length_param = [&](const char* name) {
-    return scene::to_scene_units(scene::parse_length(p.raw(name), name), metres, name);
+    return to_scene_units(parse_length(p.raw(name), name), metres, name);
   };
   sp.length = length_param("length");
   sp.width_uv = length_param("width");
@@ -291,7 +293,7 @@ void compute(ComputeContext& ctx) {
     sp.contact_depth = &depth;
   }
   const std::string source = p.get_path("source");
-  if (source != "builtin:procedural") {
+  if (!(is_builtin(source) && builtin_name(source) == "procedural")) {
     ScratchImages f = file_imagery(source, sp, wear);
     ctx.set_output("image", std::make_shared<Image>(to_output_size(std::move(f.color)), ImageRole::Color));
     ctx.set_output("height", std::make_shared<Image>(to_output_size(std::move(f.height)), ImageRole::Data));

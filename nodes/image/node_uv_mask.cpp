@@ -5,7 +5,8 @@
 
 #include "image/island_map.h"
 #include "image/node_common.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 
 namespace texgraph::imaging::nodes {
 namespace {

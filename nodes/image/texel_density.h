@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-#include "texgraph/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "proximity/proximity_error.h"
 #include "proximity/query_order.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/uv_islands.h"
-#include "texgraph/node.h"
 
 namespace texgraph::proximity {
 
@@ -18,9 +18,10 @@ float effective_penetration(const ProximitySettings& s) {
 }
 
 void validate(const ProximitySettings& s) {
-  if (!std::isfinite(s.threshold)) throw NodeError("threshold", "must be a finite number");
-  if (s.threshold < 0.f) throw NodeError("threshold", "must be >= 0");
-  if (!std::isfinite(s.penetration)) throw NodeError("penetration", "must be a finite number");
+  if (!std::isfinite(s.threshold)) throw ProximityError(ProximityInput::Threshold, "must be a finite number");
+  if (s.threshold < 0.f) throw ProximityError(ProximityInput::Threshold, "must be >= 0");
+  if (!std::isfinite(s.penetration))
+    throw ProximityError(ProximityInput::Penetration, "must be a finite number");
 }
 
 namespace {
@@ -149,9 +150,9 @@ class FilterSource final : public ChunkSource {
         const ScratcheeCursor& cur = cursors[scratchees.model_of_pair[p]];
         samples.scratcher_points(p, t, pos, vel);
         if (vel.size() != pos.size())
-          throw NodeError("samples", "scratcher '" + samples.pair(p).scratcher +
-                                         "': " + std::to_string(pos.size()) + " points but " +
-                                         std::to_string(vel.size()) + " velocities");
+          throw ProximityError(ProximityInput::Samples, "scratcher '" + samples.pair(p).scratcher + "': " +
+                                                            std::to_string(pos.size()) + " points but " +
+                                                            std::to_string(vel.size()) + " velocities");
         // Blocks of at most kBlock points: a block's points, velocities and records stay within a few
         // megabytes while they are read out of order.
         for (size_t b0 = 0; b0 < pos.size(); b0 += kBlock) {

@@ -23,8 +23,9 @@
 
 #include "proximity/contact_math.h"
 #include "proximity/time_chunks.h"
-#include "scene/samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
+#include "texgraph/domain/samples.h"
+#include "texgraph/domain/uv_layout.h"
 
 namespace texgraph::proximity {
 
@@ -41,8 +42,8 @@ struct ProximitySettings {
 
 // The penetration tolerance in use (resolves the "half the threshold" default).
 float effective_penetration(const ProximitySettings& s);
-// Throws NodeError naming the param for a threshold or penetration that is NaN or infinite, or a negative
-// threshold.
+// Throws ProximityError (Threshold, Penetration) for a threshold or penetration that is NaN or
+// infinite, or a negative threshold.
 void validate(const ProximitySettings& s);
 
 struct ProximityResult {
@@ -50,7 +51,7 @@ struct ProximityResult {
   std::shared_ptr<UvLayout> layout;
 };
 
-// Every pair must have the same scratchee (NodeError("samples") otherwise): contacts of several
+// Every pair must have the same scratchee (ProximityError on Samples otherwise): contacts of several
 // scratchers land in one UV layout.
 ProximityResult filter_contacts(const Samples& samples, const ProximitySettings& settings,
                                 const ProgressFn& progress = {});

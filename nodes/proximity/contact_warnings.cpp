@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "proximity/scratchee_model.h"
-#include "scene/length_units.h"
+#include "texgraph/domain/length_units.h"
 
 namespace texgraph::proximity {
 
@@ -28,8 +28,8 @@ double diagonal(const std::vector<glm::vec3>& pts) {
 }  // namespace
 
 double threshold_in_scene_units(const json& value, const Samples& samples) {
-  const scene::Length length = scene::parse_length(value, "threshold");
-  return scene::to_scene_units(length, samples.metres_per_unit(), "threshold");
+  const Length length = parse_length(value, "threshold");
+  return to_scene_units(length, samples.metres_per_unit(), "threshold");
 }
 
 float effective_min_speed(double min_speed, double threshold) {
@@ -69,14 +69,13 @@ std::vector<std::string> setup_warnings(const Samples& samples, double threshold
   samples.scratchee_world_positions(0, 0, world);
   const double size = diagonal(world);
   if (size > 0 && threshold > 0.1 * size)
-    out.push_back("threshold " + scene::describe_length(threshold, unit) +
-                  " is more than 10% of scratchee '" + pair.scratchee + "' (" +
-                  scene::describe_length(size, unit) +
+    out.push_back("threshold " + describe_length(threshold, unit) + " is more than 10% of scratchee '" +
+                  pair.scratchee + "' (" + describe_length(size, unit) +
                   " across): contacts cover much of it; is the threshold in the scene's units?");
   if (size > 0 && threshold > 0 && threshold < 1e-5 * size)
-    out.push_back("threshold " + scene::describe_length(threshold, unit) +
+    out.push_back("threshold " + describe_length(threshold, unit) +
                   " is below what float positions resolve on scratchee '" + pair.scratchee + "' (" +
-                  scene::describe_length(size, unit) + " across)");
+                  describe_length(size, unit) + " across)");
   if (point_samples && samples.has_scratcher_surface()) {
     samples.scratcher_surface_positions(0, 0, world);
     double area = 0;
@@ -87,8 +86,8 @@ std::vector<std::string> setup_warnings(const Samples& samples, double threshold
     const double spacing = n ? std::sqrt(area / double(n)) : 0;
     if (threshold > 0 && spacing > 2 * threshold)
       out.push_back("scratcher '" + pair.scratcher + "' is sampled at " + std::to_string(n) +
-                    " points about " + scene::describe_length(spacing, unit) +
-                    " apart, more than twice the threshold " + scene::describe_length(threshold, unit) +
+                    " points about " + describe_length(spacing, unit) +
+                    " apart, more than twice the threshold " + describe_length(threshold, unit) +
                     ": contacts will be sparse dots, not the swept footprint (use sampling 'surface' with a "
                     "threshold-based spacing, or a higher density)");
   }
@@ -102,13 +101,13 @@ std::vector<std::string> no_contacts_warning(const Samples& samples, double thre
   const ClosestApproach c = closest_approach(samples);
   std::string w;
   if (c.found && c.distance <= threshold && min_speed > 0)
-    w = "no contacts: the parts came within the threshold " + scene::describe_length(threshold, unit) +
+    w = "no contacts: the parts came within the threshold " + describe_length(threshold, unit) +
         " but never slid past each other faster than min_speed " + num(min_speed) +
         " units/s (they move rigidly together?); min_speed 0 keeps every contact";
   else
-    w = "no contacts: nothing came within the threshold " + scene::describe_length(threshold, unit);
+    w = "no contacts: nothing came within the threshold " + describe_length(threshold, unit);
   if (c.found)
-    w += "; the closest approach seen was " + scene::describe_length(c.distance, unit) + " at frame " +
+    w += "; the closest approach seen was " + describe_length(c.distance, unit) + " at frame " +
          num(c.frame) + " ('" + samples.pair(c.pair).scratcher + "' to '" + samples.pair(c.pair).scratchee +
          "')";
   out.push_back(w + "; the maps are blank");

@@ -6,8 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/samples.h"
 #include "texgraph/node.h"
 
 namespace texgraph::proximity {

@@ -2,7 +2,8 @@
 // space (thin adapter over contact_extract.h, where side, weights and strokes are documented).
 #include "proximity/contact_extract.h"
 #include "proximity/contact_warnings.h"
-#include "scene/length_units.h"
+#include "proximity/node_errors.h"
+#include "texgraph/domain/length_units.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -63,7 +64,7 @@ NodeSpec spec() {
     const json& t = p.raw("threshold");
     if (t.is_number() && t.get<double>() < 0)
       throw NodeError("threshold", t.dump() + " is below the minimum 0");
-    scene::parse_length(t, "threshold");
+    parse_length(t, "threshold");
   };
   return s;
 }
@@ -82,8 +83,11 @@ void compute(ComputeContext& ctx) {
   cfg.penetration = float(p.get_float("penetration"));
   cfg.memory_budget = ctx.memory_budget();
   // Checked and prepared here; the contacts are computed as consumers stream (histogram) or read them.
-  auto result = proximity::filter_contact_stream(samples, cfg);
-  for (const auto& w : proximity::setup_warnings(*samples, threshold, true)) ctx.warn(w);
+  auto result = proximity::map_proximity_errors([&] {
+    auto r = proximity::filter_contact_stream(samples, cfg);
+    for (const auto& w : proximity::setup_warnings(*samples, threshold, true)) ctx.warn(w);
+    return r;
+  });
   // Whether there are any contacts is known only once they are computed: the consumer says so.
   result.contacts->when_empty = [samples, threshold, min_speed = cfg.min_speed] {
     return proximity::no_contacts_warning(*samples, threshold, min_speed);

@@ -1,8 +1,9 @@
 // proximity.texels: every texel of the scratchee's UV layout tested against the scratcher's surface
 // at every sampled time (thin adapter over texel_bake.h, which documents culling, side and fields).
 #include "proximity/contact_warnings.h"
+#include "proximity/node_errors.h"
 #include "proximity/texel_bake.h"
-#include "scene/length_units.h"
+#include "texgraph/domain/length_units.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -68,7 +69,7 @@ NodeSpec spec() {
     const json& t = p.raw("threshold");
     if (t.is_number() && t.get<double>() < 0)
       throw NodeError("threshold", t.dump() + " is below the minimum 0");
-    scene::parse_length(t, "threshold");
+    parse_length(t, "threshold");
   };
   return s;
 }
@@ -92,8 +93,11 @@ void compute(ComputeContext& ctx) {
   cfg.penetration = float(p.get_float("penetration"));
   cfg.memory_budget = ctx.memory_budget();
   // Checked and rasterized here; the contacts are computed as consumers stream (histogram) or read them.
-  auto result = proximity::texel_contact_stream(samples, cfg);
-  for (const auto& w : proximity::setup_warnings(*samples, threshold, false)) ctx.warn(w);
+  auto result = proximity::map_proximity_errors([&] {
+    auto r = proximity::texel_contact_stream(samples, cfg);
+    for (const auto& w : proximity::setup_warnings(*samples, threshold, false)) ctx.warn(w);
+    return r;
+  });
   // Whether there are any contacts is known only once they are computed: the consumer says so.
   result.contacts->when_empty = [samples, threshold, min_speed = cfg.min_speed] {
     return proximity::no_contacts_warning(*samples, threshold, min_speed);

@@ -8,8 +8,8 @@
 #include <glm/matrix.hpp>
 #include <string>
 
+#include "proximity/proximity_error.h"
 #include "proximity/uv_islands.h"
-#include "texgraph/node.h"
 
 namespace texgraph::proximity {
 namespace {
@@ -69,15 +69,18 @@ void check_scratchee_mesh(const Samples& samples, size_t pair) {
   const size_t nv = m.positions.size();
   for (const glm::uvec3& t : m.triangles)
     if (t.x >= nv || t.y >= nv || t.z >= nv)
-      throw NodeError("samples", "scratchee '" + name + "' has a triangle index out of range");
+      throw ProximityError(ProximityInput::Samples,
+                           "scratchee '" + name + "' has a triangle index out of range");
   const int set = samples.scratchee_uv_set(pair);
   if (set < 0 || size_t(set) >= m.uv_sets.size())
-    throw NodeError("samples", "scratchee '" + name + "' has no UV set " + std::to_string(set) + " (it has " +
-                                   std::to_string(m.uv_sets.size()) + ")");
+    throw ProximityError(ProximityInput::Samples, "scratchee '" + name + "' has no UV set " +
+                                                      std::to_string(set) + " (it has " +
+                                                      std::to_string(m.uv_sets.size()) + ")");
   const size_t nuv = m.uv_sets[size_t(set)].size();
   if (nuv != nv)
-    throw NodeError("samples", "scratchee '" + name + "': UV set has " + std::to_string(nuv) +
-                                   " entries for " + std::to_string(nv) + " vertices");
+    throw ProximityError(ProximityInput::Samples, "scratchee '" + name + "': UV set has " +
+                                                      std::to_string(nuv) + " entries for " +
+                                                      std::to_string(nv) + " vertices");
 }
 
 ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
@@ -95,7 +98,8 @@ ScratcheeModel::ScratcheeModel(const Samples& samples, size_t pair)
   const glm::dmat4 m0 = samples.scratchee_transform(pair, 0);
   const double det = glm::determinant(glm::dmat3(m0));
   if (!finite_matrix(m0) || !(std::abs(det) > 1e-300))
-    throw NodeError("samples", "scratchee '" + name + "' has a singular transform at the first sampled time");
+    throw ProximityError(ProximityInput::Samples,
+                         "scratchee '" + name + "' has a singular transform at the first sampled time");
   ref_inv_ = glm::inverse(m0);
   ref_mirrored_ = det < 0.0;
   ref_positions_.resize(nv);
@@ -140,9 +144,10 @@ PairScratchees make_pair_scratchees(const Samples& samples) {
   for (size_t p = 0; p < pairs; ++p) {
     const std::string name = samples.pair(p).scratchee;
     if (p > 0 && name != samples.pair(0).scratchee)
-      throw NodeError("samples",
-                      "pairs have different scratchees ('" + samples.pair(0).scratchee + "' and '" + name +
-                          "'): contacts would mix two UV layouts; use one proximity node per scratchee");
+      throw ProximityError(ProximityInput::Samples,
+                           "pairs have different scratchees ('" + samples.pair(0).scratchee + "' and '" +
+                               name +
+                               "'): contacts would mix two UV layouts; use one proximity node per scratchee");
     size_t found = out.models.size();
     for (size_t m = 0; m < out.models.size(); ++m)
       if (&out.models[m]->mesh() == &samples.scratchee_mesh(p) &&
@@ -161,10 +166,10 @@ void ScratcheeCursor::fetch(size_t t, std::vector<glm::vec3>& out) const {
   const ScratcheeModel& m = *model_;
   m.samples().scratchee_world_positions(m.pair(), t, out);
   if (out.size() != m.mesh().positions.size())
-    throw NodeError("samples", "scratchee '" + m.samples().pair(m.pair()).scratchee + "' has " +
-                                   std::to_string(out.size()) + " vertices at time index " +
-                                   std::to_string(t) + ", its mesh has " +
-                                   std::to_string(m.mesh().positions.size()));
+    throw ProximityError(ProximityInput::Samples,
+                         "scratchee '" + m.samples().pair(m.pair()).scratchee + "' has " +
+                             std::to_string(out.size()) + " vertices at time index " + std::to_string(t) +
+                             ", its mesh has " + std::to_string(m.mesh().positions.size()));
 }
 
 void ScratcheeCursor::place_world(const std::vector<glm::vec3>& positions) {
@@ -188,7 +193,8 @@ void ScratcheeCursor::seek(size_t t) {
   if (m.rigid()) {
     const glm::dmat4 mt = s.scratchee_transform(m.pair(), t);
     if (!finite_matrix(mt))
-      throw NodeError("samples", "scratchee transform is not finite at time index " + std::to_string(t));
+      throw ProximityError(ProximityInput::Samples,
+                           "scratchee transform is not finite at time index " + std::to_string(t));
     mirror_ = glm::determinant(glm::dmat3(mt)) < 0.0;
     const glm::dmat4 a = mt * m.reference_inverse();
     double scale = 1.0;

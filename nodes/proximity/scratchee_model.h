@@ -21,8 +21,8 @@
 
 #include "proximity/contact_math.h"
 #include "proximity/triangle_bvh.h"
-#include "scene/samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/samples.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/huge_page_allocator.h"
 
 namespace texgraph::proximity {
@@ -34,9 +34,10 @@ struct SurfaceHit {
   float distance = 0.f;      // world space, unsigned
 };
 
-// What a contact needs of its triangle: the unit geometric normal and the UV Jacobian, in world space.
-// What a contact needs of its triangle, in one cache line: contacts land on random triangles, and
-// gathering the normal, the Jacobian and three corner UVs from separate arrays cost a miss each.
+// What a contact needs of its triangle, in one cache line: the unit geometric normal, the UV Jacobian
+// and the three corner UVs (in reference space for a rigid scratchee's precomputed frames, in world
+// space from ScratcheeCursor::frame). Contacts land on random triangles, and gathering these from
+// separate arrays cost a miss each.
 struct alignas(64) TriangleFrame {
   glm::vec3 normal{0.f};
   UvJacobian jacobian;
@@ -52,7 +53,7 @@ std::vector<glm::vec3> area_weighted_normals(const std::vector<glm::vec3>& posit
 class ScratcheeModel {
  public:
   // Validates the mesh (indices, UV set) and, for a rigid scratchee, builds the reference BVH.
-  // Throws NodeError("samples", ...) for a malformed scratchee.
+  // Throws ProximityError (Samples) for a malformed scratchee.
   ScratcheeModel(const Samples& samples, size_t pair);
 
   const Samples& samples() const { return *samples_; }
@@ -68,7 +69,6 @@ class ScratcheeModel {
   // Per triangle, in reference space (rigid only): geometric normal (outward, mirroring undone) and UV
   // Jacobian.
   const HugePageVector<TriangleFrame>& reference_frames() const { return ref_frames_; }
-  bool reference_mirrored() const { return ref_mirrored_; }
 
  private:
   const Samples* samples_;
@@ -99,7 +99,8 @@ class ScratcheeCursor {
   glm::vec3 geometric_normal(uint32_t tri) const;
   // The same for world corners already at hand (from triangle()).
   glm::vec3 normal_of(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) const;
-  // Geometric normal and UV Jacobian of a triangle at the current time (precomputed for rigid motion).
+  // The triangle's frame at the current time, in world space (from the precomputed reference frame
+  // for rigid motion).
   TriangleFrame frame(uint32_t tri) const;
   // Unit interpolated shading normal in world space (area-weighted from the current vertices
   // when the mesh has none, and always for deforming scratchees).
@@ -142,7 +143,7 @@ class ScratcheeCursor {
 };
 
 // The scratchee model of every pair; pairs sharing a scratchee mesh object share one model (one BVH).
-// All pairs must name the same scratchee: NodeError("samples") otherwise.
+// All pairs must name the same scratchee: ProximityError (Samples) otherwise.
 struct PairScratchees {
   std::vector<std::unique_ptr<ScratcheeModel>> models;
   std::vector<size_t> model_of_pair;
@@ -150,7 +151,7 @@ struct PairScratchees {
 PairScratchees make_pair_scratchees(const Samples& samples);
 
 // Checks a pair's scratchee mesh (indices in range, the UV set present with one UV per vertex):
-// NodeError("samples", ...) otherwise.
+// ProximityError (Samples) otherwise.
 void check_scratchee_mesh(const Samples& samples, size_t pair);
 
 // What both proximity nodes set up before their queries: the pairs' scratchee models and the UV

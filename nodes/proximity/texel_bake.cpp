@@ -11,11 +11,11 @@
 
 #include "image/histogram.h"
 #include "proximity/closest_point.h"
+#include "proximity/proximity_error.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/texel_raster.h"
 #include "proximity/triangle_bvh.h"
 #include "proximity/uv_islands.h"
-#include "texgraph/node.h"
 
 namespace texgraph::proximity {
 namespace {
@@ -82,8 +82,8 @@ class ScratcherCursor {
     if (!built_) {
       for (const glm::uvec3& tri : tris_)
         if (tri.x >= space_.size() || tri.y >= space_.size() || tri.z >= space_.size())
-          throw NodeError("samples",
-                          "scratcher '" + s_.pair(pair_).scratcher + "' has a triangle index out of range");
+          throw ProximityError(ProximityInput::Samples, "scratcher '" + s_.pair(pair_).scratcher +
+                                                            "' has a triangle index out of range");
       bvh_.build(space_, tris_, TriangleBvh::Usage::Dynamic);
       built_ = true;
       vertex_count_ = space_.size();
@@ -111,8 +111,8 @@ class ScratcherCursor {
   void fetch(size_t t, std::vector<glm::vec3>& out) const {
     s_.scratcher_surface_positions(pair_, t, out);
     if (built_ && out.size() != vertex_count_)
-      throw NodeError("samples",
-                      "scratcher '" + s_.pair(pair_).scratcher + "' changes its vertex count over time");
+      throw ProximityError(ProximityInput::Samples,
+                           "scratcher '" + s_.pair(pair_).scratcher + "' changes its vertex count over time");
   }
 
   const Samples& s_;
@@ -313,11 +313,11 @@ class TexelSource final : public ChunkSource {
     const size_t per_texel = 2 * sizeof(float) + (weighted ? sizeof(imaging::FixedSum) : 0) +
                              (direction ? 2 * sizeof(imaging::FixedSum) : 0);
     const size_t workers = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
-    check_memory_budget(cfg_.memory_budget, double(workers) * double(n) * double(per_texel),
-                        "proximity.texels", "resolution",
-                        fmt::format("per-texel sums of {} texels (resolution {}x{}) x {} thread(s)", n,
-                                    cfg_.width, cfg_.height, workers),
-                        "'resolution' or the thread count");
+    refuse_over_budget(cfg_.memory_budget, double(workers) * double(n) * double(per_texel),
+                       ProximityInput::Resolution, "proximity.texels",
+                       fmt::format("per-texel sums of {} texels (resolution {}x{}) x {} thread(s)", n,
+                                   cfg_.width, cfg_.height, workers),
+                       "'resolution' or the thread count");
     struct Totals {
       std::vector<uint32_t> count;
       std::vector<float> min_distance;
@@ -409,6 +409,7 @@ class TexelSource final : public ChunkSource {
 };
 
 // texel mode's contacts as a graph value: streamed or listed, and summed per texel for a histogram.
+// As SourceStream, it maps the errors of the kernels it runs to the node's params.
 class TexelStream final : public ContactStream, public imaging::UvSumSource {
  public:
   explicit TexelStream(std::shared_ptr<const TexelSource> source) : source_(std::move(source)) {}
@@ -416,16 +417,18 @@ class TexelStream final : public ContactStream, public imaging::UvSumSource {
   float threshold() const override { return source_->threshold(); }
   void stream(size_t t_begin, size_t t_end, const ContactStream::Sink& sink,
               const Progress& progress) const override {
-    stream_contacts(*source_, t_begin, t_end, sink, progress);
+    map_proximity_errors([&] { stream_contacts(*source_, t_begin, t_end, sink, progress); });
   }
   void uv_sums(size_t t_begin, size_t t_end, imaging::HistWeight weight, bool direction,
                const imaging::UvSumSource::Sink& sink,
                const std::function<void(double)>& progress) const override {
-    source_->uv_sums(t_begin, t_end, weight, direction, sink, progress);
+    map_proximity_errors([&] { source_->uv_sums(t_begin, t_end, weight, direction, sink, progress); });
   }
 
  protected:
-  std::shared_ptr<const Contacts> compute_all() const override { return collect_contacts(*source_, {}); }
+  std::shared_ptr<const Contacts> compute_all() const override {
+    return map_proximity_errors([&] { return collect_contacts(*source_, {}); });
+  }
 
  private:
   std::shared_ptr<const TexelSource> source_;
@@ -438,11 +441,11 @@ std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shar
   base.threshold = cfg.threshold, base.penetration = cfg.penetration;
   validate(base);
   if (cfg.width < 1 || cfg.height < 1 || cfg.width > 65535 || cfg.height > 65535)
-    throw NodeError("resolution", "must be between 1 and 65535 texels on each side");
+    throw ProximityError(ProximityInput::Resolution, "must be between 1 and 65535 texels on each side");
   if (samples.pair_count() == 0) return nullptr;
   if (!samples.has_scratcher_surface())
-    throw NodeError(
-        "samples",
+    throw ProximityError(
+        ProximityInput::Samples,
         "proximity.texels needs the scratcher's surface (triangles), which this samples value does "
         "not provide (Samples::has_scratcher_surface)");
   // The texel list is at most one entry per texel of each UDIM tile the layout spans.
@@ -464,8 +467,8 @@ std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shar
       }
     tile_count = std::max<size_t>(tile_count, 1);
     const double bytes = double(tile_count) * double(cfg.width) * double(cfg.height) * double(sizeof(Texel));
-    check_memory_budget(
-        cfg.memory_budget, bytes, "proximity.texels", "resolution",
+    refuse_over_budget(
+        cfg.memory_budget, bytes, ProximityInput::Resolution, "proximity.texels",
         fmt::format("the texels of resolution {}x{} x {} UDIM tile(s)", cfg.width, cfg.height, tile_count),
         "'resolution'");
   }
@@ -474,8 +477,8 @@ std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shar
   const ScratcheeModel& first = *scratchees.models[0];
   for (const auto& m : scratchees.models)
     if (m->mesh().triangles.size() != first.mesh().triangles.size())
-      throw NodeError("samples", "pairs give the scratchee '" + samples.pair(0).scratchee +
-                                     "' with different triangle counts");
+      throw ProximityError(ProximityInput::Samples, "pairs give the scratchee '" + samples.pair(0).scratchee +
+                                                        "' with different triangle counts");
   TexelSet texels = rasterize_texels(setup.layout->uv, setup.layout->triangles, cfg.width, cfg.height);
 
   std::vector<std::vector<Box>> ref_boxes(scratchees.models.size());

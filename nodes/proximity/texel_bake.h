@@ -20,7 +20,7 @@
 // (a texel does not move in UV, there is no stroke to draw). Ordered by time, pair, texel.
 //
 // The scratcher's surface comes from Samples::scratcher_triangles and scratcher_surface_positions;
-// NodeError("samples") when the Samples value has none (has_scratcher_surface() is false).
+// ProximityError (Samples) when the Samples value has none (has_scratcher_surface() is false).
 #include <cstddef>
 
 #include "proximity/contact_extract.h"

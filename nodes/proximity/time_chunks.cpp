@@ -160,9 +160,9 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
   const size_t base = out_.size();
   const size_t n = chunk.size();
   if (base + n > size_t(std::numeric_limits<int32_t>::max()))
-    throw NodeError("threshold",
-                    "more than 2^31 contacts (Contacts::previous is 32-bit): lower the threshold or "
-                    "sample fewer points or times");
+    throw ProximityError(ProximityInput::Threshold,
+                         "more than 2^31 contacts (Contacts::previous is 32-bit): lower the threshold or "
+                         "sample fewer points or times");
   const size_t need = base + n;
   if (need > out_.uv.capacity()) {
     // Grow to well beyond the projected total: each regrowth copies everything, while capacity
@@ -173,11 +173,11 @@ void ChunkMerger::operator()(ChunkContacts& chunk) {
     constexpr double kBytesPerContact = sizeof(glm::vec2) * 2 + sizeof(glm::vec3) + sizeof(float) * 5 +
                                         sizeof(uint32_t) * 3 + sizeof(int32_t);
     const double expected = per_time * double(time_count_);
-    check_memory_budget(memory_.budget, expected * kBytesPerContact, memory_.node_type, memory_.param,
-                        fmt::format("about {:.3g} contacts (projected from {:.3g} per sampled time over {} "
-                                    "times)",
-                                    expected, per_time, time_count_),
-                        memory_.lower);
+    refuse_over_budget(memory_.budget, expected * kBytesPerContact, memory_.input, memory_.node_type,
+                       fmt::format("about {:.3g} contacts (projected from {:.3g} per sampled time over {} "
+                                   "times)",
+                                   expected, per_time, time_count_),
+                       memory_.lower);
     out_.reserve(std::max({2 * need, projected, 2 * out_.uv.capacity()}));
   }
   populate_tail(out_, n);

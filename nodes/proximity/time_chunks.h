@@ -13,7 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "texgraph/contacts.h"
+#include "proximity/node_errors.h"
+#include "texgraph/domain/contacts.h"
 #include "texgraph/huge_page_allocator.h"
 
 namespace texgraph::proximity {
@@ -61,8 +62,8 @@ inline void stream_time_chunks(size_t time_count, size_t chunk_times, size_t chu
 // Refuses, before it is reserved, a contact list projected to outgrow the memory budget.
 struct MemoryCheck {
   uint64_t budget = UINT64_MAX;
-  std::string node_type = "proximity";
-  std::string param = "threshold";
+  std::string node_type = "proximity";  // for the message
+  ProximityInput input = ProximityInput::Threshold;
   std::string lower = "'threshold' or the sampled frames";
 };
 
@@ -108,18 +109,21 @@ class EmptyStream final : public ContactStream {
   size_t time_count_;
 };
 
-// A ChunkSource as a graph value: consumers stream it or materialize it.
+// A ChunkSource as a graph value: consumers stream it or materialize it. The kernels run as they do,
+// after the node's compute, so the errors they throw are mapped to the node's params here.
 class SourceStream final : public ContactStream {
  public:
   explicit SourceStream(std::shared_ptr<const ChunkSource> source) : source_(std::move(source)) {}
   size_t time_count() const override { return source_->time_count(); }
   float threshold() const override { return source_->threshold(); }
   void stream(size_t t_begin, size_t t_end, const Sink& sink, const Progress& progress) const override {
-    stream_contacts(*source_, t_begin, t_end, sink, progress);
+    map_proximity_errors([&] { stream_contacts(*source_, t_begin, t_end, sink, progress); });
   }
 
  protected:
-  std::shared_ptr<const Contacts> compute_all() const override { return collect_contacts(*source_, {}); }
+  std::shared_ptr<const Contacts> compute_all() const override {
+    return map_proximity_errors([&] { return collect_contacts(*source_, {}); });
+  }
 
  private:
   std::shared_ptr<const ChunkSource> source_;

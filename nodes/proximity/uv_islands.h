@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "scene/samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/samples.h"
+#include "texgraph/domain/uv_layout.h"
 
 namespace texgraph::proximity {
 

@@ -6,6 +6,7 @@
 #include "scene/animation_eval.h"
 #include "scene/noise.h"
 #include "scene/primitives.h"
+#include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
 namespace texgraph::scene {
@@ -33,10 +34,6 @@ double PendulumGeometry::end_radius() const { return arm_length * std::sin(rad(t
 
 double PendulumGeometry::contact_radius() const {
   return end_radius() - 0.5 * arm_width * std::cos(rad(tilt_deg));
-}
-
-double PendulumGeometry::swing_angle(double frame) const {
-  return -rad(swing_amplitude_deg) * std::cos(2 * kPi * frame / swing_period_frames);
 }
 
 int64_t pendulum_arm_vertices(int s) { return s <= 0 ? 8 : 8 * int64_t(s) + 10; }
@@ -72,7 +69,7 @@ std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& p, const Pendul
                     "too many arm vertices (" + std::to_string(pendulum_arm_vertices(p.subdivisions)) + ")");
 
   auto scene = std::make_shared<Scene>();
-  scene->source = "builtin:pendulum";
+  scene->source = builtin_source("pendulum");
   scene->fps = p.fps;
   scene->fps_from_file = true;
 

@@ -51,8 +51,6 @@ struct PendulumGeometry {
   glm::dvec2 uv_of(double x, double z) const { return {0.5 + x / plate_size, 0.5 - z / plate_size}; }
   glm::dvec2 pivot_uv() const { return uv_of(pivot_x, pivot_z); }
   double end_radius_uv() const { return end_radius() / plate_size; }
-  // Swing angle (radians) about +Y at a frame.
-  double swing_angle(double frame) const;
 };
 
 struct PendulumParams {

@@ -6,6 +6,7 @@
 #include "scene/animation_eval.h"
 #include "scene/builtin_pendulum.h"
 #include "scene/primitives.h"
+#include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
 namespace texgraph::scene {
@@ -36,7 +37,7 @@ std::shared_ptr<Scene> make_robot_scene(const RobotParams& p, const RobotGeometr
   if (!std::isfinite(p.noise_amplitude_deg) || p.noise_amplitude_deg < 0)
     throw NodeError("noise_amplitude", "must be a finite angle >= 0 (degrees)");
   auto scene = std::make_shared<Scene>();
-  scene->source = "builtin:robot";
+  scene->source = builtin_source("robot");
   scene->fps = p.fps;
   scene->fps_from_file = true;
   scene->meshes.push_back(

@@ -7,11 +7,10 @@
 #include <streambuf>
 
 #include "scene/primitives.h"
+#include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
 namespace texgraph::scene {
-
-bool is_host_source(const std::string& source) { return source.rfind(kHostPrefix, 0) == 0; }
 
 namespace {
 
@@ -114,7 +113,7 @@ std::shared_ptr<Scene> build_host_scene(const std::string& name, double fps,
     if (!std::isfinite(frames[k]) || (k > 0 && !(frames[k] > frames[k - 1])))
       throw NodeError("source", "host scene frame numbers must be finite and ascending");
   auto s = std::make_shared<Scene>();
-  s->source = std::string(kHostPrefix) + name;
+  s->source = host_source(name);
   s->fps = fps;
   s->fps_from_file = true;
   s->sequence_frames = frames;
@@ -151,12 +150,12 @@ std::vector<std::string> host_scene_names() {
 }
 
 HostScene find_host_scene(const std::string& source) {
-  const std::string name = source.substr(std::string(kHostPrefix).size());
+  const std::string name(host_name(source));
   std::lock_guard lock(registry().mutex);
   auto it = registry().scenes.find(name);
   if (it == registry().scenes.end()) {
     std::string list;
-    for (auto& [n, _] : registry().scenes) list += (list.empty() ? "" : ", ") + (kHostPrefix + n);
+    for (auto& [n, _] : registry().scenes) list += (list.empty() ? "" : ", ") + host_source(n);
     throw NodeError("source", "no host scene '" + source + "' is registered" +
                                   (list.empty() ? std::string(" (the host registers one before evaluating)")
                                                 : " (registered: " + list + ")"));

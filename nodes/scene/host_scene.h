@@ -17,9 +17,6 @@
 
 namespace texgraph::scene {
 
-inline constexpr const char* kHostPrefix = "host:";
-bool is_host_source(const std::string& source);
-
 struct HostObject {
   std::string name;
   // frames x points positions in world space, or a single frame for an object that does not move.

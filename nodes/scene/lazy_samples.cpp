@@ -464,10 +464,6 @@ Samples::Pair LazySamples::pair(size_t p) const {
 
 size_t LazySamples::point_count(size_t p) const { return objects_[pairs_.at(p).scratcher]->points.size(); }
 
-const std::vector<SurfacePoint>& LazySamples::sample_definitions(size_t p) const {
-  return objects_[pairs_.at(p).scratcher]->points;
-}
-
 void LazySamples::scratcher_points(size_t p, size_t t, std::vector<glm::vec3>& positions,
                                    std::vector<glm::vec3>& velocities) const {
   const Object& o = *objects_[pairs_.at(p).scratcher];

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "scene/length_units.h"
-#include "scene/samples.h"
 #include "scene/scene_model.h"
 #include "scene/skinning.h"
 #include "scene/surface_sampling.h"
+#include "texgraph/domain/length_units.h"
+#include "texgraph/domain/samples.h"
 
 namespace texgraph::scene {
 
@@ -98,8 +98,6 @@ class LazySamples final : public Samples {
   // tables of `all`. With one scratchee, `all` alone.
   static std::vector<std::shared_ptr<const LazySamples>> by_scratchee(
       const std::shared_ptr<const LazySamples>& all);
-  // Scratcher sample points of pair p as (mesh part, vertices, barycentric weights), for tests.
-  const std::vector<SurfacePoint>& sample_definitions(size_t p) const;
 
   struct Object;  // one scene node's geometry (defined in lazy_samples.cpp)
 

@@ -105,7 +105,7 @@ scene::SampleSettings settings_from(const ParamView& p) {
   s.density = p.get_float("density");
   const json& threshold = p.raw("threshold");
   if (!(threshold.is_number() && threshold.get<double>() == 0))
-    s.threshold = scene::parse_length(threshold, "threshold");
+    s.threshold = parse_length(threshold, "threshold");
   s.spacing = p.get_float("spacing");
   s.seed = uint64_t(p.get_int("seed"));
   s.uv_set = p.get_string("uv_set");

@@ -1,6 +1,8 @@
 // scene.load: a scene from a file or a built-in demo (thin adapter over scene_load.h).
 #include "scene/host_scene.h"
+#include "scene/obj_sequence.h"
 #include "scene/scene_load.h"
+#include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
 namespace texgraph {
@@ -49,14 +51,14 @@ NodeSpec spec() {
   ParamSpec unit{"unit", ParamType::String, "",
                  "length of one scene unit (\"cm\", \"m\", \"in\", ...) when the file declares none or "
                  "declares it wrongly; \"\" = the file's (glTF metres, FBX UnitScaleFactor, Collada <unit>)"};
+  source.is_pattern = scene::is_sequence_pattern;
   s.params = {source, subdivisions, frames, noise, seed, fps, unit};
   s.cache = CachePolicy::Disk;
   // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.
   // A host scene's key is its content.
   s.hash_extra = [](const ParamView& p) {
     const std::string source = p.get_path("source");
-    return scene::is_host_source(source) ? scene::host_scene_fingerprint(source)
-                                         : scene::source_fingerprint(source);
+    return is_host_source(source) ? scene::host_scene_fingerprint(source) : scene::source_fingerprint(source);
   };
   return s;
 }
@@ -72,7 +74,7 @@ void compute(ComputeContext& ctx) {
   o.unit = p.get_string("unit");
   ctx.progress(0.0);
   const std::string source = p.get_path("source");
-  if (scene::is_host_source(source)) {
+  if (is_host_source(source)) {
     auto host = scene::find_host_scene(source).scene;
     if (o.fps > 0 && o.fps != host->fps) {  // retime a copy; the host's scene stays as registered
       auto retimed = std::make_shared<scene::Scene>(*host);

@@ -7,9 +7,9 @@
 #include "scene/assimp_import.h"
 #include "scene/builtin_robot.h"
 #include "scene/gltf_animation.h"
-#include "scene/length_units.h"
 #include "scene/obj_sequence.h"
 #include "texgraph/builtin_source.h"
+#include "texgraph/domain/length_units.h"
 #include "texgraph/node.h"
 
 namespace texgraph::scene {

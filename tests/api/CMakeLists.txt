@@ -84,12 +84,10 @@ if(TARGET texgraph_python)
 endif()
 
 # The embedding examples run, and a parameter change leaves the scene and its sampling as cache hits.
-if(TARGET texgraph_example_embed)
-  add_test(NAME api_example COMMAND ${CMAKE_COMMAND}
-    "-DEXPECT=after threshold = 0.75: 4 of 6 nodes computed[^\n]*\n  recomputed: contacts hist smooth covered\n  cache hits: scene sample\n"
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake -- $<TARGET_FILE:texgraph_example_embed>)
-  set_tests_properties(api_example PROPERTIES TIMEOUT 120 LABELS api)
-endif()
+add_test(NAME api_example COMMAND ${CMAKE_COMMAND}
+  "-DEXPECT=after threshold = 0.75: 4 of 6 nodes computed[^\n]*\n  recomputed: contacts hist smooth covered\n  cache hits: scene sample\n"
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake -- $<TARGET_FILE:texgraph_example_embed>)
+set_tests_properties(api_example PROPERTIES TIMEOUT 120 LABELS api)
 if(TARGET texgraph_python)
   add_test(NAME api_example_python COMMAND ${CMAKE_COMMAND}
     "-DEXPECT=after threshold = 0.75: computed \\['contacts', 'hist', 'smooth', 'covered'\\]"

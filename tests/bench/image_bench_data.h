@@ -4,7 +4,8 @@
 #include <cstddef>
 #include <string>
 
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/image.h"
 
 namespace texgraph::bench {

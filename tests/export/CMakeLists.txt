@@ -4,7 +4,5 @@ texgraph_add_test(test_export
   SOURCES export_unit_test.cpp roundtrip_test.cpp consumers_test.cpp uv_layout_test.cpp
   LIBS texgraph_nodes_util texgraph_nodes_scene texgraph_nodes_proximity texgraph_nodes_image
        texgraph_nodes_analysis texgraph_nodes_export OpenImageIO::OpenImageIO)
-if(TARGET test_export)
-  add_dependencies(test_export graphrun)
-  target_compile_definitions(test_export PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
-endif()
+add_dependencies(test_export graphrun)
+target_compile_definitions(test_export PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")

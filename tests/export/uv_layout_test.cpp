@@ -10,6 +10,8 @@
 // along T(t) = (-0.9 + 1.8 t, 0.05, 0.5) over one second. Sampling the tool's vertices with threshold
 // 0.1, only the tip is in reach: frame f (24 fps) gives one contact at (-0.9 + 0.075 f, 0, 0.5), on the
 // top face, so frame 12 puts one at (0, 0, 0.5); (0, 0, -0.5) is 1 unit from every contact.
+#include "texgraph/domain/uv_layout.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +21,6 @@
 #include "export_support.h"
 #include "scene/lazy_samples.h"
 #include "scene/uv_layout_cache.h"
-#include "texgraph/contacts.h"
 #include "texgraph/texgraph.h"
 
 namespace {

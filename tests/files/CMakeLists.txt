@@ -4,10 +4,8 @@ texgraph_add_test(test_files
   SOURCES uv_chain_test.cpp real_export_test.cpp builtin_robot_cli_test.cpp generated_uv_test.cpp memory_refusal_test.cpp real_assets_test.cpp texture_sets_test.cpp
   LIBS texgraph_nodes_util texgraph_nodes_scene texgraph_nodes_proximity texgraph_nodes_image texgraph_nodes_analysis texgraph_nodes_export
        OpenImageIO::OpenImageIO)
-if(TARGET test_files)
-  add_dependencies(test_files graphrun)
-  target_compile_definitions(test_files PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
-endif()
+add_dependencies(test_files graphrun)
+target_compile_definitions(test_files PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>")
 
 # A few seconds: graphrun under prlimit --as with a texel bake the system cannot allocate (exit 3, one line
 # naming the node, no std::bad_alloc, nothing written).

@@ -70,6 +70,11 @@ inline std::string base64(const std::string& bytes) {
 }
 
 // A glTF document under construction: one buffer, one buffer view per accessor, float and uint16 data.
+// glTF's numeric codes (accessor component types, buffer view targets), spelled out here so the test
+// files do not depend on the writer's own table.
+constexpr int kGltfUnsignedShort = 5123, kGltfFloat = 5126;
+constexpr int kGltfArrayBuffer = 34962, kGltfElementArrayBuffer = 34963;
+
 class GltfBuilder {
  public:
   json doc = {{"asset", {{"version", "2.0"}, {"generator", "texgraph tests/files"}}},
@@ -97,7 +102,7 @@ class GltfBuilder {
     }
     const int view = add_view(v.data(), v.size() * 4, 0);
     doc["accessors"].push_back({{"bufferView", view},
-                                {"componentType", 5126},
+                                {"componentType", kGltfFloat},
                                 {"count", count},
                                 {"type", types[comps]},
                                 {"min", mn},
@@ -105,18 +110,20 @@ class GltfBuilder {
     return int(doc["accessors"].size()) - 1;
   }
   int add_indices(const std::vector<uint16_t>& idx) {
-    const int view = add_view(idx.data(), idx.size() * 2, 34963);
-    doc["accessors"].push_back(
-        {{"bufferView", view}, {"componentType", 5123}, {"count", idx.size()}, {"type", "SCALAR"}});
+    const int view = add_view(idx.data(), idx.size() * 2, kGltfElementArrayBuffer);
+    doc["accessors"].push_back({{"bufferView", view},
+                                {"componentType", kGltfUnsignedShort},
+                                {"count", idx.size()},
+                                {"type", "SCALAR"}});
     return int(doc["accessors"].size()) - 1;
   }
 
   // Unsigned-short vertex attribute (JOINTS_0), `comps` per element.
   int add_u16_attribute(const std::vector<uint16_t>& v, int comps) {
     static const char* types[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
-    const int view = add_view(v.data(), v.size() * 2, 34962);
+    const int view = add_view(v.data(), v.size() * 2, kGltfArrayBuffer);
     doc["accessors"].push_back({{"bufferView", view},
-                                {"componentType", 5123},
+                                {"componentType", kGltfUnsignedShort},
                                 {"count", v.size() / size_t(comps)},
                                 {"type", types[comps]}});
     return int(doc["accessors"].size()) - 1;
@@ -125,15 +132,17 @@ class GltfBuilder {
   int add_mat4s(const std::vector<float>& v) {
     const int view = add_view(v.data(), v.size() * 4, 0);
     doc["accessors"].push_back(
-        {{"bufferView", view}, {"componentType", 5126}, {"count", v.size() / 16}, {"type", "MAT4"}});
+        {{"bufferView", view}, {"componentType", kGltfFloat}, {"count", v.size() / 16}, {"type", "MAT4"}});
     return int(doc["accessors"].size()) - 1;
   }
   // Unsigned short vertex attribute data (JOINTS_0: "VEC4").
   int add_u16(const std::vector<uint16_t>& v, const char* type) {
     const int view = add_view(v.data(), v.size() * 2, 0);
     const size_t comps = std::string(type) == "VEC4" ? 4 : 1;
-    doc["accessors"].push_back(
-        {{"bufferView", view}, {"componentType", 5123}, {"count", v.size() / comps}, {"type", type}});
+    doc["accessors"].push_back({{"bufferView", view},
+                                {"componentType", kGltfUnsignedShort},
+                                {"count", v.size() / comps},
+                                {"type", type}});
     return int(doc["accessors"].size()) - 1;
   }
 

@@ -13,7 +13,7 @@ function(texgraph_fuzz_target name)
     endif()
     set(t ${kind}_${name})
     add_executable(${t} fuzz_${name}.cpp $<$<STREQUAL:${kind},replay>:${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp>)
-    target_link_libraries(${t} PRIVATE texgraph_framework ${F_LIBS} TBB::tbb)
+    target_link_libraries(${t} PRIVATE texgraph_framework texgraph_domain ${F_LIBS} TBB::tbb)
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/nodes)
     target_compile_options(${t} PRIVATE ${TEXGRAPH_WARNINGS})
     if(kind STREQUAL "fuzz")
@@ -27,9 +27,7 @@ endfunction()
 
 texgraph_fuzz_target(graph LIBS texgraph_nodes_util)
 texgraph_fuzz_target(set_value LIBS texgraph_nodes_util)
-if(TARGET texgraph_nodes_scene)
-  texgraph_fuzz_target(scene LIBS texgraph_nodes_scene)
-endif()
+texgraph_fuzz_target(scene LIBS texgraph_nodes_scene)
 
 # Seeds: the shipped graphs, the bad-input corpus, --set values from it, generated scenes (make_seeds.py).
 add_test(NAME fuzz_seeds

@@ -7,7 +7,8 @@
 #include <map>
 #include <set>
 
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/image.h"
 #include "texgraph/registry.h"
 

@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -293,26 +294,27 @@ TEST(FilterDeterminism, SameBytesForAnyThreadCountAndChunking) {
   EXPECT_GT(one.size(), 1000u);
 }
 
-TEST(FilterSettings, RejectsBadValuesNamingTheParam) {
+TEST(FilterSettings, RejectsBadValuesNamingTheSetting) {
   test::TestSamples s;
   s.scratchee = one_triangle();
   s.set_times(1);
   s.points = {{{0, 0, 0}}};
-  auto param_of = [&](ProximitySettings cfg) {
+  auto input_of = [&](ProximitySettings cfg) -> std::optional<proximity::ProximityInput> {
     try {
       proximity::filter_contacts(s, cfg);
-    } catch (const NodeError& e) {
-      return e.param();
+    } catch (const proximity::ProximityError& e) {
+      return e.input();
     }
-    return std::string("(none)");
+    return std::nullopt;
   };
-  EXPECT_EQ(param_of({std::numeric_limits<float>::quiet_NaN()}), "threshold");
-  EXPECT_EQ(param_of({std::numeric_limits<float>::infinity()}), "threshold");
-  EXPECT_EQ(param_of({-1.f}), "threshold");
+  using proximity::ProximityInput;
+  EXPECT_EQ(input_of({std::numeric_limits<float>::quiet_NaN()}), ProximityInput::Threshold);
+  EXPECT_EQ(input_of({std::numeric_limits<float>::infinity()}), ProximityInput::Threshold);
+  EXPECT_EQ(input_of({-1.f}), ProximityInput::Threshold);
   ProximitySettings p{1.f};
   p.penetration = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_EQ(param_of(p), "penetration");
-  EXPECT_EQ(param_of({0.f}), "(none)");  // zero threshold is allowed: only touching points
+  EXPECT_EQ(input_of(p), ProximityInput::Penetration);
+  EXPECT_EQ(input_of({0.f}), std::nullopt);  // zero threshold is allowed: only touching points
 }
 
 TEST(FilterSettings, RejectsMalformedSamples) {
@@ -322,13 +324,13 @@ TEST(FilterSettings, RejectsMalformedSamples) {
   s.points = {{{0, 0, 0}}};
   s.pairs = 2;
   s.scratchee_names = {"plate", "lid"};
-  EXPECT_THROW(proximity::filter_contacts(s, {}), NodeError);
+  EXPECT_THROW(proximity::filter_contacts(s, {}), proximity::ProximityError);
   s.scratchee_names.clear();
   s.uv_set = 3;
-  EXPECT_THROW(proximity::filter_contacts(s, {}), NodeError);
+  EXPECT_THROW(proximity::filter_contacts(s, {}), proximity::ProximityError);
   s.uv_set = 0;
   s.scratchee.triangles = {{0, 1, 7}};
-  EXPECT_THROW(proximity::filter_contacts(s, {}), NodeError);
+  EXPECT_THROW(proximity::filter_contacts(s, {}), proximity::ProximityError);
 }
 
 TEST(FilterLayout, LayoutMatchesTheScratchee) {

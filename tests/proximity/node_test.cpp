@@ -3,9 +3,11 @@
 
 #include <map>
 
+#include "proximity/node_errors.h"
 #include "test_meshes.h"
 #include "test_samples.h"
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;
@@ -139,4 +141,76 @@ TEST(ProximityNodes, BadParamsAreNodeErrorsNamingTheParam) {
   EXPECT_EQ(param_error(*t, {{"resolution", {100000, 100000}}}), "resolution");
   EXPECT_EQ(param_error(*t, {{"threshold", nan}}), "threshold");
   EXPECT_EQ(param_error(*t, {{"resolution", {8, 8}}}), "(none)");
+}
+
+// The kernels name their inputs by proximity::ProximityInput; each maps to a param or the input port
+// that both nodes (or, for the resolution, the texel node) declare.
+TEST(ProximityNodes, EveryKernelInputMapsToWhatTheNodesDeclare) {
+  using proximity::ProximityInput;
+  auto declares = [](const char* type, const std::string& name) {
+    const NodeType* t = find_node_type(type);
+    for (const auto& p : t->spec.params)
+      if (p.name == name) return true;
+    for (const auto& p : t->spec.inputs)
+      if (p.name == name) return true;
+    return false;
+  };
+  for (ProximityInput in :
+       {ProximityInput::Samples, ProximityInput::Threshold, ProximityInput::Penetration}) {
+    EXPECT_TRUE(declares("proximity.filter", proximity::node_param(in))) << proximity::node_param(in);
+    EXPECT_TRUE(declares("proximity.texels", proximity::node_param(in))) << proximity::node_param(in);
+  }
+  EXPECT_TRUE(declares("proximity.texels", proximity::node_param(ProximityInput::Resolution)));
+  EXPECT_EQ(std::string(proximity::node_param(ProximityInput::Samples)), "samples");
+  EXPECT_EQ(std::string(proximity::node_param(ProximityInput::Resolution)), "resolution");
+}
+
+// A kernel error thrown after the node's compute, while a consumer reads the stream, still names the
+// node's param: here a deforming scratchee that loses a vertex at the second sampled time.
+TEST(ProximityNodes, StreamErrorsNameTheParam) {
+  for (const char* type : {"proximity.filter", "proximity.texels"}) {
+    auto s = plate_samples();
+    s->rigid = false;
+    const std::vector<glm::vec3> rest = s->scratchee.positions;
+    s->deformed = [rest](size_t t) {
+      std::vector<glm::vec3> p = rest;
+      if (t > 0) p.pop_back();
+      return p;
+    };
+    const NodeType* t = find_node_type(type);
+    json params = {{"threshold", 1.0}, {"min_speed", 0.0}};
+    if (std::string(type) == "proximity.texels") params["resolution"] = {16, 16};
+    FakeContext ctx(*t, params, s);
+    t->compute(ctx);  // checked and prepared: the first time is fine
+    auto stream = std::dynamic_pointer_cast<const ContactStream>(ctx.outputs["contacts"]);
+    ASSERT_TRUE(stream) << type;
+    try {
+      stream->stream(0, stream->time_count(), [](const Contacts&, size_t) {});
+      ADD_FAILURE() << type << ": streamed a scratchee that changes its vertex count";
+    } catch (const NodeError& e) {
+      EXPECT_EQ(e.param(), "samples") << type;
+      EXPECT_NE(std::string(e.what()).find("vertices at time index 1"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(stream->contacts(), NodeError) << type;
+  }
+}
+
+// The generic mapping: a kernel's own input enum to whatever the adapter calls it.
+TEST(KernelErrors, MapToTheAdaptersParamAndKeepTheMessage) {
+  enum class In { Mesh, Size };
+  using Error = KernelError<In>;
+  auto param_of = [](In in) { return in == In::Mesh ? "scene" : "resolution"; };
+  try {
+    map_kernel_errors<In>(param_of, [] { throw Error(In::Size, "must be at least 1"); });
+    FAIL() << "nothing thrown";
+  } catch (const NodeError& e) {
+    EXPECT_EQ(e.param(), "resolution");
+    EXPECT_STREQ(e.what(), "must be at least 1");
+  }
+  EXPECT_EQ(map_kernel_errors<In>(param_of, [] { return 7; }), 7);
+  // Another kernel's errors and other exceptions pass through unchanged.
+  enum class Other { X };
+  EXPECT_THROW(map_kernel_errors<In>(param_of, [] { throw KernelError<Other>(Other::X, "x"); }),
+               KernelError<Other>);
+  EXPECT_THROW(map_kernel_errors<In>(param_of, [] { throw std::runtime_error("io"); }), std::runtime_error);
 }

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "scene/samples.h"
+#include "texgraph/domain/samples.h"
 
 namespace texgraph::test {
 

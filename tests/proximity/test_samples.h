@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/samples.h"
+#include "texgraph/domain/samples.h"
 
 namespace texgraph::test {
 

@@ -248,17 +248,17 @@ TEST(TexelBake, ExplainsMissingScratcherSurfaceAndBadResolution) {
   PointsOnlySamples points_only(s);
   try {
     proximity::bake_texel_contacts(points_only, {});
-    FAIL() << "expected NodeError";
-  } catch (const NodeError& e) {
-    EXPECT_EQ(e.param(), "samples");
+    FAIL() << "expected ProximityError";
+  } catch (const proximity::ProximityError& e) {
+    EXPECT_EQ(e.input(), proximity::ProximityInput::Samples);
     EXPECT_NE(std::string(e.what()).find("surface"), std::string::npos);
   }
   TexelSettings cfg;
   cfg.width = 0;
   try {
     proximity::bake_texel_contacts(s, cfg);
-    FAIL() << "expected NodeError";
-  } catch (const NodeError& e) {
-    EXPECT_EQ(e.param(), "resolution");
+    FAIL() << "expected ProximityError";
+  } catch (const proximity::ProximityError& e) {
+    EXPECT_EQ(e.input(), proximity::ProximityInput::Resolution);
   }
 }

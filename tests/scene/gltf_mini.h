@@ -15,6 +15,9 @@
 
 namespace gltf_mini {
 
+// Accessor component types, as glTF 2.0 numbers them.
+constexpr int kUnsignedShort = 5123, kFloat = 5126;
+
 using json = nlohmann::json;
 
 inline std::string slurp(const std::string& path) {
@@ -66,18 +69,18 @@ struct File {
     const std::string type = a["type"];
     const int n = type == "SCALAR" ? 1 : type == "VEC2" ? 2 : type == "VEC3" ? 3 : type == "VEC4" ? 4 : 16;
     const int ct = a["componentType"];
-    const size_t cs = ct == 5126 ? 4 : ct == 5123 ? 2 : 1;
+    const size_t cs = ct == kFloat ? 4 : ct == kUnsignedShort ? 2 : 1;
     const size_t stride = bv.value("byteStride", 0) ? size_t(bv["byteStride"].get<int>()) : cs * size_t(n);
     const size_t base = size_t(bv.value("byteOffset", 0)) + size_t(a.value("byteOffset", 0));
     std::vector<double> out;
     for (int e = 0; e < a["count"].get<int>(); ++e)
       for (int c = 0; c < n; ++c) {
         const char* p = buf.data() + base + size_t(e) * stride + size_t(c) * cs;
-        if (ct == 5126) {
+        if (ct == kFloat) {
           float f;
           std::memcpy(&f, p, 4);
           out.push_back(f);
-        } else if (ct == 5123) {
+        } else if (ct == kUnsignedShort) {
           uint16_t u;
           std::memcpy(&u, p, 2);
           out.push_back(u);

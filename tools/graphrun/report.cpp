@@ -11,8 +11,8 @@
 
 #include "heat_legend.h"
 #include "image/png_writer.h"
-#include "scene/samples.h"
 #include "texgraph/atomic_file.h"
+#include "texgraph/domain/samples.h"
 #include "thumbnail.h"
 
 namespace graphrun {

@@ -9,7 +9,9 @@
 //
 // Errors are exceptions: GraphError (invalid graph, exit code 2 in graphrun), ComputeError (a node
 // failed, 3), CancelledError (130). No Embree, Assimp, TBB or OpenImageIO types cross this boundary.
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
+#include "texgraph/domain/samples.h"
+#include "texgraph/domain/uv_layout.h"
 #include "texgraph/errors.h"
 #include "texgraph/evaluate.h"
 #include "texgraph/graph.h"
@@ -22,8 +24,3 @@
 #include "texgraph/registry.h"
 #include "texgraph/value.h"
 #include "texgraph/version.h"
-
-namespace texgraph {
-// The library's version at run time ("0.1.0"); TEXGRAPH_VERSION_* are the headers' at compile time.
-const char* version();
-}  // namespace texgraph

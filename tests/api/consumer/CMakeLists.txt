@@ -21,7 +21,8 @@ target_compile_definitions(consumer_pkgconfig PRIVATE CONSUMER_GRAPHS_DIR="${TEX
 
 # Every installed header compiles on its own with only the package's interface (nlohmann-json, glm).
 # (texgraph.h is main.cpp's first include.)
-file(GLOB headers RELATIVE ${texgraph_INCLUDE_DIR} ${texgraph_INCLUDE_DIR}/texgraph/*.h)
+file(GLOB headers RELATIVE ${texgraph_INCLUDE_DIR} ${texgraph_INCLUDE_DIR}/texgraph/*.h
+  ${texgraph_INCLUDE_DIR}/texgraph/domain/*.h)
 list(REMOVE_ITEM headers texgraph/texgraph.h)
 set(header_tus "")
 foreach(h IN LISTS headers)

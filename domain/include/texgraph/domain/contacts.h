@@ -64,6 +64,8 @@ class ContactStream : public LazyValue {
   std::string summary() const override;
   ValuePtr materialize() const override;
   std::shared_ptr<const Contacts> contacts() const;  // materialize(), typed
+  // when_empty()'s warnings when `made` holds no contacts.
+  std::vector<std::string> warnings_about(const Value& made) const override;
 
   // Sampled times the stream covers.
   virtual size_t time_count() const = 0;
@@ -75,7 +77,8 @@ class ContactStream : public LazyValue {
 
   // The warnings for a stream that turns out to hold no contacts (why, and how close the parts came):
   // its producer cannot count them up front, so the consumer that does (a histogram summing the
-  // stream, or ComputeContext::input() materializing it) warns with these. Unset: nothing to say.
+  // stream, or ComputeContext::input() materializing it, through warnings_about) warns with these.
+  // Unset: nothing to say.
   std::function<std::vector<std::string>()> when_empty;
 
  protected:
@@ -89,19 +92,5 @@ class ContactStream : public LazyValue {
 
 // UDIM tile of a UV coordinate: 1001 + floor(u) + 10 * floor(v). u in [0,1) is tile column 0.
 int udim_of(glm::vec2 uv);
-
-// The scratchee's UV layout: triangles in UV space with island ids, for island-aware filtering and padding.
-class UvLayout final : public Value {
- public:
-  std::vector<glm::vec2> uv;
-  std::vector<glm::uvec3> triangles;  // indices into uv
-  std::vector<uint32_t> island;       // per triangle; triangles sharing UV edges share an island
-
-  std::string type_name() const override { return "uvlayout"; }
-  size_t byte_size() const override;
-  bool serialize(std::ostream& out) const override;
-  std::string summary() const override;
-  static ValuePtr read(std::istream& in);
-};
 
 }  // namespace texgraph

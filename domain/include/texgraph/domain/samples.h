@@ -9,19 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/domain/tri_mesh.h"
 #include "texgraph/value.h"
 
 namespace texgraph {
-
-struct TriMesh {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  // per vertex (may be empty: use geometric normals)
-  std::vector<std::vector<glm::vec2>>
-      uv_sets;  // per vertex, V up (OpenGL convention; glTF V is flipped at import)
-  std::vector<std::string> uv_set_names;
-  int texture_uv_set = -1;  // the UV set the material's base colour texture uses, -1 if unknown
-  std::vector<glm::uvec3> triangles;
-};
 
 class Samples : public Value {
  public:

@@ -1,4 +1,4 @@
-#include "texgraph/contacts.h"
+#include "texgraph/domain/contacts.h"
 
 #include <fmt/format.h>
 #include <tbb/task_arena.h>
@@ -37,6 +37,12 @@ std::shared_ptr<const Contacts> ContactStream::contacts() const {
 }
 
 ValuePtr ContactStream::materialize() const { return contacts(); }
+
+std::vector<std::string> ContactStream::warnings_about(const Value& made) const {
+  auto* c = dynamic_cast<const Contacts*>(&made);
+  if (!when_empty || !c || c->size() != 0) return {};
+  return when_empty();
+}
 
 void Contacts::reserve(size_t n) {
   uv.reserve(n), position.reserve(n), triangle.reserve(n), distance.reserve(n), time.reserve(n);
@@ -97,31 +103,6 @@ ValuePtr Contacts::read(std::istream& in) {
 
 std::string Contacts::summary() const { return fmt::format("{} contacts", size()); }
 
-size_t UvLayout::byte_size() const {
-  return uv.size() * sizeof(glm::vec2) + triangles.size() * (sizeof(glm::uvec3) + 4) + sizeof(UvLayout);
-}
-
-bool UvLayout::serialize(std::ostream& out) const {
-  io::write_pod_vector(out, uv), io::write_pod_vector(out, triangles), io::write_pod_vector(out, island);
-  return true;
-}
-
-ValuePtr UvLayout::read(std::istream& in) {
-  auto l = std::make_shared<UvLayout>();
-  l->uv = io::read_pod_vector<glm::vec2>(in);
-  l->triangles = io::read_pod_vector<glm::uvec3>(in);
-  l->island = io::read_pod_vector<uint32_t>(in);
-  if (l->island.size() != l->triangles.size())
-    throw std::runtime_error("uv layout islands do not match triangles");
-  for (auto& t : l->triangles)
-    if (t.x >= l->uv.size() || t.y >= l->uv.size() || t.z >= l->uv.size())
-      throw std::runtime_error("uv layout index out of range");
-  return l;
-}
-
-std::string UvLayout::summary() const { return fmt::format("uv layout, {} triangles", triangles.size()); }
-
 TEXGRAPH_REGISTER_VALUE("contacts", &Contacts::read);
-TEXGRAPH_REGISTER_VALUE("uvlayout", &UvLayout::read);
 
 }  // namespace texgraph

@@ -1,7 +1,8 @@
 #pragma once
-// Lengths in params: a bare number is in scene units; a string carries a unit ("2mm", "0.5 cm",
-// "1.5 m", "0.1in"; "1.5" alone is scene units). Converting a unit needs the scene's declared unit
-// (Scene::metres_per_unit); a scene that declares none accepts bare numbers only.
+// Lengths in params (every family that takes a length reads them so): a bare number is in scene units; a
+// string carries a unit ("2mm", "0.5 cm", "1.5 m", "0.1in"; "1.5" alone is scene units). Converting a unit
+// needs the scene's declared unit (Scene::metres_per_unit); a scene that declares none accepts bare numbers
+// only.
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -9,7 +10,7 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+namespace texgraph {
 
 struct Length {
   double value = 0;   // in `unit`
@@ -22,7 +23,6 @@ struct Length {
 // string. unit_in_metres: metres per unit name ("mm" -> 0.001), 0 for a name that is not a unit.
 // to_scene_units: throws NodeError(param, ...) when the length has a unit and the scene declares none.
 // describe_length: "0.002 scene units (2 mm)" for messages.
-// Header-only: proximity (without the scene family's objects) reads lengths too.
 
 namespace length_detail {
 
@@ -99,4 +99,4 @@ inline std::string describe_length(double scene_units, double metres_per_unit) {
   return s;
 }
 
-}  // namespace texgraph::scene
+}  // namespace texgraph
