@@ -91,8 +91,28 @@ inline std::pair<int, int> auto_resolution_param(const ComputeContext& ctx, int6
   return resolution_param(ctx, "resolution", channels);
 }
 
-// An image of role `role` whose tiles are f(tile) for each tile of `in`, in order; cancellation is checked
-// and progress reported after each tile.
+// The tile of `img` with this udim, or null.
+inline const ImageBuffer* find_tile(const Image& img, int udim) {
+  for (const ImageTile& t : img.tiles)
+    if (t.udim == udim) return &t.buffer;
+  return nullptr;
+}
+
+inline std::string size_text(const ImageBuffer& b) {
+  return std::to_string(b.width) + "x" + std::to_string(b.height);
+}
+
+// The 'edge' param of the filters: what lies beyond the border.
+inline ParamSpec edge_param_spec(const std::string& doc) {
+  return {.name = "edge",
+          .type = ParamType::Enum,
+          .default_value = "clamp",
+          .doc = doc,
+          .choices = choice_names(kEdges)};
+}
+
+// An image made tile by tile from `in`: f(tile) gives the new tile's buffer, under the same UDIM, in
+// the same order; between tiles the compute can be cancelled, and progress counts tiles.
 template <class F>
 std::shared_ptr<Image> map_tiles(ComputeContext& ctx, const Image& in, ImageRole role, F&& f) {
   auto out = std::make_shared<Image>();
@@ -103,17 +123,6 @@ std::shared_ptr<Image> map_tiles(ComputeContext& ctx, const Image& in, ImageRole
     ctx.progress(double(i + 1) / double(in.tiles.size()));
   }
   return out;
-}
-
-// The tile of `img` with this udim, or null.
-inline const ImageBuffer* find_tile(const Image& img, int udim) {
-  for (const ImageTile& t : img.tiles)
-    if (t.udim == udim) return &t.buffer;
-  return nullptr;
-}
-
-inline std::string size_text(const ImageBuffer& b) {
-  return std::to_string(b.width) + "x" + std::to_string(b.height);
 }
 
 }  // namespace texgraph::imaging::nodes

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "image/box_filter.h"
-#include "image/node_island_filter.h"
+#include "image/node_filter_common.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -20,10 +20,8 @@ NodeSpec spec() {
           "(normalized convolution), so nothing bleeds across islands; texels outside every island are left "
           "as they are.",
       .inputs = {{.name = "image", .type = "image", .doc = "image to smooth (any channels, every UDIM tile)"},
-                 {.name = "layout",
-                  .type = "uvlayout",
-                  .doc = "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware",
-                  .required = false}},
+                 layout_input_spec(
+                     "the scratchee's UV layout (proximity.filter's 'layout'), for island_aware")},
       .outputs = {{.name = "image", .type = "image", .doc = "smoothed image, same role and tiles"}},
       .params = {{.name = "radius",
                   .type = ParamType::Int,
@@ -38,34 +36,24 @@ NodeSpec spec() {
                          "side) texels, replacing radius, so the same graph looks the same at any resolution",
                   .min = 0.0,
                   .max = 1.0},
-                 {.name = "edge",
-                  .type = ParamType::Enum,
-                  .default_value = "clamp",
-                  .doc = "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)",
-                  .choices = choice_names(kEdges)},
-                 {.name = "island_aware",
-                  .type = ParamType::Bool,
-                  .default_value = false,
-                  .doc = "restrict each texel's window to its UV island (needs 'layout')"}},
+                 edge_param_spec(
+                     "beyond the border: clamp (repeat the border texel), zero, mirror, wrap (tiling)"),
+                 island_aware_spec("restrict each texel's window to its UV island (needs 'layout')")},
   };
 }
 
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
-  auto in = image_input(ctx, "image");
   const double radius_uv = p.get_float("radius_uv");
   const Edge edge = p.get_enum("edge", kEdges);
-  const auto layout = island_layout(ctx);
-  ctx.set_output("image", map_tiles(ctx, *in, in->role, [&](const ImageTile& t) {
-                   const int r =
-                       radius_uv > 0
-                           ? int(std::lround(radius_uv * double(std::max(t.buffer.width, t.buffer.height))))
-                           : int(p.get_int("radius"));
-                   if (!layout) return blame("radius", [&] { return box_filter(t.buffer, r, edge); });
-                   const IslandMap m = tile_islands(*layout, t);
-                   ctx.check_cancelled();
-                   return blame("radius", [&] { return box_filter(t.buffer, m, r, edge); });
-                 }));
+  compute_filter(ctx, [&](const ImageTile& t, const IslandMap* islands) {
+    const int r = radius_uv > 0
+                      ? int(std::lround(radius_uv * double(std::max(t.buffer.width, t.buffer.height))))
+                      : int(p.get_int("radius"));
+    return blame("radius", [&] {
+      return islands ? box_filter(t.buffer, *islands, r, edge) : box_filter(t.buffer, r, edge);
+    });
+  });
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "image/builtin_textures.h"
 #include "image/image_io.h"
 #include "image/node_common.h"
+#include "texgraph/builtin_source.h"
 
 namespace texgraph::imaging::nodes {
 namespace {
@@ -26,7 +27,8 @@ NodeSpec spec() {
       .params = {{.name = "path",
                   .type = ParamType::InputPath,
                   .default_value = "builtin:painted_metal",
-                  .doc = "file to read, or builtin:painted_metal | builtin:blue | builtin:procedural"},
+                  .doc = "file to read, or builtin:painted_metal | builtin:blue | builtin:procedural",
+                  .is_pattern = is_udim_pattern},
                  {.name = "role",
                   .type = ParamType::Enum,
                   .default_value = "auto",
@@ -43,7 +45,7 @@ NodeSpec spec() {
       .hash_extra =
           [](const ParamView& p) {
             const std::string path = p.get_path("path");
-            if (path.find("<UDIM>") == std::string::npos) return std::string();
+            if (!is_udim_pattern(path)) return std::string();
             std::ostringstream key;
             const size_t at = path.find("<UDIM>");
             for (int u = 1001; u <= 1999; ++u) {
@@ -64,9 +66,9 @@ void compute(ComputeContext& ctx) {
   const std::string path = p.get_path("path");
   const RoleChoice role = p.get_enum("role", kRoleChoices);
   Image img;
-  if (path.rfind("builtin:", 0) == 0) {
+  if (is_builtin(path)) {
     const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
-    img = blame("path", [&] { return builtin_texture(path.substr(8), w, h); });
+    img = blame("path", [&] { return builtin_texture(std::string(builtin_name(path)), w, h); });
     if (role == RoleChoice::Data) img.role = ImageRole::Data;
   } else {
     ReadOptions o;
