@@ -9,6 +9,7 @@ texgraph_node_family(proximity
     contact_warnings.cpp
     texel_raster.cpp
     texel_bake.cpp
+    node_proximity_common.cpp
     node_proximity_filter.cpp
     node_proximity_texels.cpp
   LIBS embree TBB::tbb)

@@ -19,10 +19,15 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "texgraph/choice.h"
+
 namespace texgraph::proximity {
 
 enum class Side { Outer, Both };
 enum class NormalSource { Geometric, Shading };
+inline constexpr Choice<Side> kSides[] = {{"outer", Side::Outer}, {"both", Side::Both}};
+inline constexpr Choice<NormalSource> kNormalSources[] = {{"geometric", NormalSource::Geometric},
+                                                          {"shading", NormalSource::Shading}};
 
 // Signed distance: the unsigned distance d, negative when `offset` (query minus surface point) points
 // against the surface normal n.

@@ -437,9 +437,7 @@ class TexelStream final : public ContactStream, public imaging::UvSumSource {
 // Null when there is nothing to test (no pairs); the layout is then empty.
 std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shared_ptr<const Samples> owner,
                                                const TexelSettings& cfg) {
-  ProximitySettings base;
-  base.threshold = cfg.threshold, base.penetration = cfg.penetration;
-  validate(base);
+  validate(cfg);
   if (cfg.width < 1 || cfg.height < 1 || cfg.width > 65535 || cfg.height > 65535)
     throw ProximityError(ProximityInput::Resolution, "must be between 1 and 65535 texels on each side");
   if (samples.pair_count() == 0) return nullptr;

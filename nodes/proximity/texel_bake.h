@@ -27,16 +27,10 @@
 
 namespace texgraph::proximity {
 
-struct TexelSettings {
-  float threshold = 1.5f;
+// The contact settings of proximity.filter (chunk_times 0 here: about 64k texel queries per chunk; a texel
+// list or a whole contact list projected above memory_budget is refused), and the texel grid per tile.
+struct TexelSettings : ProximitySettings {
   int width = 1024, height = 1024;
-  Side side = Side::Outer;
-  NormalSource normal = NormalSource::Geometric;
-  float penetration = -1.f;             // < 0: half the threshold
-  float min_speed = 0.f;                // tangential relative speed (units/s) below which nothing is kept
-  size_t chunk_times = 0;               // 0: about 64k texel queries per chunk
-  size_t chunks_in_flight = 0;          // as ProximitySettings
-  uint64_t memory_budget = UINT64_MAX;  // texel list or whole contact list projected above it: refused
 };
 
 ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& settings,
