@@ -16,11 +16,7 @@ class GraphLoader {
   GraphLoader(Graph& g, std::vector<Diagnostic>& diags) : g_(g), diags_(diags) {}
 
   void error(std::string pointer, std::string node, std::string param, std::string message) {
-    diags_.push_back({.file = g_.file_,
-                      .pointer = std::move(pointer),
-                      .node = std::move(node),
-                      .param = std::move(param),
-                      .message = std::move(message)});
+    diags_.push_back({g_.file_, std::move(pointer), std::move(node), std::move(param), std::move(message)});
   }
 
   // Reports keys of `obj` not in `allowed` (keys starting with '_' are free for comments).
@@ -325,7 +321,7 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
                                    col, kMaxJsonDepth)}});
   }
   try {
-    .file = doc = json::parse(text);
+    doc = json::parse(text);
   } catch (const json::out_of_range& e) {
     std::string literal = overflow_literal(e.what());
     auto [line, col] = line_and_column(text, literal.empty() ? 0 : text.find(literal));
@@ -335,7 +331,7 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
                       "be finite)",
                       line, col, literal)}});
   } catch (const json::parse_error& e) {
-    .file = auto [line, col] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
+    auto [line, col] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
     // nlohmann's text is "[json.exception.parse_error.101] parse error at line L, column C: <what>".
     std::string what = e.what();
     auto pos = what.find(": ", what.find("parse error"));
@@ -344,16 +340,14 @@ Graph Graph::load_string(const std::string& text, const std::filesystem::path& b
                                  pos == std::string::npos ? what : what.substr(pos + 2))});
     throw GraphError(diags);
   }
-  row GraphError(diags);
-}
-GraphLoader loader(g, diags);
-loader.load(doc);
-loader.default_outputs();
-if (!diags.empty()) {
-  add_semantic_problems(g, doc, diags);
-  throw GraphError(diags);
-}
-return g;
+  GraphLoader loader(g, diags);
+  loader.load(doc);
+  loader.default_outputs();
+  if (!diags.empty()) {
+    add_semantic_problems(g, doc, diags);
+    throw GraphError(diags);
+  }
+  return g;
 }
 
 Graph Graph::load_file(const std::filesystem::path& path) {
@@ -367,8 +361,8 @@ Graph Graph::load_file(const std::filesystem::path& path) {
 }
 
 json Graph::parse_set_value(const std::string& text) {
-  .file = if (excessive_nesting_at(text) != std::string::npos) throw GraphError(
-      {{"--set", "", "", "", fmt::format("value nested more than {} levels", kMaxJsonDepth)}});
+  if (excessive_nesting_at(text) != std::string::npos)
+    throw GraphError({{"--set", "", "", "", fmt::format("value nested more than {} levels", kMaxJsonDepth)}});
   try {
     return json::parse(text);
   } catch (const json::out_of_range& e) {
@@ -386,7 +380,7 @@ json Graph::parse_set_value(const std::string& text) {
   }
 }
 
-void Graph::set(const std::string& name, const json& value) { .file = set(name, value, file_); }
+void Graph::set(const std::string& name, const json& value) { set(name, value, file_); }
 
 void Graph::set(const std::string& name, const json& value, const std::string& origin) {
   auto dot = name.find('.');
@@ -408,7 +402,7 @@ void Graph::set(const std::string& name, const json& value, const std::string& o
   }
   std::string node = name.substr(0, dot), param = name.substr(dot + 1);
   if (!nodes_.count(node)) {
-    .file = std::vector<std::string> ids;
+    std::vector<std::string> ids;
     for (auto& [k, _] : nodes_) ids.push_back(k);
     std::string hint = did_you_mean(node, ids);
     throw GraphError({{origin, "", node, param,
@@ -420,7 +414,7 @@ void Graph::set(const std::string& name, const json& value, const std::string& o
 }
 
 void Graph::set_assignment(const std::string& assignment) {
-  .file = auto eq = assignment.find('=');
+  auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw GraphError({{"--set", "", "", "", fmt::format("'{}' is not NAME=VALUE", assignment)}});
   std::string name = assignment.substr(0, eq);
@@ -442,8 +436,7 @@ void Graph::set_assignment(const std::string& assignment) {
 void Graph::set_outputs(std::vector<std::string> outputs) {
   std::vector<Diagnostic> diags;
   for (auto& o : outputs)
-    if (!nodes_.count(o))
-      diags.push_back({.file = file_, .node = o, .message = "requested output names no node"});
+    if (!nodes_.count(o)) diags.push_back({file_, "", o, "", "requested output names no node"});
   if (!diags.empty()) throw GraphError(diags);
   outputs_ = std::move(outputs);
 }

@@ -26,18 +26,12 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir, bool allow_ou
     if (!rn.type) {
       if (!n.type.empty()) {
         std::string hint = did_you_mean(n.type, type_names);
-        diags.push_back(
-            {.file = file_,
-             .pointer = "/nodes/" + id + "/type",
-             .node = id,
-             .message = fmt::format("unknown node type '{}'{}; see graphrun --list-nodes", n.type,
-                                    hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))});
+        diags.push_back({file_, "/nodes/" + id + "/type", id, "",
+                         fmt::format("unknown node type '{}'{}; see graphrun --list-nodes", n.type,
+                                     hint.empty() ? "" : fmt::format(" (did you mean '{}'?)", hint))});
       } else {
         // The loader reports it too; resolve() must never return a node without a type.
-        diags.push_back({.file = file_,
-                         .pointer = "/nodes/" + id + "/type",
-                         .node = id,
-                         .message = "missing or non-string \"type\""});
+        diags.push_back({file_, "/nodes/" + id + "/type", id, "", "missing or non-string \"type\""});
       }
       continue;
     }
@@ -47,8 +41,7 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir, bool allow_ou
   rg.topo_order = topological_order(in, outputs_, diags);
   rg.outputs = outputs_;
   if (rg.outputs.empty() && !nodes_.empty() && diags.empty())
-    diags.push_back(
-        {.file = file_, .pointer = "/outputs", .message = "the graph has no outputs to evaluate"});
+    diags.push_back({file_, "/outputs", "", "", "the graph has no outputs to evaluate"});
   if (!diags.empty()) throw GraphError(diags);
 
   for (auto& [id, rn] : rg.nodes) rn.local_key = local_key(rn);

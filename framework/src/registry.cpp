@@ -121,7 +121,7 @@ void add_type(NodeRegistry& r, std::unique_ptr<NodeType> type, bool replace) {
 void register_builtin_node_type(NodeSpec spec, ComputeFn fn) {
   auto& r = node_registry();
   std::lock_guard lock(r.mutex);
-  auto type = std::make_unique<NodeType>(NodeType{.spec = std::move(spec), .compute = std::move(fn)});
+  auto type = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
   type->identity = std::string("builtin:") + build_id();
   type->builtin = true;
   add_type(r, std::move(type), false);
@@ -135,7 +135,7 @@ void register_node_type(NodeSpec spec, ComputeFn fn, const HostTypeOptions& opti
                                 ": persist (disk caching) needs a salt that changes with the implementation");
   check_port_types(r, spec);
   if (!options.persist && spec.cache == CachePolicy::Disk) spec.cache = CachePolicy::Memory;
-  auto type = std::make_unique<NodeType>(NodeType{.spec = std::move(spec), .compute = std::move(fn)});
+  auto type = std::make_unique<NodeType>(NodeType{std::move(spec), std::move(fn)});
   type->identity = "host:" + options.salt;
   add_type(r, std::move(type), options.replace);
 }

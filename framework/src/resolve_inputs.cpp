@@ -17,11 +17,8 @@ void resolve_node_inputs(const ResolveInput& in, const NodeInstance& n, Resolved
     if (std::find(port_names.begin(), port_names.end(), port) != port_names.end()) continue;
     std::string hint = did_you_mean(port, port_names);
     diags.push_back(
-        {.file = in.file,
-         .pointer = "/nodes/" + id + "/inputs/" + json_pointer_token(port),
-         .node = id,
-         .param = port,
-         .message = fmt::format(
+        {in.file, "/nodes/" + id + "/inputs/" + json_pointer_token(port), id, port,
+         fmt::format(
              "{} has no input '{}'{}", spec.type, port,
              hint.empty()
                  ? fmt::format("; inputs: {}",
@@ -33,21 +30,13 @@ void resolve_node_inputs(const ResolveInput& in, const NodeInstance& n, Resolved
     auto it = n.inputs.find(p.name);
     if (it == n.inputs.end() || it->second.empty()) {
       if (p.required)
-        diags.push_back(
-            {.file = in.file,
-             .pointer = ptr,
-             .node = id,
-             .param = p.name,
-             .message = fmt::format("required input '{}' ({}) is not connected", p.name, p.type)});
+        diags.push_back({in.file, ptr, id, p.name,
+                         fmt::format("required input '{}' ({}) is not connected", p.name, p.type)});
       continue;
     }
     if (!p.multi && it->second.size() > 1)
-      diags.push_back(
-          {.file = in.file,
-           .pointer = ptr,
-           .node = id,
-           .param = p.name,
-           .message = fmt::format("input '{}' takes one source, got {}", p.name, it->second.size())});
+      diags.push_back({in.file, ptr, id, p.name,
+                       fmt::format("input '{}' takes one source, got {}", p.name, it->second.size())});
     std::vector<Source> checked;
     for (auto src : it->second) {
       auto sn = in.nodes.find(src.node);

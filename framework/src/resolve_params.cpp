@@ -26,20 +26,15 @@ void check_parameter(const std::string& name, const GraphParameter& gp, const st
   if ((gp.min || gp.max) && gp.value.is_number()) {
     double x = gp.value.get<double>();
     if (!std::isfinite(x) || (gp.min && x < *gp.min) || (gp.max && x > *gp.max))
-      diags.push_back(
-          {.file = pfile,
-           .pointer = pptr,
-           .param = name,
-           .message = fmt::format("parameter '{}' = {} is outside [{}, {}]", name, short_dump(gp.value),
-                                  gp.min ? fmt::format("{}", *gp.min) : "-inf",
-                                  gp.max ? fmt::format("{}", *gp.max) : "inf")});
+      diags.push_back({pfile, pptr, "", name,
+                       fmt::format("parameter '{}' = {} is outside [{}, {}]", name, short_dump(gp.value),
+                                   gp.min ? fmt::format("{}", *gp.min) : "-inf",
+                                   gp.max ? fmt::format("{}", *gp.max) : "inf")});
   }
   if (!gp.choices.empty() && std::find(gp.choices.begin(), gp.choices.end(), gp.value) == gp.choices.end())
-    diags.push_back({.file = pfile,
-                     .pointer = pptr,
-                     .param = name,
-                     .message = fmt::format("parameter '{}' must be one of {}, got {}", name,
-                                            json(gp.choices).dump(), short_dump(gp.value))});
+    diags.push_back({pfile, pptr, "", name,
+                     fmt::format("parameter '{}' must be one of {}, got {}", name, json(gp.choices).dump(),
+                                 short_dump(gp.value))});
 }
 
 }  // namespace
@@ -112,19 +107,15 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
     const Origin o = origin_of(k, Origin{});
     if (it == spec.params.end()) {
       std::string hint = did_you_mean(k, pnames);
-      diags.push_back(
-          {.file = o.file,
-           .pointer = o.pointer,
-           .node = id,
-           .param = k,
-           .message = fmt::format("{} has no param '{}'{}", spec.type, k,
-                                  hint.empty() ? fmt::format("; params: {}", fmt::join(pnames, ", "))
-                                               : fmt::format(" (did you mean '{}'?)", hint))});
+      diags.push_back({o.file, o.pointer, id, k,
+                       fmt::format("{} has no param '{}'{}", spec.type, k,
+                                   hint.empty() ? fmt::format("; params: {}", fmt::join(pnames, ", "))
+                                                : fmt::format(" (did you mean '{}'?)", hint))});
       continue;
     }
     json value = v;
     if (auto msg = check_param(*it, value); !msg.empty()) {
-      diags.push_back({.file = o.file, .pointer = o.pointer, .node = id, .param = k, .message = msg});
+      diags.push_back({o.file, o.pointer, id, k, msg});
       continue;
     }
     resolved[k] = value;
@@ -132,11 +123,8 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
   for (auto& p : spec.params) {
     if (resolved.contains(p.name) || given.contains(p.name)) continue;
     if (p.default_value.is_null())
-      diags.push_back({.file = in.file,
-                       .pointer = "/nodes/" + id + "/params",
-                       .node = id,
-                       .param = p.name,
-                       .message = fmt::format("required param '{}' is missing", p.name)});
+      diags.push_back({in.file, "/nodes/" + id + "/params", id, p.name,
+                       fmt::format("required param '{}' is missing", p.name)});
     else
       resolved[p.name] = p.default_value;
   }
@@ -155,17 +143,10 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
       if (!(p.is_pattern && p.is_pattern(s))) {  // a pattern's files are the node's to check
         std::error_code ec;
         if (!std::filesystem::exists(fp, ec))
-          diags.push_back({.file = o.file,
-                           .pointer = o.pointer,
-                           .node = id,
-                           .param = p.name,
-                           .message = fmt::format("file not found: {}", fp.string())});
+          diags.push_back({o.file, o.pointer, id, p.name, fmt::format("file not found: {}", fp.string())});
         else if (std::filesystem::is_directory(fp, ec))
-          diags.push_back({.file = o.file,
-                           .pointer = o.pointer,
-                           .node = id,
-                           .param = p.name,
-                           .message = fmt::format("is a folder, not a file: {}", fp.string())});
+          diags.push_back(
+              {o.file, o.pointer, id, p.name, fmt::format("is a folder, not a file: {}", fp.string())});
         else
           rn.input_files.push_back(fp.string());
       }
@@ -175,13 +156,10 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
       fp = fp.lexically_normal();
       resolved[p.name] = fp.string();
       if (!rg.allow_outside_out && !inside(fp, rg.out_dir))
-        diags.push_back({.file = o.file,
-                         .pointer = o.pointer,
-                         .node = id,
-                         .param = p.name,
-                         .message = fmt::format(
-                             "writes outside the output folder {} ({}); use --allow-outside-out to permit it",
-                             rg.out_dir.string(), fp.string())});
+        diags.push_back(
+            {o.file, o.pointer, id, p.name,
+             fmt::format("writes outside the output folder {} ({}); use --allow-outside-out to permit it",
+                         rg.out_dir.string(), fp.string())});
     }
   }
   rn.params = resolved;
@@ -190,8 +168,7 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
       spec.check_params(ParamView(rn.params, spec, id));
     } catch (const NodeError& e) {
       const Origin o = origin_of(e.param(), Origin{in.file, "/nodes/" + id + "/params"});
-      diags.push_back(
-          {.file = o.file, .pointer = o.pointer, .node = id, .param = e.param(), .message = e.what()});
+      diags.push_back({o.file, o.pointer, id, e.param(), e.what()});
     }
   }
 }

@@ -51,11 +51,9 @@ std::vector<std::string> topological_order(const ResolveInput& in, const std::ve
             path.erase(path.begin() + 5, path.end() - 5);
             path.insert(path.begin() + 5, fmt::format("({} more)", hidden));
           }
-          diags.push_back({.file = in.file,
-                           .pointer = "/nodes/" + d + "/inputs",
-                           .node = d,
-                           .message = fmt::format("cycle: {} (a node cannot depend on its own output)",
-                                                  fmt::join(path, " -> "))});
+          diags.push_back(
+              {in.file, "/nodes/" + d + "/inputs", d, "",
+               fmt::format("cycle: {} (a node cannot depend on its own output)", fmt::join(path, " -> "))});
           cycle_reported = true;
         }
       } else {

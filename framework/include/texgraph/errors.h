@@ -9,14 +9,14 @@ namespace texgraph {
 
 // One problem found while loading or validating a graph.
 struct Diagnostic {
-  std::string file;     // graph file (or "<string>" / "--set")
-  std::string pointer;  // JSON pointer into the graph document, e.g. /nodes/contacts/params/threshold
-  std::string node;     // node id, if any
-  std::string param;    // param or port name, if any
-  std::string message;
+  std::string file{};     // graph file (or "<string>" / "--set")
+  std::string pointer{};  // JSON pointer into the graph document, e.g. /nodes/contacts/params/threshold
+  std::string node{};     // node id, if any
+  std::string param{};    // param or port name, if any
+  std::string message{};
   // Another node the problem is about (a missing source, a bind's missing target), if any: the loader
   // drops problems about nodes it could not load by this field.
-  std::string refers_to;
+  std::string refers_to{};
   std::string format() const;  // "<file>: node 'x' param 'p' (/nodes/x/params/p): message"
 };
 

@@ -40,27 +40,28 @@ enum class ParamType {
 
 const char* param_type_name(ParamType t);
 
-// Declared with designated initializers, the fields a spec does not need left out:
+// Specs are declared with designated initializers, leaving out the fields they do not need; every member
+// has an initializer so that leaving one out is not a missing-field-initializers warning.
 //   {.name = "radius", .type = ParamType::Float, .default_value = 2.0, .doc = "...", .min = 0.0}
 struct ParamSpec {
-  std::string name;
+  std::string name{};
   ParamType type = ParamType::Float;
-  json default_value;  // null means required
-  std::string doc;
-  std::optional<double> min, max;    // inclusive bounds for numbers and each element of pairs/lists
-  std::vector<std::string> choices;  // Enum
-  size_t size = 0;                   // FloatList: required length (0 = any)
+  json default_value{};  // null means required
+  std::string doc{};
+  std::optional<double> min{}, max{};  // inclusive bounds for numbers and each element of pairs/lists
+  std::vector<std::string> choices{};  // Enum
+  size_t size = 0;                     // FloatList: required length (0 = any)
   // InputPath: whether a value names several files rather than one (an OBJ sequence's '#' frames, an
   // image's <UDIM> tiles). Resolution checks that a single file exists and keys the node on it; the
   // files of a pattern are the node's to check and to key on (NodeSpec::hash_extra). Unset: one file.
-  std::function<bool(const std::string&)> is_pattern;
+  std::function<bool(const std::string&)> is_pattern{};
 };
 
 //   {.name = "image", .type = "image", .doc = "...", .required = false}
 struct PortSpec {
-  std::string name;
-  std::string type;  // a Value::type_name() ("image", "number", a family's "contacts"...), or "any"
-  std::string doc;
+  std::string name{};
+  std::string type{};  // a Value::type_name() ("image", "number", a family's "contacts"...), or "any"
+  std::string doc{};
   bool required = true;
   bool multi = false;  // accepts a list of sources
 };
@@ -86,19 +87,19 @@ using ParamCheckFn = std::function<void(const ParamView&)>;
 //   return {.type = "filter.box", .version = 2, .doc = "...", .inputs = {...}, .outputs = {...},
 //           .params = {...}, .check_params = ...};
 struct NodeSpec {
-  std::string type;  // "filter.box"
-  int version = 1;   // bump when compute() changes its results: invalidates cached values
-  std::string doc;   // one paragraph
-  std::vector<PortSpec> inputs, outputs;
-  std::vector<ParamSpec> params;
+  std::string type{};  // "filter.box"
+  int version = 1;     // bump when compute() changes its results: invalidates cached values
+  std::string doc{};   // one paragraph
+  std::vector<PortSpec> inputs{}, outputs{};
+  std::vector<ParamSpec> params{};
   CachePolicy cache = CachePolicy::Disk;
   bool writes_files = false;  // its outputs are files: re-run if a written file is missing or changed
-  HashExtraFn hash_extra;
-  ParamCheckFn check_params;
+  HashExtraFn hash_extra{};
+  ParamCheckFn check_params{};
   // Checks of the params against the node's inputs, cheap next to compute (selectors against the
   // scene): --dry-run computes what such a check reads, in memory, and runs it instead of compute.
   // Throws NodeError(param, ...), which a dry run reports as a graph error (exit 2).
-  ComputeFn dry_run_check;
+  ComputeFn dry_run_check{};
 };
 
 // Read-only access to a node's resolved params (defaults filled in, paths resolved).
@@ -246,7 +247,7 @@ struct HostTypeOptions {
   // The identity of the implementation, folded into every cache key of the type's nodes next to its type
   // name and version: a plug-in's version and build, or a hash of its code. Two host types of one name and
   // version with different salts never share cached values, and none shares the built-ins' values.
-  std::string salt;
+  std::string salt{};
   // Replaces a type already registered under this name (a built-in or an earlier registration). Without
   // it, registering an existing name throws std::invalid_argument.
   bool replace = false;

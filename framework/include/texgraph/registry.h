@@ -8,11 +8,11 @@
 namespace texgraph {
 
 struct NodeType {
-  NodeSpec spec;
-  ComputeFn compute;
+  NodeSpec spec{};
+  ComputeFn compute{};
   // Identity of the implementation, part of every cache key: "builtin:<build_id()>" for the library's
   // own types, "host:<salt>" for a host's.
-  std::string identity;
+  std::string identity{};
   bool builtin = false;
 };
 
