@@ -16,12 +16,15 @@
 #include "scene/scene_model.h"
 #include "scene/skinning.h"
 #include "scene/surface_sampling.h"
+#include "texgraph/choice.h"
 #include "texgraph/domain/length_units.h"
 #include "texgraph/domain/samples.h"
 
 namespace texgraph::scene {
 
 enum class SamplingMode { Vertices, Surface };
+inline constexpr Choice<SamplingMode> kSamplingModes[] = {{"vertices", SamplingMode::Vertices},
+                                                          {"surface", SamplingMode::Surface}};
 
 struct SampleSettings {
   std::vector<std::string> scratcher{"arm"};

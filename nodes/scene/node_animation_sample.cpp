@@ -11,77 +11,105 @@ namespace {
 scene::SampleSettings settings_from(const ParamView& p);
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "animation.sample";
-  // 3: generated UV layouts; 4: part selectors, frames "auto", surface spacing from the threshold;
-  // 5: skyline packing of generated layouts; 6: a value per scratchee when there are several
-  s.version = 6;
-  s.doc =
-      "Samples the animation: the scratcher's points in world space (and their velocities) at each sampled "
-      "time, and the scratchee's surface at that time. Parts are picked by selectors: a node name or glob "
-      "(Maya namespaces ignored), material:NAME, mesh:NAME, primitive:MESH/INDEX or joint:NAME (the "
-      "triangles skinned mostly to that joint), each with globs; a name spelled exactly as in the scene "
-      "matches only itself. Every scratcher is paired with every scratchee unless 'pairs' lists them. "
-      "With several scratchees the output is a set of samples, one per scratchee (its pairs only): every "
-      "node downstream runs once per scratchee and writes its files into a folder named after it. "
-      "Times are frame / fps for frames first..last (inclusive; default the animation's own range) with "
-      "'substeps' samples per frame. Points are the scratcher's distinct vertices (the thesis) or points "
-      "spread uniformly over its surface ('surface': spaced at 'spacing' x 'threshold' when a threshold is "
-      "given, else 'density' per square unit; deterministic for 'seed'). "
-      "Velocities are central differences over 1 ms carried through the transform/skin/morph chain.";
-  s.inputs = {{"scene", "scene", "the scene"}};
-  s.outputs = {{"samples", "samples", "lazy samples: points per pair and time, computed on demand"}};
-  ParamSpec scratcher{
-      "scratcher", ParamType::StringList, "arm",
-      "scratcher part(s): node names or globs, material:, mesh:, primitive:, joint: selectors"};
-  ParamSpec scratchee{"scratchee", ParamType::StringList, "plate",
-                      "scratchee part(s), selectors as for scratcher"};
-  ParamSpec pairs{"pairs", ParamType::StringList, json::array(),
-                  "explicit pairs 'SCRATCHER>SCRATCHEE' (selectors); when given, scratcher and "
-                  "scratchee are ignored"};
-  ParamSpec frames{
-      "frames", ParamType::Json, "auto",
-      "[first, last] frame, inclusive, in the scene's frame numbering; \"auto\": the animation's "
-      "own range"};
-  ParamSpec substeps{"substeps", ParamType::Int, 1, "samples per frame"};
-  substeps.min = 1;
-  substeps.max = 100000;
-  ParamSpec fps{"fps", ParamType::Float, 0.0, "frames per second for time = frame / fps; 0 = the scene's"};
-  fps.min = 0;
-  ParamSpec sampling{
-      "sampling", ParamType::Enum, "vertices",
-      "where on the scratcher: 'vertices' (every distinct vertex, the thesis) or 'surface' (uniform)"};
-  sampling.choices = {"vertices", "surface"};
-  ParamSpec density{"density", ParamType::Float, 16.0,
-                    "surface sampling: points per square scene unit (world area at the first sampled frame)"};
-  density.min = 0;
-  ParamSpec threshold{"threshold", ParamType::Json, 0.0,
-                      "surface sampling: the proximity threshold the points serve (scene units, or a length "
-                      "such as \"2mm\"); when not 0, points are spaced at 'spacing' x threshold instead of "
-                      "'density'"};
-  ParamSpec spacing{"spacing", ParamType::Float, 0.0625,
-                    "surface sampling with a threshold: point spacing as a fraction of it"};
-  spacing.min = 1e-6;
-  ParamSpec seed{"seed", ParamType::Int, 0, "surface sampling: seed of the point layout"};
-  seed.min = 0;
-  ParamSpec uv{
-      "uv_set", ParamType::String, "auto",
-      "scratchee UV set: \"auto\" (the set its material's base colour texture uses; else the first; a "
-      "generated layout, with a warning, when it has none), \"generate\" (an automatic layout: charts cut at "
-      "sharp edges, flattened conformally, packed at one texel density), an index (\"0\" = first) or a name"};
-  s.params = {scratcher, scratchee, pairs,     frames,  substeps, fps,
-              sampling,  density,   threshold, spacing, seed,     uv};
-  // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
-  // duplicate the scene. The value still serializes, should the policy change.
-  s.cache = CachePolicy::Memory;
-  // A reversed frame range is a graph error (exit 2), found before the scene is loaded.
-  s.check_params = [](const ParamView& p) { scene::check_settings(settings_from(p)); };
-  // A dry run resolves the selectors against the scene: a part that is not there is a graph error.
-  s.dry_run_check = [](ComputeContext& ctx) {
-    auto scene = ctx.input_as<scene::Scene>("scene");
-    if (scene) scene::check_selectors(*scene, settings_from(ctx.params()));
+  return {
+      .type = "animation.sample",
+      // 3: generated UV layouts; 4: part selectors, frames "auto", surface spacing from the threshold;
+      // 5: skyline packing of generated layouts; 6: a value per scratchee when there are several
+      .version = 6,
+      .doc =
+          "Samples the animation: the scratcher's points in world space (and their velocities) at each "
+          "sampled time, and the scratchee's surface at that time. Parts are picked by selectors: a node "
+          "name or glob (Maya namespaces ignored), material:NAME, mesh:NAME, primitive:MESH/INDEX or "
+          "joint:NAME (the triangles skinned mostly to that joint), each with globs; a name spelled exactly "
+          "as in the scene matches only itself. Every scratcher is paired with every scratchee unless "
+          "'pairs' lists them. With several scratchees the output is a set of samples, one per scratchee "
+          "(its pairs only): every node downstream runs once per scratchee and writes its files into a "
+          "folder named after it. Times are frame / fps for frames first..last (inclusive; default the "
+          "animation's own range) with 'substeps' samples per frame. Points are the scratcher's distinct "
+          "vertices (the thesis) or points spread uniformly over its surface ('surface': spaced at 'spacing' "
+          "x 'threshold' when a threshold is given, else 'density' per square unit; deterministic for "
+          "'seed'). Velocities are central differences over 1 ms carried through the transform/skin/morph "
+          "chain.",
+      .inputs = {{.name = "scene", .type = "scene", .doc = "the scene"}},
+      .outputs = {{.name = "samples",
+                   .type = "samples",
+                   .doc = "lazy samples: points per pair and time, computed on demand"}},
+      .params =
+          {{.name = "scratcher",
+            .type = ParamType::StringList,
+            .default_value = "arm",
+            .doc = "scratcher part(s): node names or globs, material:, mesh:, primitive:, joint: selectors"},
+           {.name = "scratchee",
+            .type = ParamType::StringList,
+            .default_value = "plate",
+            .doc = "scratchee part(s), selectors as for scratcher"},
+           {.name = "pairs",
+            .type = ParamType::StringList,
+            .default_value = json::array(),
+            .doc = "explicit pairs 'SCRATCHER>SCRATCHEE' (selectors); when given, scratcher and scratchee "
+                   "are ignored"},
+           {.name = "frames",
+            .type = ParamType::Json,
+            .default_value = "auto",
+            .doc = "[first, last] frame, inclusive, in the scene's frame numbering; \"auto\": the "
+                   "animation's own range"},
+           {.name = "substeps",
+            .type = ParamType::Int,
+            .default_value = 1,
+            .doc = "samples per frame",
+            .min = 1.0,
+            .max = 100000.0},
+           {.name = "fps",
+            .type = ParamType::Float,
+            .default_value = 0.0,
+            .doc = "frames per second for time = frame / fps; 0 = the scene's",
+            .min = 0.0},
+           {.name = "sampling",
+            .type = ParamType::Enum,
+            .default_value = "vertices",
+            .doc = "where on the scratcher: 'vertices' (every distinct vertex, the thesis) or 'surface' "
+                   "(uniform)",
+            .choices = choice_names(scene::kSamplingModes)},
+           {.name = "density",
+            .type = ParamType::Float,
+            .default_value = 16.0,
+            .doc = "surface sampling: points per square scene unit (world area at the first sampled frame)",
+            .min = 0.0},
+           {.name = "threshold",
+            .type = ParamType::Json,
+            .default_value = 0.0,
+            .doc =
+                "surface sampling: the proximity threshold the points serve (scene units, or a length such "
+                "as \"2mm\"); when not 0, points are spaced at 'spacing' x threshold instead of 'density'"},
+           {.name = "spacing",
+            .type = ParamType::Float,
+            .default_value = 0.0625,
+            .doc = "surface sampling with a threshold: point spacing as a fraction of it",
+            .min = 1e-6},
+           {.name = "seed",
+            .type = ParamType::Int,
+            .default_value = 0,
+            .doc = "surface sampling: seed of the point layout",
+            .min = 0.0},
+           {.name = "uv_set",
+            .type = ParamType::String,
+            .default_value = "auto",
+            .doc = "scratchee UV set: \"auto\" (the set its material's base colour texture uses; else the "
+                   "first; a generated layout, with a warning, when it has none), \"generate\" (an automatic "
+                   "layout: charts cut at sharp edges, flattened conformally, packed at one texel density), "
+                   "an index (\"0\" = first) or a name"}},
+      // Rebuilding the tables from the (disk-cached) scene takes milliseconds; a disk copy would
+      // duplicate the scene. The value still serializes, should the policy change.
+      .cache = CachePolicy::Memory,
+      // A reversed frame range is a graph error (exit 2), found before the scene is loaded.
+      .check_params = [](const ParamView& p) { scene::check_settings(settings_from(p)); },
+      // A dry run resolves the selectors against the scene: a part that is not there is a graph error.
+      .dry_run_check =
+          [](ComputeContext& ctx) {
+            auto scene = ctx.input_as<scene::Scene>("scene");
+            if (scene) scene::check_selectors(*scene, settings_from(ctx.params()));
+          },
   };
-  return s;
 }
 
 scene::SampleSettings settings_from(const ParamView& p) {
@@ -100,8 +128,7 @@ scene::SampleSettings settings_from(const ParamView& p) {
   }
   s.substeps = p.get_int("substeps");
   s.fps = p.get_float("fps");
-  s.sampling =
-      p.get_string("sampling") == "surface" ? scene::SamplingMode::Surface : scene::SamplingMode::Vertices;
+  s.sampling = p.get_enum("sampling", scene::kSamplingModes);
   s.density = p.get_float("density");
   const json& threshold = p.raw("threshold");
   if (!(threshold.is_number() && threshold.get<double>() == 0))

@@ -8,17 +8,17 @@ namespace texgraph {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "scene.info";
-  s.doc =
-      "What a scene has, to pick parts and settings: objects with their primitives (material, vertex and "
-      "triangle counts, UV sets), meshes, materials, joints (with the triangles skinned mostly to each), "
-      "bounding boxes in scene units and metres, the animation's time range, frame range and frame rate, "
-      "and the unit the file declares. 'text' holds the same as readable lines.";
-  s.inputs = {{"scene", "scene", "the scene"}};
-  s.outputs = {{"info", "json", "the scene's contents"}};
-  s.cache = CachePolicy::Memory;
-  return s;
+  return {
+      .type = "scene.info",
+      .doc =
+          "What a scene has, to pick parts and settings: objects with their primitives (material, vertex and "
+          "triangle counts, UV sets), meshes, materials, joints (with the triangles skinned mostly to each), "
+          "bounding boxes in scene units and metres, the animation's time range, frame range and frame rate, "
+          "and the unit the file declares. 'text' holds the same as readable lines.",
+      .inputs = {{.name = "scene", .type = "scene", .doc = "the scene"}},
+      .outputs = {{.name = "info", .type = "json", .doc = "the scene's contents"}},
+      .cache = CachePolicy::Memory,
+  };
 }
 
 void compute(ComputeContext& ctx) {

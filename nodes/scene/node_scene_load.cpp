@@ -9,58 +9,72 @@ namespace texgraph {
 namespace {
 
 NodeSpec spec() {
-  NodeSpec s;
-  s.type = "scene.load";
-  s.version = 3;  // 3: part names, declared unit, frame rate from glTF/Collada key times
-  s.doc =
-      "A scene: a file (.gltf, .glb, .fbx, .dae, .obj, or an OBJ sequence such as arm.####.obj with one file "
-      "per "
-      "frame) read through Assimp, with meshes, UV sets, normals, node hierarchy, keyframed node animation "
-      "(glTF "
-      "STEP/LINEAR/CUBICSPLINE as in the file), skinning and morph targets; or a built-in demo: "
-      "builtin:pendulum "
-      "(the thesis' test set-up: a prism 'arm' swinging over a 'plate', with noise making its end skip); or "
-      "host:NAME, meshes per frame that the host application (e.g. Blender through the Python module) "
-      "registered. "
-      "subdivisions, frame_count, noise_amplitude and seed shape the built-ins and are ignored for files.";
-  s.outputs = {{"scene", "scene", "the scene (nodes, meshes, animation)"}};
-  ParamSpec source{
-      "source", ParamType::InputPath, "builtin:pendulum",
-      "scene file, OBJ sequence pattern ('#' = one digit of the frame number), builtin:NAME or host:NAME"};
-  ParamSpec subdivisions{
-      "subdivisions", ParamType::Int, 0,
-      "built-in arm tessellation: 0 = the thesis' 8-vertex prism; s >= 1 = 8 s + 10 vertices "
-      "(27 gives the thesis' 226)"};
-  subdivisions.min = 0;
-  subdivisions.max = 6'000'000;
-  ParamSpec frames{"frame_count", ParamType::Int, 256, "built-ins: length of the animation in frames"};
-  frames.min = 1;
-  frames.max = 10'000'000;
-  ParamSpec noise{
-      "noise_amplitude", ParamType::Float, 30.0,
-      "built-ins: peak lift of the noise on the arm's tilt, degrees (0 = a clean arc with no gaps)"};
-  noise.min = 0;
-  noise.max = 90;
-  ParamSpec seed{"seed", ParamType::Int, 0, "built-ins: noise seed"};
-  seed.min = 0;
-  ParamSpec fps{
-      "fps", ParamType::Float, 0.0,
-      "frames per second; 0 = the file's (FBX states one; glTF and Collada: the rate their key times sit "
-      "on; else 24), built-ins 24"};
-  fps.min = 0;
-  ParamSpec unit{"unit", ParamType::String, "",
-                 "length of one scene unit (\"cm\", \"m\", \"in\", ...) when the file declares none or "
-                 "declares it wrongly; \"\" = the file's (glTF metres, FBX UnitScaleFactor, Collada <unit>)"};
-  source.is_pattern = scene::is_sequence_pattern;
-  s.params = {source, subdivisions, frames, noise, seed, fps, unit};
-  s.cache = CachePolicy::Disk;
-  // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.
-  // A host scene's key is its content.
-  s.hash_extra = [](const ParamView& p) {
-    const std::string source = p.get_path("source");
-    return is_host_source(source) ? scene::host_scene_fingerprint(source) : scene::source_fingerprint(source);
+  return {
+      .type = "scene.load",
+      .version = 3,  // 3: part names, declared unit, frame rate from glTF/Collada key times
+      .doc =
+          "A scene: a file (.gltf, .glb, .fbx, .dae, .obj, or an OBJ sequence such as arm.####.obj with one "
+          "file per frame) read through Assimp, with meshes, UV sets, normals, node hierarchy, keyframed "
+          "node animation (glTF STEP/LINEAR/CUBICSPLINE as in the file), skinning and morph targets; or a "
+          "built-in demo: builtin:pendulum (the thesis' test set-up: a prism 'arm' swinging over a 'plate', "
+          "with noise making its end skip); or host:NAME, meshes per frame that the host application (e.g. "
+          "Blender through the Python module) registered. subdivisions, frame_count, noise_amplitude and "
+          "seed shape the built-ins and are ignored for files.",
+      .outputs = {{.name = "scene", .type = "scene", .doc = "the scene (nodes, meshes, animation)"}},
+      .params =
+          {{.name = "source",
+            .type = ParamType::InputPath,
+            .default_value = "builtin:pendulum",
+            .doc = "scene file, OBJ sequence pattern ('#' = one digit of the frame number), builtin:NAME or "
+                   "host:NAME",
+            .is_pattern = scene::is_sequence_pattern},
+           {.name = "subdivisions",
+            .type = ParamType::Int,
+            .default_value = 0,
+            .doc = "built-in arm tessellation: 0 = the thesis' 8-vertex prism; s >= 1 = 8 s + 10 vertices "
+                   "(27 gives the thesis' 226)",
+            .min = 0.0,
+            .max = 6'000'000.0},
+           {.name = "frame_count",
+            .type = ParamType::Int,
+            .default_value = 256,
+            .doc = "built-ins: length of the animation in frames",
+            .min = 1.0,
+            .max = 10'000'000.0},
+           {.name = "noise_amplitude",
+            .type = ParamType::Float,
+            .default_value = 30.0,
+            .doc =
+                "built-ins: peak lift of the noise on the arm's tilt, degrees (0 = a clean arc with no gaps)",
+            .min = 0.0,
+            .max = 90.0},
+           {.name = "seed",
+            .type = ParamType::Int,
+            .default_value = 0,
+            .doc = "built-ins: noise seed",
+            .min = 0.0},
+           {.name = "fps",
+            .type = ParamType::Float,
+            .default_value = 0.0,
+            .doc = "frames per second; 0 = the file's (FBX states one; glTF and Collada: the rate their key "
+                   "times sit on; else 24), built-ins 24",
+            .min = 0.0},
+           {.name = "unit",
+            .type = ParamType::String,
+            .default_value = "",
+            .doc =
+                "length of one scene unit (\"cm\", \"m\", \"in\", ...) when the file declares none or "
+                "declares it wrongly; \"\" = the file's (glTF metres, FBX UnitScaleFactor, Collada <unit>)"}},
+      .cache = CachePolicy::Disk,
+      // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.
+      // A host scene's key is its content.
+      .hash_extra =
+          [](const ParamView& p) {
+            const std::string source = p.get_path("source");
+            return is_host_source(source) ? scene::host_scene_fingerprint(source)
+                                          : scene::source_fingerprint(source);
+          },
   };
-  return s;
 }
 
 void compute(ComputeContext& ctx) {
