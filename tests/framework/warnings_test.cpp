@@ -16,18 +16,17 @@ using texgraph::ParamType;
 
 // test.warn: passes its input (or 0) plus `add` on, and warns `message` when it is not empty.
 const bool registered = [] {
-  NodeSpec s;
-  s.type = "test.warn";
-  s.doc = "Adds `add` to its input and warns `message` (a test node).";
-  s.inputs = {{.name = "in", .type = "number", .doc = "a number", .required = false}};
-  s.outputs = {{.name = "out", .type = "number", .doc = "in + add"}};
-  s.params = {{.name = "message",
-               .type = ParamType::String,
-               .default_value = "",
-               .doc = "warning to give; empty gives none"},
-              {.name = "add", .type = ParamType::Float, .default_value = 0.0, .doc = "added to the input"}};
   texgraph::register_node_type(
-      s,
+      {.type = "test.warn",
+       .doc = "Adds `add` to its input and warns `message` (a test node).",
+       .inputs = {{.name = "in", .type = "number", .doc = "a number", .required = false}},
+       .outputs = {{.name = "out", .type = "number", .doc = "in + add"}},
+       .params =
+           {{.name = "message",
+             .type = ParamType::String,
+             .default_value = "",
+             .doc = "warning to give; empty gives none"},
+            {.name = "add", .type = ParamType::Float, .default_value = 0.0, .doc = "added to the input"}}},
       [](texgraph::ComputeContext& ctx) {
         const auto in = ctx.input_as<texgraph::Number>("in");
         const std::string message = ctx.params().get_string("message");
