@@ -11,7 +11,6 @@ namespace {
 using namespace tgtest;
 using texgraph::CacheOptions;
 using texgraph::Evaluator;
-using texgraph::NodeSpec;
 using texgraph::ParamType;
 
 // test.warn: passes its input (or 0) plus `add` on, and warns `message` when it is not empty.
