@@ -42,12 +42,12 @@ const json& ParamView::raw(const std::string& name) const {
 }
 
 void ParamView::throw_unknown_choice(const std::string& name, const std::string& value) const {
-  std::vector<std::string> names;
+  std::vector<std::string> listed;
   for (const ParamSpec& p : spec_.params)
-    if (p.name == name) names = p.choices;
-  throw NodeError(
-      name, fmt::format("unknown choice '{}' (the node reads one of {})", value,
-                        names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "))));
+    if (p.name == name) listed = p.choices;
+  throw NodeError(name, fmt::format("unknown choice '{}': the node type's compute does not know it (its spec "
+                                    "lists {})",
+                                    value, fmt::join(listed, ", ")));
 }
 
 std::pair<int64_t, int64_t> ParamView::get_int_pair(const std::string& name) const {
