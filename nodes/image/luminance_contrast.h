@@ -1,6 +1,7 @@
 #pragma once
 // Desaturate then contrast: the thesis' bump map made by hand in an image editor (section 3.4), as a
 // 1-channel height image in [0, 1].
+#include "texgraph/choice.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {

@@ -6,6 +6,7 @@
 // A ramp rising by 1/s per texel therefore tilts the normal 45 degrees. DirectX flips the green channel.
 // Output: 3 channels n * 0.5 + 0.5 (a Data image).
 #include "image/edge.h"
+#include "texgraph/choice.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {

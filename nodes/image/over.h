@@ -4,6 +4,7 @@
 // Channel layouts: 1 = grey, 2 = grey + alpha, 3 = RGB, 4 = RGBA (grey is broadcast to RGB when the other
 // image has colour). The result has max(colour channels) colour channels, plus alpha only if bg has
 // alpha (over an opaque bg the result is opaque). All blending is in linear light.
+#include "texgraph/choice.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {

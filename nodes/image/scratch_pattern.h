@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "texgraph/choice.h"
 #include "texgraph/image.h"
 
 namespace texgraph::imaging {

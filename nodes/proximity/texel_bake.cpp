@@ -485,7 +485,7 @@ std::shared_ptr<TexelSource> make_texel_source(const Samples& samples, std::shar
       group_boxes(texels, scratchees.models[m]->mesh().triangles,
                   scratchees.models[m]->reference_positions().data(), ref_boxes[m]);
 
-  const float penetration = effective_penetration(base);
+  const float penetration = effective_penetration(cfg);
   const float radius = cfg.side == Side::Outer ? std::max(cfg.threshold, penetration) : cfg.threshold;
   return std::make_shared<TexelSource>(std::move(owner), samples, cfg, std::move(setup), std::move(texels),
                                        std::move(ref_boxes), penetration, radius);
