@@ -346,7 +346,8 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
     if (part.pieces.empty()) {
       const int node = scene.find_node(part.node);
       if (node < 0) throw std::invalid_argument("part '" + part.node + "' is not a node of the scene");
-      for (uint32_t mi : scene.nodes[size_t(node)].meshes) node_pieces.push_back({uint32_t(node), mi});
+      for (uint32_t mi : scene.nodes[size_t(node)].meshes)
+        node_pieces.push_back({.node = uint32_t(node), .mesh = mi, .triangles = {}});
       pieces = &node_pieces;
     }
     if (!part.variant_materials.empty() && part.variant_materials.size() != options.variants.size())
