@@ -7,7 +7,7 @@ namespace texgraph {
 
 struct CacheOptions {
   bool use_disk = true;
-  std::filesystem::path disk_dir;            // empty = default_cache_dir()
+  std::filesystem::path disk_dir{};          // empty = default_cache_dir()
   uint64_t disk_budget_bytes = 20ull << 30;  // LRU eviction above this
   uint64_t memory_budget_bytes = 0;          // 0 = a quarter of physical memory
 };

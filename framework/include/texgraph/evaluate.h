@@ -77,8 +77,8 @@ struct EvalOptions {
   // evaluate(). With callbacks_on_calling_thread, every call happens on the thread that called evaluate(),
   // one at a time, in the order the events happened (progress coalesced to the latest fraction of each
   // node); the evaluation then runs on a helper thread while that thread delivers them.
-  std::function<void(const std::string& node, double fraction)> progress;
-  std::function<void(const NodeEvent& event)> on_node;
+  std::function<void(const std::string& node, double fraction)> progress{};
+  std::function<void(const NodeEvent& event)> on_node{};
   bool callbacks_on_calling_thread = false;
   const CancelToken* cancel = nullptr;
   int64_t max_image_pixels = int64_t(1) << 28;  // ceiling checked before allocation (256 Mpixel)
