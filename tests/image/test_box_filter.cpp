@@ -9,14 +9,14 @@ using texgraph::testing::naive_box;
 using texgraph::testing::random_image;
 
 namespace {
-const Edge kEdges[] = {Edge::Clamp, Edge::Zero, Edge::Mirror, Edge::Wrap};
+const Edge kEdgeModes[] = {Edge::Clamp, Edge::Zero, Edge::Mirror, Edge::Wrap};
 }
 
 TEST(BoxFilter, EdgeIndexMatchesEnumeratedPadding) {
   for (int n : {1, 2, 3, 7})
     for (int m = 0; m < 4; ++m)
       for (int i = -25; i < 25 + n; ++i)
-        EXPECT_EQ(edge_index(i, n, kEdges[m]), texgraph::testing::ref_index(i, n, m))
+        EXPECT_EQ(edge_index(i, n, kEdgeModes[m]), texgraph::testing::ref_index(i, n, m))
             << n << " " << m << " " << i;
 }
 
@@ -41,9 +41,9 @@ TEST(BoxFilter, EqualsNaiveReferenceForRadiiAndEdgeModes) {
     for (int m = 0; m < 4; ++m)
       for (int r : {1, 2, 3, 5, 8, 20}) {  // 20: window larger than the image
         // Integer counts: sums are exact in double, so the result is bit-identical to the reference.
-        EXPECT_EQ(box_filter(ints, r, kEdges[m], 1).pixels, naive_box(ints, r, m).pixels)
+        EXPECT_EQ(box_filter(ints, r, kEdgeModes[m], 1).pixels, naive_box(ints, r, m).pixels)
             << "ints r=" << r << " edge=" << m << " c=" << channels;
-        EXPECT_LE(texgraph::testing::max_rel_diff(box_filter(f, r, kEdges[m], 1), naive_box(f, r, m)),
+        EXPECT_LE(texgraph::testing::max_rel_diff(box_filter(f, r, kEdgeModes[m], 1), naive_box(f, r, m)),
                   2.5e-7f)
             << "floats r=" << r << " edge=" << m << " c=" << channels;
       }
@@ -97,7 +97,7 @@ TEST(BoxFilter, IslandAwareNeverBleeds) {
         s.at(x, y) = 5.f;
       }
     }
-  for (Edge e : kEdges) {
+  for (Edge e : kEdgeModes) {
     const ImageBuffer d = box_filter(s, m, 2, e, 2);
     for (int y = 0; y < H; ++y) {
       for (int x = 0; x < 4; ++x) EXPECT_EQ(d.at(x, y), 1.f);
@@ -119,7 +119,7 @@ TEST(BoxFilter, IslandAwareEqualsNaiveNormalizedConvolution) {
   for (int mode = 0; mode < 4; ++mode)
     for (int r : {1, 4, 30}) {
       EXPECT_LE(
-          texgraph::testing::max_rel_diff(box_filter(s, m, r, kEdges[mode], 2), naive_box(s, r, mode, &m.id)),
+          texgraph::testing::max_rel_diff(box_filter(s, m, r, kEdgeModes[mode], 2), naive_box(s, r, mode, &m.id)),
           2.5e-7f)
           << r << " " << mode;
     }
