@@ -380,8 +380,8 @@ TEST(Validation, PatternPathsAreTheNodesToCheck) {
   EXPECT_EQ(d[0].param, "path");
   EXPECT_NE(d[0].message.find("file not found"), std::string::npos) << d[0].message;
   // Without a predicate, '#' and <UDIM> are file names like any other.
-  auto plain = problems(
-      graph_doc({{"r", {{"type", "util.read_number"}, {"params", {{"path", "n.####.txt"}}}}}}), dir);
+  auto plain =
+      problems(graph_doc({{"r", {{"type", "util.read_number"}, {"params", {{"path", "n.####.txt"}}}}}}), dir);
   EXPECT_EQ(plain.size(), 1u) << all_messages(plain);
 }
 

@@ -118,9 +118,9 @@ TEST(BoxFilter, IslandAwareEqualsNaiveNormalizedConvolution) {
   const ImageBuffer s = random_image(W, H, 2, 99);
   for (int mode = 0; mode < 4; ++mode)
     for (int r : {1, 4, 30}) {
-      EXPECT_LE(
-          texgraph::testing::max_rel_diff(box_filter(s, m, r, kEdgeModes[mode], 2), naive_box(s, r, mode, &m.id)),
-          2.5e-7f)
+      EXPECT_LE(texgraph::testing::max_rel_diff(box_filter(s, m, r, kEdgeModes[mode], 2),
+                                                naive_box(s, r, mode, &m.id)),
+                2.5e-7f)
           << r << " " << mode;
     }
 }
