@@ -218,7 +218,14 @@ int main(int argc, char** argv) {
   }
 
   try {
-    graphrun::GraphRequest request{graph_arg, set_file, sets, only, out_dir, allow_outside, {}};
+    graphrun::GraphRequest request{.graph = graph_arg,
+                                   .set_file = set_file,
+                                   .sets = sets,
+                                   .only = only,
+                                   .out_dir = out_dir,
+                                   .allow_outside_out = allow_outside,
+                                   .rewrite = {},
+                                   .removed_nodes = {}};
     auto [path, graph, resolved, resolved_out] =
         merge_dir.empty() ? graphrun::load_graph(request) : graphrun::load_merged_graph(request, merge_dir);
     out_dir = resolved_out;
