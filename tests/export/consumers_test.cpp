@@ -303,8 +303,11 @@ TEST(BlenderImport, TextureOrientationMatchesGltf) {
   texgraph::gltf::Builder b("texgraph tests");
   texgraph::gltf::MaterialMaps maps;
   maps.base_color = &img;
-  texgraph::gltf::TexturedPart part{
-      "quad", {m.uv_sets[0], m.triangles}, texgraph::gltf::add_pbr_material(b, maps, "q")};
+  texgraph::gltf::TexturedPart part{.node = "quad",
+                                    .uvs = {m.uv_sets[0], m.triangles},
+                                    .material = texgraph::gltf::add_pbr_material(b, maps, "q"),
+                                    .variant_materials = {},
+                                    .pieces = {}};
   texgraph::gltf::add_scene(b, s, {part}, {});
   write_bytes(dir / "quad.glb", b.glb());
   const CommandRun r = blender_check(dir / "quad.glb",
