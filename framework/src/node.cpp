@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "texgraph/memory_budget.h"
+
 namespace texgraph {
 
 const char* param_type_name(ParamType t) {

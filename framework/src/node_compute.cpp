@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "port_checks.h"
+#include "texgraph/lazy_warnings.h"
 #include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 
@@ -78,8 +79,8 @@ ValuePtr NodeComputeContext::produce(const LazyValue& lazy, const EvalNode& src,
   try {
     ValuePtr v = lazy.materialize();
     // What only making the value tells (an empty stream, say); its producer left the warning to us.
-    if (v)
-      for (auto& w : lazy.warnings_about(*v))
+    if (auto* says = dynamic_cast<const WarnsWhenMade*>(&lazy); says && v)
+      for (auto& w : says->warnings_about(*v))
         warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(w)});
     return v;
   } catch (...) {
