@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "eval_nodes.h"
-#include "texgraph/lazy_warnings.h"
 #include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 #include "warning_list.h"
@@ -45,8 +44,8 @@ NodeStats stats_of(const EvalNode& n, bool dry_run) {
   return s;
 }
 
-// An output's LazyValue, made now. What only making it tells (WarnsWhenMade: an empty stream nobody
-// consumed, say) joins `warnings`; a value that fails to produce leaves the memory cache, to be
+// An output's LazyValue, made now. What only making it tells (LazyValue::warnings_about: an empty
+// stream nobody consumed, say) joins `warnings`; a value that fails to produce leaves the memory cache, to be
 // made afresh by a later evaluation (see NodeComputeContext::produce).
 ValuePtr produce_output(const LazyValue& lazy, const EvalNode& n, const std::string& port,
                         const std::string& part, EvalRun& run, std::vector<Warning>& warnings) {
@@ -54,9 +53,9 @@ ValuePtr produce_output(const LazyValue& lazy, const EvalNode& n, const std::str
   try {
     try {
       ValuePtr made = lazy.materialize();
-      if (auto* says = dynamic_cast<const WarnsWhenMade*>(&lazy); says && made) {
+      if (made) {
         std::vector<Warning> about;
-        for (auto& w : says->warnings_about(*made))
+        for (auto& w : lazy.warnings_about(*made))
           about.push_back({n.node->id, n.node->type->spec.type,
                            part.empty() ? std::move(w) : "part '" + part + "': " + w});
         append_new(warnings, about);

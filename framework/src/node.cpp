@@ -4,8 +4,6 @@
 
 #include <filesystem>
 
-#include "texgraph/memory_budget.h"
-
 namespace texgraph {
 
 const char* param_type_name(ParamType t) {

@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "port_checks.h"
-#include "texgraph/lazy_warnings.h"
 #include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 
@@ -79,8 +78,8 @@ ValuePtr NodeComputeContext::produce(const LazyValue& lazy, const EvalNode& src,
   try {
     ValuePtr v = lazy.materialize();
     // What only making the value tells (an empty stream, say); its producer left the warning to us.
-    if (auto* says = dynamic_cast<const WarnsWhenMade*>(&lazy); says && v)
-      for (auto& w : says->warnings_about(*v))
+    if (v)
+      for (auto& w : lazy.warnings_about(*v))
         warnings_.push_back({self_.node->id, self_.node->type->spec.type, std::move(w)});
     return v;
   } catch (...) {

@@ -140,8 +140,7 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
       if (fp.is_relative()) fp = (o.set ? std::filesystem::current_path() : in.base_dir) / fp;
       fp = fp.lexically_normal();
       resolved[p.name] = fp.string();
-      if (s.find('#') == std::string::npos &&
-          s.find("<UDIM>") == std::string::npos) {  // patterns: the node checks its files
+      if (!(p.is_pattern && p.is_pattern(s))) {  // a pattern's files are the node's to check
         std::error_code ec;
         if (!std::filesystem::exists(fp, ec))
           diags.push_back({o.file, o.pointer, id, p.name, fmt::format("file not found: {}", fp.string())});

@@ -27,6 +27,9 @@ struct ReadOptions {
   std::vector<std::string> channels;  // names ("R", "A") or indices ("0"); empty = all
 };
 
+// Whether `path` names UDIM tiles ("albedo.<UDIM>.png") rather than one file.
+inline bool is_udim_pattern(const std::string& path) { return path.find("<UDIM>") != std::string::npos; }
+
 // Reads `path`; if it contains "<UDIM>", every existing file matching it with a 4-digit tile number
 // becomes a tile. Throws std::runtime_error with a readable message.
 Image read_image_file(const std::string& path, const ReadOptions& options = {}, int threads = 0);

@@ -41,10 +41,11 @@ NodeSpec spec() {
       {"channels", ParamType::StringList, json::array(),
        "channels to keep, by name (R, A) or index; empty = all"},
   };
+  s.params[0].is_pattern = is_udim_pattern;
   // <UDIM> paths are not single files: their tiles' sizes and times go into the cache key.
   s.hash_extra = [](const ParamView& p) {
     const std::string path = p.get_path("path");
-    if (path.find("<UDIM>") == std::string::npos) return std::string();
+    if (!is_udim_pattern(path)) return std::string();
     std::ostringstream key;
     const size_t at = path.find("<UDIM>");
     for (int u = 1001; u <= 1999; ++u) {

@@ -131,6 +131,7 @@ NodeSpec spec() {
        "stroke's start (no hooks where the motion reverses)",
        0.0, 180.0},
   };
+  s.params[0].is_pattern = is_udim_pattern;
   s.check_params = [](const ParamView& p) {
     check_auto_resolution(p);
     const bool world = p.get_string("units") == "world";

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "texgraph/domain/kernel_error.h"
-#include "texgraph/memory_budget.h"
+#include "texgraph/node.h"
 
 namespace texgraph::proximity {
 

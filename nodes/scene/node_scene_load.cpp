@@ -1,5 +1,6 @@
 // scene.load: a scene from a file or a built-in demo (thin adapter over scene_load.h).
 #include "scene/host_scene.h"
+#include "scene/obj_sequence.h"
 #include "scene/scene_load.h"
 #include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
@@ -50,6 +51,7 @@ NodeSpec spec() {
   ParamSpec unit{"unit", ParamType::String, "",
                  "length of one scene unit (\"cm\", \"m\", \"in\", ...) when the file declares none or "
                  "declares it wrongly; \"\" = the file's (glTF metres, FBX UnitScaleFactor, Collada <unit>)"};
+  source.is_pattern = scene::is_sequence_pattern;
   s.params = {source, subdivisions, frames, noise, seed, fps, unit};
   s.cache = CachePolicy::Disk;
   // An OBJ sequence's frames and a .gltf's external buffers are not the InputPath file itself.

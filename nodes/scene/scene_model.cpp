@@ -11,18 +11,6 @@
 
 namespace texgraph::scene {
 
-const char* interpolation_name(Interpolation i) {
-  switch (i) {
-    case Interpolation::Step:
-      return "STEP";
-    case Interpolation::Linear:
-      return "LINEAR";
-    case Interpolation::CubicSpline:
-      return "CUBICSPLINE";
-  }
-  return "?";
-}
-
 int Scene::find_node(const std::string& name) const {
   for (size_t i = 0; i < nodes.size(); ++i)
     if (nodes[i].name == name) return int(i);

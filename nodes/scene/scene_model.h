@@ -24,7 +24,6 @@ inline constexpr double kDefaultFps = 24.0;
 
 // glTF's three modes. Linear rotation tracks slerp; CubicSpline is glTF's Hermite form.
 enum class Interpolation : uint8_t { Step = 0, Linear = 1, CubicSpline = 2 };
-const char* interpolation_name(Interpolation i);
 
 // A keyframed channel of `width` numbers per key: 3 for translation/scale, 4 for rotation (x, y, z, w,
 // glTF order), K for K morph weights. CubicSpline keys hold three elements each, in glTF order:

@@ -354,6 +354,37 @@ TEST(Validation, InputFileMustExist) {
   EXPECT_NE(d[0].message.find((dir / "missing.txt").string()), std::string::npos) << d[0].message;
 }
 
+// test.pattern_read: an InputPath whose values with "%d" in them are patterns (several files).
+const bool pattern_type_registered = [] {
+  texgraph::NodeSpec s;
+  s.type = "test.pattern_read";
+  s.doc = "Reads nothing; its path may be a pattern (a test node).";
+  s.outputs = {{"out", "number", "0"}};
+  s.params = {{"path", texgraph::ParamType::InputPath, json(), "a file, or a pattern with %d"}};
+  s.params[0].is_pattern = [](const std::string& v) { return v.find("%d") != std::string::npos; };
+  texgraph::register_node_type(
+      s, [](texgraph::ComputeContext& ctx) { ctx.set_output("out", std::make_shared<texgraph::Number>(0)); },
+      {.salt = "test.pattern_read 1"});
+  return true;
+}();
+
+// A value the param calls a pattern is the node's to check; any other value must name a file.
+TEST(Validation, PatternPathsAreTheNodesToCheck) {
+  TempDir dir;
+  auto read = [&](const std::string& path) {
+    return problems(graph_doc({{"r", {{"type", "test.pattern_read"}, {"params", {{"path", path}}}}}}), dir);
+  };
+  EXPECT_TRUE(read("frame.%d.obj").empty());
+  auto d = read("frame.1.obj");
+  ASSERT_EQ(d.size(), 1u) << all_messages(d);
+  EXPECT_EQ(d[0].param, "path");
+  EXPECT_NE(d[0].message.find("file not found"), std::string::npos) << d[0].message;
+  // Without a predicate, '#' and <UDIM> are file names like any other.
+  auto plain = problems(
+      graph_doc({{"r", {{"type", "util.read_number"}, {"params", {{"path", "n.####.txt"}}}}}}), dir);
+  EXPECT_EQ(plain.size(), 1u) << all_messages(plain);
+}
+
 TEST(Validation, OutputPathMustStayInsideOut) {
   TempDir dir;
   json doc = graph_doc({{"n", {{"type", "const.number"}}},

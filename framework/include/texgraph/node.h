@@ -47,11 +47,15 @@ struct ParamSpec {
   std::optional<double> min, max;    // inclusive bounds for numbers and each element of pairs/lists
   std::vector<std::string> choices;  // Enum
   size_t size = 0;                   // FloatList: required length (0 = any)
+  // InputPath: whether a value names several files rather than one (an OBJ sequence's '#' frames, an
+  // image's <UDIM> tiles). Resolution checks that a single file exists and keys the node on it; the
+  // files of a pattern are the node's to check and to key on (NodeSpec::hash_extra). Unset: one file.
+  std::function<bool(const std::string&)> is_pattern;
 };
 
 struct PortSpec {
   std::string name;
-  std::string type;  // value type name: "image", "contacts", "scene", "samples", "uvlayout", "number", "any"
+  std::string type;  // a Value::type_name() ("image", "number", a family's "contacts"...), or "any"
   std::string doc;
   bool required = true;
   bool multi = false;  // accepts a list of sources
@@ -213,6 +217,10 @@ WrittenFiles::File fingerprint_file(const std::string& path);
 // `lower` the params to lower ("'resolution' or 'frames'").
 void check_memory_budget(uint64_t budget, double bytes, const std::string& node_type,
                          const std::string& param, const std::string& what, const std::string& lower);
+// The message of that refusal, or "" when `bytes` fits the budget: for kernels, which throw their own
+// error type (they know no params).
+std::string memory_refusal(uint64_t budget, double bytes, const std::string& node_type,
+                           const std::string& what, const std::string& lower);
 // "11.6 GiB", "512.0 MiB", "12.0 KiB".
 std::string format_bytes(double bytes);
 

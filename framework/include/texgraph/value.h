@@ -35,6 +35,9 @@ class LazyValue : public Value {
  public:
   // The value this one stands for; computed on first use and kept (thread-safe).
   virtual ValuePtr materialize() const = 0;
+  // Warnings about `made` (what materialize() gave) that only making it could tell, such as a stream
+  // that turns out to be empty: whoever materialized it reports them for the producing node.
+  virtual std::vector<std::string> warnings_about(const Value& made) const { return {}; }
 };
 
 // Reads a value written by serialize(); throws std::runtime_error on malformed data.

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "texgraph/huge_page_allocator.h"
-#include "texgraph/lazy_warnings.h"
 #include "texgraph/value.h"
 
 namespace texgraph {
@@ -51,7 +50,7 @@ class Contacts final : public Value {
 // stand for: a consumer that only sums them (a histogram) holds one chunk, never all of them, and a
 // consumer that needs the whole list gets it from materialize() (what ComputeContext::input() hands
 // nodes). Not written to the disk cache: what is cached is what consumers make of it.
-class ContactStream : public LazyValue, public WarnsWhenMade {
+class ContactStream : public LazyValue {
  public:
   // chunk: the contacts of a run of sampled times, self-contained (Contacts::previous indexes the
   // chunk). Entries [first, size) are the chunk's; entries before `first` are the sampled time just
