@@ -17,6 +17,7 @@ set(IMAGE_KERNELS
   dilate.cpp
   resample.cpp
   scratch_pattern.cpp
+  scratch_surface.cpp
   texel_density.cpp
   contact_depth.cpp
   material_presets.cpp

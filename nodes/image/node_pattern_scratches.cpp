@@ -10,7 +10,7 @@
 #include "image/over.h"
 #include "image/resample.h"
 #include "image/scratch_pattern.h"
-#include "image/texel_density.h"
+#include "image/scratch_surface.h"
 #include "scene/length_units.h"
 #include "scene/samples.h"
 #include "texgraph/contacts.h"
@@ -30,7 +30,7 @@ NodeSpec spec() {
   ScratchParams d;
   NodeSpec s;
   s.type = "pattern.scratches";
-  s.version = 3;  // 3: world units, groove depth from the contact depth
+  s.version = 4;  // 4: strokes laid out on the surface, across UV seams
   s.doc =
       "Seeded thin strokes of bare metal: an RGBA colour image (alpha = stroke coverage, so a base texture "
       "shows between strokes when composite.over blends it) and a height map (1 = intact, grooves lower) for "
@@ -46,7 +46,9 @@ NodeSpec spec() {
       "made "
       "in a layout of proximity's) sizes strokes in the scene: length, width and spacing are lengths in "
       "scene units or with a unit (\"2mm\"), density is per square scene unit, each UV island gets "
-      "strokes of the same world size and as many per world area whatever its texel density. With "
+      "strokes of the same world size and as many per world area whatever its texel density, and strokes "
+      "are laid out on the surface: one that reaches a UV seam goes on in the neighbouring island from the "
+      "same point of the shared edge (edges found by shared positions). With "
       "'contact_depth' and 'contact_count' (histograms of the same contacts weighted by depth and by "
       "count) the grooves are as deep and wide as the scratcher pressed in, the start probability still "
       "follows the wear.";
@@ -179,9 +181,9 @@ ScratchImages file_imagery(const std::string& path, const ScratchParams& sp, con
   return out;
 }
 
-// World length per UV length at the pattern's size, from the scratchee at the first sampled time (its
-// size then: a rigid part's transform scales it).
-ImageBuffer world_per_uv(const ComputeContext& ctx, const Samples& samples, int W, int H) {
+// The scratchee's surface in the world and at the pattern's size, at the first sampled time (its size
+// then: a rigid part's transform scales it).
+ScratchSurface scratchee_surface(const ComputeContext& ctx, const Samples& samples, int W, int H) {
   const TriMesh& mesh = samples.scratchee_mesh(0);
   std::vector<glm::vec3> positions;
   if (samples.scratchee_rigid(0)) {
@@ -202,7 +204,7 @@ ImageBuffer world_per_uv(const ComputeContext& ctx, const Samples& samples, int 
     own->triangles = mesh.triangles;
     layout = own;  // one island per triangle: each triangle's own scale
   }
-  return blame("layout", [&] { return world_per_uv_map(positions, mesh.triangles, *layout, W, H); });
+  return blame("layout", [&] { return make_scratch_surface(positions, mesh.triangles, *layout, W, H); });
 }
 
 void compute(ComputeContext& ctx) {
@@ -269,10 +271,10 @@ void compute(ComputeContext& ctx) {
     if (!wear.image) wear.image = &mask->tiles[0].buffer;
     wear.is_color = mask->role == ImageRole::Color;
   }
-  ImageBuffer world_scale;
+  ScratchSurface surface;
   if (world) {
-    world_scale = world_per_uv(ctx, *samples, sp.width, sp.height);
-    sp.world_per_uv = &world_scale;
+    surface = scratchee_surface(ctx, *samples, sp.width, sp.height);
+    sp.surface = &surface;
   }
   ImageBuffer depth;
   const auto depth_sum = image_input(ctx, "contact_depth", false);

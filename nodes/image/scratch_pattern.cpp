@@ -11,6 +11,7 @@
 #include "image/noise.h"
 #include "image/over.h"
 #include "image/parallel.h"
+#include "image/scratch_surface.h"
 #include "image/srgb.h"
 
 namespace texgraph::imaging {
@@ -21,8 +22,9 @@ constexpr int kBandRows = 32;
 constexpr uint32_t kNoStroke = std::numeric_limits<uint32_t>::max();
 
 struct Pt {
-  float x, y;  // pixel space (x right, y down), not wrapped
-  float hw;    // half width here, pixels
+  float x, y;        // pixel space (x right, y down), not wrapped
+  float hw;          // half width here, pixels
+  bool gap = false;  // the previous point is in another UV island: no line from it
 };
 
 struct Stroke {
@@ -48,17 +50,25 @@ bool direction_at(const ImageBuffer& d, double x, double y, int W, int H, float&
   return true;
 }
 
-float profile(ScratchProfile p, float r) {  // r = distance / half width
-  if (r >= 1.f) return 0.f;
+// The integral of the groove's cross-section (1 at the centre line, 0 at hw) from the centre line to a
+// signed distance x, pixels.
+float profile_integral(ScratchProfile p, float hw, float x) {
+  const float ax = std::min(std::abs(x), hw);
+  float g = 0.f;
   switch (p) {
     case ScratchProfile::V:
-      return 1.f - r;
-    case ScratchProfile::U:
-      return std::sqrt(1.f - r * r);
+      g = ax - ax * ax / (2.f * hw);
+      break;
+    case ScratchProfile::U: {
+      const float u = ax / hw;
+      g = 0.5f * hw * (u * std::sqrt(std::max(0.f, 1.f - u * u)) + std::asin(u));
+      break;
+    }
     case ScratchProfile::Flat:
-      return 1.f;
+      g = ax;
+      break;
   }
-  return 0.f;
+  return x < 0 ? -g : g;
 }
 
 // Wear in [0, 1] at pixel (x, y) of a W x H pattern: the mask's nearest texel, 0 where it is empty.
@@ -113,17 +123,21 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
   const double scale = 0.5 * (W + H);  // pixels per UV unit
   // World sizes: candidates at the UV density the most stretched chart needs (density x its scale^2), kept
   // with probability (local scale / that)^2, so every chart gets the same strokes per world area.
-  const ImageBuffer* world = p.world_per_uv;
-  double s_max = 0;
+  const ScratchSurface* surf = p.surface;
+  if (surf && (surf->width != W || surf->height != H))
+    throw std::invalid_argument("the surface was made for another resolution");
+  const ImageBuffer* world = surf ? nullptr : p.world_per_uv;
+  double s_max = surf ? surf->max_world_per_uv : 0;
   if (world)
     for (size_t i = 0; i < world->pixels.size(); i += size_t(world->channels))
       if (std::isfinite(world->pixels[i])) s_max = std::max(s_max, double(world->pixels[i]));
-  const double candidates = world ? p.density * s_max * s_max : p.density;
+  const bool sized = world || surf;
+  const double candidates = sized ? p.density * s_max * s_max : p.density;
   if (!(candidates <= kMaxCandidateStrokes))
     throw std::invalid_argument("density " + std::to_string(p.density) + " needs " +
                                 std::to_string(std::llround(candidates)) +
                                 " candidate strokes (more than 8 million)" +
-                                (world ? ": it is per square scene unit with world-sized strokes" : ""));
+                                (sized ? ": it is per square scene unit with world-sized strokes" : ""));
   const size_t count = size_t(std::llround(candidates));
   Layout out;
   out.strokes.resize(count);
@@ -139,15 +153,22 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     const double theta = p.angle + p.spread * (r.next() - 0.5);
     const double turn_draw = 2 * r.next() - 1;
     const double keep = r.next();
-    const double keep_world = world ? r.next() : 0.0;
+    const double keep_world = sized ? r.next() : 0.0;
     st.p0 = st.p1 = pts.size();
     st.ymin = 1, st.ymax = 0;  // no rows
     float w0 = 1.f;
     st.depth = float(std::min(1.0, st.depth * p.severity));
     if (!(std::min(1.0, p.severity) > keep)) continue;  // a hard surface scratches less often
     double s0 = 1;                                      // world length per UV length at the start
-    if (world) {
+    SurfaceWalker walker;
+    if (surf) {
+      walker.tri = locate_triangle(*surf, {x, y});
+      if (walker.tri < 0) continue;
+      s0 = surf->triangles[size_t(walker.tri)].world_per_uv;
+    } else if (world) {
       s0 = map_at(*world, x, y, W, H);
+    }
+    if (sized) {
       if (!(s0 > 0) || !((s0 / s_max) * (s0 / s_max) > keep_world)) continue;
       len /= s0;  // world units -> UV pixels here
       hw /= s0;
@@ -174,6 +195,15 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     // World-sized: each step covers the same world length, in as many pixels as the local scale gives.
     const double step_world = step * s0;
     double ymin = y, ymax = y;
+    // On a surface the half width follows the island the point is on (hw is the start island's).
+    const double hw_world = hw * s0;
+    auto push = [&](double px, double py, int32_t tri, bool gap) {
+      const double here = tri >= 0 ? hw_world / surf->triangles[size_t(tri)].world_per_uv : hw;
+      pts.push_back({float(px), float(py), float(here), gap});
+      ymin = std::min(ymin, py);
+      ymax = std::max(ymax, py);
+    };
+    std::vector<SeamCrossing> seams;
     for (int i = 0; i <= steps; ++i) {
       if (i > 0 && mask.image && !(wear_at(mask, x, y, W, H) > 0.f)) break;  // the contact track ends
       double step_here = step;
@@ -182,9 +212,7 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
         if (!(si > 0)) break;  // off the charts
         step_here = step_world / si;
       }
-      pts.push_back({float(x), float(y), float(hw)});
-      ymin = std::min(ymin, y);
-      ymax = std::max(ymax, y);
+      push(x, y, walker.tri, false);
       float dx, dy;
       if (follow && direction_at(dir, x, y, W, H, dx, dy)) {
         if (dx * hx + dy * hy < 0) {
@@ -206,8 +234,27 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
       const double rx = hx * c - hy * sn, ry = hx * sn + hy * c;
       hx = rx;
       hy = ry;
-      x += hx * step_here;
-      y += hy * step_here;
+      if (!surf) {
+        x += hx * step_here;
+        y += hy * step_here;
+        continue;
+      }
+      // On the surface: the step's world length, across triangle edges; at a seam the stroke leaves this
+      // island at the edge and goes on from the same point of the edge in the neighbouring one.
+      if (i == steps) break;
+      walker.px = {x, y};
+      walker.heading = {hx, hy};
+      walker.carried = {sx, sy};
+      seams.clear();
+      const bool on = walk_surface(*surf, walker, step_world / scale, seams);
+      for (const SeamCrossing& c : seams) {
+        push(c.exit.x, c.exit.y, c.exit_tri, false);
+        push(c.entry.x, c.entry.y, c.entry_tri, true);
+      }
+      if (!on) break;  // a border of the surface
+      x = walker.px.x, y = walker.px.y;
+      hx = walker.heading.x, hy = walker.heading.y;
+      sx = walker.carried.x, sy = walker.carried.y;
     }
     const size_t n = pts.size() - st.p0;
     if (n < 2) {
@@ -218,7 +265,7 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     for (size_t k = 0; k < n; ++k) {
       const double t = double(k) / double(n - 1);
       const double taper = std::sqrt(std::max(0.0, std::sin(3.14159265358979 * t)));
-      pts[st.p0 + k].hw = float(hw * std::max(0.15, taper));
+      pts[st.p0 + k].hw *= float(std::max(0.15, taper));
     }
     st.p1 = pts.size();
     st.ymin = int(std::floor(ymin - hw - 2));
@@ -237,7 +284,10 @@ std::vector<StrokePath> scratch_stroke_paths(const ScratchParams& p, const Image
     if (st.p1 - st.p0 < 2) continue;
     StrokePath path;
     path.wear = st.wear;
-    for (size_t k = st.p0; k < st.p1; ++k) path.points.push_back({l.pts[k].x, l.pts[k].y});
+    for (size_t k = st.p0; k < st.p1; ++k) {
+      if (l.pts[k].gap) path.gaps.push_back(k - st.p0);
+      path.points.push_back({l.pts[k].x, l.pts[k].y});
+    }
     out.push_back(std::move(path));
   }
   return out;
@@ -279,6 +329,7 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
         const Stroke& st = strokes[s];
         for (size_t k = st.p0; k + 1 < st.p1; ++k) {
           const Pt a = pts[k], e = pts[k + 1];
+          if (e.gap) continue;
           const float hw = 0.5f * (a.hw + e.hw);
           const float pad = hw + 1.5f;
           const int ya = int(std::floor(std::min(a.y, e.y) - pad)),
@@ -294,12 +345,15 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
               const float t = sl2 > 0 ? std::clamp((cx * sx + cy * sy) / sl2, 0.f, 1.f) : 0.f;
               const float dx = cx - t * sx, dy = cy - t * sy;
               const float dist = std::sqrt(dx * dx + dy * dy);
-              const float c = std::clamp(hw + 0.5f - dist, 0.f, 1.f) * std::min(1.f, 2.f * hw);
+              // Coverage and groove are averaged across the texel's width (the stroke's true width in
+              // the texel, whatever the resolution): a 4096 map averaged down to 1024 gives the 1024 one.
+              const float c = std::max(0.f, std::min(dist + 0.5f, hw) - std::max(dist - 0.5f, -hw));
               if (c <= 0.f) continue;
               const size_t i = size_t(wy - y0) * size_t(W) + size_t(wrap(xx, W));
-              // The groove spans the same footprint as the (anti-aliased) coverage.
-              const float pr = profile(p.profile, dist / (hw + 0.5f));
-              hgt[i] = std::min(hgt[i], 1.f - st.depth * pr * std::min(1.f, 2.f * hw));
+              const float groove =
+                  profile_integral(p.profile, hw, dist + 0.5f) - profile_integral(p.profile, hw, dist - 0.5f);
+              hgt[i] = std::min(hgt[i], 1.f - st.depth * groove);
+              const float pr = std::min(1.f, groove / c);  // the cross-section's mean over the covered part
               if (c > cov[i] || (c == cov[i] && s < id[i])) {
                 cov[i] = c;
                 id[i] = s;

@@ -25,6 +25,8 @@
 
 namespace texgraph::imaging {
 
+struct ScratchSurface;
+
 enum class ScratchProfile { V, U, Flat };
 
 struct ScratchParams {
@@ -50,6 +52,9 @@ struct ScratchParams {
   // contact depth in [0, 1] (1 channel): groove depth and width follow it rather than the wear, so a
   // light brush gives fine shallow scratches and a deep penetration deep grooves.
   const ImageBuffer* contact_depth = nullptr;
+  // The scratchee's surface (scratch_surface.h): then strokes are laid out on it in world units and cross
+  // UV seams into the neighbouring island (world_per_uv is not needed), ending at the surface's borders.
+  const ScratchSurface* surface = nullptr;
 };
 
 // The largest world-per-UV scale a layout may have relative to the pattern before it would need more
@@ -71,6 +76,7 @@ struct WearMask {
 // One stroke's centre line, pixel space (x right, y down, not wrapped), and its start's wear.
 struct StrokePath {
   std::vector<std::array<float, 2>> points;
+  std::vector<size_t> gaps;  // k where points k-1 and k are in different UV islands (a seam): no line
   float wear = 1.f;
 };
 

@@ -12,6 +12,7 @@ texgraph_add_test(image_tests
     test_dilate.cpp
     test_scratch_pattern.cpp
     test_scratch_world.cpp
+    test_scratch_seams.cpp
     test_png_writer.cpp
     test_image_io.cpp
     test_nodes.cpp
