@@ -352,6 +352,7 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
               const size_t i = size_t(wy - y0) * size_t(W) + size_t(wrap(xx, W));
               const float groove =
                   profile_integral(p.profile, hw, dist + 0.5f) - profile_integral(p.profile, hw, dist - 0.5f);
+              if (!(1.f - groove < 1.f)) continue;  // a sliver too thin to mark the height: not drawn
               hgt[i] = std::min(hgt[i], 1.f - st.depth * groove);
               const float pr = std::min(1.f, groove / c);  // the cross-section's mean over the covered part
               if (c > cov[i] || (c == cov[i] && s < id[i])) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <glm/geometric.hpp>
 #include <vector>
 
 #include "image/scratch_pattern.h"
@@ -72,10 +73,11 @@ double angle_deg(glm::dvec2 a, glm::dvec2 b) {
 ScratchParams straight(const ScratchSurface* surf) {
   ScratchParams p;
   p.width = p.height = kN;
-  p.curvature = 0;     // straight on the surface: a seam crossing must not bend it
-  p.length = 0.5;      // world units: 0.2 .. 0.8, many reach the fold
-  p.width_uv = 0.008;  // world units: 2.5 texels on A, 3.3 on B
-  p.density = 60;      // per square world unit: 60 starts on each square
+  p.curvature = 0;                  // straight on the surface: a seam crossing must not bend it
+  p.length = 0.5;                   // world units: 0.2 .. 0.8, many reach the fold
+  p.width_uv = 0.008;               // world units: 2.5 texels on A, 3.3 on B
+  p.density = 150;                  // per square world unit: 150 starts on each square
+  p.spread = 2 * 3.14159265358979;  // headings all round (pi: any line, but always towards +x)
   p.surface = surf;
   return p;
 }
@@ -145,7 +147,9 @@ TEST(ScratchSurface, AStrokeLeavesOneIslandAndEntersTheOtherAtTheMatchingPoint) 
         return img.color.at(x, y, 3);
       };
       EXPECT_GT(alpha_at(a, st.points[piece]), 0.f);
-      if (end > k + 1) EXPECT_GT(alpha_at(b, st.points[k + 1]), 0.f);
+      if (end > k + 1) {
+        EXPECT_GT(alpha_at(b, st.points[k + 1]), 0.f);
+      }
       piece = k;
     }
   }

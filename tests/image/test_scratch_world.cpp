@@ -159,7 +159,8 @@ TEST(ContactDepth, MeanDepthOverCountNormalisedByItsPercentile) {
 TEST(ScratchWorld, GroovesAsDeepAsTheContactsWhereDensityAndDepthDisagree) {
   // Left half: heavily brushed (wear 1) but shallow (depth 1/9); right: lightly (wear 0.1) but deep
   // (depth 1). Deepest groove = depth x 1 (the strongest stroke) x (0.35 + 0.65 d) at its centre:
-  // left 0.35 + 0.65/9 = 0.422, right 1; with the wear instead (the control), left 1, right 0.415.
+  // left 0.35 + 0.65/9 = 0.422, right 1; with the wear instead (the control), left 1, right 0.415. The
+  // centre texel holds the V's mean over its width, 1 - 1/(4 hw): above 0.89 for hw >= 2.4 px.
   const int n = 256;
   ImageBuffer wear(n, n, 1), depth(n, n, 1);
   for (int y = 0; y < n; ++y)
@@ -171,7 +172,7 @@ TEST(ScratchWorld, GroovesAsDeepAsTheContactsWhereDensityAndDepthDisagree) {
   p.width = p.height = n;
   p.density = 3000;
   p.depth = 1.0;
-  p.width_uv = 0.02;  // 2.4 px half width at the least: centre texels at the full profile
+  p.width_uv = 0.02;  // 2.4 px half width at the least
   p.length = 0.04;    // at most 0.064 UV: a stroke from the inner regions stays in its half
   auto deepest = [&](const ImageBuffer& h, int x0, int x1, int& covered) {
     float d = 0.f;
@@ -190,11 +191,11 @@ TEST(ScratchWorld, GroovesAsDeepAsTheContactsWhereDensityAndDepthDisagree) {
   const float right = deepest(with.height, 6 * n / 10, 9 * n / 10, right_cov);
   EXPECT_LE(left, 0.43f);
   EXPECT_GT(left, 0.35f);
-  EXPECT_GT(right, 0.9f);
+  EXPECT_GT(right, 0.85f);
   EXPECT_GT(left_cov, 3 * right_cov);  // still far more scratches where the wear is high
 
   p.contact_depth = nullptr;
   const ScratchImages without = scratch_pattern(p, nullptr, 0, {&wear, false});
-  EXPECT_GT(deepest(without.height, n / 10, 4 * n / 10, left_cov), 0.9f);
+  EXPECT_GT(deepest(without.height, n / 10, 4 * n / 10, left_cov), 0.85f);
   EXPECT_LE(deepest(without.height, 6 * n / 10, 9 * n / 10, right_cov), 0.42f);
 }
