@@ -71,14 +71,36 @@ float profile_integral(ScratchProfile p, float hw, float x) {
   return x < 0 ? -g : g;
 }
 
-// Wear in [0, 1] at pixel (x, y) of a W x H pattern: the mask's nearest texel, 0 where it is empty.
-float wear_at(const WearMask& m, double x, double y, int W, int H) {
+// One pass of a grey-level max (dilate) or min (erode) over 2r + 1 texels along x or y, wrapping.
+ImageBuffer extreme_pass(const ImageBuffer& in, int r, bool along_x, bool take_max, int threads) {
+  ImageBuffer out(in.width, in.height, 1);
+  parallel_ranges(0, in.height, threads, 16, [&](int64_t y0, int64_t y1) {
+    for (int y = int(y0); y < int(y1); ++y)
+      for (int x = 0; x < in.width; ++x) {
+        float v = in.at(x, y);
+        for (int k = -r; k <= r; ++k) {
+          const float o = along_x ? in.at(wrap(x + k, in.width), y) : in.at(x, wrap(y + k, in.height));
+          v = take_max ? std::max(v, o) : std::min(v, o);
+        }
+        out.at(x, y) = v;
+      }
+  });
+  return out;
+}
+
+// The mask's wear in [0, 1] per texel (0 where it is empty), with holes narrower than about 0.002 UV
+// closed (a grey-level closing: dilate, then erode). Contacts sampled a fixed world distance apart leave
+// gaps a few texels wide at a fine resolution and none at a coarse one; read raw, they would end strokes
+// and block starts more often the finer the map. The closing keeps the track's outer edge.
+ImageBuffer wear_values(const WearMask& m, int threads) {
   const ImageBuffer& b = *m.image;
-  const int mx = wrap(int(std::floor(x / W * b.width)), b.width);
-  const int my = wrap(int(std::floor(y / H * b.height)), b.height);
-  return std::min(
-      1.f, scratch_alpha(b.pixels.data() + (size_t(my) * size_t(b.width) + size_t(mx)) * size_t(b.channels),
-                         b.channels, m.is_color, 0.f));
+  ImageBuffer w(b.width, b.height, 1);
+  for (size_t i = 0; i < w.pixels.size(); ++i)
+    w.pixels[i] =
+        std::min(1.f, scratch_alpha(b.pixels.data() + i * size_t(b.channels), b.channels, m.is_color, 0.f));
+  const int r = std::max(1, int(std::lround(0.001 * std::max(b.width, b.height))));
+  w = extreme_pass(extreme_pass(w, r, true, true, threads), r, false, true, threads);
+  return extreme_pass(extreme_pass(w, r, true, false, threads), r, false, false, threads);
 }
 
 // A 1-channel map's value at pixel (x, y) of a W x H pattern (nearest texel, wrapped).
@@ -117,6 +139,7 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     dir = box_filter(two, r, Edge::Wrap, threads);
   }
   const bool follow = direction && p.follow > 0;
+  const ImageBuffer wear = mask.image ? wear_values(mask, threads) : ImageBuffer();
   const double cos_turn = std::cos(std::clamp(p.max_turn, 0.0, 3.14159265358979));
 
   // Strokes, generated serially from per-stroke seeds: the same random numbers whatever is dropped.
@@ -174,7 +197,7 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
       hw /= s0;
     }
     if (mask.image) {
-      w0 = wear_at(mask, x, y, W, H);
+      w0 = map_at(wear, x, y, W, H);
       if (!(double(w0) * std::min(1.0, p.severity) > keep)) continue;  // probability = the wear
       len *= 0.5 + 0.5 * w0;
     }
@@ -205,7 +228,7 @@ Layout layout_strokes(const ScratchParams& p, const ImageBuffer* direction, cons
     };
     std::vector<SeamCrossing> seams;
     for (int i = 0; i <= steps; ++i) {
-      if (i > 0 && mask.image && !(wear_at(mask, x, y, W, H) > 0.f)) break;  // the contact track ends
+      if (i > 0 && mask.image && !(map_at(wear, x, y, W, H) > 0.f)) break;  // the contact track ends
       double step_here = step;
       if (world && i > 0) {
         const double si = map_at(*world, x, y, W, H);

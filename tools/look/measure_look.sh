@@ -27,7 +27,7 @@ PY
 for n in 1024 4096; do
   "$graphrun" "$graph" --no-cache --quiet --out "$out/$name-$n" --set "resolution=[$n,$n]" "$@"
 done
-python3 "$root/tools/look/stroke_angles.py" "$out/$name-1024"
-python3 "$root/tools/look/measure_maps.py" slope "$out/$name-1024"
-python3 "$root/tools/look/measure_maps.py" slope "$out/$name-4096"
-python3 "$root/tools/look/measure_maps.py" rms "$out/$name-1024" "$out/$name-4096"
+/usr/bin/python3 "$root/tools/look/stroke_angles.py" "$out/$name-1024"
+/usr/bin/python3 "$root/tools/look/measure_maps.py" slope "$out/$name-1024"
+/usr/bin/python3 "$root/tools/look/measure_maps.py" slope "$out/$name-4096"
+/usr/bin/python3 "$root/tools/look/measure_maps.py" rms "$out/$name-1024" "$out/$name-4096"
