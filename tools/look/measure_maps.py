@@ -4,7 +4,8 @@
   measure_maps.py slope OUT_DIR
       mean slope |(nx, ny)| / nz of normal.png over the texels with contacts (heatmap.png alpha > 0) and
       over the scratched texels (where height.png is below its most common value, the intact surface), and
-      how many scratched texels lie outside the contacts
+      how many scratched texels lie outside the contacts, and how many farther than 0.002 UV from every
+      contact (a stroke running on past the end of its track)
   measure_maps.py rms OUT_1024 OUT_4096 [FILE ...]
       RMS difference (0..255, over RGB(A)) between each FILE of OUT_1024 and the same FILE of OUT_4096 box-
       downsampled to 1024 (default: heatmap.png albedo.png normal.png height.png)
@@ -34,6 +35,16 @@ def slope(out):
         print(f"{out}: mean slope over {name} texels ({int(m.sum())}): {s[m].mean() if m.any() else 0:.4f}")
     outside = scratched & ~contact
     print(f"{out}: scratched texels outside every contact: {int(outside.sum())} of {int(scratched.sum())}")
+    r = max(1, round(0.002 * max(contact.shape)))
+    near = contact.copy()
+    for axis in (0, 1):
+        grown = near.copy()
+        for k in range(1, r + 1):
+            grown |= np.roll(near, k, axis=axis) | np.roll(near, -k, axis=axis)
+        near = grown
+    beyond = scratched & ~near
+    print(f"{out}: scratched texels farther than {r} texels (0.002 UV) from every contact: "
+          f"{int(beyond.sum())} of {int(scratched.sum())}")
 
 
 def rms(a, b, files):
