@@ -5,18 +5,21 @@
 //
 // Sizes are in UV units, so the look does not change with the resolution; with a world-per-UV map
 // (texel_density.h) length, width and density are in scene units instead, so strokes keep their world
-// size on islands packed at any texel density. Strokes wrap around the
-// tile edges (the images tile). With a direction map (the histogram's "direction" output: channels
-// (sum w cos 2t, sum w sin 2t) in UV space), strokes turn to follow the local sliding direction.
-// Each texel keeps the stroke that covers it most (ties: the lower stroke id), so the result does not
-// depend on drawing order or thread count.
+// size on islands packed at any texel density. With the scratchee's surface (scratch_surface.h) strokes
+// are laid out on it instead: they walk world lengths across its triangles and go on across UV seams
+// into the neighbouring island. Strokes wrap around the tile edges (the images tile). Coverage and
+// groove are averaged over each texel's width, so a finer map averaged down gives the coarser one. With a
+// direction map (the histogram's "direction" output: channels (sum w cos 2t, sum w sin 2t) in UV space),
+// strokes turn to follow the local sliding direction. Each texel keeps the stroke that covers it most (ties:
+// the lower stroke id), so the result does not depend on drawing order or thread count.
 //
 // With a wear mask (the heat map, or a 1-channel wear value in [0, 1]) the strokes follow the contacts: a
 // stroke starts at a random point with probability equal to the wear there, is deeper and wider where the
-// wear is higher, and ends where the wear drops to 0 (the end of the contact track). Following a direction
-// map (follow = 1), a stroke also ends where the sliding direction has turned more than `max_turn` from
-// its start (the motion reversing or turning a corner, the end of a drawer's travel): it ends, it does not
-// hook.
+// wear is higher, and ends where the wear drops to 0 (the end of the contact track; the wear is read
+// with holes narrower than 0.002 UV closed, the gaps between sampled contacts at a fine resolution).
+// Following a direction map (follow = 1), a stroke also ends where the sliding direction has turned more than
+// `max_turn` from its start (the motion reversing or turning a corner, the end of a drawer's travel): it
+// ends, it does not hook.
 #include <array>
 #include <cstdint>
 #include <vector>
