@@ -17,8 +17,8 @@ trap 'rm -rf "$tmp"' EXIT
 # name | frame | scratchee object (substring) | zoom | --set ...
 scenes=(
   "pendulum|200|plate|2.5|"
-  "robot|1|body|1.6|--set scene=builtin:robot --set scratchee=body --set threshold=0.4"
-  "box|30|outer|1.4|--set scene=$box --set scratcher=mesh:inner_box --set scratchee=mesh:outer_box --set threshold=0.05 --set scratch_length=0.12 --set scratch_width=0.0032 --set scratch_density=7500"
+  "robot|1|body|1.0|--set scene=builtin:robot --set scratchee=body --set threshold=0.4"
+  "box|30|nodes[2]|1.0|--set scene=$box --set scratcher=mesh:inner_box --set scratchee=mesh:outer_box --set threshold=0.05 --set scratch_length=0.12 --set scratch_width=0.0032 --set scratch_density=7500"
 )
 for s in "${scenes[@]}"; do
   IFS='|' read -r name frame part zoom sets <<<"$s"
