@@ -1,9 +1,10 @@
 """Blender (headless) close-up of a model.glb's scratchee: Cycles, a low sun that shows the normal map.
 
-  blender -b --factory-startup --python-exit-code 1 -P render_closeup.py -- MODEL.glb OUT.png FRAME NAME ZOOM
+  blender -b --factory-startup --python-exit-code 1 -P render_closeup.py -- MODEL.glb OUT.png FRAME NAME ZOOM [alone]
 
 NAME: a substring of the scratchee object's name (the camera frames it); ZOOM: how much closer than a
-view of its whole bounding box (1 = all of it).
+view of its whole bounding box (1 = all of it); alone: hide the other parts (a scratcher that covers the
+scratched faces).
 """
 import sys
 
@@ -15,13 +16,18 @@ import numpy
 if "bool" not in numpy.__dict__:
     numpy.bool = bool
 
-glb, out, frame, name, zoom = sys.argv[sys.argv.index("--") + 1:][:5]
+args = sys.argv[sys.argv.index("--") + 1:]
+glb, out, frame, name, zoom = args[:5]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 bpy.ops.import_scene.gltf(filepath=glb)
 scene = bpy.context.scene
 scene.frame_set(int(frame))
 targets = [o for o in scene.objects if o.type == "MESH" and name in o.name] or \
     [o for o in scene.objects if o.type == "MESH"]
+if "alone" in args[5:]:
+    for o in scene.objects:
+        if o.type == "MESH" and o not in targets:
+            o.hide_render = True
 mins = mathutils.Vector((1e30,) * 3)
 maxs = mathutils.Vector((-1e30,) * 3)
 for obj in targets:

@@ -14,11 +14,11 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 box=$(realpath "$root/../shared/data/gltf/BoxAnimated/BoxAnimated.gltf")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# name | frame | scratchee object (substring) | zoom | --set ...
+# name | frame | scratchee object (substring) | zoom, "alone" to hide the other parts | --set ...
 scenes=(
   "pendulum|200|plate|2.5|"
   "robot|1|body|1.0|--set scene=builtin:robot --set scratchee=body --set threshold=0.4"
-  "box|30|nodes[2]|1.0|--set scene=$box --set scratcher=mesh:inner_box --set scratchee=mesh:outer_box --set threshold=0.05 --set scratch_length=0.12 --set scratch_width=0.0032 --set scratch_density=7500"
+  "box|0|nodes[2]|0.8 alone|--set scene=$box --set scratcher=mesh:inner_box --set scratchee=mesh:outer_box --set threshold=0.05 --set scratch_length=0.12 --set scratch_width=0.0032 --set scratch_density=7500"
 )
 for s in "${scenes[@]}"; do
   IFS='|' read -r name frame part zoom sets <<<"$s"
@@ -28,7 +28,7 @@ for s in "${scenes[@]}"; do
     # shellcheck disable=SC2086  # sets is a list of flags
     "$g" "$root/graphs/scratch_default.json" --no-cache --quiet --out "$tmp/$name-$side" $sets 2>/dev/null
     blender -b --factory-startup --python-exit-code 1 -P "$root/tools/look/render_closeup.py" -- \
-      "$tmp/$name-$side/model.glb" "$tmp/$name-$side.png" "$frame" "$part" "$zoom" >/dev/null
+      "$tmp/$name-$side/model.glb" "$tmp/$name-$side.png" "$frame" "$part" $zoom >/dev/null
   done
 done
 /usr/bin/python3 - "$tmp" "$out" <<'PY'
