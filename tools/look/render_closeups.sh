@@ -27,6 +27,7 @@ for s in "${scenes[@]}"; do
     [ "$side" = after ] && g=$after
     # shellcheck disable=SC2086  # sets is a list of flags
     "$g" "$root/graphs/scratch_default.json" --no-cache --quiet --out "$tmp/$name-$side" $sets 2>/dev/null
+    # shellcheck disable=SC2086  # zoom may carry "alone"
     blender -b --factory-startup --python-exit-code 1 -P "$root/tools/look/render_closeup.py" -- \
       "$tmp/$name-$side/model.glb" "$tmp/$name-$side.png" "$frame" "$part" $zoom >/dev/null
   done
