@@ -16,6 +16,7 @@ set(IMAGE_KERNELS
   dilate.cpp
   resample.cpp
   scratch_pattern.cpp
+  scratch_surface.cpp
   texel_density.cpp
   contact_depth.cpp
   material_presets.cpp
