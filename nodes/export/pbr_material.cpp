@@ -16,11 +16,17 @@ ImageBuffer take_channels(const ImageBuffer& src, int channels) {
   return out;
 }
 
+// 8-bit PNG with image.write's level and filter, so a map also written as a file is encoded once.
 std::string encode(const ImageBuffer& img, bool srgb) {
   imaging::PngEncodeOptions o;
   o.bits = 8;
   o.srgb = srgb;
   return png_bytes(img, o);
+}
+
+// The first `channels` channels of `src` encoded (no copy when that is all of them).
+std::string encode_channels(const ImageBuffer& src, int channels, bool srgb) {
+  return channels == src.channels ? encode(src, srgb) : encode(take_channels(src, channels), srgb);
 }
 
 }  // namespace
@@ -51,8 +57,8 @@ int add_pbr_material(Builder& b, const MaterialMaps& maps, const std::string& na
   json material = {{"name", name}};
   if (maps.base_color) {
     const int channels = maps.base_color->channels >= 3 ? 3 : maps.base_color->channels;
-    const int tex = b.add_png_texture(
-        encode(take_channels(*maps.base_color, channels == 2 ? 1 : channels), true), name + "_baseColor");
+    const int tex = b.add_png_texture(encode_channels(*maps.base_color, channels == 2 ? 1 : channels, true),
+                                      name + "_baseColor");
     pbr["baseColorTexture"] = {{"index", tex}};
   }
   pbr["roughnessFactor"] = maps.roughness_value;
@@ -68,7 +74,7 @@ int add_pbr_material(Builder& b, const MaterialMaps& maps, const std::string& na
     if (maps.occlusion) material["occlusionTexture"] = {{"index", tex}};
   }
   if (maps.normal) {
-    const int tex = b.add_png_texture(encode(take_channels(*maps.normal, 3), false), name + "_normal");
+    const int tex = b.add_png_texture(encode_channels(*maps.normal, 3, false), name + "_normal");
     material["normalTexture"] = {{"index", tex}};
     if (maps.normal_scale != 1.f) material["normalTexture"]["scale"] = maps.normal_scale;
   }

@@ -22,6 +22,7 @@ set(IMAGE_KERNELS
   material_presets.cpp
   builtin_textures.cpp
   png_writer.cpp
+  png_memo.cpp
   exr_file.cpp
   file_readers.cpp
   oiio_module.cpp

@@ -17,6 +17,7 @@
 #include "image/file_readers.h"
 #include "image/oiio_module.h"
 #include "image/parallel.h"
+#include "image/png_memo.h"
 #include "image/png_writer.h"
 #include "image/srgb.h"
 #include "texgraph/atomic_file.h"
@@ -327,7 +328,7 @@ WrittenFile write_buffer(const ImageBuffer& src, ImageRole role, const std::stri
     if (!dest.parent_path().empty()) fs::create_directories(dest.parent_path());
     AtomicFile file(dest);
     try {
-      write_png(src, file.temp_path(), po, threads);
+      write_png_bytes(*encode_png_shared(src, po, threads), file.temp_path());
     } catch (const std::runtime_error& e) {
       throw std::runtime_error("cannot write '" + path + "': " + e.what());
     }

@@ -50,12 +50,15 @@ const ImageBuffer* matching_tile(const Image& img, int udim) {
   return img.tiles.size() == 1 ? &img.tiles[0].buffer : nullptr;
 }
 
-ImageBuffer fit(const ImageBuffer& b, const ImageBuffer& bg, bool allow, const char* what) {
+// `b` at bg's size: `b` itself, or a resampled copy held in `resized` (no copy of a 16 MiB map that fits).
+const ImageBuffer& fit(const ImageBuffer& b, const ImageBuffer& bg, bool allow, const char* what,
+                       ImageBuffer& resized) {
   if (b.width == bg.width && b.height == bg.height) return b;
   if (!allow)
     throw NodeError("resize", std::string(what) + " is " + size_text(b) + " but bg is " + size_text(bg) +
                                   "; set resize = true to resample it");
-  return resize(b, bg.width, bg.height);
+  resized = resize(b, bg.width, bg.height);
+  return resized;
 }
 
 void compute(ComputeContext& ctx) {
@@ -73,13 +76,14 @@ void compute(ComputeContext& ctx) {
     ctx.check_image_size("bg", bt.buffer.width, bt.buffer.height, 4);
     const ImageBuffer* f = matching_tile(*fg, bt.udim);
     if (!f) throw NodeError("fg", "has no tile " + std::to_string(bt.udim) + " to put over bg's");
-    const ImageBuffer fgb = fit(*f, bt.buffer, allow, "fg");
+    ImageBuffer fg_resized, mask_resized;
+    const ImageBuffer& fgb = fit(*f, bt.buffer, allow, "fg", fg_resized);
     ImageBuffer o;
     if (mask) {
       const ImageBuffer* m = find_tile(*mask, bt.udim);
       // No heat map for this tile: nothing is scratched there.
-      const ImageBuffer mb =
-          m ? fit(*m, bt.buffer, allow, "mask") : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+      if (!m) mask_resized = ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+      const ImageBuffer& mb = m ? fit(*m, bt.buffer, allow, "mask", mask_resized) : mask_resized;
       o = blame("fg", [&] {
         return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding);
       });

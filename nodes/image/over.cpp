@@ -39,43 +39,77 @@ void same_size(const ImageBuffer& a, const ImageBuffer& b, const char* what) {
 }
 
 // Colour channel c of a texel (grey broadcast).
-inline float colour(const float* p, const Layout& l, int c) { return l.colour == 1 ? p[0] : p[c]; }
-inline float alpha(const float* p, const Layout& l) { return l.alpha ? p[l.colour] : 1.f; }
+constexpr float colour(const float* p, const Layout& l, int c) { return l.colour == 1 ? p[0] : p[c]; }
+constexpr float alpha(const float* p, const Layout& l) { return l.alpha ? p[l.colour] : 1.f; }
+
+// One texel. The layouts are template parameters so that the per-channel branches on them vanish from
+// the loop (the blend of a 1024x1024 map ran at ~140 instructions a texel with them).
+template <int FC, bool FA, int BC, bool BA, bool Premultiplied, class AlphaFn>
+void blend_rows(const ImageBuffer& fg, const ImageBuffer& bg, ImageBuffer& dst, int y0, int y1,
+                AlphaFn& fg_alpha) {
+  constexpr Layout lf{FC, FA}, lb{BC, BA};
+  constexpr int oc = FC > BC ? FC : BC, OC = oc + (BA ? 1 : 0), FN = FC + FA, BN = BC + BA;
+  const size_t W = size_t(bg.width);
+  for (int y = y0; y < y1; ++y) {
+    const size_t row = size_t(y) * W;
+    const float* f = fg.pixels.data() + row * FN;
+    const float* b = bg.pixels.data() + row * BN;
+    float* o = dst.pixels.data() + row * OC;
+    for (size_t x = 0; x < W; ++x, f += FN, b += BN, o += OC) {
+      const float af = fg_alpha(f, lf, row + x);
+      const float ab = alpha(b, lb);
+      const float k = ab * (1.f - af);
+      const float ao = af + k;
+      for (int c = 0; c < oc; ++c) {
+        if constexpr (Premultiplied) {
+          o[c] = colour(f, lf, c) + colour(b, lb, c) * (1.f - af);
+        } else {
+          const float co = colour(f, lf, c) * af + colour(b, lb, c) * k;
+          // Over an opaque bg a_o is 1 exactly (a + (1 - a) may round below 1): no division.
+          o[c] = !BA ? co : ao > 0.f ? co / ao : 0.f;
+        }
+      }
+      if constexpr (BA) o[oc] = ao;
+    }
+  }
+}
+
+template <int FC, bool FA, bool Premultiplied, class AlphaFn>
+void blend_bg(const Layout& lb, const ImageBuffer& fg, const ImageBuffer& bg, ImageBuffer& dst, int y0,
+              int y1, AlphaFn& a) {
+  if (lb.colour == 1)
+    lb.alpha ? blend_rows<FC, FA, 1, true, Premultiplied>(fg, bg, dst, y0, y1, a)
+             : blend_rows<FC, FA, 1, false, Premultiplied>(fg, bg, dst, y0, y1, a);
+  else
+    lb.alpha ? blend_rows<FC, FA, 3, true, Premultiplied>(fg, bg, dst, y0, y1, a)
+             : blend_rows<FC, FA, 3, false, Premultiplied>(fg, bg, dst, y0, y1, a);
+}
+
+template <bool Premultiplied, class AlphaFn>
+void blend_layouts(const Layout& lf, const Layout& lb, const ImageBuffer& fg, const ImageBuffer& bg,
+                   ImageBuffer& dst, int y0, int y1, AlphaFn& a) {
+  if (lf.colour == 1)
+    lf.alpha ? blend_bg<1, true, Premultiplied>(lb, fg, bg, dst, y0, y1, a)
+             : blend_bg<1, false, Premultiplied>(lb, fg, bg, dst, y0, y1, a);
+  else
+    lf.alpha ? blend_bg<3, true, Premultiplied>(lb, fg, bg, dst, y0, y1, a)
+             : blend_bg<3, false, Premultiplied>(lb, fg, bg, dst, y0, y1, a);
+}
 
 template <class AlphaFn>
 ImageBuffer blend(const ImageBuffer& fg, const ImageBuffer& bg, bool premultiplied, int threads,
                   AlphaFn&& fg_alpha) {
   const Layout lf = layout_of(fg), lb = layout_of(bg);
   const int oc = std::max(lf.colour, lb.colour);
-  const bool oa = lb.alpha;
-  const int OC = oc + (oa ? 1 : 0);
+  const int OC = oc + (lb.alpha ? 1 : 0);
   ImageBuffer dst = make_buffer(bg.width, bg.height, OC);
-  const size_t W = size_t(bg.width);
   parallel_rows(
       0, bg.height, threads,
       [&](int y0, int y1) {
-        for (int y = y0; y < y1; ++y) {
-          const size_t row = size_t(y) * W;
-          for (size_t x = 0; x < W; ++x) {
-            const float* f = fg.pixels.data() + (row + x) * size_t(fg.channels);
-            const float* b = bg.pixels.data() + (row + x) * size_t(bg.channels);
-            float* o = dst.pixels.data() + (row + x) * size_t(OC);
-            const float af = fg_alpha(f, lf, row + x);
-            const float ab = alpha(b, lb);
-            const float k = ab * (1.f - af);
-            const float ao = af + k;
-            if (premultiplied) {
-              for (int c = 0; c < oc; ++c) o[c] = colour(f, lf, c) + colour(b, lb, c) * (1.f - af);
-            } else {
-              for (int c = 0; c < oc; ++c) {
-                const float co = colour(f, lf, c) * af + colour(b, lb, c) * k;
-                // Over an opaque bg a_o is 1 exactly (a + (1 - a) may round below 1): no division.
-                o[c] = !lb.alpha ? co : ao > 0.f ? co / ao : 0.f;
-              }
-            }
-            if (oa) o[oc] = ao;
-          }
-        }
+        if (premultiplied)
+          blend_layouts<true>(lf, lb, fg, bg, dst, y0, y1, fg_alpha);
+        else
+          blend_layouts<false>(lf, lb, fg, bg, dst, y0, y1, fg_alpha);
       },
       32);
   return dst;

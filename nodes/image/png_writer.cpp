@@ -26,7 +26,7 @@ void put32(std::vector<uint8_t>& o, uint32_t v) {
 }
 
 // A chunk: length, type, data, CRC of type + data.
-void chunk(std::FILE* f, const char* type, const uint8_t* data, size_t n) {
+void chunk(std::string& out, const char* type, const uint8_t* data, size_t n) {
   std::vector<uint8_t> head;
   put32(head, uint32_t(n));
   head.insert(head.end(), type, type + 4);
@@ -35,14 +35,26 @@ void chunk(std::FILE* f, const char* type, const uint8_t* data, size_t n) {
   if (n) crc = crc32_z(crc, data, n);
   std::vector<uint8_t> tail;
   put32(tail, uint32_t(crc));
-  if (std::fwrite(head.data(), 1, head.size(), f) != head.size() || (n && std::fwrite(data, 1, n, f) != n) ||
-      std::fwrite(tail.data(), 1, tail.size(), f) != tail.size())
-    throw std::runtime_error("write failed");
+  out.append(reinterpret_cast<const char*>(head.data()), head.size());
+  if (n) out.append(reinterpret_cast<const char*>(data), n);
+  out.append(reinterpret_cast<const char*>(tail.data()), tail.size());
 }
 
 inline uint8_t paeth(int a, int b, int c) {
   const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
   return uint8_t(pa <= pb && pa <= pc ? a : pb <= pc ? b : c);
+}
+
+int zlib_strategy(PngStrategy s) {
+  switch (s) {
+    case PngStrategy::Rle:
+      return Z_RLE;
+    case PngStrategy::Huffman:
+      return Z_HUFFMAN_ONLY;
+    case PngStrategy::Default:
+      break;
+  }
+  return Z_DEFAULT_STRATEGY;
 }
 
 struct Band {
@@ -53,7 +65,7 @@ struct Band {
 
 }  // namespace
 
-void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& o, int threads) {
+std::string encode_png(const ImageBuffer& src, const PngEncodeOptions& o, int threads) {
   const int W = src.width, H = src.height, C = src.channels;
   if (W <= 0 || H <= 0) throw std::invalid_argument("image is empty");
   if (C < 1 || C > 4)
@@ -61,7 +73,6 @@ void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeO
   if (o.bits != 8 && o.bits != 16) throw std::invalid_argument("PNG bits must be 8 or 16");
   const int bytes = o.bits / 8, bpp = C * bytes;
   const size_t stride = size_t(W) * size_t(bpp);
-  const int alpha = (C == 2 || C == 4) ? C - 1 : -1;
   const int nbands = (H + kBandRows - 1) / kBandRows;
   std::vector<Band> bands(static_cast<size_t>(nbands));
 
@@ -72,22 +83,22 @@ void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeO
       const int y0 = int(b) * kBandRows, y1 = std::min(H, y0 + kBandRows);
       Band& band = bands[size_t(b)];
       z_stream zs{};
-      if (deflateInit2(&zs, o.level, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+      if (deflateInit2(&zs, o.level, Z_DEFLATED, -15, 8, zlib_strategy(o.strategy)) != Z_OK)
         throw std::runtime_error("deflateInit2 failed");
       band.z.resize(deflateBound(&zs, uLong(size_t(y1 - y0) * (stride + 1))) + 64);
       zs.next_out = band.z.data();
       zs.avail_out = uInt(band.z.size());
+      std::vector<uint16_t> wide(bytes == 2 ? size_t(W) * size_t(C) : 0);
       auto quantize_row = [&](int y, std::vector<uint8_t>& out) {
         const float* p = src.pixels.data() + size_t(y) * size_t(W) * size_t(C);
-        for (size_t i = 0; i < size_t(W) * size_t(C); ++i) {
-          const bool colour = o.srgb && int(i % size_t(C)) != alpha;
-          if (bytes == 1) {
-            out[i] = colour ? linear_to_srgb8(p[i]) : quantize8(p[i]);
-          } else {
-            const uint16_t q = colour ? linear_to_srgb16(p[i]) : quantize16(p[i]);
-            out[2 * i] = uint8_t(q >> 8);
-            out[2 * i + 1] = uint8_t(q);
-          }
+        if (bytes == 1) {
+          quantize_row8(p, out.data(), size_t(W), C, o.srgb);
+          return;
+        }
+        quantize_row16(p, wide.data(), size_t(W), C, o.srgb);
+        for (size_t i = 0; i < wide.size(); ++i) {
+          out[2 * i] = uint8_t(wide[i] >> 8);
+          out[2 * i + 1] = uint8_t(wide[i]);
         }
       };
       // The row above the band (filters look one row up); zeros above the image.
@@ -133,19 +144,21 @@ void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeO
     }
   });
 
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
-  static const uint8_t sig[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-  if (std::fwrite(sig, 1, 8, f.get()) != 8) throw std::runtime_error("write failed");
+  size_t total = 8 + 25 + (o.srgb ? 13 : 0) + 12 + 6;
+  for (const Band& band : bands) total += band.z.size() + 12;
+  std::string out;
+  out.reserve(total);
+  static const char sig[8] = {char(0x89), 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  out.append(sig, 8);
   std::vector<uint8_t> ihdr;
   put32(ihdr, uint32_t(W));
   put32(ihdr, uint32_t(H));
   static const uint8_t colour_type[5] = {0, 0, 4, 2, 6};
   ihdr.insert(ihdr.end(), {uint8_t(o.bits), colour_type[C], 0, 0, 0});
-  chunk(f.get(), "IHDR", ihdr.data(), ihdr.size());
+  chunk(out, "IHDR", ihdr.data(), ihdr.size());
   if (o.srgb) {
     const uint8_t intent = 0;  // perceptual
-    chunk(f.get(), "sRGB", &intent, 1);
+    chunk(out, "sRGB", &intent, 1);
   }
   // zlib header: deflate with a 32K window; FLEVEL from the level; check bits make it a multiple of 31.
   const int flevel = o.level <= 1 ? 0 : o.level <= 5 ? 1 : o.level == 6 ? 2 : 3;
@@ -158,11 +171,22 @@ void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeO
     std::vector<uint8_t>& d = band.z;
     if (b == 0) d.insert(d.begin(), {cmf, flg});
     if (b + 1 == nbands) put32(d, uint32_t(adler));
-    chunk(f.get(), "IDAT", d.data(), d.size());
+    chunk(out, "IDAT", d.data(), d.size());
     std::vector<uint8_t>().swap(d);
   }
-  chunk(f.get(), "IEND", nullptr, 0);
-  if (std::fflush(f.get()) != 0) throw std::runtime_error("write failed");
+  chunk(out, "IEND", nullptr, 0);
+  return out;
+}
+
+void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& o, int threads) {
+  write_png_bytes(encode_png(src, o, threads), path);
+}
+
+void write_png_bytes(const std::string& bytes, const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!f) throw std::runtime_error("cannot open '" + path + "' for writing");
+  if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() || std::fflush(f.get()) != 0)
+    throw std::runtime_error("write failed");
 }
 
 }  // namespace texgraph::imaging

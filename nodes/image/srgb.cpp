@@ -145,6 +145,28 @@ float linear_to_srgb(float x) {
 uint8_t linear_to_srgb8(float x) { return uint8_t(q8()(x)); }
 uint16_t linear_to_srgb16(float x) { return uint16_t(q16()(x)); }
 
+void quantize_row8(const float* src, uint8_t* dst, size_t pixels, int channels, bool srgb) {
+  const Quantizer& q = q8();
+  const int alpha = channels == 2 || channels == 4 ? channels - 1 : -1;
+  const size_t C = size_t(channels);
+  for (size_t p = 0; p < pixels; ++p)
+    for (int c = 0; c < channels; ++c) {
+      const float x = src[p * C + size_t(c)];
+      dst[p * C + size_t(c)] = srgb && c != alpha ? uint8_t(q(x)) : quantize8(x);
+    }
+}
+
+void quantize_row16(const float* src, uint16_t* dst, size_t pixels, int channels, bool srgb) {
+  const Quantizer& q = q16();
+  const int alpha = channels == 2 || channels == 4 ? channels - 1 : -1;
+  const size_t C = size_t(channels);
+  for (size_t p = 0; p < pixels; ++p)
+    for (int c = 0; c < channels; ++c) {
+      const float x = src[p * C + size_t(c)];
+      dst[p * C + size_t(c)] = srgb && c != alpha ? uint16_t(q(x)) : quantize16(x);
+    }
+}
+
 const float* srgb8_decode_table() {
   static const std::vector<float> t = [] {
     std::vector<float> v(256);

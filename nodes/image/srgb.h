@@ -4,6 +4,7 @@
 // Colour images inside texgraph hold linear light; files hold sRGB-encoded integers. The quantizers
 // return exactly round(levels * encode(x)) (encode evaluated in double), found from precomputed
 // decision thresholds instead of a pow() per channel, so writing a 4K RGBA PNG does not cost 50M pow calls.
+#include <cstddef>
 #include <cstdint>
 
 namespace texgraph::imaging {
@@ -21,6 +22,12 @@ float linear_to_srgb(float linear);
 // clamped to the integer range (NaN -> 0).
 uint8_t linear_to_srgb8(float linear);
 uint16_t linear_to_srgb16(float linear);
+
+// A row of `pixels` texels of `channels` (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA) quantized: colour channels
+// by linear_to_srgb8/16 when `srgb`, alpha and data by quantize8/16 (below). One call per row keeps the
+// quantizer's tables in hand, which one call per sample did not.
+void quantize_row8(const float* src, uint8_t* dst, size_t pixels, int channels, bool srgb);
+void quantize_row16(const float* src, uint16_t* dst, size_t pixels, int channels, bool srgb);
 
 // Decoding tables: table[k] = srgb_decode(k / 255) (256 entries) and srgb_decode(k / 65535) (65536 entries).
 const float* srgb8_decode_table();
