@@ -90,7 +90,6 @@ void compute_planned(EvalNodes& nodes, EvalRun& run, tbb::task_arena& arena) {
       for (size_t d : n.deps) append_new(n.warnings, nodes[d].warnings);
       append_new(n.warnings, own);
       for (auto& w : own) logger().debug("{} ({}) warned: {}", w.node, w.type, w.message);
-      store_in_cache(n, run.cache);
     } catch (const CancelledError&) {
       run.abort = true;
       return;
@@ -106,6 +105,15 @@ void compute_planned(EvalNodes& nodes, EvalRun& run, tbb::task_arena& arena) {
       EvalNode& consumer = nodes[c];
       if (consumer.state == NodeState::ToCompute && --consumer.pending == 0)
         tg.run([&compute, c] { compute(c); });
+    }
+    // After the consumers are on their way: writing a map to the disk cache and syncing it (tens of
+    // milliseconds on a busy disk) is then off the path to the outputs.
+    try {
+      store_in_cache(n, run.cache);
+    } catch (...) {
+      std::lock_guard lock(error_mutex);
+      if (!first_error) first_error = std::make_exception_ptr(compute_error(run.graph, n));
+      run.abort = true;
     }
   };
   arena.execute([&] {

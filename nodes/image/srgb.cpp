@@ -145,26 +145,49 @@ float linear_to_srgb(float x) {
 uint8_t linear_to_srgb8(float x) { return uint8_t(q8()(x)); }
 uint16_t linear_to_srgb16(float x) { return uint16_t(q16()(x)); }
 
+namespace {
+
+// Channels and encoding as template parameters: the per-sample tests on them leave the loop.
+template <int C, bool Srgb, class T, class Q, class Plain>
+void quantize_row(const float* src, T* dst, size_t pixels, const Q& q, Plain plain) {
+  constexpr int alpha = C == 2 || C == 4 ? C - 1 : -1;
+  for (size_t p = 0; p < pixels; ++p, src += C, dst += C)
+    for (int c = 0; c < C; ++c) dst[c] = Srgb && c != alpha ? T(q(src[c])) : plain(src[c]);
+}
+
+template <class T, class Q, class Plain>
+void quantize_row_any(const float* src, T* dst, size_t pixels, int channels, bool srgb, const Q& q,
+                      Plain plain) {
+  switch (channels * 2 + (srgb ? 1 : 0)) {
+    case 2:
+      return quantize_row<1, false>(src, dst, pixels, q, plain);
+    case 3:
+      return quantize_row<1, true>(src, dst, pixels, q, plain);
+    case 4:
+      return quantize_row<2, false>(src, dst, pixels, q, plain);
+    case 5:
+      return quantize_row<2, true>(src, dst, pixels, q, plain);
+    case 6:
+      return quantize_row<3, false>(src, dst, pixels, q, plain);
+    case 7:
+      return quantize_row<3, true>(src, dst, pixels, q, plain);
+    case 8:
+      return quantize_row<4, false>(src, dst, pixels, q, plain);
+    case 9:
+      return quantize_row<4, true>(src, dst, pixels, q, plain);
+  }
+  const size_t n = pixels * size_t(channels);  // more channels than PNG holds: data only
+  for (size_t i = 0; i < n; ++i) dst[i] = plain(src[i]);
+}
+
+}  // namespace
+
 void quantize_row8(const float* src, uint8_t* dst, size_t pixels, int channels, bool srgb) {
-  const Quantizer& q = q8();
-  const int alpha = channels == 2 || channels == 4 ? channels - 1 : -1;
-  const size_t C = size_t(channels);
-  for (size_t p = 0; p < pixels; ++p)
-    for (int c = 0; c < channels; ++c) {
-      const float x = src[p * C + size_t(c)];
-      dst[p * C + size_t(c)] = srgb && c != alpha ? uint8_t(q(x)) : quantize8(x);
-    }
+  quantize_row_any(src, dst, pixels, channels, srgb, q8(), [](float x) { return quantize8(x); });
 }
 
 void quantize_row16(const float* src, uint16_t* dst, size_t pixels, int channels, bool srgb) {
-  const Quantizer& q = q16();
-  const int alpha = channels == 2 || channels == 4 ? channels - 1 : -1;
-  const size_t C = size_t(channels);
-  for (size_t p = 0; p < pixels; ++p)
-    for (int c = 0; c < channels; ++c) {
-      const float x = src[p * C + size_t(c)];
-      dst[p * C + size_t(c)] = srgb && c != alpha ? uint16_t(q(x)) : quantize16(x);
-    }
+  quantize_row_any(src, dst, pixels, channels, srgb, q16(), [](float x) { return quantize16(x); });
 }
 
 const float* srgb8_decode_table() {

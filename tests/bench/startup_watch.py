@@ -4,21 +4,28 @@
   /usr/bin/python3 tests/bench/startup_watch.py [--graphrun build/release/bin/graphrun] [--repeats 9]
                                                 [--threads 2] [--skip-watch]
 
+From a build folder (`cd build/release`), `python3 ../../tests/bench/startup_watch.py` finds its
+bin/graphrun; elsewhere the default is build/release/bin/graphrun of the source tree.
+
 Prints three tables (medians and ranges over the repeats, ratios against the baselines measured in
-the same run, since the machine is shared and noisy):
+the same run, since the machine is shared and noisy; the load average before each table; processor time
+(user + system, all threads) beside wall time, which load does not inflate as much):
   1. start-up: /bin/true (the process floor), `oiiotool --version`, `graphrun --version`, and a fully
      cached run of graphs/scratch_default.json (the second run with the same cache and --out);
   2. the default graph cold (empty cache) against fully cached;
   3. watch mode: a running `graphrun --watch --set-file params.json` after `padding` / `threshold`
      change in params.json, timed from the moment the file is rewritten to the moment the last output
-     file is renamed into place in --out (inotify on the folder), beside a new graphrun process given
-     the same change (every unchanged node a disk-cache hit) and the goal.
+     file is renamed into place in --out (inotify on the folder), with the processor time the watching
+     process reports for the evaluation, beside a new graphrun process given the same change (every
+     unchanged node a disk-cache hit) and the goal.
 Nothing here is a pass/fail test; goals are shown beside the numbers."""
 import argparse
 import ctypes
 import json
 import os
 import queue
+import re
+import resource
 import select
 import shutil
 import statistics
@@ -30,7 +37,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 p = argparse.ArgumentParser()
-p.add_argument("--graphrun", default=os.path.join(ROOT, "build/release/bin/graphrun"))
+IN_BUILD = os.path.join(os.getcwd(), "bin", "graphrun")
+p.add_argument("--graphrun", default=IN_BUILD if os.path.exists(IN_BUILD) else os.path.join(ROOT, "build/release/bin/graphrun"))
 p.add_argument("--graph", default=os.path.join(ROOT, "graphs/scratch_default.json"))
 p.add_argument("--repeats", type=int, default=9)
 p.add_argument("--threads", type=int, default=2)
@@ -47,22 +55,35 @@ def write_params(values):
         json.dump(values, f)
 
 
-def wall(cmd):
-    t = time.perf_counter()
+CPU = {}  # command key -> processor times of its runs
+
+
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def wall(cmd, key=None):
+    c, t = children_cpu(), time.perf_counter()
     subprocess.run(cmd, check=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    return time.perf_counter() - t
+    w = time.perf_counter() - t
+    CPU.setdefault(key, []).append(children_cpu() - c)
+    return w
 
 
 def ms(xs):
     return "%8.1f ms (%.1f-%.1f)" % (1000 * statistics.median(xs), 1000 * min(xs), 1000 * max(xs))
 
 
+def load():
+    return "load average %s" % " ".join(open("/proc/loadavg").read().split()[:3])
+
+
 def run_graph(cache, out, *extra, quiet=True):
     return [G, a.graph, "--cache", cache, "--out", out, "--threads", str(a.threads), *(["-q"] if quiet else []), *extra]
 
 
-print("graphrun %s\n%d threads, %d cores, load %s, %d repeats" %
-      (G, a.threads, os.cpu_count(), open("/proc/loadavg").read().split()[0], a.repeats))
+print("graphrun %s\n%d threads, %d cores, %d repeats, medians (range)" % (G, a.threads, os.cpu_count(), a.repeats))
 
 # 1. Start-up, interleaved so that load changes hit every row alike.
 cache = os.path.join(T, "cache")
@@ -76,27 +97,31 @@ startup = {
 if not shutil.which("oiiotool"):
     del startup["oiiotool --version"]
 res = {k: [] for k in startup}
+print("\n1. start-up; %s; goal: graphrun rows under 100 ms wall" % load())
 for _ in range(a.repeats):
     for k, cmd in startup.items():
-        res[k].append(wall(cmd))
-print("\n1. start-up (wall)                      goal: graphrun rows under 100 ms")
-print("%-28s %-28s %10s %10s" % ("", "median (range)", "/ true", "/ oiiotool"))
+        res[k].append(wall(cmd, k))
+print("%-28s %-28s %10s %10s %10s %10s" % ("", "wall", "/ true", "/ oiiotool", "cpu", "/ oiiotool"))
 floor = statistics.median(res["/bin/true"])
 oiio = statistics.median(res["oiiotool --version"]) if "oiiotool --version" in res else float("nan")
+oiio_cpu = statistics.median(CPU["oiiotool --version"]) if "oiiotool --version" in res else float("nan")
 for k, xs in res.items():
-    m = statistics.median(xs)
-    print("%-28s %-28s %9.1fx %9.2fx" % (k, ms(xs), m / floor, m / oiio))
+    m, c = statistics.median(xs), statistics.median(CPU[k])
+    print("%-28s %-28s %9.1fx %9.2fx %7.1f ms %9.2fx" % (k, ms(xs), m / floor, m / oiio, 1000 * c, c / oiio_cpu))
 
 # 2. Cold (a new cache each time) against fully cached.
 cold, cached = [], []
 for i in range(max(3, a.repeats // 3)):
     c = os.path.join(T, "cold-cache-%d" % i)
-    cold.append(wall(run_graph(c, os.path.join(T, "cold-%d" % i))))
-    cached.append(wall(run_graph(c, os.path.join(T, "cold-%d" % i))))
+    cold.append(wall(run_graph(c, os.path.join(T, "cold-%d" % i)), "cold"))
+    cached.append(wall(run_graph(c, os.path.join(T, "cold-%d" % i)), "cached"))
     shutil.rmtree(c, ignore_errors=True)
-print("\n2. default graph, cold and fully cached (wall, %d each)" % len(cold))
-print("%-28s %-28s" % ("cold (empty cache)", ms(cold)))
-print("%-28s %-28s %.1fx faster than cold" % ("fully cached", ms(cached), statistics.median(cold) / statistics.median(cached)))
+print("\n2. default graph, cold and fully cached (%d each); %s" % (len(cold), load()))
+print("%-28s %-28s %10s %10s" % ("", "wall", "cpu", "cold / it"))
+for k, xs in (("cold (empty cache)", cold), ("fully cached", cached)):
+    key = "cold" if xs is cold else "cached"
+    print("%-28s %-28s %7.1f ms %9.1fx" % (k, ms(xs), 1000 * statistics.median(CPU[key]),
+                                           statistics.median(cold) / statistics.median(xs)))
 if a.skip_watch:
     shutil.rmtree(T, ignore_errors=True)
     raise SystemExit(0)
@@ -149,7 +174,7 @@ for name, (value, goal) in changes.items():
     fresh = []
     for i in range(a.repeats):
         write_params({name: value(i)})
-        fresh.append(wall(run_graph(cache, os.path.join(T, "fresh"), "--set-file", params)))
+        fresh.append(wall(run_graph(cache, os.path.join(T, "fresh"), "--set-file", params), "fresh-" + name))
     # One watching process, the same kind of change (values it has not seen).
     write_params({})
     out = os.path.join(T, "watch-" + name)
@@ -159,16 +184,21 @@ for name, (value, goal) in changes.items():
     lines = queue.Queue()
     threading.Thread(target=lambda: [lines.put((time.perf_counter(), l)) for l in proc.stderr], daemon=True).start()
 
+    cpu_of = []
+
     def until_watching():
         done = None
         while True:
             t, line = lines.get(timeout=300)
             if "recomputed" in line:
                 done = t
+                m = re.search(r"\(cpu ([0-9.]+) s\)", line)
+                cpu_of.append(float(m.group(1)) if m else float("nan"))
             if "watching for changes" in line:
                 return done
 
     until_watching()
+    cpu_of.clear()
     renamed, evaluated, files = [], [], 0
     for i in range(a.repeats):
         time.sleep(0.3)  # the previous evaluation's events are in
@@ -183,13 +213,16 @@ for name, (value, goal) in changes.items():
         renamed.append((max(ev) if ev else done) - t0)
     proc.terminate()
     proc.wait()
-    rows.append((name, renamed, evaluated, fresh, goal, files))
+    rows.append((name, renamed, evaluated, fresh, goal, files, list(cpu_of), CPU["fresh-" + name]))
 
-print("\n3. re-evaluation after a change in the --set-file (from the file's write)")
-print("%-10s %-27s %-27s %-27s %8s %6s" % ("change", "watch: last output renamed", "watch: evaluation done",
-                                             "new graphrun process", "ratio", "goal"))
-for name, renamed, evaluated, fresh, goal, files in rows:
-    print("%-10s %-27s %-27s %-27s %7.1fx %4.0f ms  (%d files rewritten)" %
+print("\n3. re-evaluation after a change in the --set-file (from the file's write); %s" % load())
+print("%-10s %-27s %-27s %-27s %8s %7s %9s %9s %6s" % (
+    "change", "watch: last output renamed", "watch: evaluation done", "new graphrun process", "ratio",
+    "goal", "watch cpu", "new cpu", "files"))
+for name, renamed, evaluated, fresh, goal, files, wcpu, fcpu in rows:
+    print("%-10s %-27s %-27s %-27s %7.1fx %4.0f ms %6.1f ms %6.1f ms %6d" %
           (name, ms(renamed), ms(evaluated), ms(fresh), statistics.median(fresh) / statistics.median(renamed),
-           1000 * goal, files))
+           1000 * goal, 1000 * statistics.median(wcpu), 1000 * statistics.median(fcpu), files))
+print("(watch cpu: what the watching process reports for the evaluation, all threads; new cpu: the whole\n"
+      " new process. The ratio is the new process's wall time over the watch's.)")
 shutil.rmtree(T, ignore_errors=True)

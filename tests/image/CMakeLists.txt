@@ -13,6 +13,7 @@ texgraph_add_test(image_tests
     test_scratch_pattern.cpp
     test_scratch_world.cpp
     test_png_writer.cpp
+    test_png_memo.cpp
     test_image_io.cpp
     test_nodes.cpp
   LIBS texgraph_nodes_image OpenImageIO::OpenImageIO)

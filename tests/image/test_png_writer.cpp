@@ -32,7 +32,7 @@ std::string bytes_of(const fs::path& p) {
 
 }  // namespace
 
-TEST(PngWriter, DecodesExactlyForEveryLayoutDepthAndFilter) {
+TEST(PngWriter, DecodesExactlyForEveryLayoutDepthFilterAndStrategy) {
   // 600 rows span three 256-row deflate bands; libpng (through OIIO) must decode every sample as
   // round(levels * v) (data) or the sRGB quantizer's value (colour channels, alpha linear).
   TempDir d;
@@ -40,35 +40,38 @@ TEST(PngWriter, DecodesExactlyForEveryLayoutDepthAndFilter) {
     const ImageBuffer img = texgraph::testing::random_image(37, 600, c, uint32_t(40 + c));
     for (int bits : {8, 16})
       for (PngFilter f : {PngFilter::None, PngFilter::Sub, PngFilter::Up, PngFilter::Paeth})
-        for (bool srgb : {false, true}) {
-          const fs::path p = d.path / "t.png";
-          PngEncodeOptions o;
-          o.bits = bits;
-          o.filter = f;
-          o.srgb = srgb;
-          o.level = bits == 8 ? 1 : 6;
-          write_png(img, p.string(), o, 2);
-          OIIO::ImageSpec config;
-          config.attribute("oiio:UnassociatedAlpha", 1);  // do not premultiply on read
-          auto in = OIIO::ImageInput::open(p.string(), &config);
-          ASSERT_TRUE(in) << OIIO::geterror();
-          ASSERT_EQ(in->spec().nchannels, c);
-          ASSERT_EQ(in->spec().format.size(), size_t(bits / 8));
-          if (srgb) {
-            EXPECT_EQ(in->spec().get_string_attribute("oiio:ColorSpace"), "sRGB");
+        for (bool srgb : {false, true})
+          for (PngStrategy s : {PngStrategy::Default, PngStrategy::Rle, PngStrategy::Huffman}) {
+            const fs::path p = d.path / "t.png";
+            PngEncodeOptions o;
+            o.bits = bits;
+            o.filter = f;
+            o.srgb = srgb;
+            o.level = bits == 8 ? 1 : 6;
+            o.strategy = s;
+            write_png(img, p.string(), o, 2);
+            OIIO::ImageSpec config;
+            config.attribute("oiio:UnassociatedAlpha", 1);  // do not premultiply on read
+            auto in = OIIO::ImageInput::open(p.string(), &config);
+            ASSERT_TRUE(in) << OIIO::geterror();
+            ASSERT_EQ(in->spec().nchannels, c);
+            ASSERT_EQ(in->spec().format.size(), size_t(bits / 8));
+            if (srgb) {
+              EXPECT_EQ(in->spec().get_string_attribute("oiio:ColorSpace"), "sRGB");
+            }
+            std::vector<uint16_t> px(img.pixels.size());
+            ASSERT_TRUE(in->read_image(0, 0, 0, c, OIIO::TypeDesc::UINT16, px.data()));
+            const int alpha = (c == 2 || c == 4) ? c - 1 : -1;
+            for (size_t i = 0; i < px.size(); ++i) {
+              const float v = img.pixels[i];
+              const bool colour = srgb && int(i % size_t(c)) != alpha;
+              // OIIO widens 8-bit to 16 bits as q * 257.
+              const uint16_t want = bits == 8 ? uint16_t((colour ? linear_to_srgb8(v) : quantize8(v)) * 257)
+                                              : (colour ? linear_to_srgb16(v) : quantize16(v));
+              ASSERT_EQ(px[i], want) << c << " " << bits << " " << int(f) << " " << srgb << " " << int(s)
+                                     << " at " << i;
+            }
           }
-          std::vector<uint16_t> px(img.pixels.size());
-          ASSERT_TRUE(in->read_image(0, 0, 0, c, OIIO::TypeDesc::UINT16, px.data()));
-          const int alpha = (c == 2 || c == 4) ? c - 1 : -1;
-          for (size_t i = 0; i < px.size(); ++i) {
-            const float v = img.pixels[i];
-            const bool colour = srgb && int(i % size_t(c)) != alpha;
-            // OIIO widens 8-bit to 16 bits as q * 257.
-            const uint16_t want = bits == 8 ? uint16_t((colour ? linear_to_srgb8(v) : quantize8(v)) * 257)
-                                            : (colour ? linear_to_srgb16(v) : quantize16(v));
-            ASSERT_EQ(px[i], want) << c << " " << bits << " " << int(f) << " " << srgb << " at " << i;
-          }
-        }
   }
 }
 
