@@ -43,7 +43,7 @@ constexpr float colour(const float* p, const Layout& l, int c) { return l.colour
 constexpr float alpha(const float* p, const Layout& l) { return l.alpha ? p[l.colour] : 1.f; }
 
 // One texel. The layouts are template parameters so that the per-channel branches on them vanish from
-// the loop (the blend of a 1024x1024 map ran at ~140 instructions a texel with them).
+// the loop, where they cost more than the blend itself.
 template <int FC, bool FA, int BC, bool BA, bool Premultiplied, class AlphaFn>
 void blend_rows(const ImageBuffer& fg, const ImageBuffer& bg, ImageBuffer& dst, int y0, int y1,
                 AlphaFn& fg_alpha) {

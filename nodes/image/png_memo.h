@@ -1,7 +1,7 @@
 #pragma once
 // Encoded PNGs by content, shared within a process. The default graph writes the albedo three times
 // (albedo.png, and the base colour texture of model.glb and of uv_layout.glb) and a watch session
-// rewrites model.glb with textures that mostly did not change; encoding was most of the time of such a
+// rewrites model.glb with textures that mostly did not change; encoding is most of the time of such a
 // re-evaluation. Entries are keyed by a 128-bit hash of the pixels, the size and the encoder options, so
 // a hit returns exactly the bytes encode_png would, and the least recently used entries are dropped past
 // a byte budget.

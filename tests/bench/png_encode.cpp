@@ -4,7 +4,8 @@
 //
 // For albedo (sRGB RGB), normal (RGB), overlay (sRGB RGB) and heatmap (sRGB RGBA) it encodes each
 // setting `repeats` times on one thread and prints the median processor time and the size, each as a
-// ratio against the default setting (level 1, up filter, default strategy) measured in the same run.
+// ratio against zlib's default strategy at level 1 after the up filter, measured in the same run. The
+// encoder's defaults (PngEncodeOptions) are the row marked "used".
 #include <time.h>
 
 #include <algorithm>
@@ -51,11 +52,11 @@ int main(int argc, char** argv) {
   const std::filesystem::path dir = argv[1];
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   const std::vector<Setting> settings = {
-      {"level 1, up (default)", opt(1, PngFilter::Up, PngStrategy::Default)},
+      {"level 1, up", opt(1, PngFilter::Up, PngStrategy::Default)},
       {"level 1, sub", opt(1, PngFilter::Sub, PngStrategy::Default)},
       {"level 1, none", opt(1, PngFilter::None, PngStrategy::Default)},
       {"level 1, paeth", opt(1, PngFilter::Paeth, PngStrategy::Default)},
-      {"level 1, up, rle", opt(1, PngFilter::Up, PngStrategy::Rle)},
+      {"level 1, up, rle (used)", opt(1, PngFilter::Up, PngStrategy::Rle)},
       {"level 1, sub, rle", opt(1, PngFilter::Sub, PngStrategy::Rle)},
       {"level 1, paeth, rle", opt(1, PngFilter::Paeth, PngStrategy::Rle)},
       {"level 1, up, huffman", opt(1, PngFilter::Up, PngStrategy::Huffman)},
