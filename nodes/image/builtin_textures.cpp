@@ -72,6 +72,12 @@ ImageBuffer painted_metal(int W, int H, uint32_t seed, int threads) {
 
 std::vector<std::string> builtin_texture_names() { return {"painted_metal", "blue", "procedural"}; }
 
+int builtin_texture_floats(const std::string& name) {
+  if (name == "painted_metal" || name == "blue") return 3;
+  if (name == "procedural") return 5;  // scratch_pattern's RGBA colour and its height
+  return 4;
+}
+
 Image builtin_texture(const std::string& name, int W, int H, int threads) {
   if (W <= 0 || H <= 0) throw std::invalid_argument("resolution must be positive");
   if (name == "painted_metal") return Image(painted_metal(W, H, 7, threads), ImageRole::Color);

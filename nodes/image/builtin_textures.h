@@ -15,6 +15,9 @@ namespace texgraph::imaging {
 std::vector<std::string> builtin_texture_names();
 // name without the "builtin:" prefix; throws std::invalid_argument naming the known textures if unknown.
 Image builtin_texture(const std::string& name, int width, int height, int threads = 0);
+// Floats per texel builtin_texture(name) allocates at its peak (3 for RGB, 5 for procedural's colour and
+// height), for an estimate before drawing; 4 for an unknown name (which is refused anyway).
+int builtin_texture_floats(const std::string& name);
 
 ImageBuffer painted_metal(int width, int height, uint32_t seed = 7, int threads = 0);
 

@@ -65,8 +65,10 @@ void compute(ComputeContext& ctx) {
   const std::string role = p.get_string("role");
   Image img;
   if (path.rfind("builtin:", 0) == 0) {
-    const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
-    img = blame("path", [&] { return builtin_texture(path.substr(8), w, h); });
+    // Checked against --max-memory before drawing: the floats per texel the builtin allocates.
+    const std::string name = path.substr(8);
+    const auto [w, h] = auto_resolution_param(ctx, builtin_texture_floats(name), nullptr, kDefaultMapSize);
+    img = blame("path", [&] { return builtin_texture(name, w, h); });
     if (role == "data") img.role = ImageRole::Data;
   } else {
     ReadOptions o;

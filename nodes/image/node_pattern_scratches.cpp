@@ -1,4 +1,6 @@
 // pattern.scratches: procedural scratch imagery (bare-metal strokes) and its height map.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <memory>
 
@@ -216,6 +218,21 @@ void compute(ComputeContext& ctx) {
   if (like && !like->tiles.empty()) {
     out_w = like->tiles[0].buffer.width;
     out_h = like->tiles[0].buffer.height;
+  }
+  {
+    // The working set before drawing: colour (4) and height (1) at 'resolution', the world-scale map (1)
+    // with units = world, and the same five channels again at size_of's size when they are resampled.
+    const bool world_units = p.get_string("units") == "world";
+    const double drawn = double(sp.width) * double(sp.height) * (5 + (world_units ? 1 : 0));
+    const bool resampled = out_w != sp.width || out_h != sp.height;
+    const double bytes = (drawn + (resampled ? double(out_w) * double(out_h) * 5 : 0.0)) * sizeof(float);
+    ctx.check_memory(
+        "resolution", bytes,
+        fmt::format("strokes drawn at 'resolution' {}x{} ({} floats a texel: colour, height{}){}", sp.width,
+                    sp.height, world_units ? 6 : 5, world_units ? ", world scale" : "",
+                    resampled ? fmt::format(" and resampled to size_of's {}x{} (5 floats a texel)", out_w, out_h)
+                              : std::string()),
+        "'resolution'");
   }
   auto to_output_size = [&](ImageBuffer b) {
     return b.width == out_w && b.height == out_h ? b : resize(b, out_w, out_h);

@@ -91,6 +91,7 @@ void compute(ComputeContext& ctx) {
                                                    : proximity::NormalSource::Geometric;
   cfg.penetration = float(p.get_float("penetration"));
   cfg.memory_budget = ctx.memory_budget();
+  cfg.node_id = ctx.node_id();
   // Checked and rasterized here; the contacts are computed as consumers stream (histogram) or read them.
   auto result = proximity::texel_contact_stream(samples, cfg);
   for (const auto& w : proximity::setup_warnings(*samples, threshold, false)) ctx.warn(w);

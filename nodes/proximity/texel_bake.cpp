@@ -313,11 +313,14 @@ class TexelSource final : public ChunkSource {
     const size_t per_texel = 2 * sizeof(float) + (weighted ? sizeof(imaging::FixedSum) : 0) +
                              (direction ? 2 * sizeof(imaging::FixedSum) : 0);
     const size_t workers = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
+    // Raised while the consumer (a histogram) computes: the line names the bake's node and params, which
+    // are not the consumer's, so it carries no param of its own.
     check_memory_budget(cfg_.memory_budget, double(workers) * double(n) * double(per_texel),
-                        "proximity.texels", "resolution",
-                        fmt::format("per-texel sums of {} texels (resolution {}x{}) x {} thread(s)", n,
-                                    cfg_.width, cfg_.height, workers),
-                        "'resolution' or the thread count");
+                        fmt::format("proximity.texels (node '{}')", cfg_.node_id), "",
+                        fmt::format("per-texel sums of {} texels ('{}.resolution' {}x{}) x {} thread(s) "
+                                    "(--threads)",
+                                    n, cfg_.node_id, cfg_.width, cfg_.height, workers),
+                        fmt::format("'{}.resolution' or --threads", cfg_.node_id));
     struct Totals {
       std::vector<uint32_t> count;
       std::vector<float> min_distance;

@@ -22,6 +22,7 @@
 // The scratcher's surface comes from Samples::scratcher_triangles and scratcher_surface_positions;
 // NodeError("samples") when the Samples value has none (has_scratcher_surface() is false).
 #include <cstddef>
+#include <string>
 
 #include "proximity/contact_extract.h"
 
@@ -37,6 +38,9 @@ struct TexelSettings {
   size_t chunk_times = 0;               // 0: about 64k texel queries per chunk
   size_t chunks_in_flight = 0;          // as ProximitySettings
   uint64_t memory_budget = UINT64_MAX;  // texel list or whole contact list projected above it: refused
+  // The proximity.texels node's id: a refusal raised while another node (a histogram) pulls the sums
+  // names the node and param the user can change.
+  std::string node_id = "proximity.texels";
 };
 
 ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& settings,

@@ -21,8 +21,10 @@
 // not grow with the frames.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -30,11 +32,14 @@
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <span>
+#include <streambuf>
 #include <string>
 
 #include "image/histogram.h"
 #include "proximity/contact_extract.h"
 #include "proximity/texel_bake.h"
+#include "proximity/texel_raster.h"
+#include "proximity/triangle_bvh.h"
 #include "scene_files.h"
 #include "test_meshes.h"
 #include "test_samples.h"
@@ -193,8 +198,37 @@ imaging::HistogramParams hist_params(int res) {
 
 enum TexelPath { Materialized = 0, Streamed = 1, Summed = 2 };
 
-// One texel run along `path`; returns the contact count.
-size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, int res, int path) {
+// FNV-1a (32 bits, exact in a double counter) of the histogram's serialized sums: equal digests across
+// paths and thread counts show the same bytes.
+// The bytes are hashed as they are written, so the digest adds nothing to the peak RSS.
+class HashBuf final : public std::streambuf {
+ public:
+  uint32_t h = 2166136261u;
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c != traits_type::eof()) add(char(c));
+    return c;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    for (std::streamsize i = 0; i < n; ++i) add(s[i]);
+    return n;
+  }
+
+ private:
+  void add(char c) { h = (h ^ uint8_t(c)) * 16777619u; }
+};
+
+double digest(const imaging::HistogramAccumulator& acc) {
+  HashBuf buf;
+  std::ostream out(&buf);
+  acc.serialize(out);
+  return double(buf.h);
+}
+
+// One texel run along `path`; returns the contact count (and the histogram's digest in `hash`).
+size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, int res, int path,
+                 double* hash = nullptr) {
   proximity::TexelSettings cfg;
   cfg.threshold = threshold, cfg.width = cfg.height = res;
   size_t contacts = 0;
@@ -210,6 +244,7 @@ size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, i
                  },
                  {});
     benchmark::DoNotOptimize(acc.result());
+    if (hash) *hash = digest(acc);
   } else if (path == Streamed) {
     auto stream = proximity::texel_contact_stream(s, cfg).contacts;
     imaging::HistogramAccumulator acc(hist_params(res));
@@ -218,10 +253,14 @@ size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, i
       acc.add(c, first);
     });
     benchmark::DoNotOptimize(acc.result());
+    if (hash) *hash = digest(acc);
   } else {
     auto list = proximity::bake_texel_contacts(*s, cfg).contacts;
     contacts = list->size();
-    benchmark::DoNotOptimize(imaging::histogram(*list, hist_params(res)));
+    imaging::HistogramAccumulator acc(hist_params(res));
+    acc.add(*list);
+    benchmark::DoNotOptimize(acc.result());
+    if (hash) *hash = digest(acc);
   }
   return contacts;
 }
@@ -247,20 +286,30 @@ long status_kb(const char* key) {
   return -1;
 }
 
-// Runs `args` in a child process of this binary; returns its peak RSS in MB (-1 on failure).
-double child_peak_mb(const std::string& args) {
+// What a child run reports: its peak RSS and, for texel runs, the histogram's digest.
+struct ChildReport {
+  double peak_mb = -1, digest = -1;
+};
+
+// Runs `args` in a child process of this binary (peak_mb -1 on failure).
+ChildReport child_run(const std::string& args) {
+  ChildReport r;
   char self[4096];
   const ssize_t n = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
-  if (n <= 0) return -1;
+  if (n <= 0) return r;
   self[n] = 0;
   const std::string cmd = std::string("'") + self + "' --child " + args;
   std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return -1;
+  if (!p) return r;
   long kb = -1;
-  if (std::fscanf(p, "peak_kb %ld", &kb) != 1) kb = -1;
+  double d = -1;
+  const int got = std::fscanf(p, "peak_kb %ld digest %lf", &kb, &d);
   ::pclose(p);
-  return kb < 0 ? -1 : double(kb) / 1024.0;
+  if (got >= 1 && kb >= 0) r.peak_mb = double(kb) / 1024.0;
+  if (got == 2) r.digest = d;
+  return r;
 }
+double child_peak_mb(const std::string& args) { return child_run(args).peak_mb; }
 
 // Args: threshold x 10, resolution, measure memory (1).
 void texel_bench(benchmark::State& state, int path) {
@@ -271,9 +320,14 @@ void texel_bench(benchmark::State& state, int path) {
   size_t contacts = 0;
   for (auto _ : state) contacts = texel_run(s, threshold, res, path);
   state.counters["contacts"] = double(contacts);
-  if (state.range(2))
-    state.counters["peak_rss_MB"] = child_peak_mb("texel " + std::to_string(threshold) + " " +
-                                                  std::to_string(res) + " " + std::to_string(path));
+  if (state.range(2)) {
+    const std::string args =
+        "texel " + std::to_string(threshold) + " " + std::to_string(res) + " " + std::to_string(path);
+    const ChildReport two = child_run(args + " 2"), one = child_run(args + " 1");
+    state.counters["peak_rss_MB"] = two.peak_mb;
+    state.counters["digest"] = two.digest;
+    state.counters["same_1thread"] = double(one.digest == two.digest && two.digest >= 0);
+  }
 }
 void BM_TexelSummed(benchmark::State& state) { texel_bench(state, Summed); }
 void BM_TexelStreamed(benchmark::State& state) { texel_bench(state, Streamed); }
@@ -283,11 +337,52 @@ void texel_child(benchmark::State& state, int path) {
   double mb = 0;
   for (auto _ : state)
     mb = child_peak_mb("texel " + std::to_string(float(state.range(0)) / 10.f) + " " +
-                       std::to_string(state.range(1)) + " " + std::to_string(path));
+                       std::to_string(state.range(1)) + " " + std::to_string(path) + " 2");
   state.counters["peak_rss_MB"] = mb;
 }
 void BM_TexelSummedChild(benchmark::State& state) { texel_child(state, Summed); }
 void BM_TexelStreamedChild(benchmark::State& state) { texel_child(state, Streamed); }
+
+// Baseline: the bare Embree loop, every texel's point queried against the scratcher's surface at every
+// frame (no culling, no contact records), 2 threads, over the first `frames` frames; "s_256_frames" is
+// its time scaled to the 256 frames BM_TexelSummed bakes. Args: threshold x 10, resolution, frames.
+void BM_TexelBareEmbree(benchmark::State& state) {
+  tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+  static auto s = box_arm();
+  const float threshold = float(state.range(0)) / 10.f;
+  const int res = int(state.range(1));
+  const size_t frames = size_t(state.range(2));
+  const auto texels = proximity::rasterize_texels(s->scratchee.uv_sets[0], s->scratchee.triangles, res, res);
+  std::vector<glm::vec3> x(texels.texels.size());
+  const auto& p = s->scratchee.positions;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const auto& tx = texels.texels[i];
+    const glm::uvec3 t = s->scratchee.triangles[tx.triangle];
+    x[i] = p[t.x] + tx.b1 * (p[t.y] - p[t.x]) + tx.b2 * (p[t.z] - p[t.x]);
+  }
+  size_t kept = 0;
+  for (auto _ : state) {
+    std::atomic<size_t> k{0};
+    proximity::TriangleBvh bvh;
+    for (size_t f = 0; f < frames; ++f) {
+      if (f == 0)
+        bvh.build(s->points[f], s->scratcher_tris, proximity::TriangleBvh::Usage::Dynamic);
+      else
+        bvh.update(s->points[f]);
+      tbb::parallel_for(size_t(0), (x.size() + 4095) / 4096, [&](size_t c) {
+        size_t h = 0;
+        proximity::ClosestHit hit;
+        for (size_t i = c * 4096, e = std::min(x.size(), i + 4096); i < e; ++i) h += bvh.closest(x[i], threshold, hit);
+        k += h;
+      });
+    }
+    kept = k;
+  }
+  state.counters["contacts"] = double(kept);
+  state.counters["s_256_frames"] =
+      benchmark::Counter(double(frames) / 256.0, benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
+}
 
 // Arg: frames. Time of one run in the child; peak RSS of the child.
 void BM_SurfaceFrames(benchmark::State& state) {
@@ -305,6 +400,7 @@ BENCHMARK(BM_TexelSummed)
     ->Iterations(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelBareEmbree)->Args({10, 1024, 16})->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TexelStreamed)
     ->Args({10, 1024, 1})
     ->Args({20, 1024, 1})
@@ -335,14 +431,18 @@ BENCHMARK(BM_SurfaceFrames)
 
 int main(int argc, char** argv) {
   if (argc >= 3 && std::strcmp(argv[1], "--child") == 0) {
-    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
-    if (std::strcmp(argv[2], "texel") == 0 && argc == 6)
-      texel_run(box_arm(), std::stof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
-    else if (std::strcmp(argv[2], "surface") == 0 && argc == 4)
+    if (std::strcmp(argv[2], "texel") == 0 && argc == 7) {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(std::atoi(argv[6])));
+      double hash = -1;
+      texel_run(box_arm(), std::stof(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]), &hash);
+      std::printf("peak_kb %ld digest %.0f\n", status_kb("VmHWM:"), hash);
+    } else if (std::strcmp(argv[2], "surface") == 0 && argc == 4) {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
       surface_run(size_t(std::atol(argv[3])));
-    else
+      std::printf("peak_kb %ld\n", status_kb("VmHWM:"));
+    } else {
       return 2;
-    std::printf("peak_kb %ld\n", status_kb("VmHWM:"));
+    }
     return 0;
   }
   benchmark::Initialize(&argc, argv);

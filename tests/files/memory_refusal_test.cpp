@@ -60,12 +60,14 @@ TEST(MemoryRefusal, TexelSumsAboveTheBudgetAreRefusedNamingResolutionAndThreads)
       "--set hist.direction=true --max-memory 400M --out " +
           out.string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  // The bake runs as the histogram sums it: the line names the histogram node and the texel bake.
-  expect_has(r.output, "node 'hist' param 'resolution'");
+  // The bake runs as the histogram sums it: the line is the histogram's, but it names the bake's node
+  // and the params that drive the size (the bake's resolution and --threads), not the histogram's.
+  expect_has(r.output, "node 'hist': proximity.texels (node 'contacts') would need 448.0 MiB");
+  EXPECT_EQ(r.output.find("param 'resolution'"), std::string::npos) << r.output;
   expect_has(r.output,
-             "proximity.texels would need 448.0 MiB for per-texel sums of 4194304 texels (resolution "
-             "2048x2048) x 2 thread(s)");
-  expect_has(r.output, "lower 'resolution' or the thread count, or raise --max-memory (budget 400.0 MiB)");
+             "for per-texel sums of 4194304 texels ('contacts.resolution' 2048x2048) x 2 thread(s) (--threads)");
+  expect_has(r.output,
+             "lower 'contacts.resolution' or --threads, or raise --max-memory (budget 400.0 MiB)");
   EXPECT_EQ(error_lines(r.output), 1u) << r.output;
   EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
   EXPECT_EQ(files_under(out), 0u) << r.output;
@@ -83,6 +85,43 @@ TEST(MemoryRefusal, HistogramTilesAboveTheBudgetAreRefusedNamingResolution) {
   expect_has(r.output, "histogram would need 240.0 MiB for 1 UDIM tile(s) at resolution 2048x2048");
   expect_has(r.output, "raise --max-memory (budget 200.0 MiB)");
   EXPECT_EQ(error_lines(r.output), 1u) << r.output;
+  EXPECT_EQ(files_under(out), 0u) << r.output;
+}
+
+TEST(MemoryRefusal, BuiltinTextureAboveTheBudgetIsRefusedNamingResolution) {
+  TempDir dir("memory-builtin");
+  const fs::path out = dir / "out";
+  // builtin:painted_metal is RGB floats: 8192 x 8192 x 3 x 4 bytes = 768.0 MiB > 700 MiB.
+  const CommandResult r = run_graphrun(
+      dir.path(), "scratch_default.json --no-cache -q --set base.resolution=[8192,8192] --max-memory 700M --out " +
+                      out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  expect_has(r.output, "node 'base' param 'resolution'");
+  expect_has(r.output, "image.read would need 768.0 MiB for a 8192x8192x3 float image");
+  expect_has(r.output, "lower 'resolution', or raise --max-memory (budget 700.0 MiB)");
+  EXPECT_EQ(error_lines(r.output), 1u) << r.output;
+  EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+  EXPECT_EQ(files_under(out), 0u) << r.output;
+}
+
+TEST(MemoryRefusal, ScratchPatternAboveTheBudgetIsRefusedNamingResolution) {
+  TempDir dir("memory-pattern");
+  const fs::path out = dir / "out";
+  // Strokes drawn at 8192 x 8192 with units = world: colour, height and world scale, 6 floats a texel
+  // (8192^2 x 24 bytes = 1536 MiB), resampled to the 1024 x 1024 base (1024^2 x 20 bytes = 20 MiB):
+  // 1556 MiB = 1.5 GiB > 1400 MiB; one 8192 x 8192 x 5 image alone (1280 MiB) would fit.
+  const CommandResult r = run_graphrun(
+      dir.path(),
+      "scratch_default.json --no-cache -q --set scratches.resolution=[8192,8192] --max-memory 1400M --out " +
+          out.string());
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  expect_has(r.output, "node 'scratches' param 'resolution'");
+  expect_has(r.output,
+             "pattern.scratches would need 1.5 GiB for strokes drawn at 'resolution' 8192x8192 (6 floats a "
+             "texel: colour, height, world scale) and resampled to size_of's 1024x1024 (5 floats a texel)");
+  expect_has(r.output, "lower 'resolution', or raise --max-memory (budget 1.4 GiB)");
+  EXPECT_EQ(error_lines(r.output), 1u) << r.output;
+  EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
   EXPECT_EQ(files_under(out), 0u) << r.output;
 }
 
