@@ -128,6 +128,19 @@ class ScratcherCursor {
 
 using Candidates = std::vector<std::pair<float, uint32_t>>;  // (distance to group centre, triangle)
 
+// Index of triangle `tri` among the candidates (candidates.size() if absent).
+size_t index_of(const Candidates& candidates, uint32_t tri) {
+  for (size_t k = 0; k < candidates.size(); ++k)
+    if (candidates[k].second == tri) return k;
+  return candidates.size();
+}
+
+// Which of a contact's fields the consumer reads: without motion, wear is 0 and the direction (0, 0)
+// (velocities are not computed); without direction only the direction is (0, 0).
+struct Fields {
+  bool motion = true, direction = true;
+};
+
 struct TexelJob {
   const Samples& samples;
   const TexelSettings& cfg;
@@ -151,7 +164,8 @@ struct TexelJob {
   // Calls begin_time(t) at each sampled time of [t0, t1), then emit(record) for each of its contacts
   // (ordered by pair, texel).
   template <class BeginTime, class Emit>
-  void each_time(size_t t0, size_t t1, BeginTime&& begin_time, Emit&& emit) const {
+  void each_time(size_t t0, size_t t1, BeginTime&& begin_time, Emit&& emit, Fields fields = {}) const {
+    if (cfg.min_speed > 0.f) fields.motion = true;  // the speed filter needs it whatever is read
     std::vector<ScratcheeCursor> cursors;
     cursors.reserve(scratchees.models.size());
     for (const auto& m : scratchees.models) cursors.emplace_back(*m, cfg.normal == NormalSource::Shading);
@@ -179,14 +193,15 @@ struct TexelJob {
           group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
           boxes = &world_boxes;
         }
-        run_pair(cur, sc, *boxes, p, time, dt, identity, candidates, emit);
+        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, emit);
       }
     }
   }
 
   template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
-                size_t p, float time, float dt, bool identity, Candidates& candidates, Emit& emit) const {
+                size_t p, float time, float dt, bool identity, Fields fields, Candidates& candidates,
+                Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -208,6 +223,8 @@ struct TexelJob {
       candidates.clear();
       sc.bvh().collect(centre, std::sqrt(h.distance2) + 2.f * half, candidates);
       std::sort(candidates.begin(), candidates.end());
+      // The centre's closest, then each texel's: neighbouring texels mostly share it.
+      size_t seed = index_of(candidates, h.triangle);
       const TexelGroup& gr = texels.groups[g];
       const glm::uvec3 tri = tris[gr.triangle];
       const glm::vec3 a = v[tri.x], bb = v[tri.y], cc = v[tri.z];
@@ -217,7 +234,8 @@ struct TexelJob {
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
         const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
-        if (!closest_among(candidates, x_space, glm::length(x_space - centre), r_space, sv, st, h)) continue;
+        if (!closest_among(candidates, seed, x_space, glm::length(x_space - centre), r_space, sv, st, h))
+          continue;
         const float dist = std::sqrt(h.distance2) * scale;
         if (!(dist <= radius)) continue;
         const glm::vec3 x_world = identity ? x_space : glm::vec3(cur.from_space() * glm::vec4(x_space, 1.f));
@@ -230,37 +248,53 @@ struct TexelJob {
         }
         if (!within(d, cfg.side, cfg.threshold, penetration)) continue;
         if (cfg.side == Side::Outer && d < 0.f && blocked(cur, x_world, s_world, dist)) continue;
+        const float depth = cfg.threshold - d;
+        if (!fields.motion) {
+          emit(ContactRecord{tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth, 0.f, glm::vec2(0.f), -1});
+          continue;
+        }
         const glm::vec3 v_rel = sc.velocity(h) - cur.velocity(gr.triangle, tx.b1, tx.b2, x_world);
         const glm::vec3 v_tan = tangential(v_rel, gn);
         if (cfg.min_speed > 0.f && !(glm::length(v_tan) >= cfg.min_speed)) continue;
-        const float depth = cfg.threshold - d;
         emit(ContactRecord{tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth,
-                           depth * glm::length(v_tan) * dt, uv_direction(jac, v_rel, v_tan), -1});
+                           depth * glm::length(v_tan) * dt,
+                           fields.direction ? uv_direction(jac, v_rel, v_tan) : glm::vec2(0.f), -1});
       }
     }
   }
 
   // Exact closest triangle for x among the group's candidates (sorted by distance to the centre,
-  // `e` = |x - centre|); ties go to the lower triangle index, as in TriangleBvh::closest.
-  static bool closest_among(const Candidates& candidates, const glm::vec3& x, float e, float radius,
-                            const glm::vec3* v, const glm::uvec3* t, ClosestHit& best) {
+  // `e` = |x - centre|); ties go to the lower triangle index, as in TriangleBvh::closest. The answer is
+  // the least (distance, triangle) over every candidate within the radius whatever the order they are
+  // tried in, so candidate `seed` (the previous texel's closest, or none) goes first: the bound is then
+  // tight from the start and the scan stops sooner. `seed` becomes this texel's closest.
+  static bool closest_among(const Candidates& candidates, size_t& seed, const glm::vec3& x, float e,
+                            float radius, const glm::vec3* v, const glm::uvec3* t, ClosestHit& best) {
     best = ClosestHit{};
     // Beyond the radius nothing is wanted: the scan stops there too (ties within rounding kept).
     const float limit = radius * (1.f + 1e-5f) + 1e-30f;
     const float limit2 = limit * limit;
     float bound = limit + 1e-5f * (radius + e);
-    for (const auto& [dc, tri] : candidates) {
-      if (dc - e > bound) break;
+    size_t best_k = seed;
+    auto consider = [&](size_t k) {
+      const auto& [dc, tri] = candidates[k];
       const glm::uvec3 i = t[tri];
       const TrianglePoint cp = closest_on_triangle(x, v[i.x], v[i.y], v[i.z]);
       const glm::vec3 d = cp.point - x;
       const float d2 = glm::dot(d, d);
-      if (d2 > limit2) continue;
+      if (d2 > limit2) return;
       if (d2 < best.distance2 || (d2 == best.distance2 && tri < best.triangle)) {
         best = {tri, cp.b1, cp.b2, cp.point, d2};
+        best_k = k;
         bound = std::sqrt(d2) * (1.f + 1e-5f) + 1e-5f * (dc + e) + 1e-30f;  // rounding in dc, e
       }
+    };
+    if (seed < candidates.size()) consider(seed);
+    for (size_t k = 0; k < candidates.size(); ++k) {
+      if (candidates[k].first - e > bound) break;
+      if (k != seed) consider(k);
     }
+    seed = best_k;
     return best.found();
   }
 
@@ -356,7 +390,9 @@ class TexelSource final : public ChunkSource {
                 if (!f.any) return;
                 if (weighted) t.weight[k] += f.weight;
                 if (f.has_direction) t.cos2[k] += f.cos2, t.sin2[k] += f.sin2;
-              });
+              },
+              // Count and depth read neither the wear nor (without direction sums) the direction.
+              Fields{weight == imaging::HistWeight::Wear || direction, direction});
         },
         [](ChunkContacts&) {}, progress);
     // Merged into the first worker's totals (integer sums and minima: any order gives the same).
