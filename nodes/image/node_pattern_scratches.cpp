@@ -230,8 +230,9 @@ void compute(ComputeContext& ctx) {
         "resolution", bytes,
         fmt::format("strokes drawn at 'resolution' {}x{} ({} floats a texel: colour, height{}){}", sp.width,
                     sp.height, world_units ? 6 : 5, world_units ? ", world scale" : "",
-                    resampled ? fmt::format(" and resampled to size_of's {}x{} (5 floats a texel)", out_w, out_h)
-                              : std::string()),
+                    resampled
+                        ? fmt::format(" and resampled to size_of's {}x{} (5 floats a texel)", out_w, out_h)
+                        : std::string()),
         "'resolution'");
   }
   auto to_output_size = [&](ImageBuffer b) {

@@ -250,7 +250,8 @@ struct TexelJob {
         if (cfg.side == Side::Outer && d < 0.f && blocked(cur, x_world, s_world, dist)) continue;
         const float depth = cfg.threshold - d;
         if (!fields.motion) {
-          emit(ContactRecord{tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth, 0.f, glm::vec2(0.f), -1});
+          emit(ContactRecord{tx.uv, x_world, gr.triangle, d, time, k, uint32_t(p), depth, 0.f, glm::vec2(0.f),
+                             -1});
           continue;
         }
         const glm::vec3 v_rel = sc.velocity(h) - cur.velocity(gr.triangle, tx.b1, tx.b2, x_world);

@@ -372,16 +372,16 @@ void BM_TexelBareEmbree(benchmark::State& state) {
       tbb::parallel_for(size_t(0), (x.size() + 4095) / 4096, [&](size_t c) {
         size_t h = 0;
         proximity::ClosestHit hit;
-        for (size_t i = c * 4096, e = std::min(x.size(), i + 4096); i < e; ++i) h += bvh.closest(x[i], threshold, hit);
+        for (size_t i = c * 4096, e = std::min(x.size(), i + 4096); i < e; ++i)
+          h += bvh.closest(x[i], threshold, hit);
         k += h;
       });
     }
     kept = k;
   }
   state.counters["contacts"] = double(kept);
-  state.counters["s_256_frames"] =
-      benchmark::Counter(double(frames) / 256.0, benchmark::Counter::kIsIterationInvariantRate |
-                                                     benchmark::Counter::kInvert);
+  state.counters["s_256_frames"] = benchmark::Counter(
+      double(frames) / 256.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // Arg: frames. Time of one run in the child; peak RSS of the child.
@@ -400,7 +400,11 @@ BENCHMARK(BM_TexelSummed)
     ->Iterations(2)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TexelBareEmbree)->Args({10, 1024, 16})->Iterations(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TexelBareEmbree)
+    ->Args({10, 1024, 16})
+    ->Iterations(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TexelStreamed)
     ->Args({10, 1024, 1})
     ->Args({20, 1024, 1})

@@ -64,10 +64,10 @@ TEST(MemoryRefusal, TexelSumsAboveTheBudgetAreRefusedNamingResolutionAndThreads)
   // and the params that drive the size (the bake's resolution and --threads), not the histogram's.
   expect_has(r.output, "node 'hist': proximity.texels (node 'contacts') would need 448.0 MiB");
   EXPECT_EQ(r.output.find("param 'resolution'"), std::string::npos) << r.output;
-  expect_has(r.output,
-             "for per-texel sums of 4194304 texels ('contacts.resolution' 2048x2048) x 2 thread(s) (--threads)");
-  expect_has(r.output,
-             "lower 'contacts.resolution' or --threads, or raise --max-memory (budget 400.0 MiB)");
+  expect_has(
+      r.output,
+      "for per-texel sums of 4194304 texels ('contacts.resolution' 2048x2048) x 2 thread(s) (--threads)");
+  expect_has(r.output, "lower 'contacts.resolution' or --threads, or raise --max-memory (budget 400.0 MiB)");
   EXPECT_EQ(error_lines(r.output), 1u) << r.output;
   EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
   EXPECT_EQ(files_under(out), 0u) << r.output;
@@ -93,8 +93,9 @@ TEST(MemoryRefusal, BuiltinTextureAboveTheBudgetIsRefusedNamingResolution) {
   const fs::path out = dir / "out";
   // builtin:painted_metal is RGB floats: 8192 x 8192 x 3 x 4 bytes = 768.0 MiB > 700 MiB.
   const CommandResult r = run_graphrun(
-      dir.path(), "scratch_default.json --no-cache -q --set base.resolution=[8192,8192] --max-memory 700M --out " +
-                      out.string());
+      dir.path(),
+      "scratch_default.json --no-cache -q --set base.resolution=[8192,8192] --max-memory 700M --out " +
+          out.string());
   EXPECT_EQ(r.exit_code, 3) << r.output;
   expect_has(r.output, "node 'base' param 'resolution'");
   expect_has(r.output, "image.read would need 768.0 MiB for a 8192x8192x3 float image");
@@ -122,7 +123,10 @@ TEST(MemoryRefusal, ScratchPatternAboveTheBudgetIsRefusedNamingResolution) {
   expect_has(r.output, "lower 'resolution', or raise --max-memory (budget 1.4 GiB)");
   EXPECT_EQ(error_lines(r.output), 1u) << r.output;
   EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
-  EXPECT_EQ(files_under(out), 0u) << r.output;
+  // The refusal comes when the node runs: a writer that does not depend on it may have finished before
+  // (counts.exr), but nothing made from the strokes is written.
+  for (const char* f : {"albedo.png", "height.png", "normal.png", "model.glb", "uv_layout.glb"})
+    EXPECT_FALSE(fs::exists(out / f)) << f << "\n" << r.output;
 }
 
 TEST(MemoryRefusal, ContactListAboveTheBudgetIsRefusedThroughTheApi) {
