@@ -209,8 +209,7 @@ struct TexelJob {
     const auto& tris = cur.model().mesh().triangles;
     const glm::vec3* v = cur.space_vertices();
     ClosestHit h;
-    const glm::vec3* sv = sc.bvh().vertices();
-    const glm::uvec3* st = sc.bvh().triangles();
+    const PreparedTriangle* prepared = sc.bvh().prepared();
     for (size_t g = 0; g < texels.groups.size(); ++g) {
       if (!boxes[g].overlaps(reach)) continue;
       const Box& b = boxes[g];
@@ -234,7 +233,7 @@ struct TexelJob {
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
         const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
-        if (!closest_among(candidates, seed, x_space, glm::length(x_space - centre), r_space, sv, st, h))
+        if (!closest_among(candidates, seed, x_space, glm::length(x_space - centre), r_space, prepared, h))
           continue;
         const float dist = std::sqrt(h.distance2) * scale;
         if (!(dist <= radius)) continue;
@@ -270,7 +269,7 @@ struct TexelJob {
   // tried in, so candidate `seed` (the previous texel's closest, or none) goes first: the bound is then
   // tight from the start and the scan stops sooner. `seed` becomes this texel's closest.
   static bool closest_among(const Candidates& candidates, size_t& seed, const glm::vec3& x, float e,
-                            float radius, const glm::vec3* v, const glm::uvec3* t, ClosestHit& best) {
+                            float radius, const PreparedTriangle* prepared, ClosestHit& best) {
     best = ClosestHit{};
     // Beyond the radius nothing is wanted: the scan stops there too (ties within rounding kept).
     const float limit = radius * (1.f + 1e-5f) + 1e-30f;
@@ -279,8 +278,8 @@ struct TexelJob {
     size_t best_k = seed;
     auto consider = [&](size_t k) {
       const auto& [dc, tri] = candidates[k];
-      const glm::uvec3 i = t[tri];
-      const TrianglePoint cp = closest_on_triangle(x, v[i.x], v[i.y], v[i.z]);
+      // As TriangleBvh's queries test it: the group centre's distances and the texel's agree.
+      const TrianglePoint cp = closest_on_prepared(x, prepared[tri]);
       const glm::vec3 d = cp.point - x;
       const float d2 = glm::dot(d, d);
       if (d2 > limit2) return;

@@ -225,5 +225,6 @@ size_t TriangleBvh::vertex_count() const { return impl_->nv; }
 size_t TriangleBvh::triangle_count() const { return impl_->nt; }
 const glm::vec3* TriangleBvh::vertices() const { return impl_->vertices.data(); }
 const glm::uvec3* TriangleBvh::triangles() const { return impl_->triangles.data(); }
+const PreparedTriangle* TriangleBvh::prepared() const { return impl_->prepared.data(); }
 
 }  // namespace texgraph::proximity

@@ -16,6 +16,8 @@
 
 namespace texgraph::proximity {
 
+struct PreparedTriangle;
+
 struct ClosestHit {
   uint32_t triangle = std::numeric_limits<uint32_t>::max();
   float b1 = 0.f, b2 = 0.f;  // barycentric weights of the triangle's 2nd and 3rd vertex
@@ -61,6 +63,8 @@ class TriangleBvh {
   size_t triangle_count() const;
   const glm::vec3* vertices() const;  // the vertex positions the tree was built or refitted on
   const glm::uvec3* triangles() const;
+  // The triangles as the queries test them (closest_point.h), one per triangle index.
+  const PreparedTriangle* prepared() const;
 
  private:
   struct Impl;
