@@ -5,6 +5,7 @@ texgraph_node_family(proximity
     uv_islands.cpp
     scratchee_model.cpp
     time_chunks.cpp
+    contact_memo.cpp
     contact_extract.cpp
     contact_warnings.cpp
     texel_raster.cpp

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "proximity/contact_memo.h"
 #include "proximity/query_order.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/uv_islands.h"

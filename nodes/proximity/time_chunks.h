@@ -108,23 +108,6 @@ class EmptyStream final : public ContactStream {
   size_t time_count_;
 };
 
-// A ChunkSource as a graph value: consumers stream it or materialize it.
-class SourceStream final : public ContactStream {
- public:
-  explicit SourceStream(std::shared_ptr<const ChunkSource> source) : source_(std::move(source)) {}
-  size_t time_count() const override { return source_->time_count(); }
-  float threshold() const override { return source_->threshold(); }
-  void stream(size_t t_begin, size_t t_end, const Sink& sink, const Progress& progress) const override {
-    stream_contacts(*source_, t_begin, t_end, sink, progress);
-  }
-
- protected:
-  std::shared_ptr<const Contacts> compute_all() const override { return collect_contacts(*source_, {}); }
-
- private:
-  std::shared_ptr<const ChunkSource> source_;
-};
-
 // Links each contact of run `cur` to the contact of the same (pair, point_id) in run `prev` when
 // both lie on the same UV island: previous[j] = i. Runs are sorted by (pair, point_id). Indices
 // are positions in `c` (the output) or in `records` (a chunk).

@@ -10,4 +10,5 @@ texgraph_add_test(proximity_tests
     texel_test.cpp
     node_test.cpp
     mergeable_test.cpp
+    contact_memo_test.cpp
   LIBS texgraph_nodes_proximity texgraph_nodes_image embree)
