@@ -55,11 +55,11 @@ void ContactMemo::stream_all(const ChunkSource& source, const ContactStream::Sin
           },
           progress);
     });
-    complete_ = keep;
+    complete_.store(keep, std::memory_order_release);
     kept_bytes_.store(keep ? bytes : 0, std::memory_order_relaxed);
   });
   if (computed_here) return;
-  if (!complete_) {
+  if (!complete_.load(std::memory_order_acquire)) {
     stream_contacts(source, 0, source.time_count(), sink, progress);
     return;
   }
@@ -68,6 +68,35 @@ void ContactMemo::stream_all(const ChunkSource& source, const ContactStream::Sin
     sink(chunks_[i].contacts, chunks_[i].first);
   }
   if (progress) progress(1.0);
+}
+
+std::shared_ptr<Contacts> ContactMemo::joined(float threshold) const {
+  if (!complete_.load(std::memory_order_acquire)) return nullptr;
+  auto all = std::make_shared<Contacts>();
+  all->threshold = threshold;
+  size_t n = 0;
+  for (const Chunk& c : chunks_) n += c.contacts.size() - c.first;
+  all->reserve(n);
+  // A chunk's entries before `first` are the last entries already joined (the previous chunk's last
+  // sampled time, or none), so chunk index j is output index size - first + j for every j: its own
+  // entries go to the end and its links, into the carried entries too, shift by the same amount.
+  for (const Chunk& c : chunks_) {
+    const Contacts& k = c.contacts;
+    const size_t base = all->size(), first = c.first, m = k.size();
+    const int64_t shift = int64_t(base) - int64_t(first);
+    auto cat = [&](auto& a, const auto& b) {
+      a.insert(a.end(), b.begin() + int64_t(first), b.begin() + int64_t(m));
+    };
+    cat(all->uv, k.uv), cat(all->position, k.position), cat(all->triangle, k.triangle);
+    cat(all->distance, k.distance), cat(all->time, k.time), cat(all->point_id, k.point_id);
+    cat(all->pair, k.pair), cat(all->depth, k.depth), cat(all->wear, k.wear),
+        cat(all->direction, k.direction);
+    for (size_t j = first; j < m; ++j) {
+      const int32_t p = k.previous[j];
+      all->previous.push_back(p < 0 ? -1 : int32_t(int64_t(p) + shift));
+    }
+  }
+  return all;
 }
 
 }  // namespace texgraph::proximity

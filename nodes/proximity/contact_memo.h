@@ -23,6 +23,9 @@ class ContactMemo {
   // Concurrent callers wait for the first, helping it compute (no thread idles, none deadlocks).
   void stream_all(const ChunkSource& source, const ContactStream::Sink& sink,
                   const ProgressFn& progress) const;
+  // The whole list, as collect_contacts(source) gives it, joined from the kept chunks; null until a
+  // stream of every time has completed within the bound.
+  std::shared_ptr<Contacts> joined(float threshold) const;
   // Bytes the kept chunks hold (0 before the first stream, and when they did not fit).
   size_t byte_size() const { return kept_bytes_.load(std::memory_order_relaxed); }
   // The bound when the budget allows it: the default graph's contacts (about 40 MB) fit.
@@ -36,7 +39,7 @@ class ContactMemo {
   size_t max_bytes_;
   mutable tbb::collaborative_once_flag once_;
   mutable std::vector<Chunk> chunks_;  // written once, under once_; read-only afterwards
-  mutable bool complete_ = false;
+  mutable std::atomic<bool> complete_{false};
   mutable std::atomic<size_t> kept_bytes_{0};
 };
 
@@ -57,7 +60,11 @@ class SourceStream final : public ContactStream {
   size_t byte_size() const override { return ContactStream::byte_size() + memo_.byte_size(); }
 
  protected:
-  std::shared_ptr<const Contacts> compute_all() const override { return collect_contacts(*source_, {}); }
+  // A list wanted after the consumers streamed (a watch keeps every value) is joined from their chunks.
+  std::shared_ptr<const Contacts> compute_all() const override {
+    if (auto all = memo_.joined(source_->threshold())) return all;
+    return collect_contacts(*source_, {});
+  }
 
  private:
   std::shared_ptr<const ChunkSource> source_;

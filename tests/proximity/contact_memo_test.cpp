@@ -79,6 +79,19 @@ TEST(ContactMemo, ASecondStreamReplaysTheChunksWithoutComputingThem) {
   EXPECT_EQ(source.computed, 400u) << "the second stream computed contacts again";
 }
 
+TEST(ContactMemo, TheJoinedChunksAreTheCollectedList) {
+  CountingSource source;
+  std::ostringstream want, got;
+  collect_contacts(source, {})->serialize(want);
+  ContactMemo memo(size_t(64) << 20);
+  EXPECT_EQ(memo.joined(source.threshold()), nullptr) << "nothing streamed yet";
+  streamed(memo, source);
+  auto all = memo.joined(source.threshold());
+  ASSERT_NE(all, nullptr);
+  all->serialize(got);
+  EXPECT_EQ(got.str(), want.str());
+}
+
 TEST(ContactMemo, BeyondTheBoundEveryStreamComputesAndKeepsNothing) {
   CountingSource source;
   const std::string want = direct(source);

@@ -114,6 +114,25 @@ TEST(MergeableSums, FilterSplitsInto1237PartsMergeToTheBytesOfOnePass) {
   }
 }
 
+// The list a watch keeps after both histograms streamed is joined from their chunks: the bytes of
+// the list collected in one pass, strokes across chunk edges included.
+TEST(MergeableSums, TheListJoinedFromStreamedChunksIsTheCollectedList) {
+  auto samples = swinging_prism(45);
+  proximity::ProximitySettings cfg;
+  cfg.threshold = 1.0f;
+  cfg.chunk_times = 4;
+  std::ostringstream collected, joined;
+  proximity::filter_contact_stream(samples, cfg).contacts->contacts()->serialize(collected);
+  auto stream = proximity::filter_contact_stream(samples, cfg).contacts;
+  HistogramParams p;
+  p.width = 64, p.height = 64, p.weight = HistWeight::Wear, p.splat = Splat::Segment;
+  const std::string first = bytes_of(accumulate(*stream, p, 0, stream->time_count()).result());
+  EXPECT_EQ(bytes_of(accumulate(*stream, p, 0, stream->time_count()).result()), first) << "replayed";
+  stream->contacts()->serialize(joined);
+  EXPECT_GT(collected.str().size(), 1000u);
+  EXPECT_EQ(joined.str(), collected.str());
+}
+
 TEST(MergeableSums, TexelSplitsMergeToTheBytesOfOnePass) {
   auto samples = swinging_prism(12);
   proximity::TexelSettings cfg;
