@@ -24,7 +24,7 @@ size_t copy_bytes(const Contacts& c) {
 }  // namespace
 
 size_t ContactMemo::bound_for_budget(uint64_t memory_budget) {
-  constexpr uint64_t kMax = uint64_t(256) << 20;
+  constexpr uint64_t kMax = uint64_t(64) << 20;
   return size_t(std::min(kMax, memory_budget / 8));
 }
 

@@ -28,7 +28,8 @@ class ContactMemo {
   std::shared_ptr<Contacts> joined(float threshold) const;
   // Bytes the kept chunks hold (0 before the first stream, and when they did not fit).
   size_t byte_size() const { return kept_bytes_.load(std::memory_order_relaxed); }
-  // The bound when the budget allows it: the default graph's contacts (about 40 MB) fit.
+  // 64 MiB, or an eighth of the budget when that is less: the default graph's contacts (about 10 MB)
+  // fit, and a long animation's stream adds at most this much to its peak memory.
   static size_t bound_for_budget(uint64_t memory_budget);
 
  private:
