@@ -55,12 +55,15 @@ const ImageBuffer* matching_tile(const Image& img, int udim) {
   return img.tiles.size() == 1 ? &img.tiles[0].buffer : nullptr;
 }
 
-ImageBuffer fit(const ImageBuffer& b, const ImageBuffer& bg, bool allow, const char* what) {
+// `b` at bg's size: `b` itself, or a resampled copy held in `resized` (no copy of a 16 MiB map that fits).
+const ImageBuffer& fit(const ImageBuffer& b, const ImageBuffer& bg, bool allow, const char* what,
+                       ImageBuffer& resized) {
   if (b.width == bg.width && b.height == bg.height) return b;
   if (!allow)
     throw NodeError("resize", std::string(what) + " is " + size_text(b) + " but bg is " + size_text(bg) +
                                   "; set resize = true to resample it");
-  return resize(b, bg.width, bg.height);
+  resized = resize(b, bg.width, bg.height);
+  return resized;
 }
 
 void compute(ComputeContext& ctx) {
@@ -76,12 +79,13 @@ void compute(ComputeContext& ctx) {
                    const ImageBuffer* f = matching_tile(*fg, bt.udim);
                    if (!f)
                      throw NodeError("fg", "has no tile " + std::to_string(bt.udim) + " to put over bg's");
-                   const ImageBuffer fgb = fit(*f, bt.buffer, allow, "fg");
+                   ImageBuffer fg_resized, mask_resized;
+                   const ImageBuffer& fgb = fit(*f, bt.buffer, allow, "fg", fg_resized);
                    if (!mask) return blame("fg", [&] { return over(fgb, bt.buffer, mode); });
                    const ImageBuffer* m = find_tile(*mask, bt.udim);
                    // No heat map for this tile: nothing is scratched there.
-                   const ImageBuffer mb = m ? fit(*m, bt.buffer, allow, "mask")
-                                            : ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+                   if (!m) mask_resized = ImageBuffer(bt.buffer.width, bt.buffer.height, 1, 0.f);
+                   const ImageBuffer& mb = m ? fit(*m, bt.buffer, allow, "mask", mask_resized) : mask_resized;
                    return blame("fg", [&] {
                      return over_masked(fgb, bt.buffer, mb, m && mask->role == ImageRole::Color, padding);
                    });

@@ -67,8 +67,10 @@ void compute(ComputeContext& ctx) {
   const RoleChoice role = p.get_enum("role", kRoleChoices);
   Image img;
   if (is_builtin(path)) {
-    const auto [w, h] = auto_resolution_param(ctx, 4, nullptr, kDefaultMapSize);
-    img = blame("path", [&] { return builtin_texture(std::string(builtin_name(path)), w, h); });
+    // Checked against --max-memory before drawing: the floats per texel the builtin allocates.
+    const std::string name(builtin_name(path));
+    const auto [w, h] = auto_resolution_param(ctx, builtin_texture_floats(name), nullptr, kDefaultMapSize);
+    img = blame("path", [&] { return builtin_texture(name, w, h); });
     if (role == RoleChoice::Data) img.role = ImageRole::Data;
   } else {
     ReadOptions o;

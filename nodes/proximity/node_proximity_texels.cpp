@@ -58,6 +58,7 @@ void compute(ComputeContext& ctx) {
     throw NodeError("resolution", "must be between 1 and 65535 texels on each side");
   ctx.check_image_size("resolution", w, h, 1);
   cfg.width = int(w), cfg.height = int(h);
+  cfg.node_id = ctx.node_id();
   // Checked and rasterized here; the contacts are computed as consumers stream (histogram) or read them.
   proximity::set_proximity_outputs(ctx, samples, threshold, cfg.min_speed, false,
                                    [&] { return proximity::texel_contact_stream(samples, cfg); });

@@ -22,6 +22,7 @@
 // The scratcher's surface comes from Samples::scratcher_triangles and scratcher_surface_positions;
 // ProximityError (Samples) when the Samples value has none (has_scratcher_surface() is false).
 #include <cstddef>
+#include <string>
 
 #include "proximity/contact_extract.h"
 
@@ -31,6 +32,9 @@ namespace texgraph::proximity {
 // list or a whole contact list projected above memory_budget is refused), and the texel grid per tile.
 struct TexelSettings : ProximitySettings {
   int width = 1024, height = 1024;
+  // The proximity.texels node's id: a refusal raised while another node (a histogram) pulls the sums
+  // names the node and param the user can change.
+  std::string node_id = "proximity.texels";
 };
 
 ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings& settings,
