@@ -35,6 +35,7 @@ add_library(texgraph_framework OBJECT
   src/part_set.cpp
   src/port_checks.cpp
   src/evaluate_async.cpp
+  src/in_flight.cpp
   src/graph_builder.cpp
 )
 target_include_directories(texgraph_framework PUBLIC

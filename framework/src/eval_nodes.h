@@ -17,10 +17,14 @@
 
 namespace texgraph {
 
+class InFlightTable;
+
 // Where a node's values come from in this evaluation. plan() sets Unneeded, InMemory, OnDisk,
 // LoadedFromDisk (a file-writing node's hit, read while planning) or ToCompute; loading turns OnDisk
-// into LoadedFromDisk, computing turns ToCompute into Computed.
-enum class NodeState { Unneeded, InMemory, OnDisk, LoadedFromDisk, ToCompute, Computed };
+// into LoadedFromDisk, computing turns ToCompute into Computed, or into Shared (a concurrent evaluation
+// computed the same key meanwhile and handed its values over: see in_flight.h) or InMemory (it had
+// cached them before this node's turn came).
+enum class NodeState { Unneeded, InMemory, OnDisk, LoadedFromDisk, ToCompute, Computed, Shared };
 
 inline bool is_cache_hit(NodeState s) {
   return s == NodeState::InMemory || s == NodeState::OnDisk || s == NodeState::LoadedFromDisk;
@@ -61,6 +65,7 @@ struct EvalRun {
   const ResolvedGraph& graph;
   const EvalOptions& options;
   Cache& cache;
+  InFlightTable& in_flight;        // the Evaluator's: work being computed by any of its evaluations
   std::atomic<bool> abort{false};  // a node failed or was cancelled: start nothing more
   bool cancel_requested() const {
     return abort.load(std::memory_order_relaxed) || (options.cancel && options.cancel->cancelled());

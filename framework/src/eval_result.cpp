@@ -15,6 +15,8 @@ const char* source_name(NodeState s, bool dry_run) {
   switch (s) {
     case NodeState::Computed:
       return "computed";
+    case NodeState::Shared:
+      return "shared";
     case NodeState::ToCompute:
       return dry_run ? "would compute" : "skipped";
     case NodeState::InMemory:

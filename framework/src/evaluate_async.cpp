@@ -2,6 +2,7 @@
 
 #include <condition_variable>
 #include <deque>
+#include <future>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -110,37 +111,49 @@ EvalResult evaluate_delivering_callbacks(Evaluator& evaluator, const ResolvedGra
   return std::move(*result);
 }
 
+struct PendingEvaluation::State {
+  std::shared_ptr<CancelToken> token = std::make_shared<CancelToken>();
+  std::future<EvalResult> future;
+};
+
 PendingEvaluation Evaluator::evaluate_async(ResolvedGraph graph, EvalOptions options) {
   if (options.cancel)
     throw std::invalid_argument(
         "evaluate_async: the evaluation has its own token (PendingEvaluation::cancel)");
   if (options.callbacks_on_calling_thread)
     throw std::invalid_argument("evaluate_async: callbacks_on_calling_thread needs a caller that waits");
-  PendingEvaluation pending;
-  pending.token_ = std::make_shared<CancelToken>();
-  options.cancel = pending.token_.get();
-  pending.future_ =
+  auto state = std::make_unique<PendingEvaluation::State>();
+  options.cancel = state->token.get();
+  state->future =
       std::async(std::launch::async, [this, graph = std::move(graph), options = std::move(options),
-                                      token = pending.token_] { return evaluate(graph, options); });
-  return pending;
+                                      token = state->token] { return evaluate(graph, options); });
+  return PendingEvaluation(std::move(state));
 }
+
+PendingEvaluation::PendingEvaluation(std::unique_ptr<State> state) : state_(std::move(state)) {}
+PendingEvaluation::PendingEvaluation(PendingEvaluation&&) noexcept = default;
+PendingEvaluation& PendingEvaluation::operator=(PendingEvaluation&&) noexcept = default;
 
 PendingEvaluation::~PendingEvaluation() {
-  if (!future_.valid()) return;
-  token_->cancel();
-  future_.wait();
+  if (!state_ || !state_->future.valid()) return;
+  state_->token->cancel();
+  state_->future.wait();
 }
 
-EvalResult PendingEvaluation::get() { return future_.get(); }
+EvalResult PendingEvaluation::get() {
+  if (!state_) throw std::future_error(std::future_errc::no_state);
+  return state_->future.get();
+}
 
 bool PendingEvaluation::ready() const { return wait_for(std::chrono::milliseconds(0)); }
 
 bool PendingEvaluation::wait_for(std::chrono::milliseconds timeout) const {
-  return future_.wait_for(timeout) == std::future_status::ready;
+  if (!state_) throw std::future_error(std::future_errc::no_state);
+  return state_->future.wait_for(timeout) == std::future_status::ready;
 }
 
 void PendingEvaluation::cancel() {
-  if (token_) token_->cancel();
+  if (state_) state_->token->cancel();
 }
 
 }  // namespace texgraph

@@ -9,6 +9,7 @@
 
 #include "eval_nodes.h"
 #include "evaluate_async.h"
+#include "in_flight.h"
 #include "texgraph/cache.h"
 #include "texgraph/evaluate.h"
 #include "texgraph/registry.h"
@@ -56,14 +57,15 @@ uint64_t default_max_memory() {
   return physical / 4 * 3;
 }
 
-Evaluator::Evaluator(CacheOptions cache) : cache_(std::make_unique<Cache>(std::move(cache))) {}
+Evaluator::Evaluator(CacheOptions cache)
+    : cache_(std::make_unique<Cache>(std::move(cache))), in_flight_(std::make_unique<InFlightTable>()) {}
 Evaluator::~Evaluator() = default;
 Cache& Evaluator::cache() { return *cache_; }
 
 EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   if (opt.callbacks_on_calling_thread) return evaluate_delivering_callbacks(*this, g, opt);
   const auto t0 = std::chrono::steady_clock::now();
-  EvalRun run{g, opt, *cache_};
+  EvalRun run{g, opt, *cache_, *in_flight_};
   EvalNodes nodes = collect_needed_nodes(g);
   compute_keys(nodes);
   tbb::task_arena arena(opt.threads > 0 ? opt.threads : tbb::task_arena::automatic);

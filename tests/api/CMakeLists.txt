@@ -1,7 +1,7 @@
 # Embedding tests. They link the shared libtexgraph only and include only <texgraph/...> headers,
 # as a host application does (not texgraph_add_test, which links the framework objects directly).
 add_executable(api_tests api_eval_test.cpp api_host_node_test.cpp api_cancel_test.cpp api_errors_test.cpp
-  api_log_test.cpp api_callbacks_test.cpp api_host_errors_test.cpp api_builder_test.cpp host_nodes.cpp)
+  api_log_test.cpp api_callbacks_test.cpp api_host_errors_test.cpp api_builder_test.cpp api_shared_work_test.cpp host_nodes.cpp)
 target_link_libraries(api_tests PRIVATE texgraph GTest::gtest GTest::gtest_main)
 target_compile_options(api_tests PRIVATE ${TEXGRAPH_WARNINGS})
 target_compile_definitions(api_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>"

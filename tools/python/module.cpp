@@ -281,9 +281,12 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
           "evaluate",
           [](Evaluator& ev, const Graph& graph, std::optional<std::vector<std::string>> outputs,
              std::optional<std::filesystem::path> out_dir, int threads, py::object progress,
-             const CancelToken* cancel, int64_t max_image_pixels, bool allow_outside_out, bool dry_run) {
+             py::object on_node, const CancelToken* cancel, int64_t max_image_pixels, bool allow_outside_out,
+             bool dry_run) {
             if (!progress.is_none() && !PyCallable_Check(progress.ptr()))
               throw py::type_error("texgraph: progress must be callable(node, fraction)");
+            if (!on_node.is_none() && !PyCallable_Check(on_node.ptr()))
+              throw py::type_error("texgraph: on_node must be callable(event)");
             Graph g = graph;  // a snapshot: other Python threads may change `graph` meanwhile
             ResolvedGraph resolved;
             {
@@ -295,17 +298,21 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
             opt.threads = threads;
             opt.max_image_pixels = max_image_pixels;
             opt.dry_run = dry_run;
-            return evaluate_from_python(ev, resolved, opt, progress, cancel);
+            return evaluate_from_python(ev, resolved, opt, progress, on_node, cancel);
           },
           py::arg("graph"), py::kw_only(), py::arg("outputs") = py::none(), py::arg("out_dir") = py::none(),
-          py::arg("threads") = 0, py::arg("progress") = py::none(), py::arg("cancel") = nullptr,
-          py::arg("max_image_pixels") = EvalOptions{}.max_image_pixels, py::arg("allow_outside_out") = false,
-          py::arg("dry_run") = false,
+          py::arg("threads") = 0, py::arg("progress") = py::none(), py::arg("on_node") = py::none(),
+          py::arg("cancel") = nullptr, py::arg("max_image_pixels") = EvalOptions{}.max_image_pixels,
+          py::arg("allow_outside_out") = false, py::arg("dry_run") = false,
           R"doc(Evaluates the graph's outputs (or `outputs`, node ids) and returns a Result.
 
 Only file-writing nodes among the evaluated ones write files, under out_dir (default ./out/<graph stem>),
-so outputs=[...] naming in-memory nodes writes nothing. progress(node, fraction) is called on this
-thread. cancel is a texgraph.CancelToken; Ctrl-C also cancels. Raises GraphError, ComputeError or
+so outputs=[...] naming in-memory nodes writes nothing. progress(node, fraction) and on_node(event) are
+called on this thread (the one calling evaluate), in the order things happened. An event is a dict
+{kind, node, type, seconds, computed, source}: kind "started" before a node computes, "finished" for
+every node the outputs need, with source "computed", "memory", "disk" or "shared" (computed meanwhile
+by a concurrent evaluation on this Evaluator). An exception from a callback stops the evaluation and
+is raised here. cancel is a texgraph.CancelToken; Ctrl-C also cancels. Raises GraphError, ComputeError or
 Cancelled.)doc")
       .def_static("default_cache_dir", &Evaluator::default_cache_dir);
 

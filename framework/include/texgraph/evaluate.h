@@ -5,7 +5,6 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,7 +33,9 @@ struct NodeStats {
   double seconds = 0;  // compute or load time in this evaluation
   // false = cache hit (in memory, on disk, or not needed because downstream was a hit)
   bool computed = false;
-  std::string source;  // "computed", "memory", "disk", "skipped"
+  // "computed", "memory", "disk", "skipped", or "shared": computed meanwhile by a concurrent evaluation
+  // on the same Evaluator, which this one waited for
+  std::string source;
   size_t bytes = 0;
   std::string summary;
 };
@@ -59,14 +60,15 @@ struct EvalResult {
 };
 
 // What happened to one node during an evaluation (EvalOptions::on_node). Every node the requested outputs
-// need gets one Finished event; a computed node gets a Started event before it.
+// need gets one Finished event; a computed or shared node gets a Started event before it (a shared node's
+// once this evaluation waits for the concurrent one).
 struct NodeEvent {
   enum class Kind { Started, Finished };
   Kind kind = Kind::Started;
   std::string node, type;  // node id and type
   double seconds = 0;      // Finished: compute or load time
   bool computed = false;   // Finished: computed in this evaluation (false: a cache hit)
-  std::string source;      // Finished: "computed", "memory" or "disk"
+  std::string source;      // Finished: "computed", "memory", "disk" or "shared" (see NodeStats)
 };
 
 struct EvalOptions {
@@ -91,8 +93,8 @@ struct EvalOptions {
 // A running evaluate_async(): a future for its result that can also cancel it.
 class PendingEvaluation {
  public:
-  PendingEvaluation(PendingEvaluation&&) noexcept = default;
-  PendingEvaluation& operator=(PendingEvaluation&&) noexcept = default;
+  PendingEvaluation(PendingEvaluation&&) noexcept;
+  PendingEvaluation& operator=(PendingEvaluation&&) noexcept;
   // Cancels and waits if the result was not taken: the evaluation never outlives its handle.
   ~PendingEvaluation();
   // Waits for the result; throws what evaluate() throws (CancelledError after cancel()). Once only.
@@ -105,18 +107,22 @@ class PendingEvaluation {
 
  private:
   friend class Evaluator;
-  PendingEvaluation() = default;
-  std::shared_ptr<CancelToken> token_;
-  std::future<EvalResult> future_;
+  struct State;  // the token and the future (evaluate_async.cpp): <future> stays out of this header
+  explicit PendingEvaluation(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
 };
 
 // Three quarters of physical memory (or of the cgroup's limit, when lower).
 uint64_t default_max_memory();
 
 class Cache;
-class PendingEvaluation;
+class InFlightTable;
 
-// Owns the in-process cache; evaluations through one Evaluator share it (thread-safe).
+// Owns the in-process cache; evaluations through one Evaluator share it (thread-safe). Concurrent
+// evaluations (threads or evaluate_async) also share work in flight: a node that another evaluation is
+// computing under the same cache key is waited for, not computed again (its stats and events say
+// "shared"). Cancelling one evaluation leaves the others whole (a waiter then computes the node itself);
+// a node's failure is the failure of every evaluation waiting for it.
 class Evaluator {
  public:
   explicit Evaluator(CacheOptions cache = {});
@@ -136,6 +142,7 @@ class Evaluator {
 
  private:
   std::unique_ptr<Cache> cache_;
+  std::unique_ptr<InFlightTable> in_flight_;
 };
 
 }  // namespace texgraph

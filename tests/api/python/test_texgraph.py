@@ -361,6 +361,50 @@ class Progress(unittest.TestCase):
         self.assertLess(time.monotonic() - t, 1.5)
 
 
+class NodeEvents(unittest.TestCase):
+    def test_started_and_finished_on_the_calling_thread_in_order(self):
+        events = []
+        g = graph({"first": {"type": "util.sleep", "params": {"ms": 20}},
+                   "second": {"type": "util.sleep", "inputs": {"in": "first"}, "params": {"ms": 20}}})
+        ev = memory_evaluator()
+        ev.evaluate(g, on_node=lambda e: events.append((e, threading.get_ident())))
+        self.assertEqual({t for _, t in events}, {threading.get_ident()})
+        self.assertEqual([(e["kind"], e["node"]) for e, _ in events],
+                         [("started", "first"), ("finished", "first"), ("started", "second"),
+                          ("finished", "second")])
+        finished = [e for e, _ in events if e["kind"] == "finished"]
+        self.assertEqual([(e["type"], e["computed"], e["source"]) for e in finished],
+                         [("util.sleep", True, "computed")] * 2)
+        self.assertGreater(finished[0]["seconds"], 0)
+
+        # The same graph again: the output is a cache hit (one Finished event, no Started), and "first" is
+        # not needed at all.
+        events.clear()
+        ev.evaluate(g, on_node=lambda e: events.append((e, threading.get_ident())))
+        self.assertEqual([(e["kind"], e["node"], e["computed"], e["source"]) for e, _ in events],
+                         [("finished", "second", False, "memory")])
+
+    def test_progress_and_events_together_and_a_failing_callback(self):
+        seen = []
+        g = graph({"wait": {"type": "util.sleep", "params": {"ms": 150}}})
+        memory_evaluator().evaluate(g, progress=lambda node, f: seen.append("progress"),
+                                    on_node=lambda e: seen.append(e["kind"]))
+        self.assertEqual(seen[0], "started")
+        self.assertEqual(seen[-1], "finished")
+        self.assertIn("progress", seen[1:-1])
+
+        def fail(e):
+            raise RuntimeError("stop at " + e["node"])
+
+        t = time.monotonic()
+        with self.assertRaisesRegex(RuntimeError, "stop at wait"):
+            memory_evaluator().evaluate(graph({"wait": {"type": "util.sleep", "params": {"ms": 60000}}}),
+                                        on_node=fail)
+        self.assertLess(time.monotonic() - t, 1.5)
+        with self.assertRaises(TypeError):
+            memory_evaluator().evaluate(g, on_node=42)
+
+
 class Logging(unittest.TestCase):
     def test_framework_warnings_reach_the_callback(self):
         with tempfile.TemporaryDirectory() as tmp:

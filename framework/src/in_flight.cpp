@@ -1,0 +1,25 @@
+#include "in_flight.h"
+
+namespace texgraph {
+
+InFlightTable::Claim InFlightTable::claim(const Hash128& key) {
+  std::lock_guard lock(mutex_);
+  auto [it, fresh] = running_.try_emplace(key);
+  if (fresh) it->second = std::make_shared<Work>();
+  return {it->second, fresh};
+}
+
+void InFlightTable::finish(const Hash128& key, const std::shared_ptr<Work>& work, Work::Result result) {
+  {
+    std::lock_guard lock(mutex_);
+    auto it = running_.find(key);
+    if (it != running_.end() && it->second == work) running_.erase(it);
+  }
+  {
+    std::lock_guard lock(work->mutex_);
+    work->result_ = std::move(result);
+  }
+  work->done_.notify_all();
+}
+
+}  // namespace texgraph
