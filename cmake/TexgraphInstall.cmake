@@ -50,12 +50,10 @@ install(TARGETS texgraph graphrun EXPORT texgraphTargets
 # texgraph-slurm next to graphrun (it finds graphrun beside itself), with its plan module.
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/slurm/texgraph-slurm DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/tools/slurm/texgraph_slurm_plan.py DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The public headers only: cache.h, hash.h, atomic_file.h and output_file.h are the runtime's, graphrun's
-# and the node families', not the API.
+# The public headers: framework/include/texgraph/ holds those only (the internal ones texgraph's own
+# code shares, cache.h, hash.h, atomic_file.h, ..., are in framework/internal/texgraph/).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/framework/include/texgraph
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
-  PATTERN "cache.h" EXCLUDE PATTERN "hash.h" EXCLUDE PATTERN "atomic_file.h" EXCLUDE
-  PATTERN "output_file.h" EXCLUDE)
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 install(FILES ${PROJECT_BINARY_DIR}/include/texgraph/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/texgraph)
 
 # Shipped graphs and resource files (resources compiled into the library need nothing here).

@@ -38,9 +38,14 @@ add_library(texgraph_framework OBJECT
   src/in_flight.cpp
   src/graph_builder.cpp
 )
+# include/ holds the installed headers, internal/ those that texgraph's own code (nodes, tools, tests)
+# shares but hosts never see (cache.h, hash.h, atomic_file.h, ...), under the same texgraph/ prefix.
 target_include_directories(texgraph_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Hidden by default: only what texgraph/export.h marks leaves libtexgraph.
+set_target_properties(texgraph_framework PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(texgraph_framework PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # texgraph/version.h: the version macros (installed with the public headers).
@@ -50,7 +55,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${PROJECT_BINARY_DIR}/in
 # cache keys: a rebuilt library with changed sources never reads values an older one cached on disk.
 file(GLOB_RECURSE _texgraph_id_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/framework/src/*.cpp ${PROJECT_SOURCE_DIR}/framework/src/*.h
-  ${PROJECT_SOURCE_DIR}/framework/include/*.h
+  ${PROJECT_SOURCE_DIR}/framework/include/*.h ${PROJECT_SOURCE_DIR}/framework/internal/*.h
   ${PROJECT_SOURCE_DIR}/nodes/*.cpp ${PROJECT_SOURCE_DIR}/nodes/*.h)
 string(REPLACE ";" "\n" _texgraph_id_list "${_texgraph_id_sources}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/build_id_sources.txt CONTENT "${_texgraph_id_list}\n")

@@ -6,6 +6,7 @@ function(texgraph_node_family name)
   target_link_libraries(texgraph_nodes_${name} PUBLIC texgraph_framework ${F_LIBS})
   target_include_directories(texgraph_nodes_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/nodes>)
   target_compile_options(texgraph_nodes_${name} PRIVATE ${TEXGRAPH_WARNINGS})
+  set_target_properties(texgraph_nodes_${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   set_property(GLOBAL APPEND PROPERTY TEXGRAPH_NODE_FAMILIES texgraph_nodes_${name})
 endfunction()
 
@@ -19,6 +20,8 @@ add_library(texgraph SHARED)
 add_library(texgraph::texgraph ALIAS texgraph)
 target_link_libraries(texgraph PUBLIC texgraph_framework ${families})
 set_target_properties(texgraph PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
-# Only texgraph's own symbols are exported (tests/api checks the list: api_exported_symbols).
+# Only texgraph's own symbols are exported: what texgraph/export.h marks (every object is compiled with
+# hidden visibility), filtered again by the version script (tests/api checks the list:
+# api_exported_symbols).
 target_link_options(texgraph PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libtexgraph.map")
 set_property(TARGET texgraph APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libtexgraph.map)

@@ -11,7 +11,7 @@
 #include <random>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 std::string unique_suffix() {
   static std::atomic<uint64_t> counter{0};
@@ -89,4 +89,4 @@ size_t remove_orphaned_temporaries(const std::filesystem::path& dir) {
   return removed;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

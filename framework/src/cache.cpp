@@ -16,7 +16,7 @@
 
 #include "texgraph/atomic_file.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 constexpr char kMagic[8] = {'T', 'G', 'C', 'A', 'C', 'H', 'E', '1'};
 
@@ -265,4 +265,4 @@ void Cache::disk_evict() {
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,7 @@
 #include "texgraph/node.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 Hash128 local_key(const ResolvedNode& node) {
   const NodeSpec& spec = node.type->spec;
@@ -35,4 +35,4 @@ Hash128 port_key(const Hash128& node_key, const std::string& port) {
   return Hasher().hash(node_key).str(port).finish();
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

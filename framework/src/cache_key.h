@@ -9,7 +9,7 @@
 #include "texgraph/graph.h"
 #include "texgraph/hash.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 // The part of the key that the node alone decides; Graph::resolve stores it in ResolvedNode::local_key.
 Hash128 local_key(const ResolvedNode& node);
@@ -32,4 +32,4 @@ class NodeKeyBuilder {
 // The key of one output port of a node (a node with several outputs caches each under its own key).
 Hash128 port_key(const Hash128& node_key, const std::string& port);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

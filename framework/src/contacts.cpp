@@ -9,7 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 int udim_of(glm::vec2 uv) {
   int u = int(std::floor(uv.x)), v = int(std::floor(uv.y));
@@ -124,4 +124,4 @@ std::string UvLayout::summary() const { return fmt::format("uv layout, {} triang
 TEXGRAPH_REGISTER_VALUE("contacts", &Contacts::read);
 TEXGRAPH_REGISTER_VALUE("uvlayout", &UvLayout::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

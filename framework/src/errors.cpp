@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 std::string json_pointer_token(const std::string& key) {
   std::string out;
@@ -41,4 +41,4 @@ GraphError::GraphError(std::vector<Diagnostic> diagnostics)
 ComputeError::ComputeError(std::string node, std::string param, const std::string& message)
     : std::runtime_error(message), node_(std::move(node)), param_(std::move(param)) {}
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,7 @@
 #include "texgraph/registry.h"
 #include "warning_list.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 void run_dry_run_checks(EvalNodes& nodes, EvalRun& run) {
   std::vector<char> upstream(nodes.size(), 0), checked(nodes.size(), 0);
@@ -57,4 +57,4 @@ void run_dry_run_checks(EvalNodes& nodes, EvalRun& run) {
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

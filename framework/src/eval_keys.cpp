@@ -3,7 +3,7 @@
 #include "eval_nodes.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 void compute_keys(EvalNodes& nodes) {
   for (EvalNode* n : nodes.list) {
@@ -19,4 +19,4 @@ void compute_keys(EvalNodes& nodes) {
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,7 @@
 #include "texgraph/registry.h"
 #include "warning_list.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 bool load_disk_hits(EvalNodes& nodes, Cache& cache, tbb::task_arena& arena) {
   std::vector<size_t> loads;
@@ -53,4 +53,4 @@ void load_cached_warnings(EvalNodes& nodes, Cache& cache) {
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // Node id -> position in a list of ids, by open addressing over views of the list's own strings.
@@ -122,4 +122,4 @@ EvalNodes collect_needed_nodes(const ResolvedGraph& g) {
   return out;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,7 +15,7 @@
 #include "texgraph/evaluate.h"
 #include "texgraph/hash.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 class InFlightTable;
 
@@ -96,4 +96,4 @@ EvalResult collect_result(EvalNodes& nodes, EvalRun& run);
 std::string format_node_error(const ResolvedGraph& g, const std::string& node, const std::string& param,
                               const std::string& msg);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

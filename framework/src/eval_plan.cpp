@@ -3,7 +3,7 @@
 #include "eval_nodes.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 NodeState plan_node(EvalNode& n, Cache& cache) {
@@ -52,4 +52,4 @@ void plan(EvalNodes& nodes, Cache& cache) {
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,7 @@
 #include "texgraph/registry.h"
 #include "warning_list.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 const char* source_name(NodeState s, bool dry_run) {
@@ -122,4 +122,4 @@ EvalResult collect_result(EvalNodes& nodes, EvalRun& run) {
   return result;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,7 +15,7 @@
 #include "texgraph/registry.h"
 #include "warning_list.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // Values (and the warnings that go with them) into the cache, as the node's policy allows.
@@ -208,4 +208,4 @@ void compute_planned(EvalNodes& nodes, EvalRun& run, tbb::task_arena& arena) {
   if (first_error) std::rethrow_exception(first_error);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,7 +10,9 @@
 #include <thread>
 #include <variant>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // Events from the evaluation's threads, waiting for the calling thread. Progress is coalesced: only the
@@ -156,4 +158,4 @@ void PendingEvaluation::cancel() {
   if (state_) state_->token->cancel();
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -14,7 +14,7 @@
 #include "texgraph/evaluate.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // The Finished event of every node served from the cache, before anything computes.
@@ -57,15 +57,20 @@ uint64_t default_max_memory() {
   return physical / 4 * 3;
 }
 
-Evaluator::Evaluator(CacheOptions cache)
-    : cache_(std::make_unique<Cache>(std::move(cache))), in_flight_(std::make_unique<InFlightTable>()) {}
+struct Evaluator::Impl {
+  explicit Impl(CacheOptions options) : cache(std::move(options)) {}
+  Cache cache;
+  InFlightTable in_flight;
+};
+
+Evaluator::Evaluator(CacheOptions cache) : impl_(std::make_unique<Impl>(std::move(cache))) {}
 Evaluator::~Evaluator() = default;
-Cache& Evaluator::cache() { return *cache_; }
+Cache& Evaluator::cache() { return impl_->cache; }
 
 EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   if (opt.callbacks_on_calling_thread) return evaluate_delivering_callbacks(*this, g, opt);
   const auto t0 = std::chrono::steady_clock::now();
-  EvalRun run{g, opt, *cache_, *in_flight_};
+  EvalRun run{g, opt, impl_->cache, impl_->in_flight};
   EvalNodes nodes = collect_needed_nodes(g);
   compute_keys(nodes);
   tbb::task_arena arena(opt.threads > 0 ? opt.threads : tbb::task_arena::automatic);
@@ -88,4 +93,4 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   return result;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

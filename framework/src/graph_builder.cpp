@@ -6,7 +6,7 @@
 
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 GraphBuilder::GraphBuilder(std::filesystem::path base_dir, std::string name)
     : base_dir_(std::move(base_dir)), name_(std::move(name)) {
@@ -96,4 +96,4 @@ json GraphBuilder::to_json() const { return doc_; }
 
 Graph GraphBuilder::build() const { return Graph::load_string(doc_.dump(), base_dir_, name_); }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 #include "texgraph/graph.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 class GraphLoader {
  public:
@@ -452,4 +452,4 @@ std::filesystem::path find_graph_file(const std::string& name) {
   return p;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

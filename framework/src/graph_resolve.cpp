@@ -6,7 +6,7 @@
 #include "resolve_steps.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir, bool allow_outside_out) const {
   std::vector<Diagnostic> diags = pending_;
@@ -48,4 +48,4 @@ ResolvedGraph Graph::resolve(const std::filesystem::path& out_dir, bool allow_ou
   return rg;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

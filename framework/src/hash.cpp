@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 constexpr uint64_t kP1 = 0x9E3779B185EBCA87ull;
 constexpr uint64_t kP2 = 0xC2B2AE3D27D4EB4Full;
@@ -54,8 +54,7 @@ bool Hash128::from_hex(std::string_view s, Hash128& out) {
   return true;
 }
 
-Hasher::Hasher(uint64_t seed)
-    : a_(seed + kP1 + kP2), b_(seed + kP2), c_(seed), d_(seed - kP1) {}
+Hasher::Hasher(uint64_t seed) : a_(seed + kP1 + kP2), b_(seed + kP2), c_(seed), d_(seed - kP1) {}
 
 void Hasher::block(const unsigned char* p) {
   a_ = round(a_, load64(p));
@@ -120,4 +119,4 @@ Hash128 Hasher::finish() const {
 
 Hash128 hash_bytes(const void* data, size_t n) { return Hasher().bytes(data, n).finish(); }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -4,7 +4,8 @@
 
 #include <cstdint>
 
-namespace texgraph::huge_pages {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace huge_pages {
 
 namespace {
 constexpr size_t kHuge = size_t(2) << 20;
@@ -44,4 +45,5 @@ void* map(size_t bytes) {
 
 void unmap(void* p, size_t bytes) { ::munmap(p, rounded(bytes)); }
 
-}  // namespace texgraph::huge_pages
+}  // namespace huge_pages
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

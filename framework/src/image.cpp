@@ -6,7 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 size_t Image::byte_size() const {
   size_t n = sizeof(Image);
@@ -59,4 +59,4 @@ std::string Image::summary() const {
 
 TEXGRAPH_REGISTER_VALUE("image", &Image::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

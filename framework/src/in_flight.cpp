@@ -1,6 +1,8 @@
 #include "in_flight.h"
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 
 InFlightTable::Claim InFlightTable::claim(const Hash128& key) {
   std::lock_guard lock(mutex_);
@@ -22,4 +24,4 @@ void InFlightTable::finish(const Hash128& key, const std::shared_ptr<Work>& work
   work->done_.notify_all();
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -16,7 +16,7 @@
 #include "texgraph/evaluate.h"
 #include "texgraph/hash.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 class InFlightTable {
  public:
@@ -65,4 +65,4 @@ class InFlightTable {
   std::unordered_map<Hash128, std::shared_ptr<Work>, KeyHash> running_;
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

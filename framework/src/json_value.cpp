@@ -1,6 +1,6 @@
 #include "texgraph/json_value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 bool JsonValue::serialize(std::ostream& out) const {
   io::write_string(out, doc.dump());
@@ -18,4 +18,4 @@ std::string JsonValue::summary() const {
 
 TEXGRAPH_REGISTER_VALUE("json", &JsonValue::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 
 #include "logger.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 class CallbackSink final : public spdlog::sinks::base_sink<std::mutex> {
  public:
@@ -69,4 +69,4 @@ void set_log_level(LogLevel level) {
                                                           : spdlog::level::debug);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

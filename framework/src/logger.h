@@ -3,6 +3,8 @@
 // levels stay its own. log.h configures where its messages go.
 #include <spdlog/logger.h>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 spdlog::logger& logger();
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

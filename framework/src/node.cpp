@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 const char* param_type_name(ParamType t) {
   switch (t) {
@@ -81,4 +81,4 @@ void ComputeContext::check_memory(const std::string& param, double bytes, const 
   check_memory_budget(memory_budget(), bytes, params().spec().type, param, what, lower);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 #include "texgraph/part_set.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 std::string human_bytes(double b) {
@@ -198,4 +198,4 @@ std::map<std::string, ValuePtr> compute_node(EvalNode& n, const EvalNodes& all, 
   return out;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,7 +10,7 @@
 #include "texgraph/node.h"
 #include "texgraph/part_set.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 // One compute of a node. For a node run once per part (see part_set.h), `part` is the part's index in
 // the PartSets on its inputs, and `params` its params with the part's output paths.
@@ -56,4 +56,4 @@ const PartSet* input_parts(const EvalNode& n, const EvalNodes& all);
 std::map<std::string, ValuePtr> compute_node(EvalNode& n, const EvalNodes& all, EvalRun& run,
                                              std::vector<Warning>& warnings);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

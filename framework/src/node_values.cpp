@@ -8,7 +8,7 @@
 #include "texgraph/node.h"
 #include "texgraph/part_set.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 bool Number::serialize(std::ostream& out) const {
   io::write_f64(out, value);
@@ -81,4 +81,4 @@ WrittenFiles::File fingerprint_file(const std::string& path) {
 TEXGRAPH_REGISTER_VALUE("number", &Number::read);
 TEXGRAPH_REGISTER_VALUE("files", &WrittenFiles::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 void set_written_file(ComputeContext& ctx, const std::string& path) {
   auto files = std::make_shared<WrittenFiles>();
@@ -10,4 +10,4 @@ void set_written_file(ComputeContext& ctx, const std::string& path) {
   ctx.set_output("files", files);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

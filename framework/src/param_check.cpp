@@ -6,7 +6,7 @@
 #include "resolve_steps.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 std::string kind_of(const json& v) {
@@ -100,4 +100,4 @@ std::string check_param(const ParamSpec& p, json& v) {
   return "";
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -4,7 +4,7 @@
 #include <set>
 #include <sstream>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 size_t PartSet::byte_size() const {
   size_t n = sizeof(*this);
@@ -77,4 +77,4 @@ std::vector<std::string> part_folders(const std::vector<std::string>& names) {
 
 TEXGRAPH_REGISTER_VALUE("parts", &PartSet::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -4,7 +4,7 @@
 
 #include "texgraph/part_set.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 std::string port_names(const std::vector<PortSpec>& ports) {
   std::vector<std::string> names;
@@ -44,4 +44,4 @@ void check_output_value(const NodeType& type, const std::string& port, const Val
                                 port, spec->type, given));
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

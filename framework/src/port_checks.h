@@ -5,7 +5,7 @@
 
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 // Throws NodeError for a port name the node's type does not declare as an input.
 void check_input_port(const NodeType& type, const std::string& port);
@@ -13,4 +13,4 @@ void check_input_port(const NodeType& type, const std::string& port);
 // type_name() is not the port's declared type.
 void check_output_value(const NodeType& type, const std::string& port, const Value* value);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,7 @@
 #include <set>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 struct NodeRegistry {
   std::mutex mutex;
@@ -314,4 +314,4 @@ std::string did_you_mean(const std::string& word, const std::vector<std::string>
   return best;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

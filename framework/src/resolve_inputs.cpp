@@ -5,7 +5,7 @@
 #include "resolve_steps.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 void resolve_node_inputs(const ResolveInput& in, const NodeInstance& n, ResolvedNode& rn,
                          std::vector<Diagnostic>& diags) {
@@ -80,4 +80,4 @@ void resolve_node_inputs(const ResolveInput& in, const NodeInstance& n, Resolved
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,7 @@
 #include "texgraph/builtin_source.h"
 #include "texgraph/registry.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 bool inside(const std::filesystem::path& path, const std::filesystem::path& dir) {
@@ -174,4 +174,4 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

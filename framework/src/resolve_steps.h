@@ -10,7 +10,7 @@
 
 #include "texgraph/graph.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 // Where a node param's value came from, so a message points at what the user wrote.
 struct Origin {
@@ -56,4 +56,4 @@ std::string check_param(const ParamSpec& p, json& v);
 // A short rendering of a JSON value for messages.
 std::string short_dump(const json& v);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 
 #include "texgraph/graph.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 static std::filesystem::path this_library_path() {
   Dl_info info{};
@@ -37,4 +37,4 @@ std::vector<std::filesystem::path> shipped_graph_dirs() {
   return dirs;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,8 +5,9 @@
 #include <algorithm>
 
 #include "resolve_steps.h"
+#include "texgraph/export.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 std::vector<std::string> topological_order(const ResolveInput& in, const std::vector<std::string>& outputs,
                                            std::vector<Diagnostic>& diags) {
@@ -66,4 +67,4 @@ std::vector<std::string> topological_order(const ResolveInput& in, const std::ve
   return order;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 struct ValueRegistry {
   std::mutex mutex;
@@ -64,4 +64,4 @@ std::string read_string(std::istream& i, size_t max_len) {
 }
 }  // namespace io
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

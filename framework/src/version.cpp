@@ -1,7 +1,7 @@
 #include "build_id.h"
 #include "texgraph/texgraph.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 const char* version() { return TEXGRAPH_VERSION; }
 const char* build_id() { return TEXGRAPH_VERSION "+" TEXGRAPH_BUILD_HASH; }
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

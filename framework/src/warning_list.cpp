@@ -4,7 +4,9 @@
 #include <istream>
 #include <ostream>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 
 size_t WarningList::byte_size() const {
   size_t n = sizeof(*this);
@@ -46,4 +48,4 @@ void append_new(std::vector<Warning>& into, const std::vector<Warning>& from) {
 
 TEXGRAPH_REGISTER_VALUE("warnings", &WarningList::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 #include "texgraph/hash.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 class WarningList final : public Value {
  public:
@@ -26,4 +26,4 @@ Hash128 warnings_key(const Hash128& node_key);
 // Appends the warnings of `from` that `into` does not hold yet (same node and message), in order.
 void append_new(std::vector<Warning>& into, const std::vector<Warning>& from);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

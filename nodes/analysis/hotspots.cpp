@@ -2,7 +2,9 @@
 
 #include <cmath>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 
 std::vector<Hotspot> find_hotspots(const ImageBuffer& map, const Contacts& contacts,
                                    std::span<const float> weights, const HotspotOptions& options) {
@@ -56,4 +58,4 @@ std::vector<Hotspot> find_hotspots(const ImageBuffer& map, const Contacts& conta
   return out;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 struct Hotspot {
   int x = 0, y = 0;       // peak texel (row 0 at the top)
@@ -30,4 +30,4 @@ struct HotspotOptions {
 std::vector<Hotspot> find_hotspots(const ImageBuffer& map, const Contacts& contacts,
                                    std::span<const float> weights, const HotspotOptions& options);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,7 @@
 #include "texgraph/node.h"
 #include "texgraph/output_file.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 NodeSpec spec() {
   NodeSpec s;
@@ -23,4 +23,4 @@ void compute(ComputeContext& ctx) {
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,7 @@
 #include "texgraph/json_value.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 NodeSpec spec() {
   NodeSpec s;
@@ -57,4 +57,4 @@ void compute(ComputeContext& ctx) {
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

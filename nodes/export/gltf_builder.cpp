@@ -6,7 +6,10 @@
 #include <limits>
 #include <stdexcept>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 namespace {
 
 // Sampler codes (the OpenGL enums glTF 2.0 reuses).
@@ -169,4 +172,5 @@ std::string Builder::glb() const {
   return out;
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 using json = nlohmann::json;
 
@@ -55,4 +58,5 @@ class Builder {
   int sampler_ = -1;
 };
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -14,7 +14,7 @@
 #include "texgraph/output_file.h"
 #include "texgraph/texgraph.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 NodeSpec spec() {
@@ -164,4 +164,4 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

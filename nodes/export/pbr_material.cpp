@@ -3,8 +3,10 @@
 #include <stdexcept>
 
 #include "export/png_bytes.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 namespace {
 
 // The first `channels` channels of `src` (a 1-channel image repeated), as a new image.
@@ -84,4 +86,5 @@ int add_plain_material(Builder& b, const std::string& name, float grey, float ro
                                {"metallicFactor", metallic}}}});
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,8 @@
 #include "export/gltf_builder.h"
 #include "texgraph/image.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 // Occlusion in R, roughness in G, metallic in B, each from channel 0 of its map; a missing map is the
 // constant given. The maps present must share one size. Throws std::invalid_argument naming the map that
@@ -34,4 +35,5 @@ int add_pbr_material(Builder& builder, const MaterialMaps& maps, const std::stri
 int add_plain_material(Builder& builder, const std::string& name, float grey, float roughness,
                        float metallic);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 // The encoder writes to a path; a private temporary file keeps it the one PNG encoder in the project.
 std::string png_bytes(const ImageBuffer& src, const imaging::PngEncodeOptions& options) {
@@ -28,4 +31,5 @@ std::string png_bytes(const ImageBuffer& src, const imaging::PngEncodeOptions& o
   return bytes.str();
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,10 +5,12 @@
 #include "image/png_writer.h"
 #include "texgraph/image.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 // `src` encoded by the project's PNG writer with `options` (8-bit; sRGB for colour images).
 // Throws std::runtime_error if the encoder fails.
 std::string png_bytes(const ImageBuffer& src, const imaging::PngEncodeOptions& options);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,8 +7,10 @@
 #include <unordered_map>
 
 #include "export/tangents.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 namespace {
 
 using scene::Interpolation;
@@ -488,4 +490,5 @@ void add_scene(Builder& b, const scene::Scene& scene, const std::vector<Textured
   anim.finish(options.animation_name);
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -11,8 +11,10 @@
 #include "export/gltf_builder.h"
 #include "scene/part_select.h"
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 // UVs per triangle corner over all of a node's meshes in the node's order (as animation.sample joins
 // them): corner c of the node's triangle t reads uv[triangles[t][c]]. V up, as inside texgraph.
@@ -53,4 +55,5 @@ inline glm::vec2 gltf_uv(glm::vec2 uv) { return {uv.x, 1.f - uv.y}; }
 void add_scene(Builder& builder, const scene::Scene& scene, const std::vector<TexturedPart>& parts,
                const SceneExportOptions& options);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,10 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions,
                                       const std::vector<uint32_t>& indices) {
@@ -58,4 +61,5 @@ std::vector<glm::vec4> vertex_tangents(const std::vector<glm::vec3>& positions,
   return out;
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,10 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 // Area-weighted vertex normals (unit; +Z for a vertex on degenerate triangles only).
 std::vector<glm::vec3> vertex_normals(const std::vector<glm::vec3>& positions,
@@ -22,4 +25,5 @@ std::vector<glm::vec4> vertex_tangents(const std::vector<glm::vec3>& positions,
                                        const std::vector<glm::vec2>& uv,
                                        const std::vector<uint32_t>& indices);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,8 +7,10 @@
 #include "export/gltf_builder.h"
 #include "export/pbr_material.h"
 #include "export/scene_export.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 std::string uv_layout_glb(const UvLayoutMesh& m, const std::string& generator) {
   const size_t n = m.positions.size();
@@ -64,4 +66,5 @@ std::string uv_layout_glb(const UvLayoutMesh& m, const std::string& generator) {
   return b.glb();
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -11,7 +11,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 struct UvLayoutMesh {
   std::string name;
@@ -27,4 +28,5 @@ struct UvLayoutMesh {
 // The binary glTF. Throws std::invalid_argument on inconsistent sizes or indices out of range.
 std::string uv_layout_glb(const UvLayoutMesh& mesh, const std::string& generator);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

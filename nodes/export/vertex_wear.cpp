@@ -8,7 +8,10 @@
 #include <string>
 #include <tuple>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 glm::dvec3 barycentric(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
   const glm::dvec3 e0 = b - a, e1 = c - a, d = p - a;
@@ -64,4 +67,5 @@ std::vector<uint32_t> weld_by_position(const std::vector<glm::vec3>& positions, 
   return out;
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

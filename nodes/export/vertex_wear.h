@@ -6,7 +6,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 struct ContactOnTriangle {
   uint32_t triangle = 0;
@@ -34,4 +37,5 @@ VertexWear accumulate_vertex_wear(size_t vertex_count, const std::vector<glm::uv
 // does not split at UV or normal seams; returns the id of each vertex and sets `count`.
 std::vector<uint32_t> weld_by_position(const std::vector<glm::vec3>& positions, size_t& count);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,8 +5,10 @@
 
 #include "export/gltf_builder.h"
 #include "export/scene_export.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 std::string wear_mesh_glb(const WearMesh& m, const std::string& generator) {
   const size_t n = m.positions.size();
@@ -67,4 +69,5 @@ std::string wear_mesh_glb(const WearMesh& m, const std::string& generator) {
   return b.glb();
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "export/vertex_wear.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 struct WearMesh {
   std::string name;
@@ -26,4 +28,5 @@ struct WearMesh {
 // The binary glTF. Throws std::invalid_argument on inconsistent sizes.
 std::string wear_mesh_glb(const WearMesh& mesh, const std::string& generator);
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -58,7 +58,7 @@ texgraph_node_family(image SOURCES ${IMAGE_KERNELS} ${IMAGE_NODES}
 # lib/texgraph/); it links no texgraph code (oiio_module_api.h).
 add_library(texgraph_oiio MODULE oiio_module_impl.cpp)
 target_link_libraries(texgraph_oiio PRIVATE OpenImageIO::OpenImageIO)
-target_include_directories(texgraph_oiio PRIVATE ${PROJECT_SOURCE_DIR}/nodes)
+target_include_directories(texgraph_oiio PRIVATE ${PROJECT_SOURCE_DIR}/nodes ${PROJECT_SOURCE_DIR}/framework/include)
 target_compile_options(texgraph_oiio PRIVATE ${TEXGRAPH_WARNINGS})
 set_target_properties(texgraph_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/nodes/texgraph)

@@ -6,8 +6,10 @@
 
 #include "image/buffer.h"
 #include "image/filter_regions.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -169,4 +171,5 @@ ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int rad
   return dst;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 #include "image/island_map.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Mean over the window; texels beyond the border come from the edge mode (Zero: 0, still divided by the
 // full window size). Any channel count. radius 0 copies.
@@ -21,4 +22,5 @@ ImageBuffer box_filter(const ImageBuffer& src, int radius, Edge edge, int thread
 ImageBuffer box_filter(const ImageBuffer& src, const IslandMap& islands, int radius, Edge edge,
                        int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,7 +13,8 @@
 #include "image/parallel.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Empties `v` and reserves storage for n elements. Large storage is advised as huge pages and faulted in
 // by all threads of the current arena (one write per 4 KiB page), so the kernel's page zeroing runs in
@@ -61,4 +62,5 @@ inline ImageBuffer copy_buffer(const ImageBuffer& src) {
   return b;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

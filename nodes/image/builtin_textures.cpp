@@ -9,8 +9,10 @@
 #include "image/parallel.h"
 #include "image/scratch_pattern.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -91,4 +93,5 @@ Image builtin_texture(const std::string& name, int W, int H, int threads) {
   throw std::invalid_argument("unknown builtin texture 'builtin:" + name + "' (known: " + known + ")");
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,7 +10,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 std::vector<std::string> builtin_texture_names();
 // name without the "builtin:" prefix; throws std::invalid_argument naming the known textures if unknown.
@@ -18,4 +19,5 @@ Image builtin_texture(const std::string& name, int width, int height, int thread
 
 ImageBuffer painted_metal(int width, int height, uint32_t seed = 7, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

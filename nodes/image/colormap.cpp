@@ -10,8 +10,10 @@
 #include "image/colormaps_data.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -202,4 +204,5 @@ bool apply_contact_mask(ImageBuffer& rgba, const ImageBuffer& mask) {
   return true;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

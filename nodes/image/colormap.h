@@ -12,7 +12,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class ColormapName { Thesis, Viridis, Inferno, Magma, Turbo };
 enum class Normalize {
@@ -21,17 +22,18 @@ enum class Normalize {
   Fixed,       // a given value
 };
 
-bool parse_colormap(const std::string& s, ColormapName& out);
-bool parse_normalize(const std::string& s, Normalize& out);
+// Exported (TEXGRAPH_API) for graphrun's heat legend; not installed: no ABI promise.
+TEXGRAPH_API bool parse_colormap(const std::string& s, ColormapName& out);
+TEXGRAPH_API bool parse_normalize(const std::string& s, Normalize& out);
 
 // Display-referred colour of t (clamped to [0, 1]).
-std::array<float, 3> colormap_display(ColormapName map, float t);
+TEXGRAPH_API std::array<float, 3> colormap_display(ColormapName map, float t);
 
 // The value that maps to t = 1, over channel 0 of all tiles. Max: the largest value; Percentile: the value
 // of rank ceil(p/100 * n) among the n positive texels (p in [0, 100]); Fixed: `fixed`. 0 if no texel is
 // positive (Max/Percentile).
-double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode, double percentile,
-                     double fixed, int threads = 0);
+TEXGRAPH_API double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode,
+                                  double percentile, double fixed, int threads = 0);
 
 // RGBA linear-light heat map of channel 0 of `src` with t = clamp(value / norm, 0, 1).
 ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int threads = 0);
@@ -41,4 +43,5 @@ ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int 
 // contact landed. Returns false (and changes nothing) if the sizes differ.
 bool apply_contact_mask(ImageBuffer& rgba, const ImageBuffer& mask);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,6 +1,9 @@
 #include "image/colormaps_data.h"
 
-namespace texgraph::imaging::colormaps {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::colormaps {
 
 const Poly6 kViridis = {{
     {0.2777273272234177, 0.005407344544966578, 0.3340998053353061},
@@ -44,4 +47,5 @@ const Poly6 kTurbo = {{
     {0.0, 0.0, 0.0},
 }};
 
-}  // namespace texgraph::imaging::colormaps
+}  // namespace imaging::colormaps
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

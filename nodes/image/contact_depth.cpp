@@ -6,8 +6,10 @@
 #include <vector>
 
 #include "image/box_filter.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 ImageBuffer contact_depth_map(const ImageBuffer& depth_sum, const ImageBuffer& counts, int radius,
                               double percentile, int threads) {
@@ -42,4 +44,5 @@ ImageBuffer contact_depth_map(const ImageBuffer& depth_sum, const ImageBuffer& c
   return out;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,10 +10,12 @@
 // no contact is within the radius.
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Throws std::invalid_argument if the two images differ in size or are not 1-channel-or-more.
 ImageBuffer contact_depth_map(const ImageBuffer& depth_sum, const ImageBuffer& counts, int radius,
                               double percentile = 99.5, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

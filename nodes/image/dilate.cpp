@@ -8,8 +8,10 @@
 #include "image/buffer.h"
 #include "image/oiio_module.h"
 #include "image/parallel.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -198,4 +200,5 @@ ImageBuffer dilate(const ImageBuffer& src, const std::vector<uint8_t>& inside, i
   return dst;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

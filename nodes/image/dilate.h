@@ -6,7 +6,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // inside[i] != 0 marks island texels (size width * height of src).
 // pixels > 0: each outside texel within `pixels` (Euclidean) of an island texel copies its nearest island
@@ -25,4 +26,5 @@ struct NearestMap {
 };
 NearestMap nearest_inside(const std::vector<uint8_t>& inside, int width, int height, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

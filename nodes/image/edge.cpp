@@ -1,6 +1,9 @@
 #include "image/edge.h"
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 bool parse_edge(const std::string& s, Edge& out) {
   if (s == "clamp")
@@ -30,4 +33,5 @@ const char* edge_name(Edge e) {
   return "?";
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

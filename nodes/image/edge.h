@@ -2,7 +2,10 @@
 // What a filter sees beyond the image border.
 #include <string>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class Edge {
   Clamp,   // the border texel repeats:            ... a a | a b c | c c ...
@@ -37,4 +40,5 @@ inline int edge_index(int i, int n, Edge e) {
 bool parse_edge(const std::string& s, Edge& out);
 const char* edge_name(Edge e);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

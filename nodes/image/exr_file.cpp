@@ -13,7 +13,10 @@
 #include <thread>
 #include <vector>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -72,4 +75,5 @@ void write_exr(const std::string& path, const oiio::FileWrite& w, const float* p
   }
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

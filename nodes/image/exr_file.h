@@ -5,11 +5,14 @@
 #include <string>
 
 #include "image/oiio_module_api.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // `pixels`: spec.channel_names.size() interleaved floats per texel; spec.sample Half or Float.
 // Throws std::runtime_error.
 void write_exr(const std::string& path, const oiio::FileWrite& spec, const float* pixels, int threads);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,7 +15,10 @@
 #include <stdexcept>
 #include <thread>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -250,4 +253,5 @@ std::unique_ptr<oiio::FileReader> open_png_or_exr(const std::string& path) {
   return nullptr;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,12 +7,15 @@
 #include <string>
 
 #include "image/oiio_module_api.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // The reader for `path` by its first bytes, or nullptr when it is neither PNG nor an EXR this reader
 // handles (subsampled or integer channels, deep data: those go to OpenImageIO). Throws
 // std::runtime_error for a file that cannot be opened or a corrupt header.
 std::unique_ptr<oiio::FileReader> open_png_or_exr(const std::string& path);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

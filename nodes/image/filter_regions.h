@@ -10,7 +10,8 @@
 #include "image/parallel.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging::detail {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::detail {
 
 struct Region {
   int32_t island;  // -1: plain filter over the whole image
@@ -63,4 +64,5 @@ void for_region_chunks(const std::vector<Region>& regions, int chunk_rows, int t
   });
 }
 
-}  // namespace texgraph::imaging::detail
+}  // namespace imaging::detail
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,8 +7,10 @@
 
 #include "image/buffer.h"
 #include "image/filter_regions.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -148,4 +150,5 @@ ImageBuffer gaussian_filter(const ImageBuffer& src, const IslandMap& islands, do
   return dst;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

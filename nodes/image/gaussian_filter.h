@@ -7,7 +7,8 @@
 #include "image/island_map.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // The normalized 1-D kernel (2R+1 taps, centre at R). sigma <= 0 gives {1}.
 std::vector<float> gaussian_kernel(double sigma);
@@ -17,4 +18,5 @@ ImageBuffer gaussian_filter(const ImageBuffer& src, double sigma, Edge edge, int
 ImageBuffer gaussian_filter(const ImageBuffer& src, const IslandMap& islands, double sigma, Edge edge,
                             int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -17,7 +17,8 @@
 #include "image/parallel.h"
 #include "texgraph/node.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -581,4 +582,5 @@ HistogramResult histogram(const Contacts& c, const HistogramParams& p, int threa
   return acc.result(threads);
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

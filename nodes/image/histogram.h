@@ -24,7 +24,8 @@
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class HistWeight { Count, Depth, Wear };
 enum class Splat {
@@ -172,4 +173,5 @@ class HistogramAccumulator {
 // the resolution is not positive.
 HistogramResult histogram(const Contacts& contacts, const HistogramParams& params, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 constexpr uint64_t kPartialMagic = 0x32747261706d6874ull;  // "thmpart2"
@@ -71,4 +74,5 @@ std::shared_ptr<const HistogramPartial> HistogramPartial::read_partial(std::istr
 TEXGRAPH_REGISTER_VALUE("histogram_partial",
                         [](std::istream& in) -> ValuePtr { return HistogramPartial::read_partial(in); });
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,8 @@
 #include "image/histogram.h"
 #include "texgraph/value.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // The sampled times [begin, end) of shard k of n over `count` times: contiguous, in order, and every
 // time in exactly one shard for any n (shards may be empty when n > count).
@@ -37,4 +38,5 @@ class HistogramPartial final : public Value {
   size_t contacts_ = 0;
 };
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -21,7 +21,8 @@
 #include "image/srgb.h"
 #include "texgraph/atomic_file.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace fs = std::filesystem;
 
@@ -388,4 +389,5 @@ std::vector<WrittenFile> write_image_file(const Image& image, const std::string&
   return files;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -14,7 +14,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class RoleChoice {
   Auto,   // 3+ channels (after selection) = colour, 1-2 = data; metadata saying linear skips decoding
@@ -78,4 +79,5 @@ WrittenFile write_buffer(const ImageBuffer& buffer, ImageRole role, const std::s
 // The bit depth auto would choose (exposed for tests and --describe docs).
 Bits auto_bits(const std::string& path, ImageRole role, int channels);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,8 +8,10 @@
 
 #include "image/buffer.h"
 #include "image/parallel.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -193,4 +195,5 @@ std::vector<IslandBox> island_boxes(const IslandMap& m, int threads) {
   return out;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -11,7 +11,8 @@
 
 #include "texgraph/contacts.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 struct IslandMap {
   int width = 0, height = 0;
@@ -32,4 +33,5 @@ struct IslandBox {
 // Islands present in the map, by ascending id.
 std::vector<IslandBox> island_boxes(const IslandMap& map, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

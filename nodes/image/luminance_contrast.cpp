@@ -6,8 +6,10 @@
 #include "image/buffer.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 ImageBuffer desaturate_contrast(const ImageBuffer& src, bool src_is_color, LumaSpace space, float contrast,
                                 float pivot, bool invert, int threads) {
@@ -46,4 +48,5 @@ ImageBuffer desaturate_contrast(const ImageBuffer& src, bool src_is_color, LumaS
   return dst;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,8 @@
 // 1-channel height image in [0, 1].
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Rec. 709 / sRGB luminance weights.
 inline constexpr float kLumaR = 0.2126f, kLumaG = 0.7152f, kLumaB = 0.0722f;
@@ -20,4 +21,5 @@ enum class LumaSpace {
 ImageBuffer desaturate_contrast(const ImageBuffer& src, bool src_is_color, LumaSpace space, float contrast,
                                 float pivot, bool invert = false, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

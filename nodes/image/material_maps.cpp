@@ -6,8 +6,10 @@
 #include "image/buffer.h"
 #include "image/over.h"
 #include "image/parallel.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 ImageBuffer scratch_coverage(const ImageBuffer& mask, bool mask_is_color, float padding,
                              const ImageBuffer* fg, int threads) {
@@ -48,4 +50,5 @@ ImageBuffer lerp_by_coverage(const ImageBuffer& cov, float base, float scratched
   return out;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,8 @@
 // expose bare metal the surface is metallic and its roughness changes.
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Per-texel scratch coverage in [0, 1]: the alpha the thesis blend gives the scratches there
 // (scratch_alpha of the mask, times the scratch image's alpha when `scratches` has one; null = opaque).
@@ -13,4 +14,5 @@ ImageBuffer scratch_coverage(const ImageBuffer& mask, bool mask_is_color, float 
 // out = base + (scratched - base) * coverage, 1 channel.
 ImageBuffer lerp_by_coverage(const ImageBuffer& coverage, float base, float scratched, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -34,4 +37,5 @@ double scratch_severity(double scratcher, double scratchee) {
   return std::clamp((scratcher - scratchee) / 3.0, 0.05, 1.5);
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

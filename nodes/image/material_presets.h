@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "image/scratch_pattern.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 struct MaterialPreset {
   const char* name;
@@ -27,4 +29,5 @@ std::vector<std::string> material_preset_names();
 // clamp((scratcher - scratchee) / 3, 0.05, 1.5); 1 for a steel tool (6) on paint (3).
 double scratch_severity(double scratcher, double scratchee);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,8 +3,10 @@
 
 #include "image/colormap.h"
 #include "image/node_common.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 NodeSpec spec() {
@@ -85,4 +87,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

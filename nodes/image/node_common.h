@@ -9,7 +9,8 @@
 #include "texgraph/image.h"
 #include "texgraph/node.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 
 // The image on `port`, or a NodeError naming the port if it is missing (required) or not an image.
 inline std::shared_ptr<const Image> image_input(const ComputeContext& ctx, const std::string& port,
@@ -104,4 +105,5 @@ inline const std::vector<std::string>& edge_choices() {
   return c;
 }
 
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

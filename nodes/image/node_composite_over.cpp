@@ -4,8 +4,10 @@
 #include "image/node_common.h"
 #include "image/over.h"
 #include "image/resample.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 NodeSpec spec() {
@@ -97,4 +99,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

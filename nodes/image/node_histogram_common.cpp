@@ -6,7 +6,8 @@
 #include "image/node_common.h"
 #include "texgraph/contacts.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 
 std::string histogram_doc() {
   return "Bins contacts into a float image, one bin per texel (the thesis' 2D histogram): counts, or the sum "
@@ -159,4 +160,5 @@ void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc)
   ctx.progress(1.0);
 }
 
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

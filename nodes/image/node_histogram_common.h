@@ -8,7 +8,8 @@
 #include "image/histogram_shard.h"
 #include "texgraph/node.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 
 std::vector<ParamSpec> histogram_param_specs();
 std::string histogram_doc();
@@ -27,4 +28,5 @@ std::shared_ptr<const HistogramPartial> accumulate_contacts(ComputeContext& ctx,
 // Sets "image" and "direction" from the sums.
 void set_histogram_outputs(ComputeContext& ctx, const HistogramAccumulator& acc);
 
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

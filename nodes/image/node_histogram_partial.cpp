@@ -4,8 +4,10 @@
 
 #include "image/node_common.h"
 #include "image/node_histogram_common.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 NodeSpec spec() {
@@ -44,4 +46,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

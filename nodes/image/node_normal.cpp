@@ -3,8 +3,10 @@
 
 #include "image/node_common.h"
 #include "image/normal_map.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 NodeSpec spec() {
@@ -73,4 +75,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,8 +7,10 @@
 #include "image/material_presets.h"
 #include "image/node_common.h"
 #include "image/resample.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 std::vector<std::string> material_choices() {
@@ -86,4 +88,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdint>
 
-namespace texgraph::imaging::noise {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::noise {
 
 inline uint64_t mix(uint64_t z) {  // splitmix64 finalizer
   z += 0x9E3779B97F4A7C15ull;
@@ -83,4 +86,5 @@ inline float fbm(uint32_t seed, float u, float v, int fx, int fy, int octaves, f
   return sum / norm;
 }
 
-}  // namespace texgraph::imaging::noise
+}  // namespace imaging::noise
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

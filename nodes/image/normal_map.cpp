@@ -5,8 +5,10 @@
 
 #include "image/buffer.h"
 #include "image/parallel.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 ImageBuffer normal_from_height(const ImageBuffer& h, float strength, NormalMethod method,
                                NormalConvention convention, Edge edge, int threads) {
@@ -68,4 +70,5 @@ ImageBuffer normal_from_height(const ImageBuffer& h, float strength, NormalMetho
   return dst;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,8 @@
 #include "image/edge.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class NormalMethod {
   Central,  // (h[x+1] - h[x-1]) / 2
@@ -19,4 +20,5 @@ enum class NormalConvention { OpenGL, DirectX };
 ImageBuffer normal_from_height(const ImageBuffer& height, float strength, NormalMethod method,
                                NormalConvention convention, Edge edge = Edge::Clamp, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

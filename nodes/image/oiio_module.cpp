@@ -9,7 +9,10 @@
 #include <stdexcept>
 #include <vector>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -71,4 +74,5 @@ const oiio::Api& oiio_module(const std::string& purpose) {
 
 bool oiio_module_loaded() { return g_api.load(std::memory_order_acquire) != nullptr; }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,14 +6,18 @@
 #include <string>
 
 #include "image/oiio_module_api.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Throws std::runtime_error saying what needed OpenImageIO (`purpose`, e.g. "reading 'a.jpg'"), where
 // the module was looked for and why it did not load.
-const oiio::Api& oiio_module(const std::string& purpose);
+// Exported (TEXGRAPH_API) for graphrun's contact sheet; not installed: no ABI promise.
+TEXGRAPH_API const oiio::Api& oiio_module(const std::string& purpose);
 
 // True once the module is loaded (for tests and --verbose: a PNG/EXR-only run never loads it).
 bool oiio_module_loaded();
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

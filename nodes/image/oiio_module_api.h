@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
-namespace texgraph::imaging::oiio {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::oiio {
 
 inline constexpr int kApiVersion = 1;
 
@@ -76,7 +79,9 @@ struct Api {
   void (*contact_sheet)(const ContactSheet& sheet, const std::string& temp_path) = nullptr;
 };
 
-}  // namespace texgraph::imaging::oiio
+}  // namespace imaging::oiio
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
 
-// The module's one exported symbol.
-extern "C" const texgraph::imaging::oiio::Api* texgraph_oiio_api();
+    // The module's one exported symbol.
+    extern "C" const texgraph::imaging::oiio::Api*
+    texgraph_oiio_api();

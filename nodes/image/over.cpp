@@ -7,8 +7,10 @@
 #include "image/buffer.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -114,4 +116,5 @@ ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const Imag
   });
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,8 @@
 // alpha (over an opaque bg the result is opaque). All blending is in linear light.
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class AlphaMode {
   Straight,       // colours are not multiplied by alpha (PNG convention); so is the result
@@ -30,4 +31,5 @@ float scratch_alpha(const float* mask_texel, int mask_channels, bool mask_is_col
 ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const ImageBuffer& mask,
                         bool mask_is_color, float padding, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,7 +10,10 @@
 #include <algorithm>
 #include <cstddef>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 template <class F>
 void run_with_threads(int threads, F&& f) {
@@ -61,4 +64,5 @@ void parallel_chunks(size_t n, size_t chunk, int threads, F&& f) {
 
 inline size_t chunk_count(size_t n, size_t chunk) { return (n + chunk - 1) / chunk; }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -11,8 +11,10 @@
 
 #include "image/parallel.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -165,4 +167,5 @@ void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeO
   if (std::fflush(f.get()) != 0) throw std::runtime_error("write failed");
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

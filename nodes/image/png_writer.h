@@ -10,7 +10,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class PngFilter : uint8_t { None = 0, Sub = 1, Up = 2, Paeth = 4 };
 
@@ -24,7 +25,9 @@ struct PngEncodeOptions {
 // Writes `src` (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA channels) to `path` (not atomically: the caller
 // writes to a temporary path). Data values are round(levels * clamp(v, 0, 1)); with `srgb` the colour
 // channels are sRGB-encoded (alpha never). Throws std::invalid_argument / std::runtime_error.
-void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& options,
-               int threads = 0);
+// Exported (TEXGRAPH_API) for graphrun's report; not installed: no ABI promise.
+TEXGRAPH_API void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& options,
+                            int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

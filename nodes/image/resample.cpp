@@ -4,8 +4,10 @@
 
 #include "image/buffer.h"
 #include "image/oiio_module.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 ImageBuffer resize(const ImageBuffer& src, int width, int height, int threads) {
   if (width <= 0 || height <= 0) throw std::invalid_argument("resize to a non-positive size");
@@ -17,4 +19,5 @@ ImageBuffer resize(const ImageBuffer& src, int width, int height, int threads) {
   return dst;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

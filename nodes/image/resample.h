@@ -3,8 +3,10 @@
 // filter widened when shrinking): no ringing, so masks and alpha stay within [0, 1].
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 ImageBuffer resize(const ImageBuffer& src, int width, int height, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -12,8 +12,10 @@
 #include "image/over.h"
 #include "image/parallel.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -331,4 +333,5 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
   return out;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

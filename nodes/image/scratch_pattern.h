@@ -23,7 +23,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class ScratchProfile { V, U, Flat };
 
@@ -83,4 +84,5 @@ std::vector<StrokePath> scratch_stroke_paths(const ScratchParams& params,
 ScratchImages scratch_pattern(const ScratchParams& params, const ImageBuffer* direction = nullptr,
                               int threads = 0, WearMask mask = {});
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

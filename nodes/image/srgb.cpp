@@ -5,7 +5,10 @@
 #include <limits>
 #include <vector>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 double srgb_decode(double e) {
   if (e <= 0.04045) return e / 12.92;
@@ -163,4 +166,5 @@ const float* srgb16_decode_table() {
   return t.data();
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,10 @@
 // decision thresholds instead of a pow() per channel, so writing a 4K RGBA PNG does not cost 50M pow calls.
 #include <cstdint>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Reference curves in double (used to build the tables and by tests).
 double srgb_decode(double encoded);  // display value -> linear
@@ -38,4 +41,5 @@ inline uint16_t quantize16(float x) {
   return uint16_t(x * 65535.f + 0.5f);
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

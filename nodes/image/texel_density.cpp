@@ -5,8 +5,10 @@
 #include <stdexcept>
 
 #include "image/island_map.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 std::vector<double> island_world_per_uv(const std::vector<glm::vec3>& positions,
                                         const std::vector<glm::uvec3>& mesh_triangles,
@@ -48,4 +50,5 @@ ImageBuffer world_per_uv_map(const std::vector<glm::vec3>& positions,
   return out;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

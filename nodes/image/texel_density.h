@@ -13,7 +13,8 @@
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // sqrt(world area / UV area) of each island of `layout` (indexed by island id; 0 for an id without
 // triangles of positive UV area). `positions` are world-space points indexed by `mesh_triangles`,
@@ -28,4 +29,5 @@ ImageBuffer world_per_uv_map(const std::vector<glm::vec3>& positions,
                              const std::vector<glm::uvec3>& mesh_triangles, const UvLayout& layout, int width,
                              int height, int udim = 1001, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,10 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct TrianglePoint {
   glm::vec3 point;  // closest point
@@ -164,4 +167,5 @@ inline TrianglePoint closest_on_prepared(const glm::vec3& p, const PreparedTrian
   return {t.a + ab * v + ac * w, v, w};
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

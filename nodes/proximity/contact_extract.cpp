@@ -11,7 +11,8 @@
 #include "proximity/uv_islands.h"
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 float effective_penetration(const ProximitySettings& s) {
   return s.penetration < 0.f ? 0.5f * s.threshold : s.penetration;
@@ -213,4 +214,5 @@ StreamResult filter_contact_stream(std::shared_ptr<const Samples> samples, const
   return result;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -26,7 +26,8 @@
 #include "scene/samples.h"
 #include "texgraph/contacts.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct ProximitySettings {
   float threshold = 1.5f;
@@ -63,4 +64,5 @@ struct StreamResult {
 };
 StreamResult filter_contact_stream(std::shared_ptr<const Samples> samples, const ProximitySettings& settings);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

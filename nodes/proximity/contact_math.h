@@ -19,7 +19,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 enum class Side { Outer, Both };
 enum class NormalSource { Geometric, Shading };
@@ -103,4 +106,5 @@ inline double sample_interval(const std::vector<double>& times, size_t t) {
   return times.size() > 1 ? times[1] - times[0] : 0.0;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

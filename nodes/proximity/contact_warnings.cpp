@@ -6,8 +6,10 @@
 
 #include "proximity/scratchee_model.h"
 #include "scene/length_units.h"
+#include "texgraph/export.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 namespace {
 
@@ -115,4 +117,5 @@ std::vector<std::string> no_contacts_warning(const Samples& samples, double thre
   return out;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

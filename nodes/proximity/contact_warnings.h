@@ -10,7 +10,8 @@
 #include "texgraph/contacts.h"
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 // The threshold param (a number in scene units or a length such as "2mm") in scene units, converted
 // with the scene's declared unit. Throws NodeError("threshold", ...).
@@ -35,4 +36,5 @@ std::vector<std::string> setup_warnings(const Samples& samples, double threshold
 // faster than min_speed) and the closest approach seen. Empty when there are no pairs or times.
 std::vector<std::string> no_contacts_warning(const Samples& samples, double threshold, float min_speed);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

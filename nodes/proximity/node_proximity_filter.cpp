@@ -5,7 +5,7 @@
 #include "scene/length_units.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 ParamSpec param(std::string name, ParamType type, json value, std::string doc) {
@@ -95,4 +95,4 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

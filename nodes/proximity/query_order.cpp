@@ -5,7 +5,10 @@
 #include <cmath>
 #include <glm/common.hpp>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 bool finite(const glm::vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
@@ -82,4 +85,5 @@ std::span<const uint32_t> SpatialOrder::operator()(std::span<const glm::vec3> po
   return order_;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

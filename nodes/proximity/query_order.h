@@ -10,7 +10,10 @@
 #include <span>
 #include <vector>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 class SpatialOrder {
  public:
@@ -28,4 +31,5 @@ class SpatialOrder {
   bool identity_ = true;
 };
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

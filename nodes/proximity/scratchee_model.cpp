@@ -11,7 +11,8 @@
 #include "proximity/uv_islands.h"
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 glm::vec3 transform_point(const glm::mat4& m, const glm::vec3& p) { return glm::vec3(m * glm::vec4(p, 1.f)); }
@@ -346,4 +347,5 @@ bool ScratcheeCursor::segment_blocked(const glm::vec3& a, const glm::vec3& b, fl
   return world_bvh_.segment_blocked(a, b, trim);
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -25,7 +25,8 @@
 #include "texgraph/contacts.h"
 #include "texgraph/huge_page_allocator.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct SurfaceHit {
   uint32_t triangle = 0;
@@ -162,4 +163,5 @@ struct ScratcheeSetup {
 };
 ScratcheeSetup make_scratchee_setup(const Samples& samples);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

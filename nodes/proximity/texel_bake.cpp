@@ -17,7 +17,8 @@
 #include "proximity/uv_islands.h"
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 struct Box {
@@ -521,4 +522,5 @@ StreamResult texel_contact_stream(std::shared_ptr<const Samples> samples, const 
   return result;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

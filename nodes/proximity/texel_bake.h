@@ -24,8 +24,10 @@
 #include <cstddef>
 
 #include "proximity/contact_extract.h"
+#include "texgraph/export.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct TexelSettings {
   float threshold = 1.5f;
@@ -44,4 +46,5 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
 // The same contacts as a stream (see filter_contact_stream).
 StreamResult texel_contact_stream(std::shared_ptr<const Samples> samples, const TexelSettings& settings);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,10 @@
 #include <map>
 #include <stdexcept>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 namespace {
 
@@ -108,4 +111,5 @@ TexelSet rasterize_texels(const std::vector<glm::vec2>& uv, const std::vector<gl
   return out;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

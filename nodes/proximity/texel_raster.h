@@ -11,7 +11,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct Texel {
   uint32_t triangle;
@@ -36,4 +39,5 @@ struct TexelSet {
 TexelSet rasterize_texels(const std::vector<glm::vec2>& uv, const std::vector<glm::uvec3>& triangles,
                           int width, int height, int block = 8);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,7 +13,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 namespace {
 
@@ -283,4 +284,5 @@ void stream_contacts(const ChunkSource& source, size_t t_begin, size_t t_end, co
       progress);
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

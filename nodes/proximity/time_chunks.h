@@ -16,7 +16,8 @@
 #include "texgraph/contacts.h"
 #include "texgraph/huge_page_allocator.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 // One contact as a compute stage writes it: a cache line, so a chunk fills one write stream with one
 // capacity check per contact; the in-order merge transposes records into Contacts' arrays.
@@ -164,4 +165,5 @@ void reserve_chunk_records(ChunkContacts& chunk, size_t queries);
 // once or twice instead of doubling from empty (capacity only: never changes results).
 void reserve_for_chunk(ChunkContacts& chunk, size_t done, size_t total);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,7 +13,8 @@
 #include "proximity/closest_point.h"
 #include "texgraph/huge_page_allocator.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 // One device per process: creating a device costs milliseconds and Embree shares TBB's threads anyway.
@@ -226,4 +227,5 @@ size_t TriangleBvh::triangle_count() const { return impl_->nt; }
 const glm::vec3* TriangleBvh::vertices() const { return impl_->vertices.data(); }
 const glm::uvec3* TriangleBvh::triangles() const { return impl_->triangles.data(); }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

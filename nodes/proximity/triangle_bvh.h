@@ -14,7 +14,10 @@
 #include <utility>
 #include <vector>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct ClosestHit {
   uint32_t triangle = std::numeric_limits<uint32_t>::max();
@@ -67,4 +70,5 @@ class TriangleBvh {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 
 #include "texgraph/huge_page_allocator.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 // Scratch arrays on huge pages: a 1M-triangle scratchee needs 100 MB of them, faulted in once per run.
 namespace {
 
@@ -118,4 +119,5 @@ std::shared_ptr<UvLayout> make_uv_layout(const TriMesh& mesh, int uv_set) {
   return layout;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

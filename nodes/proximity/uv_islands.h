@@ -10,7 +10,8 @@
 #include "scene/samples.h"
 #include "texgraph/contacts.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 // Island id per triangle. Triangles with out-of-range indices must have been rejected before.
 std::vector<uint32_t> uv_islands(const TriMesh& mesh, int uv_set);
@@ -19,4 +20,5 @@ std::vector<uint32_t> uv_islands(const TriMesh& mesh, int uv_set);
 // contact's triangle indexes layout.triangles too) and island ids.
 std::shared_ptr<UvLayout> make_uv_layout(const TriMesh& mesh, int uv_set);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 glm::dquat slerp_shortest(const glm::dquat& a, glm::dquat const& b_in, double u) {
   glm::dquat b = b_in;
@@ -120,4 +123,5 @@ bool transform_animated(const Scene& scene, uint32_t node) {
   return false;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Writes track.width numbers for time t. Rotation tracks (rotation = true, width 4, x y z w) slerp
 // for Linear and are normalized after Hermite interpolation for CubicSpline, as glTF specifies.
@@ -35,4 +37,5 @@ bool transform_animated(const Scene& scene, uint32_t node);
 
 glm::dmat4 compose_trs(const glm::dvec3& t, const glm::dquat& r, const glm::dvec3& s);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,7 +15,8 @@
 #include "scene/gltf_animation.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace fs = std::filesystem;
 
@@ -340,4 +341,5 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   return scene;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

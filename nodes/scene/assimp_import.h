@@ -7,8 +7,10 @@
 #include <memory>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct ImportOptions {
   double fps = 0;  // > 0 overrides the file's frame rate; 0: the file's, or 24 if it has none
@@ -21,4 +23,5 @@ std::shared_ptr<Scene> import_scene_file(const std::filesystem::path& file, cons
 // Lower-case extensions import_scene_file accepts (".gltf", ...).
 const std::vector<std::string>& supported_scene_extensions();
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,8 @@
 #include "scene/primitives.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -136,4 +137,5 @@ std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& p, const Pendul
   return scene;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

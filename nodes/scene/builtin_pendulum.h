@@ -25,8 +25,10 @@
 #include <memory>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Geometry of the set-up, in scene units (read by tests that check maps against it).
 struct PendulumGeometry {
@@ -74,4 +76,5 @@ void pendulum_lift(const PendulumParams& p, double t, double& lift, double& rate
 std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& params,
                                            const PendulumGeometry& geometry = {});
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,8 @@
 #include "scene/primitives.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -100,4 +101,5 @@ std::shared_ptr<Scene> make_robot_scene(const RobotParams& p, const RobotGeometr
   return scene;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

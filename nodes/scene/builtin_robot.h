@@ -14,8 +14,10 @@
 #include <memory>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct RobotGeometry {
   double body_radius = 3.0, body_height = 8.0;
@@ -43,4 +45,5 @@ struct RobotParams {
 
 std::shared_ptr<Scene> make_robot_scene(const RobotParams& params, const RobotGeometry& geometry = {});
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,7 +10,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -145,4 +146,5 @@ void check_collada_layout(const std::filesystem::path& file) {
   check_collada_layout(text, file);
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <string_view>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Throws NodeError("source", ...) naming the file, the element and what is wrong. `text` is the file's
 // contents; `file` names it in the message.
@@ -17,4 +20,5 @@ void check_collada_layout(std::string_view text, const std::filesystem::path& fi
 // The same for a file on disk (unreadable files are left for the importer to report).
 void check_collada_layout(const std::filesystem::path& file);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

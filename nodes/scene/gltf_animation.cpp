@@ -11,7 +11,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -543,4 +544,5 @@ void apply_gltf_animations(const GltfDocument& doc, Scene& scene) {
   scene.time_end = any ? t1 : 0;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 enum class GltfPath { Translation, Rotation, Scale, Weights };
 
@@ -57,4 +59,5 @@ void apply_gltf_animations(const GltfDocument& doc, Scene& scene);
 // Standard base64 (RFC 4648); whitespace ignored. Throws std::runtime_error on bad input.
 std::vector<unsigned char> decode_base64(std::string_view text);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 #include "scene/primitives.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 bool is_host_source(const std::string& source) { return source.rfind(kHostPrefix, 0) == 0; }
 
@@ -172,4 +173,5 @@ std::string host_scene_fingerprint(const std::string& source) {
   }
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,7 +15,8 @@
 #include "scene/scene_model.h"
 #include "texgraph/hash.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 inline constexpr const char* kHostPrefix = "host:";
 bool is_host_source(const std::string& source);
@@ -36,14 +37,16 @@ struct HostObject {
 // sequence over `frames` (frame numbers, ascending), time = frame / fps. Objects whose positions are
 // the same in every frame are stored once. Throws NodeError("source", ...) naming the object for
 // inconsistent arrays (counts, indices out of range, non-finite numbers).
-std::shared_ptr<Scene> build_host_scene(const std::string& name, double fps,
-                                        const std::vector<double>& frames, std::vector<HostObject> objects);
+// Exported (TEXGRAPH_API) for the Python module's texgraph.Scene; not installed: no ABI promise.
+TEXGRAPH_API std::shared_ptr<Scene> build_host_scene(const std::string& name, double fps,
+                                                     const std::vector<double>& frames,
+                                                     std::vector<HostObject> objects);
 
 // The registry scene.load reads "host:NAME" from. Registering a name again replaces its scene; an
 // evaluation already running keeps the scene it started with. Thread-safe.
-void register_host_scene(const std::string& name, std::shared_ptr<const Scene> scene);
-bool unregister_host_scene(const std::string& name);
-std::vector<std::string> host_scene_names();
+TEXGRAPH_API void register_host_scene(const std::string& name, std::shared_ptr<const Scene> scene);
+TEXGRAPH_API bool unregister_host_scene(const std::string& name);
+TEXGRAPH_API std::vector<std::string> host_scene_names();
 
 struct HostScene {
   std::shared_ptr<const Scene> scene;
@@ -54,4 +57,5 @@ HostScene find_host_scene(const std::string& source);
 // The content hash's hex, or a marker that none is registered (then compute reports the error).
 std::string host_scene_fingerprint(const std::string& source);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -16,7 +16,8 @@
 #include "texgraph/hash.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct LazySamples::Object {
   uint32_t node = 0;  // the node that places every part when rigid
@@ -698,4 +699,5 @@ ValuePtr LazySamples::read(std::istream& i) {
 
 TEXGRAPH_REGISTER_VALUE("samples", LazySamples::read);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

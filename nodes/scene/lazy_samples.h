@@ -18,8 +18,10 @@
 #include "scene/scene_model.h"
 #include "scene/skinning.h"
 #include "scene/surface_sampling.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 enum class SamplingMode { Vertices, Surface };
 
@@ -121,4 +123,5 @@ class LazySamples final : public Samples {
   std::vector<uint64_t> subset_;
 };
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct Length {
   double value = 0;   // in `unit`
@@ -99,4 +100,5 @@ inline std::string describe_length(double scene_units, double metres_per_unit) {
   return s;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

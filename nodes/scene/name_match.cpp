@@ -4,7 +4,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 std::string_view strip_namespace(std::string_view name) {
   const size_t colon = name.rfind(':');
@@ -115,4 +116,5 @@ std::vector<uint32_t> match_objects(const Scene& scene, const std::vector<std::s
   return out;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

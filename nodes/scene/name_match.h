@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // "a:b:name" -> "name".
 std::string_view strip_namespace(std::string_view name);
@@ -24,4 +26,5 @@ bool name_matches(std::string_view pattern, std::string_view name);
 std::vector<uint32_t> match_objects(const Scene& scene, const std::vector<std::string>& patterns,
                                     const std::string& param);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,7 +5,7 @@
 #include "texgraph/node.h"
 #include "texgraph/part_set.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 scene::SampleSettings settings_from(const ParamView& p);
@@ -137,4 +137,4 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,7 @@
 #include "scene/scene_load.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 NodeSpec spec() {
@@ -91,4 +91,4 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

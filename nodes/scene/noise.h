@@ -3,7 +3,10 @@
 // Maya noise node the thesis wired into a joint's rotation. Same seed and x, same value, everywhere.
 #include <cstdint>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct NoiseSample {
   double value = 0;  // roughly in [-1, 1] (the lattice gradients are in [-1, 1]; scaled by 2)
@@ -17,4 +20,5 @@ uint64_t mix64(uint64_t x);
 // Uniform double in [0, 1) from a hash.
 inline double unit_from_hash(uint64_t h) { return double(h >> 11) * (1.0 / 9007199254740992.0); }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

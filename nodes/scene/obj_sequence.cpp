@@ -11,7 +11,8 @@
 #include "scene/primitives.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace fs = std::filesystem;
 
@@ -265,4 +266,5 @@ std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const Import
   return scene;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

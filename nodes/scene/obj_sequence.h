@@ -12,8 +12,10 @@
 
 #include "scene/assimp_import.h"
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // The file name contains a run of '#' standing for the frame number's digits.
 bool is_sequence_pattern(const std::string& source);
@@ -43,4 +45,5 @@ struct ObjFile {
 };
 ObjFile parse_obj(const std::filesystem::path& file, const std::string& default_name);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,8 @@
 #include "scene/name_match.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -238,4 +239,5 @@ std::vector<ScenePart> select_parts(const Scene& scene, const std::vector<std::s
   return out;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -15,8 +15,10 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Some triangles of one mesh placed by one node (all of them when `all`).
 struct PartPiece {
@@ -56,4 +58,5 @@ std::vector<std::string> joint_names(const Scene& scene);
 // mesh is not skinned).
 std::vector<int32_t> dominant_joints(const Scene& scene, uint32_t mesh);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,10 @@
 #include <numbers>
 #include <tuple>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 void compute_normals(SceneMesh& m) {
   std::vector<glm::dvec3> acc(m.positions.size(), glm::dvec3(0.0));
@@ -91,69 +94,70 @@ SceneMesh make_box_grid(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, i
   return m;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
 
-namespace texgraph::scene {
+    TEXGRAPH_BEGIN_NAMESPACE namespace scene {
+  SceneMesh make_cylinder(const std::string& name, double r, double y0, double y1, int around, int along) {
+    SceneMesh m;
+    m.name = name;
+    m.uv_sets.resize(1);
+    m.uv_set_names = {"map1"};
+    for (int j = 0; j <= along; ++j)
+      for (int i = 0; i <= around; ++i) {
+        const double a = 2 * std::numbers::pi * i / around, y = y0 + (y1 - y0) * j / along;
+        // angle a from +X toward -Z: (cos a, -sin a) in (x, z)
+        m.positions.emplace_back(float(r * std::cos(a)), float(y), float(-r * std::sin(a)));
+        m.normals.emplace_back(float(std::cos(a)), 0.f, float(-std::sin(a)));
+        m.uv_sets[0].emplace_back(float(double(i) / around), float(double(j) / along));
+      }
+    auto id = [around](int i, int j) { return uint32_t(j * (around + 1) + i); };
+    for (int j = 0; j < along; ++j)
+      for (int i = 0; i < around; ++i) {
+        // Counter-clockwise seen from outside: (i, j), (i+1, j), (i+1, j+1).
+        m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));
+        m.triangles.emplace_back(id(i, j), id(i + 1, j + 1), id(i, j + 1));
+      }
+    return m;
+  }
 
-SceneMesh make_cylinder(const std::string& name, double r, double y0, double y1, int around, int along) {
-  SceneMesh m;
-  m.name = name;
-  m.uv_sets.resize(1);
-  m.uv_set_names = {"map1"};
-  for (int j = 0; j <= along; ++j)
-    for (int i = 0; i <= around; ++i) {
-      const double a = 2 * std::numbers::pi * i / around, y = y0 + (y1 - y0) * j / along;
-      // angle a from +X toward -Z: (cos a, -sin a) in (x, z)
-      m.positions.emplace_back(float(r * std::cos(a)), float(y), float(-r * std::sin(a)));
-      m.normals.emplace_back(float(std::cos(a)), 0.f, float(-std::sin(a)));
-      m.uv_sets[0].emplace_back(float(double(i) / around), float(double(j) / along));
-    }
-  auto id = [around](int i, int j) { return uint32_t(j * (around + 1) + i); };
-  for (int j = 0; j < along; ++j)
-    for (int i = 0; i < around; ++i) {
-      // Counter-clockwise seen from outside: (i, j), (i+1, j), (i+1, j+1).
-      m.triangles.emplace_back(id(i, j), id(i + 1, j), id(i + 1, j + 1));
-      m.triangles.emplace_back(id(i, j), id(i + 1, j + 1), id(i, j + 1));
-    }
-  return m;
-}
+  SceneMesh make_uv_box(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, int along) {
+    SceneMesh m;
+    m.name = name;
+    m.uv_sets.resize(1);
+    m.uv_set_names = {"map1"};
+    const double margin = 0.02;
+    int island = 0;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side = 0; side < 2; ++side, ++island) {
+        const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+        const int nb = b == 1 ? along : 1, nc = c == 1 ? along : 1;
+        const glm::dvec2 origin(double(island % 3) / 3, double(island / 3) / 2);
+        const uint32_t base = uint32_t(m.positions.size());
+        for (int v = 0; v <= nc; ++v)
+          for (int u = 0; u <= nb; ++u) {
+            glm::dvec3 p;
+            p[axis] = side ? hi[axis] : lo[axis];
+            // b x c = +axis: on the -axis side run b backwards so the face (and its UVs) stay
+            // counter-clockwise seen from outside, without mirrored islands.
+            p[b] = side ? lo[b] + (hi[b] - lo[b]) * u / nb : hi[b] - (hi[b] - lo[b]) * u / nb;
+            p[c] = lo[c] + (hi[c] - lo[c]) * v / nc;
+            m.positions.emplace_back(p);
+            m.uv_sets[0].emplace_back(float(origin.x + margin + (1.0 / 3 - 2 * margin) * u / nb),
+                                      float(origin.y + margin + (0.5 - 2 * margin) * v / nc));
+          }
+        for (int v = 0; v < nc; ++v)
+          for (int u = 0; u < nb; ++u) {
+            uint32_t q[4] = {base + uint32_t(v * (nb + 1) + u), base + uint32_t(v * (nb + 1) + u + 1),
+                             base + uint32_t((v + 1) * (nb + 1) + u + 1),
+                             base + uint32_t((v + 1) * (nb + 1) + u)};
+            m.triangles.emplace_back(q[0], q[1], q[2]);
+            m.triangles.emplace_back(q[0], q[2], q[3]);
+          }
+      }
+    compute_normals(m);  // per face: the faces do not share vertices
+    return m;
+  }
 
-SceneMesh make_uv_box(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, int along) {
-  SceneMesh m;
-  m.name = name;
-  m.uv_sets.resize(1);
-  m.uv_set_names = {"map1"};
-  const double margin = 0.02;
-  int island = 0;
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side, ++island) {
-      const int b = (axis + 1) % 3, c = (axis + 2) % 3;
-      const int nb = b == 1 ? along : 1, nc = c == 1 ? along : 1;
-      const glm::dvec2 origin(double(island % 3) / 3, double(island / 3) / 2);
-      const uint32_t base = uint32_t(m.positions.size());
-      for (int v = 0; v <= nc; ++v)
-        for (int u = 0; u <= nb; ++u) {
-          glm::dvec3 p;
-          p[axis] = side ? hi[axis] : lo[axis];
-          // b x c = +axis: on the -axis side run b backwards so the face (and its UVs) stay
-          // counter-clockwise seen from outside, without mirrored islands.
-          p[b] = side ? lo[b] + (hi[b] - lo[b]) * u / nb : hi[b] - (hi[b] - lo[b]) * u / nb;
-          p[c] = lo[c] + (hi[c] - lo[c]) * v / nc;
-          m.positions.emplace_back(p);
-          m.uv_sets[0].emplace_back(float(origin.x + margin + (1.0 / 3 - 2 * margin) * u / nb),
-                                    float(origin.y + margin + (0.5 - 2 * margin) * v / nc));
-        }
-      for (int v = 0; v < nc; ++v)
-        for (int u = 0; u < nb; ++u) {
-          uint32_t q[4] = {base + uint32_t(v * (nb + 1) + u), base + uint32_t(v * (nb + 1) + u + 1),
-                           base + uint32_t((v + 1) * (nb + 1) + u + 1),
-                           base + uint32_t((v + 1) * (nb + 1) + u)};
-          m.triangles.emplace_back(q[0], q[1], q[2]);
-          m.triangles.emplace_back(q[0], q[2], q[3]);
-        }
-    }
-  compute_normals(m);  // per face: the faces do not share vertices
-  return m;
-}
-
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

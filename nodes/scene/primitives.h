@@ -4,8 +4,10 @@
 #include <glm/vec3.hpp>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Square grid in the XZ plane at y = 0, centred at the origin, normal +Y, `segments` quads a side.
 // UV set "map1": u = 0.5 + x / size, v = 0.5 - z / size (seen from above with -Z up, U right, V up).
@@ -27,4 +29,5 @@ SceneMesh make_cylinder(const std::string& name, double r, double y0, double y1,
 // in the unit square (faces -X, +X, -Y / +Y, -Z, +Z), each island inset by a small margin.
 SceneMesh make_uv_box(const std::string& name, glm::dvec3 lo, glm::dvec3 hi, int along);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

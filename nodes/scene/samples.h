@@ -11,7 +11,7 @@
 
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 struct TriMesh {
   std::vector<glm::vec3> positions;
@@ -70,4 +70,4 @@ class Samples : public Value {
   }
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

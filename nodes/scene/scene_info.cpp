@@ -8,8 +8,10 @@
 #include "scene/animation_eval.h"
 #include "scene/part_select.h"
 #include "scene/skinning.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -159,4 +161,5 @@ std::string scene_info_text(const json& info) {
   return o.str();
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,9 +7,11 @@
 #include "scene/scene_model.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 json scene_info(const Scene& scene);
 std::string scene_info_text(const json& info);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

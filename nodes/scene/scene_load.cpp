@@ -12,7 +12,8 @@
 #include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace fs = std::filesystem;
 
@@ -114,4 +115,5 @@ std::string source_fingerprint(const std::string& source) {
   return out;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

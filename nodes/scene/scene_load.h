@@ -7,8 +7,10 @@
 
 #include "scene/builtin_pendulum.h"
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct LoadOptions {
   // Built-in scenes only (ignored for files).
@@ -31,4 +33,5 @@ const std::vector<std::string>& builtin_scene_names();
 // path, size and modification time. Empty for builtins and self-contained files.
 std::string source_fingerprint(const std::string& source);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 const char* interpolation_name(Interpolation i) {
   switch (i) {
@@ -408,6 +409,7 @@ void validate_scene(const Scene& s, const std::string& param) {
       throw NodeError(param, "sequence frames are not ascending");
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
 
-TEXGRAPH_REGISTER_VALUE("scene", texgraph::scene::Scene::read);
+    TEXGRAPH_REGISTER_VALUE("scene", texgraph::scene::Scene::read);

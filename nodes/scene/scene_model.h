@@ -17,7 +17,8 @@
 
 #include "texgraph/value.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Frames per second where neither the scene file nor a param says: the film rate most DCC tools default to.
 inline constexpr double kDefaultFps = 24.0;
@@ -144,4 +145,5 @@ using ScenePtr = std::shared_ptr<const Scene>;
 // offending node or mesh.
 void validate_scene(const Scene& scene, const std::string& param);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "scene/animation_eval.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 void velocity_window(const Scene& scene, double t, double& before, double& after) {
   before = t - kVelocityStep, after = t + kVelocityStep;
@@ -155,4 +157,5 @@ void MeshInstance::evaluate(const PoseRate& pose, const uint32_t* vertices, size
   }
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

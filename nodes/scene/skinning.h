@@ -14,8 +14,10 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 constexpr double kVelocityStep = 1e-3;  // seconds
 
@@ -62,4 +64,5 @@ class MeshInstance {
 // Sequence interpolation: the bracketing stored frames of frame number f and the blend factor.
 void sequence_bracket(const std::vector<double>& frames, double f, size_t& k0, size_t& k1, double& u);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

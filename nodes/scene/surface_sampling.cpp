@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "scene/noise.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 size_t surface_point_count(double area, double density) {
   if (!(area > 0) || !(density > 0)) return 0;
@@ -47,4 +49,5 @@ std::vector<SurfacePoint> sample_surface(const std::vector<AreaTriangle>& tris, 
   return out;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

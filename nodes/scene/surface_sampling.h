@@ -9,7 +9,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct AreaTriangle {
   uint32_t part = 0;  // which mesh of the object
@@ -29,4 +32,5 @@ size_t surface_point_count(double area, double density);
 std::vector<SurfacePoint> sample_surface(const std::vector<AreaTriangle>& triangles, size_t count,
                                          uint64_t seed);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,10 @@
 
 #include <cmath>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 using Kernel = CGAL::Simple_cartesian<double>;
@@ -47,4 +50,5 @@ bool flatten_lscm(const std::vector<glm::dvec3>& positions, const std::vector<gl
   return true;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Maps a connected, consistently oriented, edge-manifold triangle patch with at least one border to
 // the plane. `triangles` index `positions`. On success `uv` has one entry per position (scale and
@@ -16,4 +19,5 @@ namespace texgraph::scene {
 bool flatten_lscm(const std::vector<glm::dvec3>& positions, const std::vector<glm::uvec3>& triangles,
                   std::vector<glm::dvec2>& uv);
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

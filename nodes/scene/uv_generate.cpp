@@ -15,8 +15,10 @@
 
 #include "scene/uv_flatten.h"
 #include "scene/uv_pack.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -449,4 +451,5 @@ GeneratedUvs generate_uvs(const std::vector<glm::vec3>& positions, const std::ve
   return out;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

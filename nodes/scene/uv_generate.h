@@ -12,7 +12,10 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 struct UvGenerateOptions {
   double sharp_angle = 60;     // degrees: an edge whose two faces' normals differ by more is a seam
@@ -40,4 +43,5 @@ GeneratedUvs generate_uvs(const std::vector<glm::vec3>& positions, const std::ve
                           const std::vector<uint32_t>& weld_group = {},
                           const UvGenerateOptions& options = {});
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,8 @@
 
 #include "texgraph/hash.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -69,4 +70,5 @@ UvLayoutCacheStats uv_layout_cache_stats() {
   return kept().stats;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

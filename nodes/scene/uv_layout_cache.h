@@ -8,8 +8,10 @@
 #include <memory>
 
 #include "scene/uv_generate.h"
+#include "texgraph/export.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // generate_uvs(), or the layout it gave before for the same content (then `*reused` is set).
 // Thread-safe; throws as generate_uvs does (nothing is kept then).
@@ -25,4 +27,5 @@ struct UvLayoutCacheStats {
 };
 UvLayoutCacheStats uv_layout_cache_stats();
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

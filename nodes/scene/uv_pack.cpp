@@ -5,7 +5,10 @@
 #include <glm/common.hpp>
 #include <numeric>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -230,4 +233,5 @@ RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double pa
   return out;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,10 @@
 #include <glm/vec2.hpp>
 #include <vector>
 
-namespace texgraph::scene {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 // Rotates `points` so their bounding rectangle has the least area (and is at least as wide as it is
 // tall), then moves them so the rectangle's corner is the origin. Returns the rectangle's size.
@@ -31,4 +34,5 @@ RectanglePacking pack_rectangles(const std::vector<glm::dvec2>& sizes, double pa
 // 90 degrees counter-clockwise and moved back to the origin: orientation is kept (no mirroring).
 inline glm::dvec2 turn_in_rectangle(glm::dvec2 p, glm::dvec2 size) { return {size.y - p.y, p.x}; }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

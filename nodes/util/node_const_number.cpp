@@ -1,7 +1,7 @@
 // const.number: a number, for wiring and tests.
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 NodeSpec spec() {
   NodeSpec s;
@@ -12,7 +12,9 @@ NodeSpec spec() {
   s.cache = CachePolicy::Memory;
   return s;
 }
-void compute(ComputeContext& ctx) { ctx.set_output("value", std::make_shared<Number>(ctx.params().get_float("value"))); }
+void compute(ComputeContext& ctx) {
+  ctx.set_output("value", std::make_shared<Number>(ctx.params().get_float("value")));
+}
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,7 +1,7 @@
 // math.add: the sum of its inputs plus a constant.
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 NodeSpec spec() {
   NodeSpec s;
@@ -20,4 +20,4 @@ void compute(ComputeContext& ctx) {
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,7 +5,7 @@
 #include "gradient.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 ImageBuffer uv_gradient(int width, int height, int channels) {
   ImageBuffer b(width, height, channels);
@@ -41,4 +41,4 @@ void compute(ComputeContext& ctx) {
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

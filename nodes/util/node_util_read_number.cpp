@@ -9,7 +9,7 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 NodeSpec spec() {
   NodeSpec s;
@@ -39,4 +39,4 @@ void compute(ComputeContext& ctx) {
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

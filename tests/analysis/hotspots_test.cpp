@@ -1,8 +1,10 @@
-#include <gtest/gtest.h>
-
 #include "analysis/hotspots.h"
 
-namespace texgraph {
+#include <gtest/gtest.h>
+
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // Two blobs of known mass on an empty 100x100 map: shares and peaks are worked out by hand.
@@ -41,4 +43,4 @@ TEST(Hotspots, EmptyMapHasNone) {
 }
 
 }  // namespace
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,5 +1,7 @@
 # The symbols libtexgraph exports (nm -D --defined-only, demangled): none of a third-party library's, so a
-# host's own oneTBB, fmt, spdlog, OpenImageIO or nlohmann-json never binds to the copies inside ours.
+# host's own oneTBB, fmt, spdlog, OpenImageIO or nlohmann-json never binds to the copies inside ours, and
+# every one inside the versioned namespace texgraph::v0 (texgraph/export.h), so a later, incompatible
+# libtexgraph's symbols never bind to this one's either.
 # Run with: cmake -DLIBRARY=<libtexgraph.so> -P exported_symbols.cmake
 execute_process(COMMAND nm -D --defined-only -C ${LIBRARY} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -8,6 +10,7 @@ endif()
 string(REPLACE "\n" ";" lines "${out}")
 set(count 0)
 set(foreign "")
+set(unversioned "")
 foreach(line IN LISTS lines)
   if(line STREQUAL "")
     continue()
@@ -21,14 +24,23 @@ foreach(line IN LISTS lines)
   string(REGEX REPLACE "^.* " "" head "${head}")
   if(head MATCHES "^(tbb::|fmt::|spdlog::|OpenImageIO|OIIO|nlohmann::|Imath|embree|rtc[A-Z]|Assimp::|ai[A-Z]|CLI::|glm::|Embree)")
     list(APPEND foreign "${name}")
+  elseif(NOT head MATCHES "^texgraph::v0::")
+    list(APPEND unversioned "${name}")
   endif()
 endforeach()
 list(LENGTH foreign n_foreign)
-message(STATUS "${LIBRARY}: ${count} exported symbols, ${n_foreign} of other libraries")
+list(LENGTH unversioned n_unversioned)
+message(STATUS "${LIBRARY}: ${count} exported symbols, ${n_foreign} of other libraries, "
+               "${n_unversioned} outside texgraph::v0")
 if(n_foreign GREATER 0)
   list(SUBLIST foreign 0 20 shown)
   string(REPLACE ";" "\n  " shown "${shown}")
   message(FATAL_ERROR "libtexgraph exports ${n_foreign} symbols of other libraries, e.g.\n  ${shown}")
+endif()
+if(n_unversioned GREATER 0)
+  list(SUBLIST unversioned 0 20 shown)
+  string(REPLACE ";" "\n  " shown "${shown}")
+  message(FATAL_ERROR "libtexgraph exports ${n_unversioned} symbols outside texgraph::v0, e.g.\n  ${shown}")
 endif()
 if(count LESS 50)
   message(FATAL_ERROR "only ${count} exported symbols: is the API itself still exported?")

@@ -8,8 +8,10 @@
 
 #include "image/noise.h"
 #include "image/parallel.h"
+#include "texgraph/export.h"
 
-namespace texgraph::bench {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace bench {
 
 Contacts pendulum_contacts(size_t n, uint64_t seed) {
   Contacts c;
@@ -82,4 +84,5 @@ double peak_rss_mib() {
   return double(u.ru_maxrss) / 1024.0;
 }
 
-}  // namespace texgraph::bench
+}  // namespace bench
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,8 @@
 #include "texgraph/contacts.h"
 #include "texgraph/image.h"
 
-namespace texgraph::bench {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace bench {
 
 // n contacts in strokes of 2000 samples along noisy arcs; uv, direction and previous filled (the other
 // arrays are left empty to keep 10M contacts at 200 MB).
@@ -26,4 +27,5 @@ double rss_mib();
 // Peak resident set size of this process so far, in MiB.
 double peak_rss_mib();
 
-}  // namespace texgraph::bench
+}  // namespace bench
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

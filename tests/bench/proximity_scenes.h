@@ -11,8 +11,10 @@
 
 #include "test_meshes.h"
 #include "test_samples.h"
+#include "texgraph/export.h"
 
-namespace texgraph::bench {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace bench {
 
 // Plate 20 x 20 (20 x 20 cells, UV = unit square) at z = 0; a 1 x 1 x 4 prism subdivided 2 x 2 x 27
 // (226 vertices, the thesis' figure 4.3 B) hangs from a pivot at z = 5 and swings about y with some
@@ -70,4 +72,5 @@ inline double peak_rss_mb() {
   return double(u.ru_maxrss) / 1024.0;
 }
 
-}  // namespace texgraph::bench
+}  // namespace bench
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,8 +10,10 @@
 #include <sstream>
 
 #include "e2e_support.h"
+#include "texgraph/export.h"
 
-namespace texgraph::e2e {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace e2e {
 namespace {
 
 namespace fs = std::filesystem;
@@ -79,4 +81,5 @@ TEST(TessellationIndependence, SurfaceSamplingMatchesAcrossSubdivisionsVertexSam
 }
 
 }  // namespace
-}  // namespace texgraph::e2e
+}  // namespace e2e
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

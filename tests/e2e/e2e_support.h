@@ -6,14 +6,15 @@
 
 #include "texgraph/texgraph.h"
 
-namespace texgraph::e2e {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace e2e {
 
 inline std::string graphs_dir() { return std::string(TEXGRAPH_SOURCE_DIR) + "/graphs"; }
 
 using Settings = std::vector<std::pair<std::string, json>>;
 
-inline EvalResult run_default(Evaluator& ev, const Settings& settings, const std::vector<std::string>& outputs,
-                              int threads = 0) {
+inline EvalResult run_default(Evaluator& ev, const Settings& settings,
+                              const std::vector<std::string>& outputs, int threads = 0) {
   Graph g = Graph::load_file(graphs_dir() + "/scratch_default.json");
   for (auto& [k, v] : settings) g.set(k, v);
   g.set_outputs(outputs);
@@ -33,4 +34,5 @@ inline CacheOptions memory_only() {
   return c;
 }
 
-}  // namespace texgraph::e2e
+}  // namespace e2e
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -10,8 +10,10 @@
 
 #include "e2e_support.h"
 #include "scene/builtin_pendulum.h"
+#include "texgraph/export.h"
 
-namespace texgraph::e2e {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace e2e {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -32,7 +34,8 @@ Circle fit_circle(const std::vector<glm::dvec2>& p) {
     r = 0;
     for (auto& q : p) r += glm::length(q - c);
     r /= double(p.size());
-    // With r eliminated, the Gauss-Newton step for c solves (J^T J) dc = -J^T e, J_i = -(q_i - c)/|q_i - c| + mean.
+    // With r eliminated, the Gauss-Newton step for c solves (J^T J) dc = -J^T e, J_i = -(q_i - c)/|q_i - c| +
+    // mean.
     glm::dvec2 mean_u(0);
     for (auto& q : p) mean_u += (q - c) / glm::length(q - c);
     mean_u /= double(p.size());
@@ -66,7 +69,8 @@ std::vector<glm::dvec2> uvs(const Contacts& c) {
 // Fraction of empty bins between the first and last occupied one.
 double empty_fraction(const std::vector<double>& values, double bin) {
   if (values.empty()) return 1;
-  double lo = *std::min_element(values.begin(), values.end()), hi = *std::max_element(values.begin(), values.end());
+  double lo = *std::min_element(values.begin(), values.end()),
+         hi = *std::max_element(values.begin(), values.end());
   size_t n = size_t((hi - lo) / bin) + 1;
   std::vector<int> count(n, 0);
   for (double v : values) count[std::min(n - 1, size_t((v - lo) / bin))]++;
@@ -167,4 +171,5 @@ TEST(PendulumMap, VertexSamplingMarksEdgesSurfaceSamplingCoversTheWidth) {
 }
 
 }  // namespace
-}  // namespace texgraph::e2e
+}  // namespace e2e
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

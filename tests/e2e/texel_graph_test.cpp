@@ -6,8 +6,10 @@
 #include <cmath>
 
 #include "e2e_support.h"
+#include "texgraph/export.h"
 
-namespace texgraph::e2e {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace e2e {
 namespace {
 
 const ImageBuffer& hist_of(Evaluator& ev, const std::string& graph, const Settings& settings) {
@@ -54,4 +56,5 @@ TEST(TexelGraph, CoversEveryTexelThatSurfaceSamplesReachCountingOncePerFrame) {
 }
 
 }  // namespace
-}  // namespace texgraph::e2e
+}  // namespace e2e
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,8 +7,10 @@
 #include "export/pbr_material.h"
 #include "export/tangents.h"
 #include "export/vertex_wear.h"
+#include "texgraph/export.h"
 
-namespace texgraph::gltf {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 namespace {
 
 uint32_t u32_at(const std::string& s, size_t at) {
@@ -151,4 +153,5 @@ TEST(Tangents, FollowUAndSignFollowsVUpTheImage) {
 }
 
 }  // namespace
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

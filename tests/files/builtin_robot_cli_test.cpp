@@ -10,8 +10,10 @@
 #include <gtest/gtest.h>
 
 #include "graphrun_support.h"
+#include "texgraph/export.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 TEST(BuiltinRobotCli, DefaultGraphOnTheRobotExitsZeroWithContactsWhereTheArmSweeps) {
@@ -43,4 +45,5 @@ TEST(BuiltinRobotCli, DefaultGraphOnTheRobotExitsZeroWithContactsWhereTheArmSwee
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -24,7 +24,8 @@
 #include "scene_files.h"
 #include "texgraph/texgraph.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 constexpr int kRes = 1024;  // the layout's padding is 4 texels here
@@ -256,4 +257,5 @@ TEST(GeneratedUv, BoxAnimatedSampleGetsMaps) {
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

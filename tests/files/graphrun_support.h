@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "scene_files.h"
+#include "texgraph/export.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 
 struct CommandResult {
   int exit_code = -1;
@@ -90,4 +92,5 @@ inline LitBox lit_box(const Picture& p) {
   return b;
 }
 
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

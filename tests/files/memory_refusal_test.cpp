@@ -10,7 +10,8 @@
 #include "graphrun_support.h"
 #include "texgraph/texgraph.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 size_t files_under(const fs::path& dir) {
@@ -126,4 +127,5 @@ TEST(MemoryRefusal, MaxMemoryFlagTakesSizesWithUnits) {
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

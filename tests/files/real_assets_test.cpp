@@ -18,7 +18,8 @@
 #include "scene/scene_load.h"
 #include "texgraph/node.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 using scene::LazySamples;
@@ -468,4 +469,5 @@ TEST(RealAssets, KhronosCesiumManPartsByJoint) {
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -24,8 +24,10 @@
 #include <cmath>
 
 #include "graphrun_support.h"
+#include "texgraph/export.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 // Box [-1, 1]^3 with 4 vertices per face (per-face UVs, as exporters split them), wound outwards:
@@ -175,4 +177,5 @@ TEST(RealExport, GlbWithNamespacedArmAndPngBaseRunsThroughGraphrun) {
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

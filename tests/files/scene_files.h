@@ -15,7 +15,10 @@
 #include <string>
 #include <vector>
 
-namespace texgraph::files {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -288,4 +291,5 @@ inline std::string obj_vt(const Vec2& t) {
   return b;
 }
 
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -17,7 +17,8 @@
 #include "graphrun_support.h"
 #include "texgraph/part_set.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 std::string bench_gltf() {
@@ -162,4 +163,5 @@ TEST(TextureSets, FolderNamesAreOnePathComponentEach) {
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

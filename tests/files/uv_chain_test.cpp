@@ -29,7 +29,8 @@
 #include "scene_files.h"
 #include "texgraph/texgraph.h"
 
-namespace texgraph::files {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace files {
 namespace {
 
 constexpr int kW = 8, kH = 7;
@@ -216,27 +217,29 @@ TEST(UvChain, ObjSequenceContactsAlongTheFrames) {
 }
 
 }  // namespace
-}  // namespace texgraph::files
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
 
-namespace texgraph::files {
-namespace {
+    TEXGRAPH_BEGIN_NAMESPACE namespace files {
+  namespace {
 
-// docs/conventions.md: "texel (x, y) of an output is the texel of the scratchee's base texture that the
-// scene's material shows at that point". Here the material reads its texture through TEXCOORD_1, so at
-// frame 12 that is the texel (5, 0) derived above, not TEXCOORD_0's (floor(0.1 * 8), floor(0.7 * 7)) = (0,
-// 4). Nothing in the graph names a UV set: animation.sample's uv_set "auto" follows the material.
-TEST(UvChain, GltfMaterialOnSecondUvSetLinesUpWithItsTexture) {
-  TempDir dir("uv-gltf-texcoord1");
-  write_gltf_texture_on_second_uv_set(dir);
-  expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12));
-}
+  // docs/conventions.md: "texel (x, y) of an output is the texel of the scratchee's base texture that the
+  // scene's material shows at that point". Here the material reads its texture through TEXCOORD_1, so at
+  // frame 12 that is the texel (5, 0) derived above, not TEXCOORD_0's (floor(0.1 * 8), floor(0.7 * 7)) = (0,
+  // 4). Nothing in the graph names a UV set: animation.sample's uv_set "auto" follows the material.
+  TEST(UvChain, GltfMaterialOnSecondUvSetLinesUpWithItsTexture) {
+    TempDir dir("uv-gltf-texcoord1");
+    write_gltf_texture_on_second_uv_set(dir);
+    expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12));
+  }
 
-// The UV data arrives intact: naming the set by hand gives the right texel (the workaround today).
-TEST(UvChain, GltfSecondUvSetPickedByHand) {
-  TempDir dir("uv-gltf-texcoord1-hand");
-  write_gltf_texture_on_second_uv_set(dir);
-  expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12, "1"));
-}
+  // The UV data arrives intact: naming the set by hand gives the right texel (the workaround today).
+  TEST(UvChain, GltfSecondUvSetPickedByHand) {
+    TempDir dir("uv-gltf-texcoord1-hand");
+    write_gltf_texture_on_second_uv_set(dir);
+    expect_single_frame(run_chain(dir.path(), "lightmapped.gltf", "tool", 12, 12, "1"));
+  }
 
-}  // namespace
-}  // namespace texgraph::files
+  }  // namespace
+}  // namespace files
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

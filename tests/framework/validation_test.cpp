@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "support.h"
+#include "texgraph/export.h"
 
 namespace {
 
@@ -600,7 +601,7 @@ TEST(Validation, ParamsCheckedTogetherSeeValuesFromSet) {
 
 }  // namespace
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // Node docs as tables and lists show them: the first sentence, not cut inside an abbreviation or
@@ -617,4 +618,4 @@ TEST(FirstSentence, EndsAtAFullStopNotAtAnAbbreviation) {
 }
 
 }  // namespace
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

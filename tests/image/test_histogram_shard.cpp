@@ -4,8 +4,10 @@
 #include <sstream>
 
 #include "image/histogram_shard.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 namespace {
 
 // Every time in exactly one shard, shards contiguous and in order, sizes within one of each other: checked
@@ -73,4 +75,5 @@ TEST(HistogramPartial, RoundTripsAndRefusesTruncatedOrPaddedData) {
 }
 
 }  // namespace
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

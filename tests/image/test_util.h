@@ -8,7 +8,8 @@
 
 #include "texgraph/image.h"
 
-namespace texgraph::testing {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace testing {
 
 inline ImageBuffer random_image(int w, int h, int c, uint32_t seed, bool integers = false,
                                 float zero_fraction = 0.f) {
@@ -88,4 +89,5 @@ inline float max_rel_diff(const ImageBuffer& a, const ImageBuffer& b) {
   return m;
 }
 
-}  // namespace texgraph::testing
+}  // namespace testing
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -18,8 +18,9 @@
 #include "proximity/texel_bake.h"
 #include "test_meshes.h"
 #include "test_samples.h"
+#include "texgraph/export.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 using imaging::HistogramAccumulator;
@@ -293,4 +294,4 @@ TEST(MergeableSums, AccumulationsWithDifferentParamsDoNotMerge) {
 }
 
 }  // namespace
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

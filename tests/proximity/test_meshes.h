@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "scene/samples.h"
+#include "texgraph/export.h"
 
-namespace texgraph::test {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace test {
 
 // nx x ny cells over [x0, x0 + sx] x [y0, y0 + sy] at height z, normal +z, UV = the unit square
 // mapped over the plate (or over `uv0`..`uv1`).
@@ -228,4 +230,5 @@ inline std::vector<RefHit> near_ties(const glm::dvec3& p, const std::vector<glm:
   return out;
 }
 
-}  // namespace texgraph::test
+}  // namespace test
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "scene/samples.h"
+#include "texgraph/export.h"
 
-namespace texgraph::test {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace test {
 
 class TestSamples final : public Samples {
  public:
@@ -70,4 +72,5 @@ class TestSamples final : public Samples {
   }
 };
 
-}  // namespace texgraph::test
+}  // namespace test
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -4,8 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "test_support.h"
+#include "texgraph/export.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 // reliability.ask_image: asks for a width x height x channels float image, then allocates it.
@@ -97,4 +98,4 @@ TEST(Limits, ZeroAndNegativeSizesAreRefused) {
 }
 
 }  // namespace
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

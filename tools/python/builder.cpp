@@ -5,7 +5,8 @@
 #include "convert.h"
 #include "texgraph/graph_builder.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace {
 // A source or target: a NodeRef, or "node" / "node.port" as a graph file writes it.
@@ -73,4 +74,5 @@ void bind_builder(py::module_& m) {
       .def("build", &GraphBuilder::build, "the Graph, through the graph-file loader (raises GraphError)");
 }
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

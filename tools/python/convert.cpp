@@ -5,7 +5,10 @@
 
 #include <cstring>
 
-namespace texgraph::python {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 json to_json(py::handle obj) {
   if (obj.is_none()) return nullptr;
@@ -217,4 +220,5 @@ np.asarray(image) is the first tile.)doc")
       .def("__repr__", [](const PyImage& i) { return "<texgraph.Image " + i.image->summary() + ">"; });
 }
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -6,7 +6,8 @@
 
 #include "texgraph/texgraph.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace py = pybind11;
 
@@ -35,4 +36,5 @@ py::array tile_array(const std::shared_ptr<const Image>& image, size_t tile);
 
 void bind_values(py::module_& m);
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

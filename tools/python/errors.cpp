@@ -5,7 +5,8 @@
 
 #include "texgraph/texgraph.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace {
 // Defined in Python so they are ordinary exception classes with keyword attributes.
@@ -84,4 +85,5 @@ void bind_errors(py::module_& m) {
   });
 }
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

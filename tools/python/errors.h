@@ -4,7 +4,10 @@
 // The messages are the ones graphrun prints.
 #include <pybind11/pybind11.h>
 
-namespace texgraph::python {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace py = pybind11;
 
@@ -12,4 +15,5 @@ void bind_errors(py::module_& m);
 // The class object of a texgraph exception ("NodeError", "Cancelled", ...).
 py::handle error_class(const char* name);
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,8 +13,10 @@
 #include <thread>
 
 #include "convert.h"
+#include "texgraph/export.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace {
 
@@ -114,4 +116,5 @@ EvalResult evaluate_from_python(Evaluator& evaluator, const ResolvedGraph& graph
   return done.get();
 }
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

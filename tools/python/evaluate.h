@@ -3,7 +3,8 @@
 
 #include "texgraph/texgraph.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace py = pybind11;
 
@@ -15,4 +16,5 @@ EvalResult evaluate_from_python(Evaluator& evaluator, const ResolvedGraph& graph
                                 const py::object& progress, const py::object& on_node,
                                 const CancelToken* cancel);
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

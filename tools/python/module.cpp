@@ -16,7 +16,8 @@
 #include "scene.h"
 #include "texgraph/texgraph.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 namespace {
 
 py::dict parameter_dict(const GraphParameter& p) {
@@ -85,9 +86,10 @@ std::filesystem::path default_out_dir(const Graph& g) {
 }
 
 }  // namespace
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
 
-using namespace texgraph;
+    using namespace texgraph;
 using namespace texgraph::python;
 
 PYBIND11_MODULE(texgraph, m) {

@@ -5,8 +5,10 @@
 #include "convert.h"
 #include "errors.h"
 #include "pyref.h"
+#include "texgraph/export.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace {
 
@@ -242,4 +244,5 @@ reaches the disk cache other processes share). Registering an existing type name
 unless replace=True.)doc");
 }
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

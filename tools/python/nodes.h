@@ -4,10 +4,14 @@
 // with the GIL held; a texgraph.NodeError it raises names the node (and param) like a C++ node's.
 #include <pybind11/pybind11.h>
 
-namespace texgraph::python {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace py = pybind11;
 
 void bind_nodes(py::module_& m);
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,10 @@
 #include <atomic>
 #include <memory>
 
-namespace texgraph::python {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace py = pybind11;
 
@@ -36,4 +39,5 @@ class PyRef {
   std::shared_ptr<py::object> ptr_;
 };
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

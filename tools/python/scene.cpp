@@ -8,7 +8,8 @@
 #include "scene/host_scene.h"
 #include "texgraph/node.h"
 
-namespace texgraph::python {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace python {
 
 namespace py = pybind11;
 
@@ -158,4 +159,5 @@ computed). Between frames points move linearly.)doc")
   m.def("registered_scenes", &scene::host_scene_names, "names of the registered host scenes");
 }
 
-}  // namespace texgraph::python
+}  // namespace python
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <filesystem>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 struct CacheOptions {
   bool use_disk = true;
@@ -15,4 +17,4 @@ struct CacheOptions {
 // $XDG_CACHE_HOME/texgraph, else ~/.cache/texgraph, else a folder in the system's temporary folder.
 std::filesystem::path default_cache_dir();
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -13,7 +13,7 @@
 #include "texgraph/huge_page_allocator.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 class Contacts final : public Value {
  public:
@@ -104,4 +104,4 @@ class UvLayout final : public Value {
   static ValuePtr read(std::istream& in);
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 // One problem found while loading or validating a graph.
 struct Diagnostic {
@@ -52,4 +54,4 @@ class CancelledError : public std::runtime_error {
   CancelledError() : std::runtime_error("interrupted") {}
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -15,7 +15,7 @@
 #include "texgraph/graph.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 // Set from any thread (or a signal handler) to stop an evaluation; it ends within about a second.
 class CancelToken {
@@ -116,7 +116,6 @@ class PendingEvaluation {
 uint64_t default_max_memory();
 
 class Cache;
-class InFlightTable;
 
 // Owns the in-process cache; evaluations through one Evaluator share it (thread-safe). Concurrent
 // evaluations (threads or evaluate_async) also share work in flight: a node that another evaluation is
@@ -141,8 +140,8 @@ class Evaluator {
   static std::filesystem::path default_cache_dir() { return texgraph::default_cache_dir(); }
 
  private:
-  std::unique_ptr<Cache> cache_;
-  std::unique_ptr<InFlightTable> in_flight_;
+  struct Impl;  // the cache and the work in flight (evaluator.cpp): the class can grow without an ABI break
+  std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -12,7 +12,7 @@
 #include "texgraph/hash128.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 inline constexpr int kGraphFormatVersion = 1;
 
@@ -112,4 +112,4 @@ std::vector<std::filesystem::path> shipped_graph_dirs();
 // A bare graph name: the working folder first, then the shipped graphs. Returns the input if not found.
 std::filesystem::path find_graph_file(const std::string& name_or_path);
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -16,7 +16,7 @@
 
 #include "texgraph/graph.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 // A node of a GraphBuilder, or one of its output ports (node.out("contacts")).
 struct NodeRef {
@@ -56,4 +56,4 @@ class GraphBuilder {
   json doc_;
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -5,7 +5,9 @@
 #include <string>
 #include <string_view>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 struct Hash128 {
   uint64_t lo = 0, hi = 0;
@@ -14,4 +16,4 @@ struct Hash128 {
   static bool from_hex(std::string_view s, Hash128& out);
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -10,7 +10,9 @@
 #include <new>
 #include <vector>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 namespace huge_pages {
 inline constexpr size_t kMinBytes = size_t(1) << 20;
@@ -50,4 +52,4 @@ struct HugePageAllocator {
 template <class T>
 using HugePageVector = std::vector<T, HugePageAllocator<T>>;
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -9,7 +9,7 @@
 #include "texgraph/huge_page_allocator.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 struct ImageBuffer {
   int width = 0, height = 0, channels = 0;
@@ -54,4 +54,4 @@ class Image final : public Value {
   static ValuePtr read(std::istream& in);
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -4,7 +4,7 @@
 
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 class JsonValue final : public Value {
  public:
@@ -18,4 +18,4 @@ class JsonValue final : public Value {
   static ValuePtr read(std::istream& in);
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -5,7 +5,9 @@
 #include <functional>
 #include <string>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 enum class LogLevel { Debug, Info, Warning, Error };
 using LogCallback = std::function<void(LogLevel, const std::string&)>;
@@ -16,4 +18,4 @@ void set_log_callback(LogCallback callback);
 // The lowest level texgraph passes on (default Info).
 void set_log_level(LogLevel level);
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -18,7 +18,7 @@
 #include "texgraph/errors.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 using json = nlohmann::json;
 
@@ -248,4 +248,4 @@ struct NodeTypeRegistrar {
 #define TEXGRAPH_REGISTER_NODE(spec_expr, fn) \
   static ::texgraph::NodeTypeRegistrar TEXGRAPH_CONCAT(texgraph_node_reg_, __LINE__)(spec_expr, fn)
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -16,7 +16,7 @@
 
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 class PartSet final : public Value {
  public:
@@ -42,4 +42,4 @@ class PartSet final : public Value {
 // gets "_2", "_3", ... appended.
 std::vector<std::string> part_folders(const std::vector<std::string>& names);
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -5,7 +5,7 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 struct NodeType {
   NodeSpec spec;
@@ -39,4 +39,4 @@ std::string node_types_markdown_table();  // README table
 // Closest of `candidates` to `word` for "did you mean" (empty if none is close).
 std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

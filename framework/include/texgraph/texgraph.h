@@ -23,7 +23,7 @@
 #include "texgraph/value.h"
 #include "texgraph/version.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 // The library's version at run time ("0.1.0"); TEXGRAPH_VERSION_* are the headers' at compile time.
 const char* version();
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -10,7 +10,9 @@
 #include <type_traits>
 #include <vector>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 class Value {
  public:
@@ -90,4 +92,4 @@ std::vector<T> read_pod_vector(std::istream& i, size_t max_count = size_t(1) << 
 }
 }  // namespace io
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

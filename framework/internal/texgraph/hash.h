@@ -8,10 +8,11 @@
 
 #include "texgraph/hash128.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 // Streaming hasher. Word-at-a-time so checksumming a 64 MiB cache entry runs near memory speed.
-class Hasher {
+// Exported (TEXGRAPH_API) for graphrun; not installed: no ABI promise.
+class TEXGRAPH_API Hasher {
  public:
   explicit Hasher(uint64_t seed = 0x9E3779B97F4A7C15ull);
   Hasher& bytes(const void* data, size_t n);
@@ -28,6 +29,6 @@ class Hasher {
   void block(const unsigned char* p);
 };
 
-Hash128 hash_bytes(const void* data, size_t n);
+TEXGRAPH_API Hash128 hash_bytes(const void* data, size_t n);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

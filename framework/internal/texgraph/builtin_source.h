@@ -4,7 +4,9 @@
 // ("host:NAME").
 #include <string_view>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 
 inline constexpr std::string_view kBuiltinPrefix = "builtin:";
 inline constexpr std::string_view kHostSourcePrefix = "host:";
@@ -17,4 +19,4 @@ inline bool is_runtime_source(std::string_view source) {
   return is_builtin(source) || source.starts_with(kHostSourcePrefix);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

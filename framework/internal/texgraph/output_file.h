@@ -8,7 +8,7 @@
 #include "texgraph/atomic_file.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 // Sets the node's "files" output to the file at `path` as it is now.
 void set_written_file(ComputeContext& ctx, const std::string& path);
@@ -26,4 +26,4 @@ void write_output_file(ComputeContext& ctx, const std::string& param, MakeBytes&
   set_written_file(ctx, path);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

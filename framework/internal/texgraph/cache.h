@@ -12,9 +12,10 @@
 #include "texgraph/hash.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
-class Cache {
+// Exported (TEXGRAPH_API) for texgraph's tools (tests/reliability/cache_check); not installed.
+class TEXGRAPH_API Cache {
  public:
   explicit Cache(CacheOptions options);
 
@@ -51,4 +52,4 @@ class Cache {
   uint64_t memory_bytes_ = 0;
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

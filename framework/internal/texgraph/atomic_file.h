@@ -4,9 +4,12 @@
 #include <filesystem>
 #include <string>
 
-namespace texgraph {
+#include "texgraph/export.h"
 
-class AtomicFile {
+TEXGRAPH_BEGIN_NAMESPACE
+
+// Exported (TEXGRAPH_API) for graphrun; like every header here it is not installed: no ABI promise.
+class TEXGRAPH_API AtomicFile {
  public:
   explicit AtomicFile(std::filesystem::path destination);
   ~AtomicFile();  // removes the temporary file unless committed
@@ -25,12 +28,12 @@ class AtomicFile {
 };
 
 // Writes `bytes` to `path` atomically.
-void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
+TEXGRAPH_API void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
 
 // Removes temporary files under `dir` (recursively) that AtomicFile created in a process that no longer
 // exists: a SIGKILL or power cut leaves them behind. A temporary whose process is alive (another
 // graphrun writing into the same folder) is left alone. Returns how many were removed; never throws.
 // Assumes the folder is not shared with processes on other machines (their pids mean nothing here).
-size_t remove_orphaned_temporaries(const std::filesystem::path& dir);
+TEXGRAPH_API size_t remove_orphaned_temporaries(const std::filesystem::path& dir);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
