@@ -9,7 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 int udim_of(glm::vec2 uv) {
   int u = int(std::floor(uv.x)), v = int(std::floor(uv.y));
@@ -105,4 +105,4 @@ std::string Contacts::summary() const { return fmt::format("{} contacts", size()
 
 TEXGRAPH_REGISTER_VALUE("contacts", &Contacts::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,3 +1,4 @@
+#include "texgraph/export.h"
 #include "texgraph/domain/uv_layout.h"
 
 #include <fmt/format.h>
@@ -6,7 +7,7 @@
 #include <ostream>
 #include <stdexcept>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 size_t UvLayout::byte_size() const {
   return uv.size() * sizeof(glm::vec2) + triangles.size() * (sizeof(glm::uvec3) + 4) + sizeof(UvLayout);
@@ -34,4 +35,4 @@ std::string UvLayout::summary() const { return fmt::format("uv layout, {} triang
 
 TEXGRAPH_REGISTER_VALUE("uvlayout", &UvLayout::read);
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

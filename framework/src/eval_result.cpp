@@ -7,13 +7,15 @@
 #include "texgraph/registry.h"
 #include "warning_list.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 const char* source_name(NodeState s, bool dry_run) {
   switch (s) {
     case NodeState::Computed:
       return "computed";
+    case NodeState::Shared:
+      return "shared";
     case NodeState::ToCompute:
       return dry_run ? "would compute" : "skipped";
     case NodeState::InMemory:
@@ -118,4 +120,4 @@ EvalResult collect_result(EvalNodes& nodes, EvalRun& run) {
   return result;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

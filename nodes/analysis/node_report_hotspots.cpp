@@ -3,7 +3,7 @@
 #include "texgraph/json_value.h"
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 // What a contact weighs in the 3D positions: 1 (count), or one of its values.
 constexpr Choice<HugePageVector<float> Contacts::*> kWeights[] = {
@@ -73,4 +73,4 @@ void compute(ComputeContext& ctx) {
 }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -2,10 +2,14 @@
 
 #include "image/png_memo.h"
 
-namespace texgraph::gltf {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace gltf {
 
 std::string png_bytes(const ImageBuffer& src, const imaging::PngEncodeOptions& options) {
   return *imaging::encode_png_shared(src, options);
 }
 
-}  // namespace texgraph::gltf
+}  // namespace gltf
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

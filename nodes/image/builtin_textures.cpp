@@ -11,7 +11,8 @@
 #include "image/srgb.h"
 #include "texgraph/builtin_source.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -99,4 +100,5 @@ Image builtin_texture(const std::string& name, int W, int H, int threads) {
                               ")");
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,7 +13,8 @@
 #include "texgraph/choice.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class ColormapName { Thesis, Viridis, Inferno, Magma, Turbo };
 enum class Normalize {
@@ -31,13 +32,13 @@ inline constexpr Choice<Normalize> kNormalizations[] = {
     {"max", Normalize::Max}, {"percentile", Normalize::Percentile}, {"fixed", Normalize::Fixed}};
 
 // Display-referred colour of t (clamped to [0, 1]).
-std::array<float, 3> colormap_display(ColormapName map, float t);
+TEXGRAPH_API std::array<float, 3> colormap_display(ColormapName map, float t);
 
 // The value that maps to t = 1, over channel 0 of all tiles. Max: the largest value; Percentile: the value
 // of rank ceil(p/100 * n) among the n positive texels (p in [0, 100]); Fixed: `fixed`. 0 if no texel is
 // positive (Max/Percentile).
-double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode, double percentile,
-                     double fixed, int threads = 0);
+TEXGRAPH_API double normalization(const std::vector<const ImageBuffer*>& tiles, Normalize mode,
+                                  double percentile, double fixed, int threads = 0);
 
 // RGBA linear-light heat map of channel 0 of `src` with t = clamp(value / norm, 0, 1).
 ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int threads = 0);
@@ -47,4 +48,5 @@ ImageBuffer colormap(const ImageBuffer& src, ColormapName map, double norm, int 
 // contact landed. Returns false (and changes nothing) if the sizes differ.
 bool apply_contact_mask(ImageBuffer& rgba, const ImageBuffer& mask);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -2,7 +2,10 @@
 // What a filter sees beyond the image border.
 #include "texgraph/choice.h"
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class Edge {
   Clamp,   // the border texel repeats:            ... a a | a b c | c c ...
@@ -36,4 +39,5 @@ inline int edge_index(int i, int n, Edge e) {
 inline constexpr Choice<Edge> kEdges[] = {
     {"clamp", Edge::Clamp}, {"zero", Edge::Zero}, {"mirror", Edge::Mirror}, {"wrap", Edge::Wrap}};
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

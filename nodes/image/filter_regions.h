@@ -2,6 +2,7 @@
 // Shared plumbing of the separable filters: the output regions (whole image, or one island's bounding
 // box), the column map of a region's "virtual" columns (the region widened by the filter radius, each
 // mapped to a source column through the edge mode), the fixed task layout and the channel dispatch.
+#include "texgraph/export.h"
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -13,7 +14,8 @@
 #include "image/parallel.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging::detail {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::detail {
 
 struct Region {
   int32_t island;  // -1: plain filter over the whole image
@@ -114,4 +116,5 @@ void filter_chunks(const ImageBuffer& src, const IslandMap* islands, int chunk_r
   });
 }
 
-}  // namespace texgraph::imaging::detail
+}  // namespace imaging::detail
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -25,7 +25,8 @@
 #include "texgraph/domain/contacts.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class HistWeight { Count, Depth, Wear };
 inline constexpr Choice<HistWeight> kHistWeights[] = {
@@ -173,4 +174,5 @@ class HistogramAccumulator {
 // the resolution is not positive.
 HistogramResult histogram(const Contacts& contacts, const HistogramParams& params, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -4,7 +4,8 @@
 #include "texgraph/choice.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Rec. 709 / sRGB luminance weights.
 inline constexpr float kLumaR = 0.2126f, kLumaG = 0.7152f, kLumaB = 0.0722f;
@@ -22,4 +23,5 @@ inline constexpr Choice<LumaSpace> kLumaSpaces[] = {{"srgb", LumaSpace::Srgb}, {
 ImageBuffer desaturate_contrast(const ImageBuffer& src, bool src_is_color, LumaSpace space, float contrast,
                                 float pivot, bool invert = false, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,6 +1,7 @@
 #pragma once
 // What filter.box and filter.gaussian share: the 'layout' input and the 'island_aware' param, and
 // their compute's frame (the image smoothed tile by tile, each tile within its UV islands if asked).
+#include "texgraph/export.h"
 #include <memory>
 #include <string>
 
@@ -8,7 +9,8 @@
 #include "image/node_common.h"
 #include "texgraph/domain/uv_layout.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 
 inline PortSpec layout_input_spec(const std::string& doc) {
   return {.name = "layout", .type = "uvlayout", .doc = doc, .required = false};
@@ -37,4 +39,5 @@ void compute_filter(ComputeContext& ctx, Filter&& filter) {
                  }));
 }
 
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

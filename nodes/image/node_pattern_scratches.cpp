@@ -19,7 +19,8 @@
 #include "texgraph/domain/samples.h"
 #include "texgraph/domain/uv_layout.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -371,4 +372,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

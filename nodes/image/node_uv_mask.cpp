@@ -8,7 +8,8 @@
 #include "texgraph/domain/contacts.h"
 #include "texgraph/domain/uv_layout.h"
 
-namespace texgraph::imaging::nodes {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging::nodes {
 namespace {
 
 // A 0/1 mask of the islands, or each texel's island id (true).
@@ -65,4 +66,5 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph::imaging::nodes
+}  // namespace imaging::nodes
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

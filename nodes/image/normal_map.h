@@ -9,7 +9,8 @@
 #include "texgraph/choice.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class NormalMethod {
   Central,  // (h[x+1] - h[x-1]) / 2
@@ -24,4 +25,5 @@ inline constexpr Choice<NormalConvention> kNormalConventions[] = {{"opengl", Nor
 ImageBuffer normal_from_height(const ImageBuffer& height, float strength, NormalMethod method,
                                NormalConvention convention, Edge edge = Edge::Clamp, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

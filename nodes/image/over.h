@@ -7,7 +7,8 @@
 #include "texgraph/choice.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class AlphaMode {
   Straight,       // colours are not multiplied by alpha (PNG convention); so is the result
@@ -33,4 +34,5 @@ float scratch_alpha(const float* mask_texel, int mask_channels, bool mask_is_col
 ImageBuffer over_masked(const ImageBuffer& fg, const ImageBuffer& bg, const ImageBuffer& mask,
                         bool mask_is_color, float padding, int threads = 0);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

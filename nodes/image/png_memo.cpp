@@ -1,3 +1,4 @@
+#include "texgraph/export.h"
 #include "image/png_memo.h"
 
 #include <tbb/collaborative_call_once.h>
@@ -10,7 +11,8 @@
 #include "image/parallel.h"
 #include "texgraph/hash.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 namespace {
 
 // Chunks hashed in parallel and combined in order: the key does not depend on the thread count.
@@ -117,4 +119,5 @@ PngBytes encode_png_shared(const ImageBuffer& src, const PngEncodeOptions& optio
 
 PngMemoStats png_memo_stats() { return memo().stats(); }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,6 +5,7 @@
 // re-evaluation. Entries are keyed by a 128-bit hash of the pixels, the size and the encoder options, so
 // a hit returns exactly the bytes encode_png would, and the least recently used entries are dropped past
 // a byte budget.
+#include "texgraph/export.h"
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -12,7 +13,8 @@
 #include "image/png_writer.h"
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 using PngBytes = std::shared_ptr<const std::string>;
 
@@ -29,4 +31,5 @@ struct PngMemoStats {
 };
 PngMemoStats png_memo_stats();
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

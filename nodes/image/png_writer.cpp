@@ -11,8 +11,10 @@
 
 #include "image/parallel.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -189,4 +191,5 @@ void write_png_bytes(const std::string& bytes, const std::string& path) {
     throw std::runtime_error("write failed");
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

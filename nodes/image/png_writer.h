@@ -5,12 +5,14 @@
 // valid zlib stream. libpng deflates on one thread, which made PNG writing the slowest step of the 4K
 // chain (bench_image BM_PngWrite compares both). The band size is fixed, so the file's bytes do not
 // depend on the thread count.
+#include "texgraph/export.h"
 #include <cstdint>
 #include <string>
 
 #include "texgraph/image.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 enum class PngFilter : uint8_t { None = 0, Sub = 1, Up = 2, Paeth = 4 };
 // zlib's match finder: Default (LZ77 over the 32K window), Rle (matches at distance 1 only) or Huffman
@@ -29,13 +31,14 @@ struct PngEncodeOptions {
 // The bytes of the PNG file of `src` (1 grey, 2 grey+alpha, 3 RGB, 4 RGBA channels). Data values are
 // round(levels * clamp(v, 0, 1)); with `srgb` the colour channels are sRGB-encoded (alpha never). Throws
 // std::invalid_argument / std::runtime_error.
-std::string encode_png(const ImageBuffer& src, const PngEncodeOptions& options, int threads = 0);
+TEXGRAPH_API std::string encode_png(const ImageBuffer& src, const PngEncodeOptions& options, int threads = 0);
 
 // encode_png written to `path` (not atomically: the caller writes to a temporary path).
-void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& options,
+TEXGRAPH_API void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& options,
                int threads = 0);
 
 // Encoded bytes written to `path` (not atomically). Throws std::runtime_error.
-void write_png_bytes(const std::string& bytes, const std::string& path);
+TEXGRAPH_API void write_png_bytes(const std::string& bytes, const std::string& path);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,8 +13,10 @@
 #include "image/parallel.h"
 #include "image/scratch_surface.h"
 #include "image/srgb.h"
+#include "texgraph/export.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -409,4 +411,5 @@ ScratchImages scratch_pattern(const ScratchParams& p, const ImageBuffer* directi
   return out;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

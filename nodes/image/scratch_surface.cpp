@@ -1,3 +1,4 @@
+#include "texgraph/export.h"
 #include "image/scratch_surface.h"
 
 #include <algorithm>
@@ -9,7 +10,8 @@
 
 #include "image/texel_density.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 namespace {
 
@@ -197,4 +199,5 @@ bool walk_surface(const ScratchSurface& s, SurfaceWalker& w, double length, std:
   return false;
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

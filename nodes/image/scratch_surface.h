@@ -4,6 +4,7 @@
 // edge found by shared world positions, not UVs. A stroke that walks off a UV island at a seam carries on
 // in the island on the edge's other side, at the same point of the shared edge and with the same angle
 // to it in the world, so one stroke is rasterised into every island it crosses.
+#include "texgraph/export.h"
 #include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
@@ -12,7 +13,8 @@
 
 #include "texgraph/domain/uv_layout.h"
 
-namespace texgraph::imaging {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 struct SurfaceTriangle {
   std::array<glm::dvec2, 3> px;     // pixel space
@@ -69,4 +71,5 @@ bool walk_surface(const ScratchSurface& s, SurfaceWalker& w, double length, std:
 // World length per pixel along a pixel-space direction in triangle `tri`.
 double world_per_pixel(const SurfaceTriangle& t, glm::dvec2 dir);
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

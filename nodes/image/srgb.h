@@ -7,7 +7,10 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace texgraph::imaging {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace imaging {
 
 // Reference curves in double (used to build the tables and by tests).
 double srgb_decode(double encoded);  // display value -> linear
@@ -45,4 +48,5 @@ inline uint16_t quantize16(float x) {
   return uint16_t(x * 65535.f + 0.5f);
 }
 
-}  // namespace texgraph::imaging
+}  // namespace imaging
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -27,7 +27,8 @@
 #include "texgraph/domain/samples.h"
 #include "texgraph/domain/uv_layout.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct ProximitySettings {
   float threshold = 1.5f;
@@ -64,4 +65,5 @@ struct StreamResult {
 };
 StreamResult filter_contact_stream(std::shared_ptr<const Samples> samples, const ProximitySettings& settings);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -13,6 +13,7 @@
 //                                      the interval to the next one)
 // direction = v_tan mapped into UV space by the triangle's UV Jacobian, normalized; (0,0) when the
 //             relative motion has no tangential part (or the triangle's UVs are degenerate).
+#include "texgraph/export.h"
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -21,7 +22,8 @@
 
 #include "texgraph/choice.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 enum class Side { Outer, Both };
 enum class NormalSource { Geometric, Shading };
@@ -108,4 +110,5 @@ inline double sample_interval(const std::vector<double>& times, size_t t) {
   return times.size() > 1 ? times[1] - times[0] : 0.0;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

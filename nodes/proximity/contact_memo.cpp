@@ -1,10 +1,12 @@
+#include "texgraph/export.h"
 #include "proximity/contact_memo.h"
 
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 // What a copy of the chunk occupies: each array is allocated to its size, and one of 1 MiB or more is
@@ -99,4 +101,5 @@ std::shared_ptr<Contacts> ContactMemo::joined(float threshold) const {
   return all;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -5,6 +5,7 @@
 // bound the copies are dropped and every consumer streams on its own, so memory stays bounded
 // whatever the frame count. A replay hands the same chunks in the same order, so results are the same
 // bytes for any thread count and any order the consumers run in.
+#include "texgraph/export.h"
 #include <tbb/collaborative_call_once.h>
 
 #include <atomic>
@@ -16,7 +17,8 @@
 #include "proximity/time_chunks.h"
 #include "texgraph/domain/contacts.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 class ContactMemo {
  public:
@@ -76,4 +78,5 @@ class SourceStream final : public ContactStream {
   ContactMemo memo_;
 };
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -7,7 +7,8 @@
 #include "proximity/scratchee_model.h"
 #include "texgraph/domain/length_units.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 namespace {
 
@@ -114,4 +115,5 @@ std::vector<std::string> no_contacts_warning(const Samples& samples, double thre
   return out;
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

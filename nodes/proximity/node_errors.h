@@ -2,11 +2,13 @@
 // The proximity nodes' side of the kernels' errors: both nodes name the kernel inputs' params alike.
 // Used by the nodes' computes and by the contact streams they output, which run the kernels later,
 // when a consumer reads them.
+#include "texgraph/export.h"
 #include <utility>
 
 #include "proximity/proximity_error.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 inline const char* node_param(ProximityInput input) {
   switch (input) {
@@ -28,4 +30,5 @@ auto map_proximity_errors(F&& f) -> decltype(f()) {
   return map_kernel_errors<ProximityInput>(node_param, std::forward<F>(f));
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

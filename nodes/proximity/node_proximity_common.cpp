@@ -1,10 +1,12 @@
+#include "texgraph/export.h"
 #include "proximity/node_proximity_common.h"
 
 #include "proximity/contact_warnings.h"
 #include "proximity/node_errors.h"
 #include "texgraph/domain/length_units.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 std::vector<ParamSpec> proximity_params(const ProximityParamDocs& docs, std::vector<ParamSpec> extra) {
   std::vector<ParamSpec> params = {
@@ -63,4 +65,5 @@ void set_proximity_outputs(ComputeContext& ctx, const std::shared_ptr<const Samp
   ctx.progress(1.0);
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,6 +1,7 @@
 #pragma once
 // What proximity.filter and proximity.texels share: the params that set ProximitySettings (each node
 // words their docs for what it tests, points or texels), their check, their reading, and the outputs.
+#include "texgraph/export.h"
 #include <functional>
 #include <memory>
 #include <string>
@@ -9,7 +10,8 @@
 #include "proximity/contact_extract.h"
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct ProximityParamDocs {
   std::string threshold, side, normal, penetration, min_speed;
@@ -32,4 +34,5 @@ void set_proximity_outputs(ComputeContext& ctx, const std::shared_ptr<const Samp
                            double threshold, float min_speed, bool point_samples,
                            const std::function<StreamResult()>& make);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -3,7 +3,7 @@
 #include "proximity/contact_extract.h"
 #include "proximity/node_proximity_common.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 
 NodeSpec spec() {
@@ -58,4 +58,4 @@ void compute(ComputeContext& ctx) {
 
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

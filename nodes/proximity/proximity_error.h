@@ -1,13 +1,15 @@
 #pragma once
 // What the proximity kernels throw for input they cannot work with: a KernelError naming which of
 // their inputs is at fault. The nodes map these to their params (node_errors.h).
+#include "texgraph/export.h"
 #include <cstdint>
 #include <string>
 
 #include "texgraph/domain/kernel_error.h"
 #include "texgraph/node.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 enum class ProximityInput {
   Samples,      // the sampled parts: a malformed scratchee or scratcher, a singular transform
@@ -26,4 +28,5 @@ inline void refuse_over_budget(uint64_t budget, double bytes, ProximityInput inp
   if (!refusal.empty()) throw ProximityError(input, refusal);
 }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

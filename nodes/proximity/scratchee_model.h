@@ -25,7 +25,8 @@
 #include "texgraph/domain/uv_layout.h"
 #include "texgraph/huge_page_allocator.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct SurfaceHit {
   uint32_t triangle = 0;
@@ -163,4 +164,5 @@ struct ScratcheeSetup {
 };
 ScratcheeSetup make_scratchee_setup(const Samples& samples);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -25,8 +25,10 @@
 #include <string>
 
 #include "proximity/contact_extract.h"
+#include "texgraph/export.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 // The contact settings of proximity.filter (chunk_times 0 here: about 64k texel queries per chunk; a texel
 // list or a whole contact list projected above memory_budget is refused), and the texel grid per tile.
@@ -42,4 +44,5 @@ ProximityResult bake_texel_contacts(const Samples& samples, const TexelSettings&
 // The same contacts as a stream (see filter_contact_stream).
 StreamResult texel_contact_stream(std::shared_ptr<const Samples> samples, const TexelSettings& settings);
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

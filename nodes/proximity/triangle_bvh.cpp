@@ -13,7 +13,8 @@
 #include "proximity/closest_point.h"
 #include "texgraph/huge_page_allocator.h"
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 // One device per process: creating a device costs milliseconds and Embree shares TBB's threads anyway.
@@ -227,4 +228,5 @@ const glm::vec3* TriangleBvh::vertices() const { return impl_->vertices.data(); 
 const glm::uvec3* TriangleBvh::triangles() const { return impl_->triangles.data(); }
 const PreparedTriangle* TriangleBvh::prepared() const { return impl_->prepared.data(); }
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

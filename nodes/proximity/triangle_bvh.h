@@ -14,7 +14,10 @@
 #include <utility>
 #include <vector>
 
-namespace texgraph::proximity {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 
 struct PreparedTriangle;
 
@@ -71,4 +74,5 @@ class TriangleBvh {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 #include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
@@ -101,4 +102,5 @@ std::shared_ptr<Scene> make_robot_scene(const RobotParams& p, const RobotGeometr
   return scene;
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

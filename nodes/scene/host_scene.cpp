@@ -10,7 +10,8 @@
 #include "texgraph/builtin_source.h"
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 namespace {
 
@@ -171,4 +172,5 @@ std::string host_scene_fingerprint(const std::string& source) {
   }
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -20,7 +20,8 @@
 #include "texgraph/domain/length_units.h"
 #include "texgraph/domain/samples.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 enum class SamplingMode { Vertices, Surface };
 inline constexpr Choice<SamplingMode> kSamplingModes[] = {{"vertices", SamplingMode::Vertices},
@@ -122,4 +123,5 @@ class LazySamples final : public Samples {
   std::vector<uint64_t> subset_;
 };
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -9,7 +9,8 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph::scene {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace scene {
 
 int Scene::find_node(const std::string& name) const {
   for (size_t i = 0; i < nodes.size(); ++i)
@@ -396,6 +397,7 @@ void validate_scene(const Scene& s, const std::string& param) {
       throw NodeError(param, "sequence frames are not ascending");
 }
 
-}  // namespace texgraph::scene
+}  // namespace scene
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
 
-TEXGRAPH_REGISTER_VALUE("scene", texgraph::scene::Scene::read);
+    TEXGRAPH_REGISTER_VALUE("scene", texgraph::scene::Scene::read);

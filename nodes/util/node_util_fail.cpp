@@ -1,7 +1,7 @@
 // util.fail: always fails while computing. For tests of error reporting and of outputs left intact.
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 NodeSpec spec() {
   return {
@@ -21,4 +21,4 @@ NodeSpec spec() {
 void compute(ComputeContext& ctx) { throw NodeError("message", ctx.params().get_string("message")); }
 }  // namespace
 TEXGRAPH_REGISTER_NODE(spec(), compute);
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

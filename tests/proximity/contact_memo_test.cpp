@@ -1,5 +1,6 @@
 // ContactMemo: a second consumer of a stream of every sampled time gets the chunks the first one got,
 // computed once while they fit in the bound and streamed again beyond it; the same either way.
+#include "texgraph/export.h"
 #include "proximity/contact_memo.h"
 
 #include <gtest/gtest.h>
@@ -11,7 +12,8 @@
 #include <stdexcept>
 #include <string>
 
-namespace texgraph::proximity {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace proximity {
 namespace {
 
 // Contacts made up from the time and the point: 1 + t % 5 points at time t, each linked to the same
@@ -134,4 +136,5 @@ TEST(ContactMemo, AStreamCancelledByItsConsumerLeavesTheNextOneWhole) {
 }
 
 }  // namespace
-}  // namespace texgraph::proximity
+}  // namespace proximity
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -8,7 +8,8 @@
 
 #include "texgraph/domain/samples.h"
 
-namespace texgraph::test {
+TEXGRAPH_BEGIN_NAMESPACE
+namespace test {
 
 class TestSamples final : public Samples {
  public:
@@ -70,4 +71,5 @@ class TestSamples final : public Samples {
   }
 };
 
-}  // namespace texgraph::test
+}  // namespace test
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

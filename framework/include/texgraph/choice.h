@@ -4,12 +4,13 @@
 //   inline constexpr Choice<Edge> kEdges[] = {{"clamp", Edge::Clamp}, {"zero", Edge::Zero}};
 //   .choices = choice_names(kEdges)    // in the ParamSpec
 //   p.get_enum("edge", kEdges)         // in compute (texgraph/node.h)
+#include "texgraph/export.h"
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 template <class E>
 struct Choice {
@@ -40,4 +41,4 @@ std::string_view choice_name(const Choice<E> (&choices)[N], E value) {
   return {};
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -1,6 +1,7 @@
 #pragma once
 // Contacts: where the scratcher came within the threshold of the scratchee, in the scratchee's
 // UV space. Structure of arrays so histogramming and serialization stream through memory.
+#include "texgraph/export.h"
 #include <cstdint>
 #include <functional>
 #include <glm/vec2.hpp>
@@ -13,7 +14,7 @@
 #include "texgraph/huge_page_allocator.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 class Contacts final : public Value {
  public:
@@ -93,4 +94,4 @@ class ContactStream : public LazyValue {
 // UDIM tile of a UV coordinate: 1001 + floor(u) + 10 * floor(v). u in [0,1) is tile column 0.
 int udim_of(glm::vec2 uv);
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

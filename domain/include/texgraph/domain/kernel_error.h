@@ -8,13 +8,14 @@
 //   using BakeError = KernelError<BakeInput>;
 //   throw BakeError(BakeInput::Resolution, "must be between 1 and 65535 texels");  // in the kernel
 //   map_kernel_errors<BakeInput>(param_of, [&] { return bake(...); });               // in the adapter
+#include "texgraph/export.h"
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 template <class Input>
 class KernelError : public std::runtime_error {
@@ -37,4 +38,4 @@ auto map_kernel_errors(ParamOf&& param_of, F&& f) -> decltype(f()) {
   }
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

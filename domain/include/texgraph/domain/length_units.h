@@ -3,6 +3,7 @@
 // string carries a unit ("2mm", "0.5 cm", "1.5 m", "0.1in"; "1.5" alone is scene units). Converting a unit
 // needs the scene's declared unit (Scene::metres_per_unit); a scene that declares none accepts bare numbers
 // only.
+#include "texgraph/export.h"
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -10,7 +11,7 @@
 
 #include "texgraph/node.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 struct Length {
   double value = 0;   // in `unit`
@@ -99,4 +100,4 @@ inline std::string describe_length(double scene_units, double metres_per_unit) {
   return s;
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

@@ -12,7 +12,7 @@
 #include "texgraph/domain/tri_mesh.h"
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_NAMESPACE
 
 class Samples : public Value {
  public:
@@ -61,4 +61,4 @@ class Samples : public Value {
   }
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph

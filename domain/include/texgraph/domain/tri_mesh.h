@@ -1,12 +1,13 @@
 #pragma once
 // A triangle mesh with its UV sets, as the scene family hands it on (the scratchee's surface in
 // Samples) and proximity and the glTF writers read it.
+#include "texgraph/export.h"
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 struct TriMesh {
   std::vector<glm::vec3> positions;
@@ -18,4 +19,4 @@ struct TriMesh {
   std::vector<glm::uvec3> triangles;
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

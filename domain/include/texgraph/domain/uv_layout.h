@@ -1,6 +1,7 @@
 #pragma once
 // The scratchee's UV layout, a value on an edge: proximity and the scene's UV tools make it, the image
 // family pads and masks by it, the glTF writers draw it.
+#include "texgraph/export.h"
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -9,7 +10,7 @@
 
 #include "texgraph/value.h"
 
-namespace texgraph {
+TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 // The scratchee's UV layout: triangles in UV space with island ids, for island-aware filtering and padding.
 class UvLayout final : public Value {
@@ -25,4 +26,4 @@ class UvLayout final : public Value {
   static ValuePtr read(std::istream& in);
 };
 
-}  // namespace texgraph
+TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

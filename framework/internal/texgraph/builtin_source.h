@@ -5,7 +5,9 @@
 #include <string>
 #include <string_view>
 
-namespace texgraph {
+#include "texgraph/export.h"
+
+TEXGRAPH_BEGIN_NAMESPACE
 
 inline constexpr std::string_view kBuiltinPrefix = "builtin:";
 inline constexpr std::string_view kHostSourcePrefix = "host:";
@@ -25,4 +27,4 @@ inline bool is_runtime_source(std::string_view source) {
   return is_builtin(source) || is_host_source(source);
 }
 
-}  // namespace texgraph
+TEXGRAPH_END_NAMESPACE  // namespace texgraph
