@@ -7,6 +7,9 @@
 //                         the graph does: same bytes)
 //   BM_TexelStreamed      the contacts streamed into the histogram chunk by chunk (the path before)
 //   BM_TexelMaterialized  the contact list made whole, then the histogram (the path before that)
+//   BM_TexelBareEmbree    baseline: every texel queried with Embree at every frame, no culling
+// "digest" hashes the histogram's sums (the same for every path), "same_1thread" says a 1-thread child
+// made the same bytes.
 // Time in-process (2 threads); peak RSS of one run in a child process (`bench_memory --child ...`,
 // VmHWM), so one case's pages never count against another's. BM_TexelSummedChild and
 // BM_TexelStreamedChild: 4096 x 4096 at threshold 2, one run in a child (wall time and peak RSS).
