@@ -217,10 +217,12 @@ struct TexelJob {
       const float half = 0.5f * glm::length(b.hi - b.lo);
       if (!sc.bvh().closest(centre, r_space + half, h)) continue;
       // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
-      // centre's distance): one collecting query per group, then each texel scans those candidates
-      // nearest first and stops once the centre-based lower bound exceeds its best distance.
+      // centre's distance), and only texels within the radius are kept, whose closest triangle is
+      // within radius + half of it: one collecting query per group, then each texel scans those
+      // candidates nearest first and stops once the centre-based lower bound exceeds its best distance.
       candidates.clear();
-      sc.bvh().collect(centre, std::sqrt(h.distance2) + 2.f * half, candidates);
+      const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // closest_among's limit
+      sc.bvh().collect(centre, std::min(std::sqrt(h.distance2) + half, reach_limit) + half, candidates);
       std::sort(candidates.begin(), candidates.end());
       // The centre's closest, then each texel's: neighbouring texels mostly share it.
       size_t seed = index_of(candidates, h.triangle);
