@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,8 @@ class ScratcherCursor {
     const auto& times = s_.times();
     const size_t last = times.size() - 1;
     const size_t tp = t > 0 ? t - 1 : t, tn = t < last ? t + 1 : t;
-    if (t_ != SIZE_MAX && t == t_ + 1) {
+    const bool consecutive = t_ != SIZE_MAX && t == t_ + 1;
+    if (consecutive) {
       std::swap(prev_, world_);
       std::swap(world_, next_);
     } else {
@@ -74,11 +76,25 @@ class ScratcherCursor {
       next_ = world_;
     dt_span_ = float(times[tn] - times[tp]);
     t_ = t;
+    std::swap(space_, space_before_);
     space_.resize(world_.size());
     for (size_t i = 0; i < world_.size(); ++i)
       space_[i] = identity ? world_[i] : glm::vec3(to_space * glm::vec4(world_[i], 1.f));
     box_ = Box{};
     for (const glm::vec3& p : space_) box_.add(p);
+    // Every point of the surface (fixed barycentrics) moves no farther than its farthest vertex.
+    if (consecutive && space_before_.size() == space_.size()) {
+      float step2 = 0.f;
+      for (size_t i = 0; i < space_.size(); ++i) {
+        const glm::vec3 d = space_[i] - space_before_[i];
+        step2 = std::max(step2, glm::dot(d, d));
+      }
+      const float mag = std::max({std::abs(box_.lo.x), std::abs(box_.lo.y), std::abs(box_.lo.z),
+                                  std::abs(box_.hi.x), std::abs(box_.hi.y), std::abs(box_.hi.z), 1.f});
+      moved_ += std::sqrt(step2) * (1.f + 1e-4f) + 1e-5f * mag;  // rounding of the coordinates
+    } else {
+      moved_ = 0.f, ++epoch_;
+    }
     if (!built_) {
       for (const glm::uvec3& tri : tris_)
         if (tri.x >= space_.size() || tri.y >= space_.size() || tri.z >= space_.size())
@@ -95,6 +111,10 @@ class ScratcherCursor {
   bool empty() const { return tris_.empty(); }
   const TriangleBvh& bvh() const { return bvh_; }
   const Box& box() const { return box_; }
+  // Path length, in query space, the farthest-moving vertex has covered since the epoch began (a new
+  // epoch when the times sought are not consecutive).
+  float moved() const { return moved_; }
+  uint64_t epoch() const { return epoch_; }
   glm::vec3 world_point(const ClosestHit& h) const {
     const glm::uvec3 t = tris_[h.triangle];
     return at(world_[t.x], world_[t.y], world_[t.z], h.b1, h.b2);
@@ -119,14 +139,23 @@ class ScratcherCursor {
   size_t pair_;
   const std::vector<glm::uvec3>& tris_;
   size_t t_ = SIZE_MAX, vertex_count_ = 0;
-  std::vector<glm::vec3> world_, prev_, next_, space_;
-  float dt_span_ = 0.f;
+  std::vector<glm::vec3> world_, prev_, next_, space_, space_before_;
+  float dt_span_ = 0.f, moved_ = 0.f;
+  uint64_t epoch_ = 0;
   TriangleBvh bvh_;
   bool built_ = false;
   Box box_;
 };
 
-using Candidates = std::vector<std::pair<float, uint32_t>>;  // (distance to group centre, triangle)
+using Candidates = std::vector<std::pair<float, uint32_t>>;
+
+// Per pair and texel group, a lower bound of every texel's distance to the scratcher, offset by the
+// scratcher's moved() when it was measured: the bound now is lower[g] - moved(), since no surface point
+// moved farther than that since. Valid within one epoch of the scratcher's cursor.
+struct GroupBounds {
+  std::vector<float> lower;
+  uint64_t epoch = UINT64_MAX;
+};  // (distance to group centre, triangle)
 
 // Index of triangle `tri` among the candidates (candidates.size() if absent).
 size_t index_of(const Candidates& candidates, uint32_t tri) {
@@ -174,6 +203,8 @@ struct TexelJob {
     scratchers.reserve(pairs);
     for (size_t p = 0; p < pairs; ++p) scratchers.emplace_back(samples, p);
     std::vector<Box> world_boxes;
+    std::vector<GroupBounds> bounds(pairs);
+    const bool track = t1 - t0 > 1;  // bounds carried over frames: worth their farther probes
     Candidates candidates;
     const auto& times = samples.times();
     for (size_t t = t0; t < t1; ++t) {
@@ -189,11 +220,18 @@ struct TexelJob {
         const bool identity = cur.in_reference_space() && cur.to_space() == glm::mat4(1.f);
         sc.seek(t, cur.to_space(), identity);
         const std::vector<Box>* boxes = &reference_boxes[mi];
+        GroupBounds& gb = bounds[p];
+        if (gb.epoch != sc.epoch() || gb.lower.size() != texels.groups.size()) {
+          gb.lower.assign(texels.groups.size(), -std::numeric_limits<float>::infinity());
+          gb.epoch = sc.epoch();
+        }
         if (!cur.in_reference_space()) {
           group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
           boxes = &world_boxes;
         }
-        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, emit);
+        // The groups' bounds hold while the texels stay put in the query space (a rigid scratchee).
+        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates,
+                 track && cur.in_reference_space() ? gb.lower.data() : nullptr, emit);
       }
     }
   }
@@ -201,7 +239,7 @@ struct TexelJob {
   template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
                 size_t p, float time, float dt, bool identity, Fields fields, Candidates& candidates,
-                Emit& emit) const {
+                float* lower, Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -210,12 +248,27 @@ struct TexelJob {
     const glm::vec3* v = cur.space_vertices();
     ClosestHit h;
     const PreparedTriangle* prepared = sc.bvh().prepared();
+    // A group is skipped while its texels' distance bound, less how far the scratcher has moved
+    // since it was measured, stays beyond the radius (lower[g] - moved: see GroupBounds).
+    const float moved = sc.moved();
+    const float skip_beyond = r_space * (1.f + 1e-4f) + 1e-30f;
     for (size_t g = 0; g < texels.groups.size(); ++g) {
       if (!boxes[g].overlaps(reach)) continue;
+      if (lower && lower[g] - moved > skip_beyond) continue;
       const Box& b = boxes[g];
       const glm::vec3 centre = 0.5f * (b.lo + b.hi);
       const float half = 0.5f * glm::length(b.hi - b.lo);
-      if (!sc.bvh().closest(centre, r_space + half, h)) continue;
+      if (!lower) {
+        if (!sc.bvh().closest(centre, r_space + half, h)) continue;
+      } else {
+        // Probed a quarter of the radius farther than needed, so that a group out of reach learns
+        // by how much and can be skipped for the frames the scratcher needs to cover that.
+        const float probe = r_space * 1.25f + half;
+        const bool found = sc.bvh().closest(centre, probe, h);
+        const float d_c = found ? std::sqrt(h.distance2) : probe;
+        lower[g] = d_c * (1.f - 1e-4f) - half * (1.f + 1e-4f) + moved;
+        if (!found || d_c > (r_space + half) * (1.f + 1e-4f)) continue;
+      }
       // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
       // centre's distance), and only texels within the radius are kept, whose closest triangle is
       // within radius + half of it: one collecting query per group, then each texel scans those
@@ -373,8 +426,11 @@ class TexelSource final : public ChunkSource {
       }
       return t;
     };
+    // No records are kept here: chunks of several times let a group out of reach skip frames
+    // (GroupBounds), about eight chunks per worker keep the workers evenly loaded.
+    const size_t sum_chunk = std::max(chunk_times, (t1 - t0 + 8 * workers - 1) / (8 * workers));
     stream_time_chunks(
-        t0, t1, chunk_times, chunks_in_flight,
+        t0, t1, sum_chunk, chunks_in_flight,
         [&](size_t a, size_t b, ChunkContacts&) {
           Totals& t = totals();
           job_.each_time(

@@ -113,6 +113,45 @@ TEST(TexelBake, MatchesBruteForce) {
   EXPECT_GT(kept, 100u);
 }
 
+// A long sweep baked in one chunk of times: groups the square left behind or has not reached skip
+// frames on a distance bound carried from frame to frame; every contact still matches brute force.
+TEST(TexelBake, SweepInOneChunkMatchesBruteForce) {
+  test::TestSamples s;
+  s.scratchee = test::random_terrain(8, 4.f, 0.3f, 3);  // UV unit square over [-2,2]^2
+  const size_t times = 24;
+  s.set_times(times);
+  square_scratcher(s, times, -2.5f, -0.3f, 0.4f, 0.6f, 0.2f);
+  TexelSettings cfg;
+  cfg.threshold = 0.5f;
+  cfg.width = 40, cfg.height = 40;
+  cfg.side = Side::Both;
+  cfg.chunk_times = times;
+  const Contacts& c = *proximity::bake_texel_contacts(s, cfg).contacts;
+  const auto set = proximity::rasterize_texels(s.scratchee.uv_sets[0], s.scratchee.triangles, 40, 40);
+  std::vector<glm::vec2> no_uv(4, glm::vec2(0.f));
+  size_t k = 0, kept = 0;
+  for (size_t t = 0; t < times; ++t)
+    for (uint32_t i = 0; i < set.texels.size(); ++i) {
+      const auto& tx = set.texels[i];
+      const glm::uvec3 tri = s.scratchee.triangles[tx.triangle];
+      const auto& p = s.scratchee.positions;
+      const glm::dvec3 x = (1.0 - tx.b1 - tx.b2) * glm::dvec3(p[tri.x]) +
+                           double(tx.b1) * glm::dvec3(p[tri.y]) + double(tx.b2) * glm::dvec3(p[tri.z]);
+      const auto ref = test::brute_force(x, s.points[t], s.scratcher_tris, no_uv);
+      const bool here = k < c.size() && c.point_id[k] == i && c.time[k] == float(s.time_list[t]);
+      if (std::abs(ref.distance - cfg.threshold) < 1e-5) {
+        k += here;
+        continue;
+      }
+      ASSERT_EQ(here, ref.distance <= cfg.threshold) << "t=" << t << " texel " << i << " d=" << ref.distance;
+      if (!here) continue;
+      EXPECT_NEAR(c.distance[k], ref.distance, 1e-5);
+      ++k, ++kept;
+    }
+  EXPECT_EQ(k, c.size());
+  EXPECT_GT(kept, 1000u);
+}
+
 TEST(TexelBake, ThinPlateFarSideGetsNothing) {
   // A scratcher square hovering 0.3 above the top face of a 0.1 plate, threshold 1: the bottom
   // face's texels are within 0.4..1 of it, but only through the plate.
