@@ -126,7 +126,8 @@ TEST(TexelBake, SweepInOneChunkMatchesBruteForce) {
   cfg.width = 40, cfg.height = 40;
   cfg.side = Side::Both;
   cfg.chunk_times = times;
-  const Contacts& c = *proximity::bake_texel_contacts(s, cfg).contacts;
+  const auto res = proximity::bake_texel_contacts(s, cfg);
+  const Contacts& c = *res.contacts;
   const auto set = proximity::rasterize_texels(s.scratchee.uv_sets[0], s.scratchee.triangles, 40, 40);
   std::vector<glm::vec2> no_uv(4, glm::vec2(0.f));
   size_t k = 0, kept = 0;
