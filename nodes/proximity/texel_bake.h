@@ -5,7 +5,9 @@
 // centre's UV. Only texels near the scratcher are queried: texels are grouped in 8x8 blocks of one
 // triangle, a block's 3D box must overlap the scratcher's box grown by the threshold, and one
 // bounded query from the block's centre must find the scratcher within threshold + half the
-// block's diagonal, before its texels are queried one by one against a BVH of the scratcher.
+// block's diagonal, before its texels are queried one by one against a BVH of the scratcher. Within
+// a chunk of several times, a block found out of reach keeps a lower bound of its distance and is not
+// queried again until the scratcher's farthest-moving vertex has travelled far enough to close it.
 //
 // Side (side "outer"): the texel's normal must face the scratcher's closest point, or the scratcher
 // is inside the surface by at most `penetration` and the straight line from the texel to it does
