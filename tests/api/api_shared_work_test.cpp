@@ -150,9 +150,11 @@ TEST(ApiSharedWork, TwoEvaluationsOfOneGraphComputeEachNodeOnce) {
   EXPECT_EQ(stats(a, "held").source, "computed");
   EXPECT_EQ(stats(b, "held").source, "shared");
   EXPECT_FALSE(stats(b, "held").computed);
-  // The second's "next" became ready after the first had computed and cached it, or while it was
-  // computing it: never computed twice.
-  EXPECT_NE(stats(b, "next").source, "computed");
+  // Both evaluations reach "next" once "held" is done, in either order: one computes it, the other
+  // waits for that result or takes it from memory; it is never computed twice.
+  const std::string na = stats(a, "next").source, nb = stats(b, "next").source;
+  EXPECT_EQ(int(na == "computed") + int(nb == "computed"), 1) << na << " / " << nb;
+  for (const std::string& s : {na, nb}) EXPECT_TRUE(s == "computed" || s == "shared" || s == "memory") << s;
 }
 
 TEST(ApiSharedWork, ThreadsCallingEvaluateShareToo) {

@@ -88,7 +88,13 @@ def dynamic_paint(plate, parts):
     bpy.context.scene.frame_set(scratch_scene.FRAMES[0])
     last = os.path.join(OUT, "dynamic_paint", f"paintmap{scratch_scene.FRAMES[1]:04d}.png")
     t = time.perf_counter()
-    bpy.ops.dpaint.bake()
+    try:
+        bpy.ops.dpaint.bake()
+    except RuntimeError as e:
+        # bpy.ops updates the view layer after the operator returns; with the bake job's thread already
+        # evaluating the depsgraph, Blender refuses that update. The bake itself has started: wait for it.
+        if "Dependency graph update requested during evaluation" not in str(e):
+            raise
     # The bake runs as a Blender job (a thread); the last frame's file marks its end.
     while not os.path.exists(last) and time.perf_counter() - t < 120:
         time.sleep(0.01)
