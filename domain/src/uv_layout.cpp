@@ -1,4 +1,3 @@
-#include "texgraph/export.h"
 #include "texgraph/domain/uv_layout.h"
 
 #include <fmt/format.h>
@@ -6,6 +5,8 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 

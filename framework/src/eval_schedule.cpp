@@ -22,7 +22,8 @@ namespace {
 void store_in_memory(const EvalNode& n, Cache& cache) {
   const NodeSpec& spec = n.node->type->spec;
   if (spec.cache == CachePolicy::None) return;
-  for (size_t p = 0; p < spec.outputs.size(); ++p) cache.memory_put(n.port_keys[p], n.values.at(spec.outputs[p].name));
+  for (size_t p = 0; p < spec.outputs.size(); ++p)
+    cache.memory_put(n.port_keys[p], n.values.at(spec.outputs[p].name));
   if (!n.warnings.empty()) {
     auto list = std::make_shared<WarningList>();
     list->warnings = n.warnings;
@@ -34,7 +35,8 @@ void store_in_memory(const EvalNode& n, Cache& cache) {
 void store_on_disk(const EvalNode& n, Cache& cache) {
   const NodeSpec& spec = n.node->type->spec;
   if (spec.cache != CachePolicy::Disk) return;
-  for (size_t p = 0; p < spec.outputs.size(); ++p) cache.disk_store(n.port_keys[p], *n.values.at(spec.outputs[p].name));
+  for (size_t p = 0; p < spec.outputs.size(); ++p)
+    cache.disk_store(n.port_keys[p], *n.values.at(spec.outputs[p].name));
   if (!n.warnings.empty()) {
     WarningList list;
     list.warnings = n.warnings;

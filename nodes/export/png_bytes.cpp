@@ -1,7 +1,6 @@
 #include "export/png_bytes.h"
 
 #include "image/png_memo.h"
-
 #include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

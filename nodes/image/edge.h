@@ -1,7 +1,6 @@
 #pragma once
 // What a filter sees beyond the image border.
 #include "texgraph/choice.h"
-
 #include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

@@ -2,7 +2,6 @@
 // Shared plumbing of the separable filters: the output regions (whole image, or one island's bounding
 // box), the column map of a region's "virtual" columns (the region widened by the filter radius, each
 // mapped to a source column through the edge mode), the fixed task layout and the channel dispatch.
-#include "texgraph/export.h"
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -12,6 +11,7 @@
 #include "image/edge.h"
 #include "image/island_map.h"
 #include "image/parallel.h"
+#include "texgraph/export.h"
 #include "texgraph/image.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

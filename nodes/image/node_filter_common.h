@@ -1,13 +1,13 @@
 #pragma once
 // What filter.box and filter.gaussian share: the 'layout' input and the 'island_aware' param, and
 // their compute's frame (the image smoothed tile by tile, each tile within its UV islands if asked).
-#include "texgraph/export.h"
 #include <memory>
 #include <string>
 
 #include "image/island_map.h"
 #include "image/node_common.h"
 #include "texgraph/domain/uv_layout.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace imaging::nodes {

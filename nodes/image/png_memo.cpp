@@ -1,4 +1,3 @@
-#include "texgraph/export.h"
 #include "image/png_memo.h"
 
 #include <tbb/collaborative_call_once.h>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "image/parallel.h"
+#include "texgraph/export.h"
 #include "texgraph/hash.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

@@ -5,12 +5,12 @@
 // re-evaluation. Entries are keyed by a 128-bit hash of the pixels, the size and the encoder options, so
 // a hit returns exactly the bytes encode_png would, and the least recently used entries are dropped past
 // a byte budget.
-#include "texgraph/export.h"
 #include <cstddef>
 #include <memory>
 #include <string>
 
 #include "image/png_writer.h"
+#include "texgraph/export.h"
 #include "texgraph/image.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

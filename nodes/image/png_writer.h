@@ -5,10 +5,10 @@
 // valid zlib stream. libpng deflates on one thread, which made PNG writing the slowest step of the 4K
 // chain (bench_image BM_PngWrite compares both). The band size is fixed, so the file's bytes do not
 // depend on the thread count.
-#include "texgraph/export.h"
 #include <cstdint>
 #include <string>
 
+#include "texgraph/export.h"
 #include "texgraph/image.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
@@ -35,7 +35,7 @@ TEXGRAPH_API std::string encode_png(const ImageBuffer& src, const PngEncodeOptio
 
 // encode_png written to `path` (not atomically: the caller writes to a temporary path).
 TEXGRAPH_API void write_png(const ImageBuffer& src, const std::string& path, const PngEncodeOptions& options,
-               int threads = 0);
+                            int threads = 0);
 
 // Encoded bytes written to `path` (not atomically). Throws std::runtime_error.
 TEXGRAPH_API void write_png_bytes(const std::string& bytes, const std::string& path);

@@ -1,4 +1,3 @@
-#include "texgraph/export.h"
 #include "image/scratch_surface.h"
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <utility>
 
 #include "image/texel_density.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace imaging {

@@ -4,7 +4,6 @@
 // edge found by shared world positions, not UVs. A stroke that walks off a UV island at a seam carries on
 // in the island on the edge's other side, at the same point of the shared edge and with the same angle
 // to it in the world, so one stroke is rasterised into every island it crosses.
-#include "texgraph/export.h"
 #include <array>
 #include <cstdint>
 #include <glm/vec2.hpp>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "texgraph/domain/uv_layout.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace imaging {

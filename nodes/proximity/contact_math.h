@@ -13,7 +13,6 @@
 //                                      the interval to the next one)
 // direction = v_tan mapped into UV space by the triangle's UV Jacobian, normalized; (0,0) when the
 //             relative motion has no tangential part (or the triangle's UVs are degenerate).
-#include "texgraph/export.h"
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -21,6 +20,7 @@
 #include <vector>
 
 #include "texgraph/choice.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {

@@ -1,9 +1,10 @@
-#include "texgraph/export.h"
 #include "proximity/contact_memo.h"
 
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {

@@ -5,7 +5,6 @@
 // bound the copies are dropped and every consumer streams on its own, so memory stays bounded
 // whatever the frame count. A replay hands the same chunks in the same order, so results are the same
 // bytes for any thread count and any order the consumers run in.
-#include "texgraph/export.h"
 #include <tbb/collaborative_call_once.h>
 
 #include <atomic>
@@ -16,6 +15,7 @@
 
 #include "proximity/time_chunks.h"
 #include "texgraph/domain/contacts.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {

@@ -2,10 +2,10 @@
 // The proximity nodes' side of the kernels' errors: both nodes name the kernel inputs' params alike.
 // Used by the nodes' computes and by the contact streams they output, which run the kernels later,
 // when a consumer reads them.
-#include "texgraph/export.h"
 #include <utility>
 
 #include "proximity/proximity_error.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {

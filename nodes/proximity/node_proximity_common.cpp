@@ -1,9 +1,9 @@
-#include "texgraph/export.h"
 #include "proximity/node_proximity_common.h"
 
 #include "proximity/contact_warnings.h"
 #include "proximity/node_errors.h"
 #include "texgraph/domain/length_units.h"
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {

@@ -1,13 +1,13 @@
 #pragma once
 // What proximity.filter and proximity.texels share: the params that set ProximitySettings (each node
 // words their docs for what it tests, points or texels), their check, their reading, and the outputs.
-#include "texgraph/export.h"
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "proximity/contact_extract.h"
+#include "texgraph/export.h"
 #include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

@@ -1,11 +1,11 @@
 #pragma once
 // What the proximity kernels throw for input they cannot work with: a KernelError naming which of
 // their inputs is at fault. The nodes map these to their params (node_errors.h).
-#include "texgraph/export.h"
 #include <cstdint>
 #include <string>
 
 #include "texgraph/domain/kernel_error.h"
+#include "texgraph/export.h"
 #include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

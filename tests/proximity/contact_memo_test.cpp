@@ -1,6 +1,5 @@
 // ContactMemo: a second consumer of a stream of every sampled time gets the chunks the first one got,
 // computed once while they fit in the bound and streamed again beyond it; the same either way.
-#include "texgraph/export.h"
 #include "proximity/contact_memo.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {

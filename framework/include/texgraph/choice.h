@@ -4,11 +4,12 @@
 //   inline constexpr Choice<Edge> kEdges[] = {{"clamp", Edge::Clamp}, {"zero", Edge::Zero}};
 //   .choices = choice_names(kEdges)    // in the ParamSpec
 //   p.get_enum("edge", kEdges)         // in compute (texgraph/node.h)
-#include "texgraph/export.h"
 #include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 

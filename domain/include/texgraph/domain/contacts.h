@@ -1,7 +1,6 @@
 #pragma once
 // Contacts: where the scratcher came within the threshold of the scratchee, in the scratchee's
 // UV space. Structure of arrays so histogramming and serialization stream through memory.
-#include "texgraph/export.h"
 #include <cstdint>
 #include <functional>
 #include <glm/vec2.hpp>
@@ -11,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/export.h"
 #include "texgraph/huge_page_allocator.h"
 #include "texgraph/value.h"
 

@@ -8,11 +8,11 @@
 //   using BakeError = KernelError<BakeInput>;
 //   throw BakeError(BakeInput::Resolution, "must be between 1 and 65535 texels");  // in the kernel
 //   map_kernel_errors<BakeInput>(param_of, [&] { return bake(...); });               // in the adapter
-#include "texgraph/export.h"
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "texgraph/export.h"
 #include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE

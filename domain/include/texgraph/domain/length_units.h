@@ -3,12 +3,12 @@
 // string carries a unit ("2mm", "0.5 cm", "1.5 m", "0.1in"; "1.5" alone is scene units). Converting a unit
 // needs the scene's declared unit (Scene::metres_per_unit); a scene that declares none accepts bare numbers
 // only.
-#include "texgraph/export.h"
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <string>
 
+#include "texgraph/export.h"
 #include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE

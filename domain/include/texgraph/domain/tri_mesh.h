@@ -1,11 +1,12 @@
 #pragma once
 // A triangle mesh with its UV sets, as the scene family hands it on (the scratchee's surface in
 // Samples) and proximity and the glTF writers read it.
-#include "texgraph/export.h"
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
+
+#include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 

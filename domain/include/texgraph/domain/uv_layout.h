@@ -1,13 +1,13 @@
 #pragma once
 // The scratchee's UV layout, a value on an edge: proximity and the scene's UV tools make it, the image
 // family pads and masks by it, the glTF writers draw it.
-#include "texgraph/export.h"
 #include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 #include <vector>
 
+#include "texgraph/export.h"
 #include "texgraph/value.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
