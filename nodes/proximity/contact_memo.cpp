@@ -3,6 +3,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <exception>
 
 #include "texgraph/export.h"
 
@@ -34,6 +35,7 @@ size_t ContactMemo::bound_for_budget(uint64_t memory_budget) {
 void ContactMemo::stream_all(const ChunkSource& source, const ContactStream::Sink& sink,
                              const ProgressFn& progress) const {
   bool computed_here = false;
+  std::exception_ptr error;
   tbb::collaborative_call_once(once_, [&] {
     computed_here = true;
     chunks_.clear();
@@ -41,26 +43,36 @@ void ContactMemo::stream_all(const ChunkSource& source, const ContactStream::Sin
     bool keep = max_bytes_ > 0;
     // Isolated: while it waits for its chunks this thread must not take up another consumer's task,
     // which would wait on once_ from inside it.
-    tbb::this_task_arena::isolate([&] {
-      stream_contacts(
-          source, 0, source.time_count(),
-          [&](const Contacts& chunk, size_t first) {
-            if (keep) {
-              bytes += copy_bytes(chunk);
-              if (bytes > max_bytes_) {
-                keep = false;
-                std::vector<Chunk>().swap(chunks_);
-              } else {
-                chunks_.push_back({chunk, first});
+    // A failure (the search's, or this consumer's sink's) ends the once normally, with nothing kept: an
+    // exception leaving collaborative_call_once crashes oneTBB 2021.8 while it cancels the waiters.
+    // The others then stream on their own, and meet the same error if it is the search's.
+    try {
+      tbb::this_task_arena::isolate([&] {
+        stream_contacts(
+            source, 0, source.time_count(),
+            [&](const Contacts& chunk, size_t first) {
+              if (keep) {
+                bytes += copy_bytes(chunk);
+                if (bytes > max_bytes_) {
+                  keep = false;
+                  std::vector<Chunk>().swap(chunks_);
+                } else {
+                  chunks_.push_back({chunk, first});
+                }
               }
-            }
-            sink(chunk, first);
-          },
-          progress);
-    });
+              sink(chunk, first);
+            },
+            progress);
+      });
+    } catch (...) {
+      error = std::current_exception();
+      keep = false;
+      std::vector<Chunk>().swap(chunks_);
+    }
     complete_.store(keep, std::memory_order_release);
     kept_bytes_.store(keep ? bytes : 0, std::memory_order_relaxed);
   });
+  if (error) std::rethrow_exception(error);
   if (computed_here) return;
   if (!complete_.load(std::memory_order_acquire)) {
     stream_contacts(source, 0, source.time_count(), sink, progress);
