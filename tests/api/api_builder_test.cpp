@@ -20,23 +20,29 @@ GraphBuilder wear_mesh_in_code(const fs::path& dir) {
       "_CONTACTS, _DEPTH and _WEAR vertex attributes and COLOR_0 heat colours.");
   b.parameter("scene", "builtin:pendulum", {"scene.source"},
               "builtin:pendulum, builtin:robot or a scene file (.gltf .glb .fbx .dae .obj, name.####.obj)");
-  b.parameter("scratcher", "arm", {"sample.scratcher"},
-              "object(s) that scratch: name, glob or list; Maya namespaces are ignored");
-  b.parameter("scratchee", "plate", {"sample.scratchee"}, "object(s) that get scratched");
-  b.parameter("frames", {1, 256}, {"sample.frames"},
-              "[first, last] inclusive, in the scene's frame numbering");
+  b.parameter(
+      "scratcher", "arm", {"sample.scratcher"},
+      "part(s) that scratch: object name or glob (Maya namespaces ignored), material:NAME, mesh:NAME, "
+      "primitive:MESH/INDEX or joint:NAME; a list for several");
+  b.parameter("scratchee", "plate", {"sample.scratchee"},
+              "the part that gets scratched (selectors as for scratcher)");
+  b.parameter("frames", "auto", {"sample.frames"},
+              "[first, last] inclusive, in the scene's frame numbering; auto = the animation's own range");
   b.parameter("substeps", 1, {"sample.substeps"}, "samples per frame", {{"min", 1}});
   b.parameter("sampling", "surface", {"sample.sampling"},
               "vertices (the thesis) or points spread evenly over the scratcher's surface",
               {{"enum", {"vertices", "surface"}}});
-  b.parameter("threshold", 1.5, {"contacts.threshold"}, "max scratcher-to-surface distance, scene units",
-              {{"min", 0}});
+  b.parameter(
+      "threshold", 1.5, {"contacts.threshold", "sample.threshold"},
+      "max scratcher-to-surface distance: scene units, or a length with a unit (\"2mm\", \"0.5cm\") in "
+      "the unit the scene file declares; surface points are spaced at a sixteenth of it",
+      {{"min", 0}});
   b.parameter("color_by", "wear", {"write_wear.color_by"}, "what the vertex colours show",
               {{"enum", {"contacts", "depth", "wear"}}});
   NodeRef scene = b.add("scene.load", {{"source", "builtin:pendulum"}});
   EXPECT_EQ(scene.id, "load");  // the type's last word
   scene = b.add("scene.load", {{"source", "builtin:pendulum"}}, "scene");
-  NodeRef sample = b.add("animation.sample", {{"density", 100}}, "sample");
+  NodeRef sample = b.add("animation.sample", json::object(), "sample");
   b.document(sample, "as in scratch_default.json");
   b.connect(scene, sample);  // its first input: scene
   NodeRef contacts = b.add("proximity.filter", json::object(), "contacts");

@@ -12,15 +12,28 @@
 // (-0.9 + 0.075 f, 0, 0.5), distance 0.05, all on the slab's top face, which is flat: one chart, so
 // consecutive contacts are linked and their UVs lie on a straight line, 0.075 * s apart, where s is
 // the layout's UV length per scene unit (the same on every chart: sqrt(UV area / world area)).
+// The same scene through graphrun, as a user runs it, gives the maps (scratch_default.json) and the
+// per-vertex wear .glb (wear_mesh.json), checked against hand-derived per-vertex sums and by the Khronos
+// glTF-Validator.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <numeric>
+#include <optional>
+#include <set>
 
 #include "../scene/uv_layout_checks.h"
 #include "../scene/uv_test_meshes.h"
+#include "graphrun_support.h"
 #include "scene/lazy_samples.h"
+#include "scene/scene_load.h"
 #include "scene_files.h"
 #include "texgraph/texgraph.h"
 
@@ -231,6 +244,163 @@ TEST(GeneratedUv, SkinnedTwoPartSceneWithoutUvsGetsMapsOnAGeneratedLayout) {
   EXPECT_EQ(spilled_aware, 0u);
   EXPECT_GT(padded, 0u);
   EXPECT_EQ(changed_inside, 0u);
+}
+
+// A .glb's JSON chunk length (glTF 2.0 section 4.4: bytes 12..15, little-endian).
+size_t glb_json_length(const std::string& glb) {
+  return size_t(uint8_t(glb[12])) | size_t(uint8_t(glb[13])) << 8 | size_t(uint8_t(glb[14])) << 16 |
+         size_t(uint8_t(glb[15])) << 24;
+}
+
+// The float values of a .glb's accessor (tightly packed, as glTF writers lay out vertex attributes).
+std::vector<float> glb_floats(const std::string& glb, const json& doc, size_t accessor) {
+  const json& a = doc["accessors"][accessor];
+  const json& v = doc["bufferViews"][a["bufferView"].get<size_t>()];
+  const size_t json_len = glb_json_length(glb);
+  const std::string type = a["type"];
+  const size_t n = a["count"].get<size_t>() * (type == "SCALAR" ? 1 : type == "VEC2" ? 2 : 3);
+  std::vector<float> out(n);
+  const size_t at = 20 + json_len + 8 + v.value("byteOffset", size_t(0)) + a.value("byteOffset", size_t(0));
+  if (a["componentType"] != 5126 || at + 4 * n > glb.size()) return {};
+  std::memcpy(out.data(), glb.data() + at, 4 * n);
+  return out;
+}
+
+// The Khronos glTF-Validator through Node: empty when it passed (no errors, no warnings but "unused
+// object"), else its report; nullopt when Node or the npm package is absent.
+std::optional<std::string> validator_problems(const fs::path& file) {
+  const fs::path modules = fs::path(TEXGRAPH_SOURCE_DIR) / "build" / "npm" / "node_modules";
+  if (std::system("command -v node > /dev/null") != 0 ||
+      !fs::exists(modules / "gltf-validator" / "package.json"))
+    return std::nullopt;
+  const fs::path log = file.string() + ".validator.txt";
+  const std::string cmd = "NODE_PATH='" + modules.string() + "' node '" + TEXGRAPH_SOURCE_DIR +
+                          "/tests/export/validate_gltf.js' '" + file.string() + "' > '" + log.string() +
+                          "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::cout << report;
+  return status == 0 ? std::string() : report;
+}
+
+// Hand-derived per-vertex contact sums on the slab's top face (y = 0, a 6 x 6 grid of spacing 1/3).
+// cube()'s top face maps (u, v) to z = 2u - 1, x = 2v - 1 and cuts each cell along the diagonal from
+// (x_j, z_i) to (x_j + 1/3, z_i + 1/3) (triangles a b c and a c d). Contact f (frames 1..24) is at
+// x = -0.9 + 0.075 f, z = 0.5: half way across the cells with z in [1/3, 2/3] (t = 1/2), at s = 3 (x - x_j).
+// With s < t it lies in a b c, weights a (x_j, 1/3): 1 - t, b (x_j, 2/3): t - s, c (x_j + 1/3, 2/3): s;
+// otherwise in a c d, weights a: 1 - s, c: t, d (x_j + 1/3, 1/3): s - t (no contact lies on a diagonal or
+// a grid line). Summed per vertex, listed as (3x, 3z, contacts); the weights of the 24 contacts add to 24.
+struct VertexSum {
+  int x3, z3;
+  double contacts;
+};
+constexpr VertexSum kTopFace[] = {{-3, 1, 0.75}, {-2, 1, 2.225}, {-1, 1, 2.2},   {0, 1, 2.25}, {1, 1, 2.2},
+                                  {2, 1, 2.175}, {3, 1, 0.2},    {-2, 2, 1.875}, {-1, 2, 2.2}, {0, 2, 2.25},
+                                  {1, 2, 2.2},   {2, 2, 2.225},  {3, 2, 1.25}};
+
+TEST(GeneratedUv, SkinnedTwoPartSceneWithoutUvsThroughGraphrunGivesMapsAndAPerVertexWearGlb) {
+  TempDir dir("generated-uv-graphrun");
+  write_scene(dir);
+  const std::string sets = " --set scene='" + (dir / "body.gltf").string() +
+                           "' --set scratcher=tool --set scratchee=body --set sampling=vertices"
+                           " --set threshold=0.1 --set frames=[1,24] --no-cache -q";
+  const CommandResult maps =
+      run_graphrun(dir.path(), "scratch_default.json --set resolution=[256,256] --out '" +
+                                   (dir / "maps").string() + "'" + sets);
+  ASSERT_EQ(maps.exit_code, 0) << maps.output;
+  const CommandResult wear =
+      run_graphrun(dir.path(), "wear_mesh.json --out '" + (dir / "wear").string() + "'" + sets);
+  ASSERT_EQ(wear.exit_code, 0) << wear.output;
+
+  // The maps: the heat map is lit along the stroke (1.725 units at about a quarter of the texture per unit)
+  // and transparent elsewhere.
+  const Picture heat = read_picture(dir / "maps" / "heatmap.png");
+  ASSERT_EQ(heat.channels, 4);
+  size_t lit = 0;
+  for (int y = 0; y < heat.height; ++y)
+    for (int x = 0; x < heat.width; ++x) lit += heat.at(x, y, 3) > 0;
+  EXPECT_GT(lit, 20u);
+  EXPECT_LT(lit, 1000u);
+  for (const char* f : {"albedo.png", "normal.png", "height.png", "model.glb", "uv_layout.glb"})
+    EXPECT_TRUE(fs::exists(dir / "maps" / f)) << f;
+
+  // The wear mesh: the scratchee (both parts) with _CONTACTS, _DEPTH, _WEAR and COLOR_0 per vertex.
+  std::ifstream in(dir / "wear" / "wear_mesh.glb", std::ios::binary);
+  const std::string glb((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(glb.size(), 20u);
+  ASSERT_EQ(glb.substr(0, 4), "glTF");
+  const json doc = json::parse(glb.substr(20, glb_json_length(glb)));
+  const json& attributes = doc["meshes"][0]["primitives"][0]["attributes"];
+  for (const char* a : {"POSITION", "COLOR_0", "_CONTACTS", "_DEPTH", "_WEAR"})
+    ASSERT_TRUE(attributes.contains(a)) << a;
+  const std::vector<float> pos = glb_floats(glb, doc, attributes["POSITION"]);
+  const std::vector<float> contacts = glb_floats(glb, doc, attributes["_CONTACTS"]);
+  const std::vector<float> depth = glb_floats(glb, doc, attributes["_DEPTH"]);
+  const std::vector<float> wear_sum = glb_floats(glb, doc, attributes["_WEAR"]);
+  ASSERT_EQ(pos.size(), 3 * contacts.size());
+  ASSERT_EQ(depth.size(), contacts.size());
+  ASSERT_EQ(wear_sum.size(), contacts.size());
+  // The slab's 6 faces of 6 x 6 cells (432 triangles) and the post: 24 x 4 quads around, two caps of three
+  // rings (120 triangles each): 864 triangles.
+  EXPECT_EQ(doc["accessors"][doc["meshes"][0]["primitives"][0]["indices"].get<size_t>()]["count"], 3 * 864);
+
+  // Every contact is 0.05 from the face (depth 0.1 - 0.05) and slides 1.8 units a second: Archard wear
+  // 0.05 x 1.8 / 24 per contact. A vertex split at a chart seam carries its position's sums on every copy.
+  double total = 0, moment_x = 0, moment_z = 0;
+  std::map<std::pair<int, int>, double> top;
+  std::set<std::array<float, 3>> counted;
+  for (size_t v = 0; v < contacts.size(); ++v) {
+    const float x = pos[3 * v], y = pos[3 * v + 1], z = pos[3 * v + 2];
+    EXPECT_NEAR(depth[v], 0.05 * contacts[v], 1e-6) << v;
+    EXPECT_NEAR(wear_sum[v], 0.05 * 1.8 / 24 * contacts[v], 1e-6) << v;
+    if (!(contacts[v] > 0)) continue;
+    EXPECT_NEAR(y, 0.f, 1e-6) << "wear off the slab's top face at vertex " << v;
+    const std::pair<int, int> grid(int(std::lround(3 * x)), int(std::lround(3 * z)));
+    if (top.count(grid)) {
+      EXPECT_EQ(top[grid], contacts[v]) << "copies of a vertex differ";
+    }
+    top[grid] = contacts[v];
+    if (counted.insert({x, y, z}).second)
+      total += contacts[v], moment_x += contacts[v] * x, moment_z += contacts[v] * z;
+  }
+  EXPECT_NEAR(total, 24.0, 1e-4);
+  // Barycentric weights reproduce positions: the sums' first moment is the contacts' (sum of x over
+  // f = 1..24: -21.6 + 0.075 x 300 = 0.9; of z: 24 x 0.5).
+  EXPECT_NEAR(moment_x, 0.9, 1e-4);
+  EXPECT_NEAR(moment_z, 12.0, 1e-4);
+  EXPECT_EQ(top.size(), std::size(kTopFace));
+  for (const VertexSum& e : kTopFace) {
+    const auto it = top.find({e.x3, e.z3});
+    ASSERT_NE(it, top.end()) << e.x3 << "/3, " << e.z3 << "/3";
+    EXPECT_NEAR(it->second, e.contacts, 1e-5) << e.x3 << "/3, " << e.z3 << "/3";
+  }
+
+  for (const fs::path& f :
+       {dir / "wear" / "wear_mesh.glb", dir / "maps" / "model.glb", dir / "maps" / "uv_layout.glb"}) {
+    const std::optional<std::string> problems = validator_problems(f);
+    if (!problems) {
+      std::cout << "Node or the npm package gltf-validator is absent: " << f << " not validated\n";
+      continue;
+    }
+    EXPECT_EQ(*problems, "") << f;
+  }
+}
+
+// "generate" lays UVs out even for a scratchee that has its own, without the warning "auto" gives, and
+// keeps the file's sets on the split vertices.
+TEST(GeneratedUv, GenerateReplacesTheFilesUvsWithoutAWarning) {
+  scene::SampleSettings s;
+  s.uv_set = "generate";
+  const auto samples = scene::LazySamples::create(scene::load_scene("builtin:pendulum", {}), s);
+  EXPECT_TRUE(samples->warnings().empty());
+  const TriMesh& mesh = samples->scratchee_mesh(0);
+  const int set = samples->scratchee_uv_set(0);
+  ASSERT_EQ(mesh.uv_set_names.size(), 2u);
+  EXPECT_EQ(mesh.uv_set_names[0], "map1");
+  EXPECT_EQ(mesh.uv_set_names.at(size_t(set)), "generated");
+  EXPECT_EQ(mesh.uv_sets[0].size(), mesh.positions.size());
+  EXPECT_EQ(mesh.uv_sets[size_t(set)].size(), mesh.positions.size());
 }
 
 TEST(GeneratedUv, BoxAnimatedSampleGetsMaps) {

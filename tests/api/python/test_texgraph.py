@@ -558,7 +558,7 @@ class Builder(unittest.TestCase):
             extra = {k: v for k, v in p.items() if k not in ("default", "bind", "doc")}
             b.parameter(name, p["default"], p["bind"], p["doc"], extra)
         scene = b.add("scene.load", {"source": "builtin:pendulum"}, id="scene")
-        sample = b.add("animation.sample", {"density": 100}, id="sample")
+        sample = b.add("animation.sample", id="sample")
         b.document(sample, "as in scratch_default.json")
         b.connect(scene, sample)
         contacts = b.add("proximity.filter", id="contacts")
