@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # graphrun --shard K/N then --merge-shards gives the bytes of one unsplit run: for N = 1, 2, 4, 7 on the
-# texel-mode graph and N = 3, 4 on the default graph (slurm_cluster_test.sh runs it with N = 1, 2, 4, 7) (every output file compared with cmp, an independent program);
+# texel-mode graph and N = 3, 4 on the default graph (slurm_cluster_test.sh runs it with N = 1, 2, 4, 7
+# through Slurm); every output file compared with cmp, an independent program;
 # a merge refuses, exit 2 and one line naming the file, a missing, truncated, corrupt or foreign shard; a
 # graph whose contacts feed something other than a histogram is refused.
 set -euo pipefail
