@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # texgraph-slurm on a real, single-node Slurm cluster started here (local_cluster.sh): a graph split into 4
 # shards whose shard 2 is killed by scancel on its first attempt and retried (the others are not rerun), the
-# same graph and settings as a JSON manifest of three rows with 1, 2 and 7 shards (so N = 1, 2, 4 and 7 of
-# one run all go through Slurm), and a 3-row CSV manifest of three assets with 1, 2 and 7 shards. Every
-# output must equal, byte for byte (cmp), a single-machine graphrun of the same row. Exit 77 (skipped) only
-# when the Slurm or munge binaries are absent.
+# same graph and settings as rows of a JSON manifest with 1, 2 and 7 shards (so N = 1, 2, 4 and 7 of one run
+# all go through Slurm) beside a row that fails, and a 3-row CSV manifest of three assets with 1, 2 and 7
+# shards. Every output must equal, byte for byte (cmp), a single-machine graphrun of the same row. Exit 77
+# (skipped) only when the Slurm or munge binaries are absent.
 set -euo pipefail
 graphrun=$(realpath "$1")
 slurm_tool=$(realpath "$2")
@@ -72,19 +72,26 @@ for k in 0 1 2 3; do
 done
 compare "$work/ref/graph" "$work/graph/scratch_default" "4 shards through Slurm, shard 2 killed and retried"
 
-# 2. The same run in 1, 2 and 7 shards (rows of a JSON manifest), each against the same single-machine run.
+# 2. The same run in 1, 2 and 7 shards (rows of a JSON manifest), each against the same single-machine run,
+# beside a row whose two shards fail (a part the scene does not have): it holds back no other row's merge.
 cat > "$work/same.json" << 'JSON'
 { "overrides": { "resolution": [96, 80], "frames": [1, 90] },
   "rows": [ { "name": "same_n1", "shards": 1 }, { "name": "same_n2", "shards": 2 },
+            { "name": "broken", "shards": 2, "scratcher": "no_such_part" },
             { "name": "same_n7", "shards": 7 } ] }
 JSON
+set +e
 "$slurm_tool" batch "$work/same.json" --out "$work/same" --no-cache --graphrun "$graphrun" --cpus-per-task 1 \
-  --wait --poll 0.3 > "$work/same.log" 2>&1 || fail "the JSON manifest failed: $(cat "$work/same.log")"
+  --wait --retries 0 --poll 0.3 > "$work/same.log" 2>&1
+rc=$?
+set -e
+[ "$rc" = 1 ] || fail "the JSON manifest with a broken row: exit $rc, expected 1: $(cat "$work/same.log")"
 python3 - "$work/same/_slurm/summary.json" << 'PY' || fail "summary: $(cat "$work/same/_slurm/summary.json")"
 import json, sys
 s = json.load(open(sys.argv[1]))
-assert s["ok"] == 3 and s["failed"] == 0, s
-assert [len(r["tasks"]) for r in s["rows"]] == [1, 2, 7], s
+assert (s["ok"], s["failed"], s["incomplete"]) == (3, 1, 0), s
+assert [(r["name"], r["status"], len(r["tasks"])) for r in s["rows"]] == [
+    ("same_n1", "ok", 1), ("same_n2", "ok", 2), ("broken", "failed", 2), ("same_n7", "ok", 7)], s
 PY
 for n in 1 2 7; do
   compare "$work/ref/graph" "$work/same/same_n$n" "the 4-shard job's run in $n shard(s) through Slurm"

@@ -84,6 +84,24 @@ class Plans(unittest.TestCase):
         self.assertEqual(p["merges"][0]["argv"], ["g.json", "--cache", "/c", "--merge-shards", "/job/shards/b",
                                                   "--out", "/out/b"])
 
+    def test_each_merge_waits_for_its_own_rows_tasks(self):
+        rows = [{"name": "a", "graph": None, "shards": 1, "sets": []},
+                {"name": "b", "graph": None, "shards": 2, "sets": []},
+                {"name": "c", "graph": None, "shards": 3, "sets": []}]
+        p = plan.build_plan(rows, "g.json", "/out", "/job", [])
+        everything = list(range(6))
+        got = [(m["row"], t) for m, t in plan.merges_to_submit(p, everything, {})]
+        self.assertEqual(got, [("b", [1, 2]), ("c", [3, 4, 5])])
+        self.assertEqual(plan.afterok("7", [1, 2], everything), "afterok:7_1:7_2")
+        # A retry of task 4 alone: b is merged already, c waits for task 4 only, which is the whole array.
+        got = [(m["row"], t) for m, t in plan.merges_to_submit(p, [4], {"b": {"rc": 0}})]
+        self.assertEqual(got, [("c", [4])])
+        self.assertEqual(plan.afterok("9", [4], [4]), "afterok:9")
+        # Every task succeeded but c's merge failed: it goes in again, after nothing.
+        got = [(m["row"], t) for m, t in plan.merges_to_submit(p, [], {"b": {"rc": 0}, "c": {"rc": 1}})]
+        self.assertEqual(got, [("c", [])])
+        self.assertIsNone(plan.afterok(None, [], []))
+
     def test_array_spec(self):
         self.assertEqual(plan.array_spec([0, 1, 2, 5, 7, 8]), "0-2,5,7-8")
         self.assertEqual(plan.array_spec([3]), "3")

@@ -172,6 +172,29 @@ def array_spec(indices):
     return ",".join(parts)
 
 
+def merges_to_submit(plan, indices, merge_status):
+    """The merges a submission of the task `indices` needs, each with the tasks of this submission it waits
+    for: every sharded row not merged yet (merge_status {row: {"rc": ...}}), after its own tasks only, so a
+    row whose task fails holds back no other row's merge. [(merge, [task index, ...]), ...]."""
+    wanted = set(indices)
+    out = []
+    for m in plan["merges"]:
+        if (merge_status.get(m["row"]) or {}).get("rc") == 0:
+            continue
+        out.append((m, [i for i in m["tasks"] if i in wanted]))
+    return out
+
+
+def afterok(array_id, tasks, indices):
+    """sbatch --dependency for a job after `tasks` of array job `array_id` (submitted with `indices`): the
+    whole array when they are all of it, else each array task (JOBID_TASKID); None when there are none."""
+    if not tasks:
+        return None
+    if set(tasks) == set(indices):
+        return f"afterok:{array_id}"
+    return "afterok:" + ":".join(f"{array_id}_{i}" for i in sorted(set(tasks)))
+
+
 def summarize(plan, task_status, merge_status):
     """What succeeded: per row 'ok', 'failed' (a task or the merge exited non-zero) or 'incomplete' (a task or
     the merge has not reported an exit code: queued, running, or killed on the way). task_status:
