@@ -15,9 +15,9 @@ add_test(NAME slurm_plan COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_plan_
   ${PROJECT_SOURCE_DIR}/tools/slurm)
 set_tests_properties(slurm_plan PROPERTIES TIMEOUT 60 LABELS "shard;slurm")
 
-# About 55-75 s: starts munged, slurmctld and slurmd on localhost (local_cluster.sh), runs a
-# 4-shard graph with a killed-then-retried task, the same graph in 1, 2 and 7 shards, and a 3-row manifest
-# through texgraph-slurm. Skips (77) only
+# About 70-90 s: starts munged, slurmctld and slurmd on localhost (local_cluster.sh), runs a
+# 4-shard graph with a killed-then-retried task, the same graph in 1, 2 and 7 shards beside a failing row,
+# and a 3-row manifest through texgraph-slurm. Skips (77) only
 # when the Slurm or munge binaries are absent; tools/install-test-deps.sh installs them.
 add_test(NAME slurm_cluster COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.sh
   $<TARGET_FILE:graphrun> ${PROJECT_SOURCE_DIR}/tools/slurm/texgraph-slurm)

@@ -18,7 +18,8 @@ import sys
 import time
 
 HERE = os.path.dirname(os.path.realpath(__file__))
-SETUP_TYPES = {"scene.load", "animation.sample", "proximity.filter", "proximity.texels"}
+# Nodes whose time does not depend on a task's share of the frames (the base texture is read by every task).
+SETUP_TYPES = {"scene.load", "animation.sample", "proximity.filter", "proximity.texels", "image.read"}
 
 
 def run(cmd):
@@ -72,8 +73,8 @@ def main():
     for n, wall, mean, mx, fixed, merge in rows:
         print(f"| {n} | {wall:.2f} | {mean:.2f} | {mx:.2f} | {fixed:.2f} | {merge:.2f} |")
     print("1 shard is one plain graphrun task (no merge). fixed per task: the task's wall time minus the time of "
-          "its sums (and of the nodes after them in a plain run): process start-up, scene load, sampling and "
-          "proximity set-up, writing the shard's sums")
+          "its sums (and of the nodes after them in a plain run): process start-up, scene and texture load, sampling "
+          "and proximity set-up, writing the shard's sums")
 
 
 if __name__ == "__main__":
