@@ -281,6 +281,39 @@ def generated_layout_checks(plate, ours):
     check(not gen[tex_far[:, 1], tex_far[:, 0]].any(), "the plate's far corners stay untouched")
 
 
+def progress_checks():
+    """The bake's progress, as the modal operator shows it: half for reading the frames, then the mean
+    of the nodes' own fractions, so it rises node by node instead of jumping to 100% when the first
+    node (the scene) is done."""
+    from texgraph_blender import bake
+
+    class Recorded(bake.BakeJob):
+        @property
+        def progress(self):
+            return self._progress
+
+        @progress.setter
+        def progress(self, value):
+            self._progress = value
+            self.__dict__.setdefault("history", []).append(value)
+
+    bake._sessions.clear()  # cold: the frames are read and every node computes
+    job = Recorded(bpy.context)
+    while not job.read(frames_per_step=3):  # as the modal timer reads them
+        pass
+    job.prepare()
+    reading = list(job.history)
+    job.evaluate()
+    evaluating = job.history[len(reading):]
+    print(f"progress: reading {[round(v, 3) for v in reading]}, evaluating {[round(v, 3) for v in evaluating]}")
+    h = job.history
+    check(all(a <= b for a, b in zip(h, h[1:])), "the progress never goes back")
+    check(abs(reading[-1] - 0.5) < 1e-9 and len(set(reading)) >= 5, "reading the frames takes the first half, in steps")
+    check(len(evaluating) > 0 and evaluating[0] < 0.6 and abs(evaluating[-1] - 1.0) < 1e-9,
+          "evaluating starts near half and ends at 100%")
+    check(len({v for v in evaluating if 0.5 < v < 1.0}) >= 5, "the evaluation's progress rises node by node")
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     install_addon()
@@ -386,6 +419,7 @@ def main():
 
     render_checks(before, render(parts, "render.png"), counts)
     generated_layout_checks(plate, ours)
+    progress_checks()
     bpy.ops.wm.save_as_mainfile(filepath=os.path.join(OUT, "scene.blend"))
 
 

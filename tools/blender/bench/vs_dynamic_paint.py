@@ -61,7 +61,13 @@ def dynamic_paint(res):
     bpy.context.scene.frame_set(1)
     last = os.path.join(out, f"paintmap{scratch_scene.FRAMES[1]:04d}.png")
     t = time.perf_counter()
-    bpy.ops.dpaint.bake()
+    try:
+        bpy.ops.dpaint.bake()
+    except RuntimeError as e:
+        # bpy.ops updates the view layer after the operator returns; with the bake job's thread already
+        # evaluating the depsgraph, Blender refuses that update. The bake itself has started: wait for it.
+        if "Dependency graph update requested during evaluation" not in str(e):
+            raise
     while not os.path.exists(last):
         time.sleep(0.005)
     seconds = time.perf_counter() - t

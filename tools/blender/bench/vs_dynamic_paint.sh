@@ -4,14 +4,15 @@
 # Usage: tools/blender/bench/vs_dynamic_paint.sh [build dir, default build/release]
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
-B=${1:-build/release}
+B=$(realpath "${1:-build/release}")
 U=$(mktemp -d)
 trap 'rm -rf "$U"' EXIT
-export TEXGRAPH_BLENDER_ZIP="$PWD/$B/blender/texgraph_blender.zip" BLENDER_USER_SCRIPTS="$U/scripts" BLENDER_USER_CONFIG="$U/config"
+export TEXGRAPH_BLENDER_ZIP="$B/blender/texgraph_blender.zip" BLENDER_USER_SCRIPTS="$U/scripts" BLENDER_USER_CONFIG="$U/config"
 unset PYTHONPATH
 for res in 256 512 1024; do
   for run in 1 2 3; do
-    blender -b --factory-startup --python tools/blender/bench/vs_dynamic_paint.py -- "$res" 2>/dev/null | grep '^ROW' || echo "run failed: $res" >&2
+    blender -b --factory-startup --python-exit-code 1 --python tools/blender/bench/vs_dynamic_paint.py -- "$res" \
+      >"$U/log" 2>&1 && grep '^ROW' "$U/log" || { echo "run failed: $res" >&2; tail -15 "$U/log" >&2; }
   done
 done | /usr/bin/python3 -c '
 import statistics, sys

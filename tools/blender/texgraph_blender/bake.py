@@ -169,12 +169,24 @@ class BakeJob:
         if self.generate:
             wanted.append(self.layout_node())
 
-        def progress(node, fraction):
-            self.progress = 0.5 + 0.5 * fraction if self.reader is not None else fraction
+        # The runtime reports each node's own fraction: the bake's is their mean over the nodes the
+        # outputs need (a cache hit counts as done when its "finished" event comes).
+        needed = graph.needed(self.graph, wanted)
+        done = dict.fromkeys(needed, 0.0)
+        start = self.progress
+
+        def advance(node, fraction):
+            if node in done:
+                done[node] = max(done[node], fraction)
+                self.progress = start + (1.0 - start) * sum(done.values()) / len(done)
+
+        def on_node(event):
+            if event["kind"] == "finished":
+                advance(event["node"], 1.0)
 
         try:
             self.result = self.session.evaluator.evaluate(self.graph, outputs=wanted, out_dir=self.out_dir,
-                                                          progress=progress, cancel=self.cancel)
+                                                          progress=advance, on_node=on_node, cancel=self.cancel)
         except Exception as e:  # noqa: BLE001 - handed to the main thread
             self.error = e
         self.seconds["evaluate"] = time.perf_counter() - t

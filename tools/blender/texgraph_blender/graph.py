@@ -100,3 +100,16 @@ def build(tg, settings, scene_name, scratchers, scratchee, uv_map, frames, base_
             stem = os.path.splitext(os.path.basename(str(n["params"].get("path", nid))))[0]
             outputs.append(Output(stem, nid, n["inputs"]["image"][0]))
     return g, outputs
+
+
+def needed(g, outputs):
+    """The nodes evaluating `outputs` (node ids) computes: they and everything they read from."""
+    nodes, seen, todo = g.nodes, set(), list(outputs)
+    while todo:
+        nid = todo.pop()
+        if nid in seen or nid not in nodes:
+            continue
+        seen.add(nid)
+        for refs in nodes[nid].get("inputs", {}).values():
+            todo.extend(r.partition(".")[0] for r in refs)
+    return seen
