@@ -8,6 +8,16 @@ if(TARGET texgraph_blender_zip)
     ENVIRONMENT "TEXGRAPH_BLENDER_ZIP=${TEXGRAPH_BLENDER_ZIP};TEXGRAPH_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/addon_test"
     TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "blender")
 endif()
+# What the add-on takes from the scene: the settings' defaults, a driver and a shape key (counts
+# against a brute-force distance), a Base Color image, the scratch looks, one Evaluator per .blend,
+# Suggest Threshold. About 5 s.
+if(TARGET texgraph_blender_zip)
+  add_test(NAME blender_addon_inputs
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_blender.py addon_inputs_test.py)
+  set_tests_properties(blender_addon_inputs PROPERTIES
+    ENVIRONMENT "TEXGRAPH_BLENDER_ZIP=${TEXGRAPH_BLENDER_ZIP};TEXGRAPH_TEST_OUT=${CMAKE_CURRENT_BINARY_DIR}/addon_inputs_test"
+    TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "blender")
+endif()
 if(TARGET texgraph_blender_zip)
   add_test(NAME blender_addon_installed
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/prefix

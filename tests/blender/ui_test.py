@@ -1,6 +1,7 @@
 """The add-on with a window (Blender under Xvfb, run by run_ui.py): the bake as the UI runs it
 (invoke: modal timer, frames read over several ticks, evaluation on a worker thread, progress in the
-panel), Esc cancelling a bake, and the README's pictures: the panel and a Cycles render.
+panel), Esc cancelling a bake, the panel drawing in Properties > Object and in the sidebar, and the
+README's pictures: the panel and a Cycles render.
 
 Blender runs its event loop here, so the steps are chained through bpy.app.timers."""
 import math
@@ -17,6 +18,8 @@ ZIP = os.environ["TEXGRAPH_BLENDER_ZIP"]
 OUT = os.environ["TEXGRAPH_TEST_OUT"]
 failures = []
 seen_status = set()
+drawn = {}  # editor type -> times the texgraph panel's draw ran there
+draw_errors = []
 
 
 def check(ok, what):
@@ -109,6 +112,8 @@ def steps():
     with bpy.context.temp_override(window=win, area=view):
         bpy.ops.screen.screenshot_area(filepath=os.path.join(OUT, "blender_view.png"))
     check(os.path.isfile(shot), "screenshots saved")
+    check(drawn.get("PROPERTIES", 0) > 0 and drawn.get("VIEW_3D", 0) > 0 and not draw_errors,
+          f"the panel draws in Properties > Object and in the sidebar (draws {drawn}, errors {draw_errors})")
 
     # 4. a Cycles render of the scene at mid-animation, for the README
     scene = bpy.context.scene
@@ -158,10 +163,29 @@ def watchdog():
     os._exit(1)
 
 
+def record_panel_draws():
+    """Both panels call panels.draw: wrapped, it notes the editor it draws in and any exception."""
+    from texgraph_blender import panels
+
+    original = panels.draw
+
+    def recording(layout, context):
+        kind = context.space_data.type if context.space_data else None
+        drawn[kind] = drawn.get(kind, 0) + 1
+        try:
+            original(layout, context)
+        except Exception as e:
+            draw_errors.append(f"{kind}: {e!r}")
+            raise
+
+    panels.draw = recording
+
+
 def begin():
     bpy.app.timers.register(watchdog, first_interval=240)
     bpy.ops.preferences.addon_install(filepath=ZIP, overwrite=True)
     bpy.ops.preferences.addon_enable(module="texgraph_blender")
+    record_panel_draws()
     plate, parts, col = scratch_scene.build()
     s = bpy.context.scene.texgraph
     s.scratchee, s.scratcher_collection, s.uv_map = plate, col, "UVMap"
