@@ -240,19 +240,25 @@ double metadata_fps(const aiScene* ai) {
   return 0;
 }
 
-// glTF primitives as the file names them: Assimp's mesh k is primitive p of glTF mesh i in file order
-// (checked by the total count; otherwise the importer's names stay).
+// glTF primitives as the file names them. Assimp numbers its meshes in the order the scene reaches
+// them (BoxAnimated's scene lists node 3, which carries mesh 1, first), so a mesh is named through the
+// node that carries it: Assimp gives that node the mesh's primitives in order. Where the node or its
+// primitive count does not match (a primitive of points dropped), the importer's names stay.
 void name_gltf_parts(const GltfDocument& doc, Scene& scene) {
-  size_t total = 0;
-  for (const auto& prims : doc.primitive_materials) total += prims.size();
-  if (total != scene.meshes.size()) return;
-  size_t k = 0;
-  for (size_t i = 0; i < doc.mesh_names.size(); ++i)
-    for (size_t p = 0; p < doc.primitive_materials[i].size(); ++p, ++k) {
-      scene.meshes[k].source_mesh = doc.mesh_names[i];
-      scene.meshes[k].primitive = uint32_t(p);
-      scene.meshes[k].material = doc.primitive_materials[i][p];
+  const std::vector<int> map = match_gltf_nodes(doc, scene);
+  for (size_t g = 0; g < map.size(); ++g) {
+    const int i = g < doc.node_mesh.size() ? doc.node_mesh[g] : -1;
+    if (map[g] < 0 || i < 0 || size_t(i) >= doc.mesh_names.size()) continue;
+    const auto& placed = scene.nodes[size_t(map[g])].meshes;
+    const auto& materials = doc.primitive_materials[size_t(i)];
+    if (placed.size() != materials.size()) continue;
+    for (size_t p = 0; p < placed.size(); ++p) {
+      SceneMesh& m = scene.meshes[placed[p]];
+      m.source_mesh = doc.mesh_names[size_t(i)];
+      m.primitive = uint32_t(p);
+      m.material = materials[p];
     }
+  }
 }
 
 // FBX: UnitScaleFactor is centimetres per unit (Assimp leaves the geometry in file units). Collada:

@@ -384,10 +384,12 @@ GltfDocument read_gltf_document(const fs::path& file) {
     const json& nodes = d.gltf.value("nodes", json::array());
     out.node_names.resize(nodes.size());
     out.node_children.resize(nodes.size());
+    out.node_mesh.assign(nodes.size(), -1);
     std::vector<bool> has_parent(nodes.size(), false);
     for (size_t i = 0; i < nodes.size(); ++i) {
       const std::string name = nodes[i].value("name", std::string());
       out.node_names[i] = name.empty() ? "nodes[" + std::to_string(i) + "]" : name;
+      if (nodes[i].contains("mesh")) out.node_mesh[i] = nodes[i]["mesh"].get<int>();
       for (const auto& c : nodes[i].value("children", json::array())) {
         const int ci = c.get<int>();
         if (ci < 0 || size_t(ci) >= nodes.size()) fail(file, "node child index out of range");
@@ -489,7 +491,7 @@ GltfDocument read_gltf_document(const fs::path& file) {
   return out;
 }
 
-void apply_gltf_animations(const GltfDocument& doc, Scene& scene) {
+std::vector<int> match_gltf_nodes(const GltfDocument& doc, const Scene& scene) {
   // glTF node -> scene node. Assimp mirrors the glTF tree: a single scene root becomes its root
   // node, several roots hang under a synthetic root; children keep their order.
   std::vector<int> map(doc.node_names.size(), -1);
@@ -521,7 +523,11 @@ void apply_gltf_animations(const GltfDocument& doc, Scene& scene) {
   for (size_t g = 0; g < map.size(); ++g)
     if (map[g] < 0 && doc_count[doc.node_names[g]] == 1 && scene_count[doc.node_names[g]] == 1)
       map[g] = scene.find_node(doc.node_names[g]);
+  return map;
+}
 
+void apply_gltf_animations(const GltfDocument& doc, Scene& scene) {
+  const std::vector<int> map = match_gltf_nodes(doc, scene);
   for (auto& n : scene.nodes) n.translation = n.rotation = n.scale = n.weights = Track{};
   double t0 = 0, t1 = 0;
   bool any = false;

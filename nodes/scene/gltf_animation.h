@@ -32,11 +32,13 @@ struct GltfChannel {
 struct GltfDocument {
   std::vector<std::string> node_names;  // as Assimp names them: the glTF name, or "nodes[i]" if unnamed
   std::vector<std::vector<int>> node_children;
+  std::vector<int> node_mesh;    // the mesh each node carries, -1 for none
   std::vector<int> scene_roots;  // root nodes of the default scene
   std::vector<GltfChannel> channels;
   std::vector<std::string> external_files;  // buffers referenced by URI (for cache keys)
   // Meshes as the file lists them: name ("meshes[i]" if unnamed) and each primitive's material name
-  // ("materials[i]" if unnamed, "" for none). Assimp makes one mesh per primitive, in this order.
+  // ("materials[i]" if unnamed, "" for none). Assimp makes one mesh per primitive, but orders the
+  // meshes as the scene first reaches them, not as the file lists them.
   std::vector<std::string> mesh_names;
   std::vector<std::vector<std::string>> primitive_materials;
 };
@@ -50,6 +52,10 @@ GltfDocument read_gltf_document(const std::filesystem::path& file);
 // The external buffer files a .gltf references, resolved against its folder (what its geometry and
 // animation depend on besides the .gltf itself).
 std::vector<std::filesystem::path> gltf_external_files(const std::filesystem::path& file);
+
+// Per glTF node, the scene node Assimp made from it (-1 when none is found): matched by walking both
+// trees, checking names, then by name where a name is unique on both sides.
+std::vector<int> match_gltf_nodes(const GltfDocument& doc, const Scene& scene);
 
 // Puts the channels on the nodes Assimp made from the same file (matched by walking both trees,
 // checking names), replacing whatever animation the scene had. When two animations drive the same

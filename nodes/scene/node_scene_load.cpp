@@ -11,7 +11,7 @@ namespace {
 NodeSpec spec() {
   return {
       .type = "scene.load",
-      .version = 3,  // 3: part names, declared unit, frame rate from glTF/Collada key times
+      .version = 4,  // 4: glTF mesh and material names matched through the nodes that carry them
       .doc =
           "A scene: a file (.gltf, .glb, .fbx, .dae, .obj, or an OBJ sequence such as arm.####.obj with one "
           "file per frame) read through Assimp, with meshes, UV sets, normals, node hierarchy, keyframed "

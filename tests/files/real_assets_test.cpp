@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <tuple>
 
 #include "graphrun_support.h"
 #include "proximity/contact_extract.h"
@@ -453,6 +454,64 @@ TEST(RealAssetsCli, MapsFollowTheBaseTextureUnlessResolutionIsSet) {
   EXPECT_EQ(size_of("counts.exr"), "512x512") << same.output;
 }
 
+// Assimp numbers meshes in the order the scene reaches them, not the file's: here the scene lists the
+// node carrying mesh 1 ("single", 3 triangles, material c) before the node carrying mesh 0 ("pair":
+// primitive 0 with 2 triangles and material a, primitive 1 with 1 triangle and material b). Each name
+// must land on its own triangles.
+TEST(RealAssets, GltfMeshesAreNamedThroughTheNodesThatCarryThem) {
+  GltfBuilder b;
+  b.doc["materials"] = json::array({{{"name", "a"}}, {{"name", "b"}}, {{"name", "c"}}});
+  b.add_mesh("pair", {{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {0, 0, 1}}, {}, {0, 1, 2, 0, 2, 3}, 0);
+  b.add_mesh("moved", {{0, 1, 0}, {1, 1, 0}, {1, 1, 1}}, {}, {0, 1, 2}, 1);
+  b.doc["meshes"][0]["primitives"].push_back(b.doc["meshes"][1]["primitives"][0]);
+  b.doc["meshes"].erase(1);
+  b.add_mesh("single", {{0, 2, 0}, {1, 2, 0}, {1, 2, 1}, {0, 2, 1}, {0.5f, 2, 2}}, {},
+             {0, 1, 2, 0, 2, 3, 3, 2, 4}, 2);
+  b.add_node({{"name", "carries_single"}, {"mesh", 1}}, true);
+  b.add_node({{"name", "carries_pair"}, {"mesh", 0}}, true);
+  TempDir dir("gltf_order");
+  write_file(dir / "order.gltf", b.gltf_text());
+  auto s = scene::load_scene((dir / "order.gltf").string(), {});
+  struct Want {
+    std::string selector, node;
+    size_t triangles;
+  };
+  for (const Want& w : std::vector<Want>{{"mesh:single", "carries_single", 3},
+                                         {"material:c", "carries_single", 3},
+                                         {"primitive:single/0", "carries_single", 3},
+                                         {"mesh:pair", "carries_pair", 3},
+                                         {"primitive:pair/0", "carries_pair", 2},
+                                         {"material:a", "carries_pair", 2},
+                                         {"primitive:pair/1", "carries_pair", 1},
+                                         {"material:b", "carries_pair", 1}}) {
+    const auto parts = scene::select_parts(*s, w.selector, "scratchee");
+    ASSERT_EQ(parts.size(), 1u) << w.selector;
+    EXPECT_EQ(parts[0].triangle_count(*s), w.triangles) << w.selector;
+    for (const auto& piece : parts[0].pieces) EXPECT_EQ(s->nodes[piece.node].name, w.node) << w.selector;
+  }
+}
+
+// Khronos BoxAnimated (its JSON: node 2 carries mesh 0 "inner_box", 62 triangles, material "inner";
+// node 3 carries mesh 1 "outer_box", 192 triangles, material "outer"; the scene lists node 3 first).
+TEST(RealAssets, KhronosBoxAnimatedPartsByMeshMaterialAndPrimitive) {
+  const fs::path file = fs::path(TEXGRAPH_SHARED_DIR) / "data/gltf/BoxAnimated/BoxAnimated.gltf";
+  if (!fs::exists(file)) GTEST_SKIP() << "Khronos samples not found at " << file;
+  auto s = scene::load_scene(file.string(), {});
+  for (auto [selector, node, triangles] : {std::tuple{"mesh:inner_box", "nodes[2]", 62},
+                                           {"material:inner", "nodes[2]", 62},
+                                           {"primitive:inner_box/0", "nodes[2]", 62},
+                                           {"mesh:outer_box", "nodes[3]", 192},
+                                           {"material:outer", "nodes[3]", 192},
+                                           {"primitive:outer_box/0", "nodes[3]", 192},
+                                           {"nodes[2]", "nodes[2]", 62}}) {
+    const auto parts = scene::select_parts(*s, std::string(selector), "scratcher");
+    ASSERT_EQ(parts.size(), 1u) << selector;
+    EXPECT_EQ(parts[0].triangle_count(*s), size_t(triangles)) << selector;
+    ASSERT_EQ(parts[0].pieces.size(), 1u) << selector;
+    EXPECT_EQ(s->nodes[parts[0].pieces[0].node].name, node) << selector;
+  }
+}
+
 TEST(RealAssets, KhronosCesiumManPartsByJoint) {
   const fs::path file = fs::path(TEXGRAPH_SOURCE_DIR) / "../shared/data/gltf/CesiumMan/CesiumMan.glb";
   if (!fs::exists(file)) GTEST_SKIP() << "Khronos samples not found at " << file;
@@ -466,6 +525,14 @@ TEST(RealAssets, KhronosCesiumManPartsByJoint) {
     sum += part.triangle_count(*s);
   EXPECT_EQ(sum, total);
   EXPECT_GT(s->time_end, s->time_begin);
+  // One mesh, one primitive, one material: 4672 triangles (the file's index count / 3) by each kind.
+  for (const char* sel :
+       {"mesh:Cesium_Man", "material:Cesium_Man-effect", "primitive:Cesium_Man/0", "Cesium_Man"})
+    EXPECT_EQ(scene::select_parts(*s, std::string(sel), "scratchee").at(0).triangle_count(*s), 4672u) << sel;
+  // The triangles whose three vertices' JOINTS_0/WEIGHTS_0 sum highest for leg_joint_L_5 (counted from
+  // the file with numpy): 172.
+  EXPECT_EQ(scene::select_parts(*s, std::string("joint:leg_joint_L_5"), "scratchee").at(0).triangle_count(*s),
+            172u);
 }
 
 }  // namespace
