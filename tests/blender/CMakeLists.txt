@@ -32,3 +32,8 @@ find_program(TEXGRAPH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUI
 add_test(NAME blender_units COMMAND ${TEXGRAPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/units_test.py)
 set_tests_properties(blender_units PROPERTIES ENVIRONMENT "TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>"
   TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "blender")
+# Fidelity: the thesis' settings (vertices, min_speed 0, side both, nearest splat) on the add-on test's
+# scene exported by Blender give the histogram of Blender's own brute-force contacts. About 5 s.
+add_test(NAME blender_fidelity COMMAND ${TEXGRAPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_test.py)
+set_tests_properties(blender_fidelity PROPERTIES ENVIRONMENT "TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>"
+  TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "blender")
