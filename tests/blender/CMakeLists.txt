@@ -33,7 +33,8 @@ add_test(NAME blender_units COMMAND ${TEXGRAPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SO
 set_tests_properties(blender_units PROPERTIES ENVIRONMENT "TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>"
   TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "blender")
 # Fidelity: the thesis' settings (vertices, min_speed 0, side both, nearest splat) on the add-on test's
-# scene exported by Blender give the histogram of Blender's own brute-force contacts. About 5 s.
+# scene exported by Blender give the histogram of Blender's own brute-force contacts. 27 s at load 13,
+# mostly Blender starting and exporting.
 add_test(NAME blender_fidelity COMMAND ${TEXGRAPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fidelity_test.py)
 set_tests_properties(blender_fidelity PROPERTIES ENVIRONMENT "TEXGRAPH_GRAPHRUN=$<TARGET_FILE:graphrun>"
   TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "blender")
