@@ -18,7 +18,7 @@ trap 'rm -rf "$tmp"' EXIT
 scenes=(
   "pendulum|200|plate|2.5|"
   "robot|1|body|1.0|--set scene=builtin:robot --set scratchee=body --set threshold=0.4"
-  "box|0|nodes[2]|0.8 alone|--set scene=$box --set scratcher=mesh:inner_box --set scratchee=mesh:outer_box --set threshold=0.05 --set scratch_length=0.12 --set scratch_width=0.0032 --set scratch_density=7500"
+  "box|0|nodes[3]|0.8 alone|--set scene=$box --set scratcher=mesh:inner_box --set scratchee=mesh:outer_box --set threshold=0.05 --set scratch_length=0.12 --set scratch_width=0.0032 --set scratch_density=7500"
 )
 for s in "${scenes[@]}"; do
   IFS='|' read -r name frame part zoom sets <<<"$s"
