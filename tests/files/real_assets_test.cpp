@@ -344,6 +344,9 @@ TEST(RealAssetsCli, EachWarningIsWorded) {
            {pin + "--set threshold=5cm --set frames=[-5,10]",
             {"frames start at -5: negative frame numbers", "5 frame(s) before it hold the first pose"}},
            {pin + "--set threshold=1", {"is more than 10% of scratchee 'material:plate_mat'"}},
+           // The plate is 2.83 m across: floats resolve about 1e-7 of that, and 1e-5 of it is the floor.
+           {pin + "--set threshold=0.00001 --set sampling=vertices",
+            {"is below what float positions resolve on scratchee 'material:plate_mat'"}},
            {pin + "--set threshold=1cm --set sampling=vertices",
             {"scratcher 'material:pin_mat' is sampled at 3 points about", "more than twice the threshold"}},
            {"--set scratcher=material:pad_mat --set scratchee=material:plate_mat --set threshold=5cm",
