@@ -88,13 +88,6 @@ void Cache::memory_put(const Hash128& key, ValuePtr value) {
   }
 }
 
-void Cache::memory_clear() {
-  std::lock_guard lock(mutex_);
-  lru_.clear();
-  index_.clear();
-  memory_bytes_ = 0;
-}
-
 void Cache::memory_erase(const Hash128& key) {
   std::lock_guard lock(mutex_);
   auto it = index_.find(key);

@@ -97,6 +97,14 @@ const ImageBuffer* map_input(const ComputeContext& ctx, const char* port) {
   return &img->first();
 }
 
+// The parts the samples' scratchee selector picks: the selector comes with the samples, so a part it
+// does not find is the samples' fault.
+std::vector<scene::ScenePart> select_scratchee(const scene::Scene& scene, const std::string& selector) {
+  return map_kernel_errors<SceneInput>(
+      [](SceneInput) { return "samples"; },
+      [&] { return scene::select_parts(scene, selector, SceneInput::Scratchee); });
+}
+
 void compute(ComputeContext& ctx) {
   const ParamView& p = ctx.params();
   auto scene = ctx.input_as<scene::Scene>("scene");
@@ -114,7 +122,7 @@ void compute(ComputeContext& ctx) {
     }
   // A selector part is some triangles of some meshes, in the order the samples join them.
   if (scene::selector_kind(part.node) != scene::SelectorKind::Node)
-    for (scene::ScenePart& sp : scene::select_parts(*scene, part.node, "samples"))
+    for (scene::ScenePart& sp : select_scratchee(*scene, part.node))
       if (sp.name == part.node) part.pieces = std::move(sp.pieces);
   if (auto layout = ctx.input_as<UvLayout>("layout")) {
     part.uvs.uv = layout->uv;

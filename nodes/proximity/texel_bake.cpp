@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "image/histogram.h"
 #include "proximity/closest_point.h"
 #include "proximity/proximity_error.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/texel_raster.h"
 #include "proximity/triangle_bvh.h"
 #include "proximity/uv_islands.h"
+#include "texgraph/domain/contact_sums.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {
@@ -391,17 +391,17 @@ class TexelSource final : public ChunkSource {
   void compute(size_t t0, size_t t1, ChunkContacts& out) const override { job_.run(t0, t1, out); }
   const std::shared_ptr<UvLayout>& layout() const { return setup_.layout; }
 
-  // The contacts of times [t0, t1) summed per texel (see imaging::UvSumSource): each worker sums the
+  // The contacts of times [t0, t1) summed per texel (see UvSumSource): each worker sums the
   // chunks it computes into its own per-texel totals, exactly (fixed-point sums, minima), so the
   // totals merged in any order are the same and so are the bytes the histogram makes of them.
-  void uv_sums(size_t t0, size_t t1, imaging::HistWeight weight, bool direction,
-               const imaging::UvSumSource::Sink& sink, const ProgressFn& progress) const {
+  void uv_sums(size_t t0, size_t t1, HistWeight weight, bool direction, const UvSumSource::Sink& sink,
+               const ProgressFn& progress) const {
     t1 = std::min(t1, time_count_);
     if (t0 >= t1) return;
     const size_t n = texels_.texels.size();
-    const bool weighted = weight != imaging::HistWeight::Count;
-    const size_t per_texel = 2 * sizeof(float) + (weighted ? sizeof(imaging::FixedSum) : 0) +
-                             (direction ? 2 * sizeof(imaging::FixedSum) : 0);
+    const bool weighted = weight != HistWeight::Count;
+    const size_t per_texel =
+        2 * sizeof(float) + (weighted ? sizeof(FixedSum) : 0) + (direction ? 2 * sizeof(FixedSum) : 0);
     const size_t workers = size_t(std::max(1, tbb::this_task_arena::max_concurrency()));
     // Raised while the consumer (a histogram) computes: the line names the bake's node and params, which
     // are not the consumer's, so it carries no param of its own.
@@ -414,7 +414,7 @@ class TexelSource final : public ChunkSource {
     struct Totals {
       std::vector<uint32_t> count;
       std::vector<float> min_distance;
-      std::vector<imaging::FixedSum> weight, cos2, sin2;
+      std::vector<FixedSum> weight, cos2, sin2;
     };
     tbb::enumerable_thread_specific<Totals> local;
     auto totals = [&]() -> Totals& {
@@ -441,17 +441,16 @@ class TexelSource final : public ChunkSource {
                 ++t.count[k];
                 t.min_distance[k] = std::min(t.min_distance[k], r.distance);
                 if (!weighted && !direction) return;
-                const double w = weight == imaging::HistWeight::Depth  ? double(r.depth)
-                                 : weight == imaging::HistWeight::Wear ? double(r.wear)
-                                                                       : 1.0;
-                const imaging::FixedContribution f =
-                    imaging::fixed_contribution(w, r.direction.x, r.direction.y, direction);
+                const double w = weight == HistWeight::Depth  ? double(r.depth)
+                                 : weight == HistWeight::Wear ? double(r.wear)
+                                                              : 1.0;
+                const FixedContribution f = fixed_contribution(w, r.direction.x, r.direction.y, direction);
                 if (!f.any) return;
                 if (weighted) t.weight[k] += f.weight;
                 if (f.has_direction) t.cos2[k] += f.cos2, t.sin2[k] += f.sin2;
               },
               // Count and depth read neither the wear nor (without direction sums) the direction.
-              Fields{weight == imaging::HistWeight::Wear || direction, direction});
+              Fields{weight == HistWeight::Wear || direction, direction});
         },
         [](ChunkContacts&) {}, progress);
     // Merged into the first worker's totals (integer sums and minima: any order gives the same).
@@ -470,19 +469,19 @@ class TexelSource final : public ChunkSource {
       for (size_t k = 0; k < t.cos2.size(); ++k) all->cos2[k] += t.cos2[k], all->sin2[k] += t.sin2[k];
       std::vector<uint32_t>().swap(t.count);
       std::vector<float>().swap(t.min_distance);
-      std::vector<imaging::FixedSum>().swap(t.weight), std::vector<imaging::FixedSum>().swap(t.cos2),
-          std::vector<imaging::FixedSum>().swap(t.sin2);
+      std::vector<FixedSum>().swap(t.weight), std::vector<FixedSum>().swap(t.cos2),
+          std::vector<FixedSum>().swap(t.sin2);
     }
     if (!all) return;
-    const imaging::FixedSum one = imaging::to_fixed(1.0);
-    std::vector<imaging::UvSums> batch;
+    const FixedSum one = to_fixed(1.0);
+    std::vector<UvSums> batch;
     batch.reserve(size_t(1) << 14);
     for (size_t k = 0; k < n; ++k) {
       if (all->count[k] == 0) continue;
-      imaging::UvSums e;
+      UvSums e;
       e.u = texels_.texels[k].uv.x, e.v = texels_.texels[k].uv.y;
       e.contacts = all->count[k];
-      e.weight = weighted ? all->weight[k] : one * imaging::FixedSum(all->count[k]);
+      e.weight = weighted ? all->weight[k] : one * FixedSum(all->count[k]);
       if (direction) e.cos2 = all->cos2[k], e.sin2 = all->sin2[k];
       e.min_distance = all->min_distance[k];
       // depth = threshold - distance, rounded: the greatest depth is that of the least distance.
@@ -508,7 +507,7 @@ class TexelSource final : public ChunkSource {
 
 // texel mode's contacts as a graph value: streamed or listed, and summed per texel for a histogram.
 // As SourceStream, it maps the errors of the kernels it runs to the node's params.
-class TexelStream final : public ContactStream, public imaging::UvSumSource {
+class TexelStream final : public ContactStream, public UvSumSource {
  public:
   explicit TexelStream(std::shared_ptr<const TexelSource> source) : source_(std::move(source)) {}
   size_t time_count() const override { return source_->time_count(); }
@@ -517,8 +516,7 @@ class TexelStream final : public ContactStream, public imaging::UvSumSource {
               const Progress& progress) const override {
     map_proximity_errors([&] { stream_contacts(*source_, t_begin, t_end, sink, progress); });
   }
-  void uv_sums(size_t t_begin, size_t t_end, imaging::HistWeight weight, bool direction,
-               const imaging::UvSumSource::Sink& sink,
+  void uv_sums(size_t t_begin, size_t t_end, HistWeight weight, bool direction, const UvSumSource::Sink& sink,
                const std::function<void(double)>& progress) const override {
     map_proximity_errors([&] { source_->uv_sums(t_begin, t_end, weight, direction, sink, progress); });
   }

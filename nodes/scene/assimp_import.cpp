@@ -13,7 +13,7 @@
 
 #include "scene/collada_check.h"
 #include "scene/gltf_animation.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -114,7 +114,8 @@ struct Builder {
         const aiBone* bone = am->mBones[b];
         const int node = scene.find_node(bone->mName.C_Str());
         if (node < 0)
-          throw NodeError("source", "mesh '" + m.name + "': bone '" + bone->mName.C_Str() + "' has no node");
+          throw SceneError(SceneInput::Source,
+                           "mesh '" + m.name + "': bone '" + bone->mName.C_Str() + "' has no node");
         m.bones.push_back({uint32_t(node), to_glm(bone->mOffsetMatrix)});
         for (unsigned w = 0; w < bone->mNumWeights; ++w) {
           const aiVertexWeight& vw = bone->mWeights[w];
@@ -280,22 +281,22 @@ void declared_unit(const aiScene* ai, const std::string& ext, Scene& scene) {
 
 std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptions& options) {
   std::error_code ec;
-  if (!fs::exists(file, ec)) throw NodeError("source", "file not found: '" + file.string() + "'");
+  if (!fs::exists(file, ec)) throw SceneError(SceneInput::Source, "file not found: '" + file.string() + "'");
   if (fs::is_directory(file, ec))
-    throw NodeError("source", "'" + file.string() + "' is a folder, not a scene file");
+    throw SceneError(SceneInput::Source, "'" + file.string() + "' is a folder, not a scene file");
   {
     std::ifstream probe(file, std::ios::binary);
     if (!probe || probe.peek() == std::ifstream::traits_type::eof())
-      throw NodeError("source", "cannot read '" + file.string() + "' (unreadable or empty)");
+      throw SceneError(SceneInput::Source, "cannot read '" + file.string() + "' (unreadable or empty)");
   }
   const std::string ext = lower(file.extension().string());
   const auto& exts = supported_scene_extensions();
   if (std::find(exts.begin(), exts.end(), ext) == exts.end())
-    throw NodeError(
-        "source",
+    throw SceneError(
+        SceneInput::Source,
         "unsupported scene file extension '" + ext +
             "' (supported: .gltf, .glb, .fbx, .dae, .obj, OBJ sequences name.####.obj, builtin:NAME)");
-  if (!(options.fps >= 0) || !std::isfinite(options.fps)) throw NodeError("fps", "must be >= 0");
+  if (!(options.fps >= 0) || !std::isfinite(options.fps)) throw SceneError(SceneInput::Fps, "must be >= 0");
   const bool gltf = ext == ".gltf" || ext == ".glb";
 
   Assimp::Importer importer;
@@ -313,8 +314,8 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   if (ext == ".dae") check_collada_layout(file);  // before Assimp's Collada parser
   const aiScene* ai = importer.ReadFile(file.string(), flags);
   if (!ai || !ai->mRootNode)
-    throw NodeError("source",
-                    "cannot import '" + file.filename().string() + "': " + importer.GetErrorString());
+    throw SceneError(SceneInput::Source,
+                     "cannot import '" + file.filename().string() + "': " + importer.GetErrorString());
 
   auto scene = std::make_shared<Scene>();
   scene->source = file.string();
@@ -337,7 +338,7 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   }
   scene->fps_from_file = file_fps > 0;
   scene->fps = options.fps > 0 ? options.fps : (file_fps > 0 ? file_fps : kDefaultFps);
-  validate_scene(*scene, "source");
+  validate_scene(*scene);
   return scene;
 }
 

@@ -16,8 +16,8 @@ struct ImportOptions {
   double fps = 0;  // > 0 overrides the file's frame rate; 0: the file's, or 24 if it has none
 };
 
-// Throws NodeError("source", ...) for a missing/unreadable file, an unsupported extension or
-// anything Assimp rejects; NodeError("source", ...) also for NaN/infinite transforms or vertices.
+// Throws SceneError(Source, ...) for a missing/unreadable file, an unsupported extension or
+// anything Assimp rejects; SceneError(Source, ...) also for NaN/infinite transforms or vertices.
 std::shared_ptr<Scene> import_scene_file(const std::filesystem::path& file, const ImportOptions& options);
 
 // Lower-case extensions import_scene_file accepts (".gltf", ...).

@@ -7,7 +7,7 @@
 #include "scene/noise.h"
 #include "scene/primitives.h"
 #include "texgraph/builtin_source.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -60,14 +60,14 @@ void pendulum_lift(const PendulumParams& p, double t, double& lift, double& rate
 }
 
 std::shared_ptr<Scene> make_pendulum_scene(const PendulumParams& p, const PendulumGeometry& g) {
-  if (p.subdivisions < 0) throw NodeError("subdivisions", "must be >= 0");
-  if (p.frame_count < 1) throw NodeError("frame_count", "must be >= 1");
-  if (!(p.fps > 0) || !std::isfinite(p.fps)) throw NodeError("fps", "must be positive");
+  if (p.subdivisions < 0) throw SceneError(SceneInput::Subdivisions, "must be >= 0");
+  if (p.frame_count < 1) throw SceneError(SceneInput::FrameCount, "must be >= 1");
+  if (!(p.fps > 0) || !std::isfinite(p.fps)) throw SceneError(SceneInput::Fps, "must be positive");
   if (!std::isfinite(p.noise_amplitude_deg) || p.noise_amplitude_deg < 0)
-    throw NodeError("noise_amplitude", "must be a finite angle >= 0 (degrees)");
+    throw SceneError(SceneInput::NoiseAmplitude, "must be a finite angle >= 0 (degrees)");
   if (pendulum_arm_vertices(p.subdivisions) > 50'000'000)
-    throw NodeError("subdivisions",
-                    "too many arm vertices (" + std::to_string(pendulum_arm_vertices(p.subdivisions)) + ")");
+    throw SceneError(SceneInput::Subdivisions,
+                     "too many arm vertices (" + std::to_string(pendulum_arm_vertices(p.subdivisions)) + ")");
 
   auto scene = std::make_shared<Scene>();
   scene->source = builtin_source("pendulum");

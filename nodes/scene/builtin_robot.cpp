@@ -7,7 +7,7 @@
 #include "scene/builtin_pendulum.h"
 #include "scene/primitives.h"
 #include "texgraph/builtin_source.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -31,12 +31,12 @@ double RobotGeometry::contact_height() const {
 }
 
 std::shared_ptr<Scene> make_robot_scene(const RobotParams& p, const RobotGeometry& g) {
-  if (p.subdivisions < 0) throw NodeError("subdivisions", "must be >= 0");
-  if (p.subdivisions > 1'000'000) throw NodeError("subdivisions", "too many forearm segments");
-  if (p.frame_count < 1) throw NodeError("frame_count", "must be >= 1");
-  if (!(p.fps > 0) || !std::isfinite(p.fps)) throw NodeError("fps", "must be positive");
+  if (p.subdivisions < 0) throw SceneError(SceneInput::Subdivisions, "must be >= 0");
+  if (p.subdivisions > 1'000'000) throw SceneError(SceneInput::Subdivisions, "too many forearm segments");
+  if (p.frame_count < 1) throw SceneError(SceneInput::FrameCount, "must be >= 1");
+  if (!(p.fps > 0) || !std::isfinite(p.fps)) throw SceneError(SceneInput::Fps, "must be positive");
   if (!std::isfinite(p.noise_amplitude_deg) || p.noise_amplitude_deg < 0)
-    throw NodeError("noise_amplitude", "must be a finite angle >= 0 (degrees)");
+    throw SceneError(SceneInput::NoiseAmplitude, "must be a finite angle >= 0 (degrees)");
   auto scene = std::make_shared<Scene>();
   scene->source = builtin_source("robot");
   scene->fps = p.fps;

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -62,8 +62,9 @@ uint64_t count_attribute(std::string_view attrs, std::string_view name, uint64_t
   const auto v = attribute(attrs, name);
   if (!v) return fallback;
   if (v->empty() || v->size() > 15 || v->find_first_not_of("0123456789") != npos)
-    throw NodeError("source", "'" + file.filename().string() + "': " + where + " has " + std::string(name) +
-                                  "=\"" + std::string(*v) + "\" (a non-negative integer is required)");
+    throw SceneError(SceneInput::Source, "'" + file.filename().string() + "': " + where + " has " +
+                                             std::string(name) + "=\"" + std::string(*v) +
+                                             "\" (a non-negative integer is required)");
   return std::strtoull(std::string(*v).c_str(), nullptr, 10);
 }
 
@@ -80,7 +81,7 @@ uint64_t token_count(std::string_view s) {
 }
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
-  throw NodeError("source", "'" + file.filename().string() + "': " + what);
+  throw SceneError(SceneInput::Source, "'" + file.filename().string() + "': " + what);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
 
-// Throws NodeError("source", ...) naming the file, the element and what is wrong. `text` is the file's
+// Throws SceneError(Source, ...) naming the file, the element and what is wrong. `text` is the file's
 // contents; `file` names it in the message.
 void check_collada_layout(std::string_view text, const std::filesystem::path& file);
 // The same for a file on disk (unreadable files are left for the importer to report).

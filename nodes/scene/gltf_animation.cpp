@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -60,12 +60,12 @@ constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort 
               kFloat = 5126;
 
 [[noreturn]] void fail(const fs::path& file, const std::string& msg) {
-  throw NodeError("source", file.filename().string() + ": " + msg);
+  throw SceneError(SceneInput::Source, file.filename().string() + ": " + msg);
 }
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw NodeError("source", "cannot read '" + p.string() + "'");
+  if (!in) throw SceneError(SceneInput::Source, "cannot read '" + p.string() + "'");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -357,7 +357,7 @@ std::vector<fs::path> gltf_external_files(const fs::path& file) {
   Document d;
   try {
     d = parse_container(file);
-  } catch (const NodeError&) {
+  } catch (const SceneError&) {
     return out;  // the load itself will report it
   }
   for (const auto& b : d.gltf.value("buffers", json::array()))
@@ -527,8 +527,9 @@ void apply_gltf_animations(const GltfDocument& doc, Scene& scene) {
   bool any = false;
   for (const auto& c : doc.channels) {
     if (map[size_t(c.node)] < 0)
-      throw NodeError("source", "glTF node '" + doc.node_names[size_t(c.node)] + "' (animated by '" +
-                                    c.animation + "') has no counterpart among the imported nodes");
+      throw SceneError(SceneInput::Source, "glTF node '" + doc.node_names[size_t(c.node)] +
+                                               "' (animated by '" + c.animation +
+                                               "') has no counterpart among the imported nodes");
     SceneNode& n = scene.nodes[size_t(map[size_t(c.node)])];
     Track* dst = c.path == GltfPath::Translation ? &n.translation
                  : c.path == GltfPath::Rotation  ? &n.rotation

@@ -42,9 +42,9 @@ struct GltfDocument {
 };
 
 // Checks that every buffer view and accessor lies inside its data (Assimp does not, and reads past its
-// buffers when they do not). Throws NodeError("source", ...) naming the view or accessor.
+// buffers when they do not). Throws SceneError(Source, ...) naming the view or accessor.
 void check_gltf_layout(const std::filesystem::path& file);
-// Reads the node tree and every animation channel. Throws NodeError("source", ...) on malformed data.
+// Reads the node tree and every animation channel. Throws SceneError(Source, ...) on malformed data.
 GltfDocument read_gltf_document(const std::filesystem::path& file);
 
 // The external buffer files a .gltf references, resolved against its folder (what its geometry and

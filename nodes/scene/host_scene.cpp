@@ -8,7 +8,7 @@
 
 #include "scene/primitives.h"
 #include "texgraph/builtin_source.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -45,32 +45,35 @@ bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 SceneMesh mesh_of(HostObject& o, size_t frame_count) {
   const std::string what = "object '" + o.name + "'";
-  if (o.positions.empty()) throw NodeError("source", what + " has no positions");
+  if (o.positions.empty()) throw SceneError(SceneInput::Source, what + " has no positions");
   if (o.positions.size() != 1 && o.positions.size() != frame_count)
-    throw NodeError("source", what + " has positions for " + std::to_string(o.positions.size()) +
-                                  " frames; the scene has " + std::to_string(frame_count));
+    throw SceneError(SceneInput::Source, what + " has positions for " + std::to_string(o.positions.size()) +
+                                             " frames; the scene has " + std::to_string(frame_count));
   const size_t points = o.positions[0].size();
   for (const auto& f : o.positions) {
-    if (f.size() != points) throw NodeError("source", what + ": the point count changes between frames");
+    if (f.size() != points)
+      throw SceneError(SceneInput::Source, what + ": the point count changes between frames");
     for (const auto& p : f)
-      if (!finite(p)) throw NodeError("source", what + " has non-finite positions");
+      if (!finite(p)) throw SceneError(SceneInput::Source, what + " has non-finite positions");
   }
   const size_t corners = o.corner_points.empty() ? points : o.corner_points.size();
   for (uint32_t p : o.corner_points)
     if (p >= points)
-      throw NodeError("source", what + ": a corner refers to point " + std::to_string(p) + " of " +
-                                    std::to_string(points));
+      throw SceneError(SceneInput::Source, what + ": a corner refers to point " + std::to_string(p) + " of " +
+                                               std::to_string(points));
   for (const auto& t : o.triangles)
     if (t.x >= corners || t.y >= corners || t.z >= corners)
-      throw NodeError("source", what + ": a triangle refers to a corner past " + std::to_string(corners));
+      throw SceneError(SceneInput::Source,
+                       what + ": a triangle refers to a corner past " + std::to_string(corners));
   if (o.uv_set_names.size() != o.uv_sets.size())
-    throw NodeError("source", what + ": UV set names and UV sets differ in number");
+    throw SceneError(SceneInput::Source, what + ": UV set names and UV sets differ in number");
   for (const auto& uv : o.uv_sets)
-    if (uv.size() != corners) throw NodeError("source", what + ": a UV set does not have one UV per corner");
+    if (uv.size() != corners)
+      throw SceneError(SceneInput::Source, what + ": a UV set does not have one UV per corner");
   if (!o.normals.empty() && o.normals.size() != corners)
-    throw NodeError("source", what + ": normals must be one per corner");
+    throw SceneError(SceneInput::Source, what + ": normals must be one per corner");
   if (o.texture_uv_set >= int(o.uv_sets.size()))
-    throw NodeError("source", what + ": the texture's UV set is not among its UV sets");
+    throw SceneError(SceneInput::Source, what + ": the texture's UV set is not among its UV sets");
 
   auto expand = [&](const std::vector<glm::vec3>& frame) {
     if (o.corner_points.empty()) return frame;
@@ -108,11 +111,12 @@ Registry& registry() {
 
 std::shared_ptr<Scene> build_host_scene(const std::string& name, double fps,
                                         const std::vector<double>& frames, std::vector<HostObject> objects) {
-  if (!(fps > 0) || !std::isfinite(fps)) throw NodeError("source", "host scene fps must be positive");
-  if (frames.empty()) throw NodeError("source", "a host scene needs at least one frame");
+  if (!(fps > 0) || !std::isfinite(fps))
+    throw SceneError(SceneInput::Source, "host scene fps must be positive");
+  if (frames.empty()) throw SceneError(SceneInput::Source, "a host scene needs at least one frame");
   for (size_t k = 0; k < frames.size(); ++k)
     if (!std::isfinite(frames[k]) || (k > 0 && !(frames[k] > frames[k - 1])))
-      throw NodeError("source", "host scene frame numbers must be finite and ascending");
+      throw SceneError(SceneInput::Source, "host scene frame numbers must be finite and ascending");
   auto s = std::make_shared<Scene>();
   s->source = host_source(name);
   s->fps = fps;
@@ -121,14 +125,15 @@ std::shared_ptr<Scene> build_host_scene(const std::string& name, double fps,
   s->time_begin = frames.front() / fps;
   s->time_end = frames.back() / fps;
   for (auto& o : objects) {
-    if (s->find_node(o.name) >= 0) throw NodeError("source", "two objects are named '" + o.name + "'");
+    if (s->find_node(o.name) >= 0)
+      throw SceneError(SceneInput::Source, "two objects are named '" + o.name + "'");
     SceneNode node;
     node.name = o.name;
     node.meshes = {uint32_t(s->meshes.size())};
     s->meshes.push_back(mesh_of(o, frames.size()));
     s->nodes.push_back(std::move(node));
   }
-  validate_scene(*s, "source");
+  validate_scene(*s);
   return s;
 }
 
@@ -157,9 +162,10 @@ HostScene find_host_scene(const std::string& source) {
   if (it == registry().scenes.end()) {
     std::string list;
     for (auto& [n, _] : registry().scenes) list += (list.empty() ? "" : ", ") + host_source(n);
-    throw NodeError("source", "no host scene '" + source + "' is registered" +
-                                  (list.empty() ? std::string(" (the host registers one before evaluating)")
-                                                : " (registered: " + list + ")"));
+    throw SceneError(SceneInput::Source,
+                     "no host scene '" + source + "' is registered" +
+                         (list.empty() ? std::string(" (the host registers one before evaluating)")
+                                       : " (registered: " + list + ")"));
   }
   return it->second;
 }
@@ -167,7 +173,7 @@ HostScene find_host_scene(const std::string& source) {
 std::string host_scene_fingerprint(const std::string& source) {
   try {
     return "host content " + find_host_scene(source).content.hex();
-  } catch (const NodeError&) {
+  } catch (const SceneError&) {
     return "host scene missing";
   }
 }

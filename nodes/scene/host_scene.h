@@ -32,7 +32,7 @@ struct HostObject {
 
 // Builds and validates a Scene: one node per object (identity transform), per-frame positions as a
 // sequence over `frames` (frame numbers, ascending), time = frame / fps. Objects whose positions are
-// the same in every frame are stored once. Throws NodeError("source", ...) naming the object for
+// the same in every frame are stored once. Throws SceneError(Source, ...) naming the object for
 // inconsistent arrays (counts, indices out of range, non-finite numbers).
 // Exported (TEXGRAPH_API) for the Python module's texgraph.Scene; not installed: no ABI promise.
 TEXGRAPH_API std::shared_ptr<Scene> build_host_scene(const std::string& name, double fps,
@@ -49,7 +49,7 @@ struct HostScene {
   std::shared_ptr<const Scene> scene;
   Hash128 content;  // of everything the scene holds: the cache key of scene.load follows it
 };
-// The registered scene for "host:NAME"; throws NodeError("source", ...) when none is registered.
+// The registered scene for "host:NAME"; throws SceneError(Source, ...) when none is registered.
 HostScene find_host_scene(const std::string& source);
 // The content hash's hex, or a marker that none is registered (then compute reports the error).
 std::string host_scene_fingerprint(const std::string& source);

@@ -13,8 +13,8 @@
 #include "scene/name_match.h"
 #include "scene/part_select.h"
 #include "scene/uv_layout_cache.h"
+#include "texgraph/domain/scene_error.h"
 #include "texgraph/hash.h"
-#include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -97,11 +97,21 @@ std::vector<SurfacePoint> distinct_vertices(const Scene& scene, const std::vecto
   return out;
 }
 
+// The surface-sampling threshold in scene units: SceneError (Threshold) for a unit the scene does not
+// declare (to_scene_units names its own param, which a kernel has none of).
+double threshold_in_scene_units(const Length& threshold, double metres_per_unit) {
+  try {
+    return to_scene_units(threshold, metres_per_unit, "threshold");
+  } catch (const NodeError& e) {
+    throw SceneError(SceneInput::Threshold, e.what());
+  }
+}
+
 int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::string& want) {
   if (mesh.uv_sets.empty())
-    throw NodeError("uv_set",
-                    "scratchee '" + object + "' has no UVs to pick '" + want +
-                        "' from; \"generate\" (or \"auto\") maps contacts through a generated UV layout");
+    throw SceneError(SceneInput::UvSet,
+                     "scratchee '" + object + "' has no UVs to pick '" + want +
+                         "' from; \"generate\" (or \"auto\") maps contacts through a generated UV layout");
   std::string have;
   for (size_t i = 0; i < mesh.uv_sets.size(); ++i)
     have += (i ? ", " : "") + std::to_string(i) +
@@ -120,8 +130,8 @@ int pick_uv_set(const TriMesh& mesh, const std::string& object, const std::strin
     for (size_t i = 0; i < mesh.uv_set_names.size(); ++i)
       if (mesh.uv_set_names[i] == want) return int(i);
   }
-  throw NodeError("uv_set",
-                  "scratchee '" + object + "' has no UV set '" + want + "'; its UV sets are: " + have);
+  throw SceneError(SceneInput::UvSet,
+                   "scratchee '" + object + "' has no UV set '" + want + "'; its UV sets are: " + have);
 }
 
 // Replaces the scratchee's mesh by a copy split at the charts of a generated UV layout, which becomes
@@ -140,7 +150,7 @@ bool add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector
   try {
     layout = generate_uvs_cached(tm.positions, tm.triangles, part, {}, &reused);
   } catch (const std::invalid_argument& e) {
-    throw NodeError("uv_set", "cannot lay out UVs for scratchee '" + object + "': " + e.what());
+    throw SceneError(SceneInput::UvSet, "cannot lay out UVs for scratchee '" + object + "': " + e.what());
   }
   const GeneratedUvs& g = *layout;
   auto remap = [&](auto& v) {
@@ -159,7 +169,7 @@ bool add_generated_uvs(TriMesh& tm, const std::string& object, const std::vector
 }
 
 // The parts the selectors pick and the pairs of them (indices into the parts), in the order the
-// settings give them. Throws NodeError naming the param when a selector picks nothing.
+// settings give them. Throws SceneError naming the setting when a selector picks nothing.
 std::pair<std::vector<ScenePart>, std::vector<std::pair<size_t, size_t>>> resolve_pairs(
     const Scene& scene, const SampleSettings& s) {
   std::vector<ScenePart> parts;
@@ -184,15 +194,17 @@ std::pair<std::vector<ScenePart>, std::vector<std::pair<size_t, size_t>>> resolv
     for (const auto& p : s.pairs) {
       const size_t gt = p.find('>');
       if (gt == std::string::npos || gt == 0 || gt + 1 == p.size())
-        throw NodeError("pairs", "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
-      add_product(select_parts(scene, {p.substr(0, gt)}, "pairs"),
-                  select_parts(scene, {p.substr(gt + 1)}, "pairs"));
+        throw SceneError(SceneInput::Pairs, "'" + p + "' is not of the form SCRATCHER>SCRATCHEE");
+      add_product(select_parts(scene, {p.substr(0, gt)}, SceneInput::Pairs),
+                  select_parts(scene, {p.substr(gt + 1)}, SceneInput::Pairs));
     }
   } else {
-    add_product(select_parts(scene, s.scratcher, "scratcher"), select_parts(scene, s.scratchee, "scratchee"));
+    add_product(select_parts(scene, s.scratcher, SceneInput::Scratcher),
+                select_parts(scene, s.scratchee, SceneInput::Scratchee));
   }
   if (part_pairs.empty())
-    throw NodeError(s.pairs.empty() ? "scratchee" : "pairs", "no pairs: an object cannot scratch itself");
+    throw SceneError(s.pairs.empty() ? SceneInput::Scratchee : SceneInput::Pairs,
+                     "no pairs: an object cannot scratch itself");
 
   return {std::move(parts), std::move(part_pairs)};
 }
@@ -206,24 +218,26 @@ void check_selectors(const Scene& scene, const SampleSettings& settings) {
 
 void check_settings(const SampleSettings& s) {
   if (!s.frames_auto && s.first_frame > s.last_frame)
-    throw NodeError("frames", "reversed frame range [" + std::to_string(s.first_frame) + ", " +
-                                  std::to_string(s.last_frame) +
-                                  "]: the first frame must not be after the last");
-  if (s.substeps < 1) throw NodeError("substeps", "must be at least 1");
-  if (!std::isfinite(s.fps) || s.fps < 0) throw NodeError("fps", "must be >= 0 (0 = the scene's frame rate)");
+    throw SceneError(SceneInput::Frames, "reversed frame range [" + std::to_string(s.first_frame) + ", " +
+                                             std::to_string(s.last_frame) +
+                                             "]: the first frame must not be after the last");
+  if (s.substeps < 1) throw SceneError(SceneInput::Substeps, "must be at least 1");
+  if (!std::isfinite(s.fps) || s.fps < 0)
+    throw SceneError(SceneInput::Fps, "must be >= 0 (0 = the scene's frame rate)");
   const double span = double(s.last_frame) - double(s.first_frame) + 1.0;
   if (!s.frames_auto && span * double(s.substeps) > double(kMaxSampleTimes))
-    throw NodeError("frames", "frames x substeps = " + frame_text(span * double(s.substeps)) +
-                                  " sampled times (limit " + std::to_string(kMaxSampleTimes) + ")");
+    throw SceneError(SceneInput::Frames, "frames x substeps = " + frame_text(span * double(s.substeps)) +
+                                             " sampled times (limit " + std::to_string(kMaxSampleTimes) +
+                                             ")");
   if (s.sampling == SamplingMode::Surface && s.threshold.value < 0 &&
       (!std::isfinite(s.density) || !(s.density > 0)))
-    throw NodeError("density", "must be a positive number of points per square unit");
+    throw SceneError(SceneInput::Density, "must be a positive number of points per square unit");
   if (!std::isfinite(s.spacing) || !(s.spacing > 0))
-    throw NodeError("spacing", "must be a positive fraction of the threshold");
+    throw SceneError(SceneInput::Spacing, "must be a positive fraction of the threshold");
 }
 
 std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const SampleSettings& s) {
-  if (!scene_ptr) throw NodeError("scene", "no scene");
+  if (!scene_ptr) throw SceneError(SceneInput::Scene, "no scene");
   const Scene& scene = *scene_ptr;
   check_settings(s);
 
@@ -231,7 +245,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
   out->scene_ = scene_ptr;
   out->settings_ = s;
   out->fps_ = s.fps > 0 ? s.fps : scene.fps;
-  if (!(out->fps_ > 0)) throw NodeError("fps", "the scene has no usable frame rate; set fps");
+  if (!(out->fps_ > 0)) throw SceneError(SceneInput::Fps, "the scene has no usable frame rate; set fps");
   // The animation's own frames at the rate in use.
   const bool animated = scene.time_end > scene.time_begin;
   Scene timing;
@@ -242,8 +256,9 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
   std::tie(out->first_, out->last_) = s.frames_auto ? own : std::make_pair(s.first_frame, s.last_frame);
   const double span = double(out->last_) - double(out->first_) + 1.0;
   if (span * double(s.substeps) > double(kMaxSampleTimes))
-    throw NodeError("frames", "frames x substeps = " + frame_text(span * double(s.substeps)) +
-                                  " sampled times (limit " + std::to_string(kMaxSampleTimes) + ")");
+    throw SceneError(SceneInput::Frames, "frames x substeps = " + frame_text(span * double(s.substeps)) +
+                                             " sampled times (limit " + std::to_string(kMaxSampleTimes) +
+                                             ")");
   const std::string rate = frame_text(out->fps_) + " fps" +
                            (s.fps > 0             ? " (set)"
                             : scene.fps_from_file ? " (the file's)"
@@ -324,9 +339,10 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
       world_transforms(scene, out->times_[i], world);
       for (uint32_t n : watched)
         if (!all_finite(world[n]))
-          throw NodeError("frames", "node '" + scene.nodes[n].name +
-                                        "' has a non-finite (NaN or infinite) transform at frame " +
-                                        frame_text(out->frames_[i]));
+          throw SceneError(SceneInput::Frames,
+                           "node '" + scene.nodes[n].name +
+                               "' has a non-finite (NaN or infinite) transform at frame " +
+                               frame_text(out->frames_[i]));
     }
   }
 
@@ -354,21 +370,24 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         }
         double density = s.density;
         if (s.threshold.value >= 0) {
-          const double spacing = s.spacing * to_scene_units(s.threshold, scene.metres_per_unit, "threshold");
-          if (!(spacing > 0)) throw NodeError("threshold", "must be positive to space surface points by it");
+          const double spacing = s.spacing * threshold_in_scene_units(s.threshold, scene.metres_per_unit);
+          if (!(spacing > 0))
+            throw SceneError(SceneInput::Threshold, "must be positive to space surface points by it");
           density = 1.0 / (spacing * spacing);
         }
         const size_t count = surface_point_count(area, density);
         if (count == 0)
-          throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no surface area to sample");
+          throw SceneError(SceneInput::Scratcher,
+                           "scratcher '" + scratcher.name + "' has no surface area to sample");
         if (count > kMaxSurfacePoints) {
           const std::string why = s.threshold.value >= 0
                                       ? "points spaced " + frame_text(1 / std::sqrt(density)) + " apart (" +
                                             frame_text(s.spacing) + " x the threshold)"
                                       : "density " + frame_text(density);
-          throw NodeError(s.threshold.value >= 0 ? "threshold" : "density",
-                          why + " over " + frame_text(area) + " square units gives " + std::to_string(count) +
-                              " points (limit " + std::to_string(kMaxSurfacePoints) + ")");
+          throw SceneError(s.threshold.value >= 0 ? SceneInput::Threshold : SceneInput::Density,
+                           why + " over " + frame_text(area) + " square units gives " +
+                               std::to_string(count) + " points (limit " + std::to_string(kMaxSurfacePoints) +
+                               ")");
         }
         scratcher.points = sample_surface(tris, count, s.seed);
       }
@@ -378,12 +397,13 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         base += uint32_t(scratcher.parts[part].vertex_count());
       }
       if (scratcher.points.empty())
-        throw NodeError("scratcher", "scratcher '" + scratcher.name + "' has no vertices to sample");
+        throw SceneError(SceneInput::Scratcher,
+                         "scratcher '" + scratcher.name + "' has no vertices to sample");
       for (const auto& part : scratcher.parts)
         for (const auto& p : part.rest_positions())
           if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            throw NodeError("scratcher",
-                            "scratcher '" + scratcher.name + "' has non-finite vertex positions");
+            throw SceneError(SceneInput::Scratcher,
+                             "scratcher '" + scratcher.name + "' has non-finite vertex positions");
       if (scratcher.rigid) {
         scratcher.local_points.reserve(scratcher.points.size());
         for (const auto& p : scratcher.points) {
@@ -427,8 +447,8 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
         scratchee.vertex_offset.push_back(base);
         for (const auto& p : part.rest_positions()) {
           if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-            throw NodeError("scratchee",
-                            "scratchee '" + scratchee.name + "' has non-finite vertex positions");
+            throw SceneError(SceneInput::Scratchee,
+                             "scratchee '" + scratchee.name + "' has non-finite vertex positions");
           tm.positions.emplace_back(p);
         }
         if (m.normals.size() == m.positions.size())
@@ -440,7 +460,7 @@ std::shared_ptr<const LazySamples> LazySamples::create(ScenePtr scene_ptr, const
       if (tm.normals.size() != tm.positions.size())
         tm.normals.clear();  // some part had none: use geometric ones
       if (tm.triangles.empty())
-        throw NodeError("scratchee", "scratchee '" + scratchee.name + "' has no triangles");
+        throw SceneError(SceneInput::Scratchee, "scratchee '" + scratchee.name + "' has no triangles");
       const bool fallback = s.uv_set == "auto" && tm.uv_sets.empty();
       if (s.uv_set == "generate" || fallback) {
         out->layout_reused_ =
@@ -688,7 +708,7 @@ ValuePtr LazySamples::read(std::istream& i) {
     }
     one->subset_ = subset;
     return one;
-  } catch (const NodeError& e) {
+  } catch (const SceneError& e) {
     throw std::runtime_error(std::string("samples: ") + e.what());
   }
 }

@@ -53,16 +53,16 @@ struct SampleSettings {
 constexpr int64_t kMaxSampleTimes = 100'000'000;
 constexpr size_t kMaxSurfacePoints = 50'000'000;
 
-// The checks on settings that need no scene (frame range, substeps, fps, density); throws NodeError
-// naming the param. create() runs them too.
+// The checks on settings that need no scene (frame range, substeps, fps, density); throws SceneError
+// naming the setting. create() runs them too.
 void check_settings(const SampleSettings& settings);
-// check_settings, then the selectors against the scene (what --dry-run checks): NodeError naming the
-// param when one picks nothing or no pair remains.
+// check_settings, then the selectors against the scene (what --dry-run checks): SceneError naming the
+// setting when one picks nothing or no pair remains.
 void check_selectors(const Scene& scene, const SampleSettings& settings);
 
 class LazySamples final : public Samples {
  public:
-  // Resolves names, validates everything, builds the tables. Throws NodeError naming the param.
+  // Resolves names, validates everything, builds the tables. Throws SceneError naming the setting.
   static std::shared_ptr<const LazySamples> create(ScenePtr scene, const SampleSettings& settings);
 
   size_t pair_count() const override { return pairs_.size(); }

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -85,11 +85,11 @@ bool name_matches(std::string_view pattern, std::string_view name) {
 }
 
 std::vector<uint32_t> match_objects(const Scene& scene, const std::vector<std::string>& patterns,
-                                    const std::string& param) {
-  if (patterns.empty()) throw NodeError(param, "no object names given");
+                                    SceneInput input) {
+  if (patterns.empty()) throw SceneError(input, "no object names given");
   std::vector<uint32_t> out;
   for (const auto& pattern : patterns) {
-    if (pattern.empty()) throw NodeError(param, "empty object name");
+    if (pattern.empty()) throw SceneError(input, "empty object name");
     bool any = false;
     for (uint32_t i = 0; i < scene.nodes.size(); ++i) {
       const SceneNode& n = scene.nodes[i];
@@ -110,7 +110,7 @@ std::vector<uint32_t> match_objects(const Scene& scene, const std::vector<std::s
     for (size_t k = 0; k < shown; ++k) msg += (k ? ", " : "") + names[k];
     if (names.size() > shown) msg += ", ... (" + std::to_string(names.size()) + " in all)";
     if (names.empty()) msg += "(none)";
-    throw NodeError(param, msg);
+    throw SceneError(input, msg);
   }
   std::sort(out.begin(), out.end());
   return out;

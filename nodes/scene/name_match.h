@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/domain/scene_error.h"
 #include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
@@ -22,9 +23,9 @@ bool glob_match(std::string_view pattern, std::string_view text);
 bool name_matches(std::string_view pattern, std::string_view name);
 
 // Nodes with geometry that any of the patterns picks, in scene order, each once. Throws
-// NodeError(param, ...) listing the scene's object names if a pattern picks nothing.
+// SceneError(input, ...) listing the scene's object names if a pattern picks nothing.
 std::vector<uint32_t> match_objects(const Scene& scene, const std::vector<std::string>& patterns,
-                                    const std::string& param);
+                                    SceneInput input);
 
 }  // namespace scene
 TEXGRAPH_END_NAMESPACE  // namespace texgraph

@@ -1,6 +1,7 @@
 // animation.sample: which objects scratch which, over which frames, sampled where (thin adapter
 // over lazy_samples.h). Its value is lazy: points are computed when proximity.filter asks.
 #include "scene/lazy_samples.h"
+#include "scene/node_errors.h"
 #include "scene/part_select.h"
 #include "texgraph/node.h"
 #include "texgraph/part_set.h"
@@ -102,12 +103,18 @@ NodeSpec spec() {
       // duplicate the scene. The value still serializes, should the policy change.
       .cache = CachePolicy::Memory,
       // A reversed frame range is a graph error (exit 2), found before the scene is loaded.
-      .check_params = [](const ParamView& p) { scene::check_settings(settings_from(p)); },
+      .check_params =
+          [](const ParamView& p) {
+            const scene::SampleSettings s = settings_from(p);
+            scene::map_scene_errors([&] { scene::check_settings(s); });
+          },
       // A dry run resolves the selectors against the scene: a part that is not there is a graph error.
       .dry_run_check =
           [](ComputeContext& ctx) {
             auto scene = ctx.input_as<scene::Scene>("scene");
-            if (scene) scene::check_selectors(*scene, settings_from(ctx.params()));
+            if (!scene) return;
+            const scene::SampleSettings s = settings_from(ctx.params());
+            scene::map_scene_errors([&] { scene::check_selectors(*scene, s); });
           },
   };
 }
@@ -142,7 +149,8 @@ scene::SampleSettings settings_from(const ParamView& p) {
 void compute(ComputeContext& ctx) {
   auto scene = ctx.input_as<scene::Scene>("scene");
   if (!scene) throw NodeError("the 'scene' input is not a scene value");
-  auto samples = scene::LazySamples::create(scene, settings_from(ctx.params()));
+  const scene::SampleSettings settings = settings_from(ctx.params());
+  auto samples = scene::map_scene_errors([&] { return scene::LazySamples::create(scene, settings); });
   for (const std::string& w : samples->warnings()) ctx.warn(w);
   auto per_scratchee = scene::LazySamples::by_scratchee(samples);
   if (per_scratchee.size() == 1) {

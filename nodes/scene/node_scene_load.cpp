@@ -1,5 +1,6 @@
 // scene.load: a scene from a file or a built-in demo (thin adapter over scene_load.h).
 #include "scene/host_scene.h"
+#include "scene/node_errors.h"
 #include "scene/obj_sequence.h"
 #include "scene/scene_load.h"
 #include "texgraph/builtin_source.h"
@@ -89,7 +90,7 @@ void compute(ComputeContext& ctx) {
   ctx.progress(0.0);
   const std::string source = p.get_path("source");
   if (is_host_source(source)) {
-    auto host = scene::find_host_scene(source).scene;
+    auto host = scene::map_scene_errors([&] { return scene::find_host_scene(source).scene; });
     if (o.fps > 0 && o.fps != host->fps) {  // retime a copy; the host's scene stays as registered
       auto retimed = std::make_shared<scene::Scene>(*host);
       retimed->fps = o.fps;
@@ -101,7 +102,7 @@ void compute(ComputeContext& ctx) {
     ctx.progress(1.0);
     return;
   }
-  ctx.set_output("scene", scene::load_scene(source, o));
+  ctx.set_output("scene", scene::map_scene_errors([&] { return scene::load_scene(source, o); }));
   ctx.progress(1.0);
 }
 

@@ -9,7 +9,7 @@
 #include <unordered_map>
 
 #include "scene/primitives.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -26,13 +26,14 @@ std::vector<SequenceFile> find_sequence_files(const fs::path& pattern) {
   size_t run_end = name.find_first_not_of('#', first);
   if (run_end == std::string::npos) run_end = name.size();
   if (name.find('#', run_end) != std::string::npos)
-    throw NodeError("source", "sequence pattern '" + name + "' has more than one run of '#'");
+    throw SceneError(SceneInput::Source, "sequence pattern '" + name + "' has more than one run of '#'");
   const std::string prefix = name.substr(0, first), suffix = name.substr(run_end);
   const size_t digits = run_end - first;
   fs::path dir = pattern.parent_path();
   if (dir.empty()) dir = ".";
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw NodeError("source", "folder not found: '" + dir.string() + "'");
+  if (!fs::is_directory(dir, ec))
+    throw SceneError(SceneInput::Source, "folder not found: '" + dir.string() + "'");
   std::vector<SequenceFile> out;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string f = entry.path().filename().string();
@@ -51,19 +52,19 @@ std::vector<SequenceFile> find_sequence_files(const fs::path& pattern) {
             [](const SequenceFile& a, const SequenceFile& b) { return a.frame < b.frame; });
   for (size_t i = 1; i < out.size(); ++i)
     if (out[i].frame == out[i - 1].frame)
-      throw NodeError("source", "two files for frame " + std::to_string(out[i].frame) + ": '" +
-                                    out[i - 1].path.filename().string() + "' and '" +
-                                    out[i].path.filename().string() + "'");
+      throw SceneError(SceneInput::Source, "two files for frame " + std::to_string(out[i].frame) + ": '" +
+                                               out[i - 1].path.filename().string() + "' and '" +
+                                               out[i].path.filename().string() + "'");
   if (out.empty())
-    throw NodeError("source",
-                    "no files match the sequence pattern '" + pattern.string() + "' ('#' = one digit)");
+    throw SceneError(SceneInput::Source,
+                     "no files match the sequence pattern '" + pattern.string() + "' ('#' = one digit)");
   return out;
 }
 
 namespace {
 
 [[noreturn]] void fail(const fs::path& file, size_t line, const std::string& msg) {
-  throw NodeError("source", file.filename().string() + ":" + std::to_string(line) + ": " + msg);
+  throw SceneError(SceneInput::Source, file.filename().string() + ":" + std::to_string(line) + ": " + msg);
 }
 
 const char* skip_ws(const char* p, const char* e) {
@@ -94,7 +95,7 @@ bool resolve(long long idx, size_t count, uint32_t& out) {
 
 ObjFile parse_obj(const fs::path& file, const std::string& default_name) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw NodeError("source", "cannot read '" + file.string() + "'");
+  if (!in) throw SceneError(SceneInput::Source, "cannot read '" + file.string() + "'");
   ObjFile obj;
   struct Face {
     std::string o, g;
@@ -192,7 +193,7 @@ ObjFile parse_obj(const fs::path& file, const std::string& default_name) {
 }
 
 std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const ImportOptions& options) {
-  if (!(options.fps >= 0) || !std::isfinite(options.fps)) throw NodeError("fps", "must be >= 0");
+  if (!(options.fps >= 0) || !std::isfinite(options.fps)) throw SceneError(SceneInput::Fps, "must be >= 0");
   const auto files = find_sequence_files(pattern);
   // Default object name: the pattern's stem before the '#' run ("arm.####.obj" -> "arm").
   std::string stem = pattern.filename().string().substr(0, pattern.filename().string().find('#'));
@@ -203,7 +204,8 @@ std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const Import
   scene->source = pattern.string();
   scene->fps = options.fps > 0 ? options.fps : kDefaultFps;
   const ObjFile first = parse_obj(files[0].path, stem);
-  if (first.objects.empty()) throw NodeError("source", files[0].path.filename().string() + " has no faces");
+  if (first.objects.empty())
+    throw SceneError(SceneInput::Source, files[0].path.filename().string() + " has no faces");
   for (const ObjObject& o : first.objects) {
     SceneMesh m;
     m.name = o.name;
@@ -240,10 +242,10 @@ std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const Import
                std::equal(f.objects[k].corners.begin(), f.objects[k].corners.end(),
                           first.objects[k].corners.begin(), [](auto a, auto b) { return a.x == b.x; });
       if (!same)
-        throw NodeError("source", "'" + files[fi].path.filename().string() +
-                                      "' does not have the same objects and faces as '" +
-                                      files[0].path.filename().string() +
-                                      "' (a sequence may only move vertices)");
+        throw SceneError(SceneInput::Source, "'" + files[fi].path.filename().string() +
+                                                 "' does not have the same objects and faces as '" +
+                                                 files[0].path.filename().string() +
+                                                 "' (a sequence may only move vertices)");
     }
     for (size_t k = 0; k < f.objects.size(); ++k) {
       std::vector<glm::vec3> pos;
@@ -262,7 +264,7 @@ std::shared_ptr<Scene> import_obj_sequence(const fs::path& pattern, const Import
   }
   scene->time_begin = scene->sequence_frames.front() / scene->fps;
   scene->time_end = scene->sequence_frames.back() / scene->fps;
-  validate_scene(*scene, "source");
+  validate_scene(*scene);
   return scene;
 }
 

@@ -26,7 +26,7 @@ struct SequenceFile {
 };
 
 // The files matching a pattern, by ascending frame number: the '#' run matches exactly that many
-// digits (zero-padded), or more when the number needs them. Throws NodeError("source") when none.
+// digits (zero-padded), or more when the number needs them. Throws SceneError(Source) when none.
 std::vector<SequenceFile> find_sequence_files(const std::filesystem::path& pattern);
 
 std::shared_ptr<Scene> import_obj_sequence(const std::filesystem::path& pattern,

@@ -4,7 +4,7 @@
 #include <map>
 
 #include "scene/name_match.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -136,13 +136,12 @@ std::vector<int32_t> dominant_joints(const Scene& scene, uint32_t mesh) {
   return out;
 }
 
-std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selector,
-                                    const std::string& param) {
-  if (selector.empty()) throw NodeError(param, "empty part selector");
+std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selector, SceneInput input) {
+  if (selector.empty()) throw SceneError(input, "empty part selector");
   const SelectorKind kind = selector_kind(selector);
   const KindInfo& ki = info(kind);
   const std::string pattern = selector.substr(std::string(ki.prefix).size());
-  if (pattern.empty()) throw NodeError(param, "'" + selector + "' names nothing after '" + ki.prefix + "'");
+  if (pattern.empty()) throw SceneError(input, "'" + selector + "' names nothing after '" + ki.prefix + "'");
   std::vector<ScenePart> out;
   std::vector<std::string> have;
 
@@ -173,7 +172,7 @@ std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selec
         break;
       }
     msg += "; the scene's objects are: " + listing(names);
-    throw NodeError(param, msg);
+    throw SceneError(input, msg);
   }
 
   if (kind == SelectorKind::Material || kind == SelectorKind::Mesh || kind == SelectorKind::Primitive) {
@@ -217,23 +216,23 @@ std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selec
         });
         // A glob passes over joints that hold no triangles (bones between parts); a name does not.
         if (part.pieces.empty() && picked.size() == 1)
-          throw NodeError(param, "no triangles are skinned mostly to joint '" + have[i] + "'");
+          throw SceneError(input, "no triangles are skinned mostly to joint '" + have[i] + "'");
         if (!part.pieces.empty()) out.push_back(std::move(part));
       }
     }
   }
   if (out.empty())
-    throw NodeError(param, std::string("no ") + ki.singular + " matches '" + pattern + "'; the scene's " +
-                               ki.plural + " are: " + listing(have));
+    throw SceneError(input, std::string("no ") + ki.singular + " matches '" + pattern + "'; the scene's " +
+                                ki.plural + " are: " + listing(have));
   return out;
 }
 
 std::vector<ScenePart> select_parts(const Scene& scene, const std::vector<std::string>& selectors,
-                                    const std::string& param) {
-  if (selectors.empty()) throw NodeError(param, "no parts given");
+                                    SceneInput input) {
+  if (selectors.empty()) throw SceneError(input, "no parts given");
   std::vector<ScenePart> out;
   for (const auto& s : selectors)
-    for (auto& part : select_parts(scene, s, param))
+    for (auto& part : select_parts(scene, s, input))
       if (std::none_of(out.begin(), out.end(), [&](const ScenePart& p) { return p.name == part.name; }))
         out.push_back(std::move(part));
   return out;

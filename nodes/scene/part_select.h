@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "scene/scene_model.h"
+#include "texgraph/domain/scene_error.h"
 #include "texgraph/export.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
@@ -40,13 +41,12 @@ SelectorKind selector_kind(const std::string& selector);
 // a node's name as it is.
 std::string part_short_name(const std::string& part_name);
 
-// The parts one selector picks, in scene order. Throws NodeError(param, ...) when it picks nothing,
+// The parts one selector picks, in scene order. Throws SceneError(input, ...) when it picks nothing,
 // listing what the scene has for that selector kind.
-std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selector,
-                                    const std::string& param);
+std::vector<ScenePart> select_parts(const Scene& scene, const std::string& selector, SceneInput input);
 // Every selector's parts, each part once (by name), in the order given.
 std::vector<ScenePart> select_parts(const Scene& scene, const std::vector<std::string>& selectors,
-                                    const std::string& param);
+                                    SceneInput input);
 
 // What the scene offers per selector kind (for --info and messages): names in scene order, each once.
 std::vector<std::string> material_names(const Scene& scene);

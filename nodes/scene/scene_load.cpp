@@ -10,7 +10,7 @@
 #include "scene/obj_sequence.h"
 #include "texgraph/builtin_source.h"
 #include "texgraph/domain/length_units.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -29,8 +29,8 @@ std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOp
 std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& o) {
   double metres = 0;
   if (!o.unit.empty() && !((metres = unit_in_metres(o.unit)) > 0))
-    throw NodeError(
-        "unit", "unknown unit '" + o.unit + "' (units: um, mm, cm, dm, m, km, in, ft; \"\" = the file's)");
+    throw SceneError(SceneInput::Unit, "unknown unit '" + o.unit +
+                                           "' (units: um, mm, cm, dm, m, km, in, ft; \"\" = the file's)");
   auto scene = load_without_unit(source, o);
   if (metres > 0) {
     scene->metres_per_unit = metres;
@@ -42,9 +42,9 @@ std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& 
 namespace {
 
 std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOptions& o) {
-  if (source.empty()) throw NodeError("source", "no scene given");
+  if (source.empty()) throw SceneError(SceneInput::Source, "no scene given");
   if (!(o.fps >= 0) || !std::isfinite(o.fps))
-    throw NodeError("fps", "must be >= 0 (0 = the file's frame rate)");
+    throw SceneError(SceneInput::Fps, "must be >= 0 (0 = the file's frame rate)");
   if (is_builtin(source)) {
     const std::string name(builtin_name(source));
     if (name == "pendulum") {
@@ -68,14 +68,15 @@ std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOp
     std::string list;
     for (const auto& n : builtin_scene_names())
       list += (list.empty() ? "" : ", ") + (std::string(kBuiltinPrefix) + n);
-    throw NodeError("source", "unknown built-in scene '" + source + "' (available: " + list + ")");
+    throw SceneError(SceneInput::Source, "unknown built-in scene '" + source + "' (available: " + list + ")");
   }
   ImportOptions io;
   io.fps = o.fps;
   if (is_sequence_pattern(source)) {
     const std::string ext = fs::path(source).extension().string();
     if (ext != ".obj" && ext != ".OBJ")
-      throw NodeError("source", "sequence patterns are supported for .obj files only, not '" + ext + "'");
+      throw SceneError(SceneInput::Source,
+                       "sequence patterns are supported for .obj files only, not '" + ext + "'");
     return import_obj_sequence(source, io);
   }
   return import_scene_file(source, io);
@@ -109,7 +110,7 @@ std::string source_fingerprint(const std::string& source) {
                    [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == ".gltf")
       for (const auto& f : gltf_external_files(source)) fingerprint_line(out, f);
-  } catch (const NodeError&) {
+  } catch (const SceneError&) {
     // A missing sequence is reported by compute(); the key then just has no extra material.
   }
   return out;

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -273,8 +273,8 @@ ValuePtr Scene::read(std::istream& i) {
   }
   // A cache file is trusted only as far as the structure goes: a damaged one must not index out of range.
   try {
-    validate_scene(*s, "source");
-  } catch (const NodeError& e) {
+    validate_scene(*s);
+  } catch (const SceneError& e) {
     throw std::runtime_error(std::string("scene: ") + e.what());
   }
   return s;
@@ -290,29 +290,30 @@ bool finite(const double* p, size_t n) {
   return true;
 }
 
-void check_track(const Track& t, const std::string& node, const char* what, uint32_t width,
-                 const std::string& param) {
+void check_track(const Track& t, const std::string& node, const char* what, uint32_t width) {
   if (t.empty()) return;
   if ((width && t.width != width) || t.values.size() != t.times.size() * t.width * t.elements_per_key())
-    throw NodeError(param, "node '" + node + "': malformed " + what + " channel");
+    throw SceneError(SceneInput::Source, "node '" + node + "': malformed " + what + " channel");
   if (!finite(t.times.data(), t.times.size()))
-    throw NodeError(param, "node '" + node + "': " + what + " channel has a non-finite key time");
+    throw SceneError(SceneInput::Source,
+                     "node '" + node + "': " + what + " channel has a non-finite key time");
   for (size_t k = 1; k < t.times.size(); ++k)
     if (t.times[k] < t.times[k - 1])
-      throw NodeError(param, "node '" + node + "': " + what + " channel key times are not ascending");
+      throw SceneError(SceneInput::Source,
+                       "node '" + node + "': " + what + " channel key times are not ascending");
   for (size_t k = 0; k < t.values.size(); ++k)
     if (!std::isfinite(t.values[k])) {
       size_t key = k / (t.width * t.elements_per_key());
-      throw NodeError(param, "node '" + node + "': " + what +
-                                 " channel has a non-finite (NaN or infinite) value at t=" +
-                                 std::to_string(t.times[key]) + " s");
+      throw SceneError(SceneInput::Source, "node '" + node + "': " + what +
+                                               " channel has a non-finite (NaN or infinite) value at t=" +
+                                               std::to_string(t.times[key]) + " s");
     }
   if (width == 4) {
     for (size_t k = 0; k < t.times.size(); ++k) {
       const double* q = t.key_value(k);
       if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3] < 1e-24)
-        throw NodeError(param, "node '" + node + "': rotation key at t=" + std::to_string(t.times[k]) +
-                                   " s is a zero quaternion");
+        throw SceneError(SceneInput::Source, "node '" + node + "': rotation key at t=" +
+                                                 std::to_string(t.times[k]) + " s is a zero quaternion");
     }
   }
 }
@@ -327,74 +328,85 @@ bool finite_vecs(const std::vector<V>& v) {
 
 }  // namespace
 
-void validate_scene(const Scene& s, const std::string& param) {
-  if (!(s.fps > 0) || !std::isfinite(s.fps)) throw NodeError(param, "scene frame rate must be positive");
+void validate_scene(const Scene& s) {
+  if (!(s.fps > 0) || !std::isfinite(s.fps))
+    throw SceneError(SceneInput::Source, "scene frame rate must be positive");
   if (!(s.metres_per_unit >= 0) || !std::isfinite(s.metres_per_unit))
-    throw NodeError(param, "scene unit must be a positive length");
+    throw SceneError(SceneInput::Source, "scene unit must be a positive length");
   for (size_t i = 0; i < s.nodes.size(); ++i) {
     const SceneNode& n = s.nodes[i];
-    if (n.parent >= int32_t(i)) throw NodeError(param, "node '" + n.name + "': parent listed after child");
+    if (n.parent >= int32_t(i))
+      throw SceneError(SceneInput::Source, "node '" + n.name + "': parent listed after child");
     if (!finite(&n.rest[0][0], 16) || !finite(&n.rest_translation[0], 3) || !finite(&n.rest_rotation[0], 4) ||
         !finite(&n.rest_scale[0], 3))
-      throw NodeError(param, "node '" + n.name + "' has a non-finite (NaN or infinite) transform");
-    check_track(n.translation, n.name, "translation", 3, param);
-    check_track(n.rotation, n.name, "rotation", 4, param);
-    check_track(n.scale, n.name, "scale", 3, param);
-    check_track(n.weights, n.name, "morph weight", 0, param);
+      throw SceneError(SceneInput::Source,
+                       "node '" + n.name + "' has a non-finite (NaN or infinite) transform");
+    check_track(n.translation, n.name, "translation", 3);
+    check_track(n.rotation, n.name, "rotation", 4);
+    check_track(n.scale, n.name, "scale", 3);
+    check_track(n.weights, n.name, "morph weight", 0);
     for (uint32_t m : n.meshes) {
-      if (m >= s.meshes.size()) throw NodeError(param, "node '" + n.name + "' refers to a missing mesh");
+      if (m >= s.meshes.size())
+        throw SceneError(SceneInput::Source, "node '" + n.name + "' refers to a missing mesh");
       if (!n.weights.empty() && n.weights.width != s.meshes[m].morph_deltas.size())
-        throw NodeError(param,
-                        "node '" + n.name + "': morph weight channel does not match the mesh's targets");
+        throw SceneError(SceneInput::Source,
+                         "node '" + n.name + "': morph weight channel does not match the mesh's targets");
     }
   }
   for (const auto& m : s.meshes) {
     const size_t nv = m.positions.size();
     const std::string what = "mesh '" + m.name + "'";
-    if (!finite_vecs(m.positions)) throw NodeError(param, what + " has non-finite vertex positions");
+    if (!finite_vecs(m.positions))
+      throw SceneError(SceneInput::Source, what + " has non-finite vertex positions");
     if (!m.normals.empty() && m.normals.size() != nv)
-      throw NodeError(param, what + ": normal count mismatch");
-    if (m.uv_set_names.size() != m.uv_sets.size()) throw NodeError(param, what + ": uv set names mismatch");
+      throw SceneError(SceneInput::Source, what + ": normal count mismatch");
+    if (m.uv_set_names.size() != m.uv_sets.size())
+      throw SceneError(SceneInput::Source, what + ": uv set names mismatch");
     for (const auto& uv : m.uv_sets) {
-      if (uv.size() != nv) throw NodeError(param, what + ": uv count mismatch");
-      if (!finite_vecs(uv)) throw NodeError(param, what + " has non-finite UVs");
+      if (uv.size() != nv) throw SceneError(SceneInput::Source, what + ": uv count mismatch");
+      if (!finite_vecs(uv)) throw SceneError(SceneInput::Source, what + " has non-finite UVs");
     }
     for (const auto& t : m.triangles)
-      if (t.x >= nv || t.y >= nv || t.z >= nv) throw NodeError(param, what + ": triangle index out of range");
+      if (t.x >= nv || t.y >= nv || t.z >= nv)
+        throw SceneError(SceneInput::Source, what + ": triangle index out of range");
     if (m.skinned()) {
       if (m.influence_offsets.size() != nv + 1 || m.influence_offsets.back() != m.influence_bones.size() ||
           m.influence_bones.size() != m.influence_weights.size())
-        throw NodeError(param, what + ": malformed skin weights");
+        throw SceneError(SceneInput::Source, what + ": malformed skin weights");
       for (size_t v = 0; v < nv; ++v)
         if (m.influence_offsets[v] > m.influence_offsets[v + 1])
-          throw NodeError(param, what + ": malformed skin");
+          throw SceneError(SceneInput::Source, what + ": malformed skin");
       for (uint32_t b : m.influence_bones)
-        if (b >= m.bones.size()) throw NodeError(param, what + ": skin weight names a missing bone");
+        if (b >= m.bones.size())
+          throw SceneError(SceneInput::Source, what + ": skin weight names a missing bone");
       for (const auto& b : m.bones) {
-        if (b.node >= s.nodes.size()) throw NodeError(param, what + ": bone refers to a missing node");
+        if (b.node >= s.nodes.size())
+          throw SceneError(SceneInput::Source, what + ": bone refers to a missing node");
         if (!finite(&b.offset[0][0], 16))
-          throw NodeError(param, what + ": bone has a non-finite offset matrix");
+          throw SceneError(SceneInput::Source, what + ": bone has a non-finite offset matrix");
       }
       for (float w : m.influence_weights)
-        if (!std::isfinite(w)) throw NodeError(param, what + " has non-finite skin weights");
+        if (!std::isfinite(w)) throw SceneError(SceneInput::Source, what + " has non-finite skin weights");
     } else if (!m.influence_offsets.empty() || !m.influence_bones.empty()) {
-      throw NodeError(param, what + ": skin weights without bones");
+      throw SceneError(SceneInput::Source, what + ": skin weights without bones");
     }
     if (m.morph_names.size() != m.morph_deltas.size() ||
         m.morph_default_weights.size() != m.morph_deltas.size())
-      throw NodeError(param, what + ": malformed morph targets");
+      throw SceneError(SceneInput::Source, what + ": malformed morph targets");
     for (const auto& d : m.morph_deltas)
-      if (d.size() != nv || !finite_vecs(d)) throw NodeError(param, what + ": malformed morph target");
+      if (d.size() != nv || !finite_vecs(d))
+        throw SceneError(SceneInput::Source, what + ": malformed morph target");
     if (m.sequenced() && m.sequence_positions.size() != s.sequence_frames.size())
-      throw NodeError(param, what + ": sequence frame count mismatch");
+      throw SceneError(SceneInput::Source, what + ": sequence frame count mismatch");
     for (const auto& p : m.sequence_positions)
-      if (p.size() != nv || !finite_vecs(p)) throw NodeError(param, what + ": malformed sequence frame");
+      if (p.size() != nv || !finite_vecs(p))
+        throw SceneError(SceneInput::Source, what + ": malformed sequence frame");
     if (!m.point_ids.empty() && m.point_ids.size() != nv)
-      throw NodeError(param, what + ": point id count mismatch");
+      throw SceneError(SceneInput::Source, what + ": point id count mismatch");
   }
   for (size_t k = 1; k < s.sequence_frames.size(); ++k)
     if (!(s.sequence_frames[k] > s.sequence_frames[k - 1]))
-      throw NodeError(param, "sequence frames are not ascending");
+      throw SceneError(SceneInput::Source, "sequence frames are not ascending");
 }
 
 }  // namespace scene

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "texgraph/domain/scene_error.h"
 #include "texgraph/value.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
@@ -140,9 +141,9 @@ class Scene final : public Value {
 using ScenePtr = std::shared_ptr<const Scene>;
 
 // Checks every number a transform can be built from (rest matrices, keys) and every vertex, and the
-// structural invariants (parents first, indices in range). Throws NodeError(param, ...) naming the
+// structural invariants (parents first, indices in range). Throws SceneError(Source, ...) naming the
 // offending node or mesh.
-void validate_scene(const Scene& scene, const std::string& param);
+void validate_scene(const Scene& scene);
 
 }  // namespace scene
 TEXGRAPH_END_NAMESPACE  // namespace texgraph

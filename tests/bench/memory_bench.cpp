@@ -237,11 +237,11 @@ size_t texel_run(const std::shared_ptr<test::TestSamples>& s, float threshold, i
   size_t contacts = 0;
   if (path == Summed) {
     auto stream = proximity::texel_contact_stream(s, cfg).contacts;
-    const auto& sums = dynamic_cast<const imaging::UvSumSource&>(*stream);
+    const auto& sums = dynamic_cast<const UvSumSource&>(*stream);
     const imaging::HistogramParams hp = hist_params(res);
     imaging::HistogramAccumulator acc(hp);
     sums.uv_sums(0, stream->time_count(), hp.weight, hp.direction,
-                 [&](std::span<const imaging::UvSums> batch) {
+                 [&](std::span<const UvSums> batch) {
                    for (const auto& e : batch) contacts += e.contacts;
                    acc.add(batch);
                  },

@@ -41,7 +41,7 @@ std::shared_ptr<Scene> skinned_pendulum(int subdivisions) {
     arm.influence_weights.insert(arm.influence_weights.end(), {1 - w, w});
     arm.influence_offsets.push_back(uint32_t(arm.influence_bones.size()));
   }
-  validate_scene(*s, "source");
+  validate_scene(*s);
   return s;
 }
 

@@ -150,20 +150,20 @@ TEST(RealAssets, SelectorsResolveToTheRightPieces) {
   Robot r;
   auto s = r.load();
   // The unnamed node is "nodes[0]": taken literally, not as the glob "nodes" + class [0].
-  auto whole = scene::select_parts(*s, std::string("nodes[0]"), "scratcher");
+  auto whole = scene::select_parts(*s, std::string("nodes[0]"), SceneInput::Scratcher);
   ASSERT_EQ(whole.size(), 1u);
   EXPECT_EQ(whole[0].name, "nodes[0]");
   EXPECT_EQ(whole[0].pieces.size(), 3u);
-  auto mesh = scene::select_parts(*s, std::string("mesh:body"), "scratcher");
+  auto mesh = scene::select_parts(*s, std::string("mesh:body"), SceneInput::Scratcher);
   ASSERT_EQ(mesh.size(), 1u);
   EXPECT_EQ(mesh[0].triangle_count(*s), 4u);
-  auto mats = scene::select_parts(*s, std::string("material:p*_mat"), "scratcher");
+  auto mats = scene::select_parts(*s, std::string("material:p*_mat"), SceneInput::Scratcher);
   ASSERT_EQ(mats.size(), 3u);  // one part per material
   EXPECT_EQ(mats[0].name, "material:plate_mat");
-  auto hip = scene::select_parts(*s, std::string("joint:hip"), "scratchee");
+  auto hip = scene::select_parts(*s, std::string("joint:hip"), SceneInput::Scratchee);
   ASSERT_EQ(hip.size(), 1u);
   EXPECT_EQ(hip[0].triangle_count(*s), 3u);  // plate (2) + pad (1)
-  auto prims = scene::select_parts(*s, std::string("primitive:body/*"), "scratchee");
+  auto prims = scene::select_parts(*s, std::string("primitive:body/*"), SceneInput::Scratchee);
   EXPECT_EQ(prims.size(), 3u);
 }
 
@@ -172,9 +172,9 @@ TEST(RealAssets, ErrorsListWhatTheSceneHasForTheSelectorKind) {
   auto s = r.load();
   auto message = [&](const std::string& sel) {
     try {
-      scene::select_parts(*s, sel, "scratcher");
-    } catch (const NodeError& e) {
-      EXPECT_EQ(e.param(), "scratcher");
+      scene::select_parts(*s, sel, SceneInput::Scratcher);
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.input(), SceneInput::Scratcher);
       return std::string(e.what());
     }
     return std::string("no error");
@@ -462,7 +462,7 @@ TEST(RealAssets, KhronosCesiumManPartsByJoint) {
   // Every triangle goes to exactly one joint: the joint parts add up to the mesh.
   size_t total = 0, sum = 0;
   for (const auto& m : s->meshes) total += m.triangles.size();
-  for (const auto& part : scene::select_parts(*s, std::vector<std::string>{"joint:*"}, "scratchee"))
+  for (const auto& part : scene::select_parts(*s, std::vector<std::string>{"joint:*"}, SceneInput::Scratchee))
     sum += part.triangle_count(*s);
   EXPECT_EQ(sum, total);
   EXPECT_GT(s->time_end, s->time_begin);

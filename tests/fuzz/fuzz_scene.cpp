@@ -1,7 +1,7 @@
 // libFuzzer target: scene import from bytes through the scene family's own import function
 // (scene::import_scene_file: Assimp with the node's flags, our glTF animation reader, the Builder).
 // That function reads files, so the bytes go to a file in /dev/shm (memory) first; the first byte picks
-// the extension, which picks the importer. A refused file is a NodeError; nothing may crash.
+// the extension, which picks the importer. A refused file is a SceneError; nothing may crash.
 #include <unistd.h>
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "scene/assimp_import.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
@@ -30,7 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     auto scene = texgraph::scene::import_scene_file(file, {});
     (void)scene;
-  } catch (const texgraph::NodeError&) {
+  } catch (const texgraph::SceneError&) {
   }
   std::filesystem::remove(file);
   return 0;

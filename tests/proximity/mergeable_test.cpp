@@ -26,7 +26,6 @@ namespace {
 using imaging::HistogramAccumulator;
 using imaging::HistogramParams;
 using imaging::HistogramResult;
-using imaging::HistWeight;
 using imaging::Splat;
 
 // A 1 x 1 x 4 prism swinging over a 20 x 20 plate whose UVs span four UDIM tiles (1001, 1002, 1011,
@@ -150,14 +149,14 @@ TEST(MergeableSums, TexelSplitsMergeToTheBytesOfOnePass) {
 // Sums over `parts` consecutive ranges from the stream's own per-texel sums (texel mode), each through
 // its binary form, merged in range order.
 std::string split_uv_sum_bytes(const ContactStream& s, const HistogramParams& p, size_t parts) {
-  const auto* source = dynamic_cast<const imaging::UvSumSource*>(&s);
+  const auto* source = dynamic_cast<const UvSumSource*>(&s);
   if (!source) return "not a UvSumSource";
   const size_t n = s.time_count();
   HistogramAccumulator total(p);
   for (size_t k = 0; k < parts; ++k) {
     HistogramAccumulator acc(p);
     source->uv_sums(n * k / parts, n * (k + 1) / parts, p.weight, p.direction,
-                    [&](std::span<const imaging::UvSums> batch) { acc.add(batch); }, {});
+                    [&](std::span<const UvSums> batch) { acc.add(batch); }, {});
     std::stringstream wire;
     acc.serialize(wire);
     total.merge(HistogramAccumulator::read(wire));
@@ -216,11 +215,11 @@ TEST(MergeableSums, TexelExtremesMatchAPerTexelLoopOverTheContacts) {
       it->second = {std::min(it->second.first, list->distance[i]),
                     std::max(it->second.second, list->depth[i])};
   }
-  const auto* source = dynamic_cast<const imaging::UvSumSource*>(stream.get());
+  const auto* source = dynamic_cast<const UvSumSource*>(stream.get());
   ASSERT_NE(source, nullptr);
   HistogramAccumulator acc(p);
-  source->uv_sums(0, stream->time_count(), p.weight, false,
-                  [&](std::span<const imaging::UvSums> b) { acc.add(b); }, {});
+  source->uv_sums(0, stream->time_count(), p.weight, false, [&](std::span<const UvSums> b) { acc.add(b); },
+                  {});
   const HistogramResult r = acc.result();
   ASSERT_EQ(r.extremes.size(), r.image.size());
   size_t seen = 0, deep = 0;

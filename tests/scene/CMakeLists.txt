@@ -9,6 +9,7 @@ texgraph_add_test(scene_tests
     test_robot.cpp
     test_errors.cpp
     test_nodes.cpp
+    test_node_errors.cpp
   LIBS texgraph_nodes_scene assimp::assimp)
 
 texgraph_add_test(uv_generate_tests

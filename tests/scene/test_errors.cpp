@@ -1,4 +1,4 @@
-// Bad input is a NodeError naming the param, never a crash.
+// Bad input is a SceneError naming the kernel input at fault, never a crash.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,8 +12,9 @@
 #include "test_util.h"
 
 using namespace texgraph::scene;
-using scene_test::expect_node_error;
+using scene_test::expect_scene_error;
 using scene_test::TempDir;
+using texgraph::SceneInput;
 
 namespace {
 
@@ -58,61 +59,61 @@ std::string gltf_with_translation_key(float x1) {
 }  // namespace
 
 TEST(SceneErrors, MissingFile) {
-  const auto e = expect_node_error([] { load_scene("/nonexistent/dir/scene.gltf", {}); });
-  EXPECT_EQ(e.param(), "source");
+  const auto e = expect_scene_error([] { load_scene("/nonexistent/dir/scene.gltf", {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
   EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
 }
 
 TEST(SceneErrors, UnreadableEmptyOrFolder) {
   TempDir dir;
   const std::string empty = dir.write("empty.glb", "");
-  auto e = expect_node_error([&] { load_scene(empty, {}); });
-  EXPECT_EQ(e.param(), "source");
+  auto e = expect_scene_error([&] { load_scene(empty, {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
   std::filesystem::create_directories(dir.path() / "folder.obj");
-  e = expect_node_error([&] { load_scene((dir.path() / "folder.obj").string(), {}); });
-  EXPECT_EQ(e.param(), "source");
+  e = expect_scene_error([&] { load_scene((dir.path() / "folder.obj").string(), {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
   const std::string garbage = dir.write("garbage.gltf", "{ this is not json");
-  e = expect_node_error([&] { load_scene(garbage, {}); });
-  EXPECT_EQ(e.param(), "source");
+  e = expect_scene_error([&] { load_scene(garbage, {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
   const std::string bad_fbx = dir.write("bad.fbx", "Kaydara FBX Binary  \x00\x1a\x00 truncated");
-  e = expect_node_error([&] { load_scene(bad_fbx, {}); });
-  EXPECT_EQ(e.param(), "source");
+  e = expect_scene_error([&] { load_scene(bad_fbx, {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
 }
 
 TEST(SceneErrors, UnsupportedExtensionAndBuiltin) {
   TempDir dir;
   const std::string f = dir.write("model.xyz", "1 2 3\n");
-  auto e = expect_node_error([&] { load_scene(f, {}); });
-  EXPECT_EQ(e.param(), "source");
+  auto e = expect_scene_error([&] { load_scene(f, {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
   EXPECT_NE(std::string(e.what()).find(".xyz"), std::string::npos) << e.what();
-  e = expect_node_error([] { load_scene("builtin:teapot", {}); });
-  EXPECT_EQ(e.param(), "source");
+  e = expect_scene_error([] { load_scene("builtin:teapot", {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
   EXPECT_NE(std::string(e.what()).find("builtin:pendulum"), std::string::npos) << e.what();
-  e = expect_node_error([&] { load_scene((dir.path() / "seq.####.abc").string(), {}); });
-  EXPECT_EQ(e.param(), "source");
+  e = expect_scene_error([&] { load_scene((dir.path() / "seq.####.abc").string(), {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
 }
 
 TEST(SceneErrors, ObjectNameNotFoundListsTheScenesNames) {
   SampleSettings s;
   s.scratcher = {"wheel*"};
-  auto e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
-  EXPECT_EQ(e.param(), "scratcher");
+  auto e = expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.input(), SceneInput::Scratcher);
   const std::string msg = e.what();
   EXPECT_NE(msg.find("wheel*"), std::string::npos) << msg;
   EXPECT_NE(msg.find("arm"), std::string::npos) << msg;
   EXPECT_NE(msg.find("plate"), std::string::npos) << msg;
   s.scratcher = {"arm"};
   s.scratchee = {"pivot"};  // a node, but without geometry
-  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
-  EXPECT_EQ(e.param(), "scratchee");
+  e = expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.input(), SceneInput::Scratchee);
   EXPECT_NE(std::string(e.what()).find("no geometry"), std::string::npos) << e.what();
   s.scratchee = {};
-  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
-  EXPECT_EQ(e.param(), "scratchee");
+  e = expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.input(), SceneInput::Scratchee);
   s.scratchee = {"plate"};
   s.pairs = {"arm plate"};
-  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
-  EXPECT_EQ(e.param(), "pairs");
+  e = expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.input(), SceneInput::Pairs);
 }
 
 TEST(SceneErrors, ScratcheeWithoutUvs) {
@@ -120,8 +121,8 @@ TEST(SceneErrors, ScratcheeWithoutUvs) {
   s.scratcher = {"plate"};
   s.scratchee = {"arm"};  // the prism has no UV set
   s.uv_set = "0";
-  auto e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
-  EXPECT_EQ(e.param(), "uv_set");
+  auto e = expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.input(), SceneInput::UvSet);
   EXPECT_NE(std::string(e.what()).find("no UVs"), std::string::npos) << e.what();
   // "auto" falls back to a generated layout, and says so.
   s.uv_set = "auto";
@@ -133,12 +134,12 @@ TEST(SceneErrors, ScratcheeWithoutUvs) {
   s.scratcher = {"arm"};
   s.scratchee = {"plate"};
   s.uv_set = "uvs_that_do_not_exist";
-  e = expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
-  EXPECT_EQ(e.param(), "uv_set");
+  e = expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); });
+  EXPECT_EQ(e.input(), SceneInput::UvSet);
   EXPECT_NE(std::string(e.what()).find("map1"), std::string::npos) << e.what();
   s.uv_set = "3";
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); }).param(),
-            "uv_set");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(load_scene("builtin:pendulum", {}), s); }).input(),
+            SceneInput::UvSet);
 }
 
 TEST(SceneErrors, EmptyOrReversedFrameRangeAndBadNumbers) {
@@ -146,35 +147,36 @@ TEST(SceneErrors, EmptyOrReversedFrameRangeAndBadNumbers) {
   SampleSettings s;
   s.first_frame = 20;
   s.last_frame = 10;
-  auto e = expect_node_error([&] { LazySamples::create(scene, s); });
-  EXPECT_EQ(e.param(), "frames");
+  auto e = expect_scene_error([&] { LazySamples::create(scene, s); });
+  EXPECT_EQ(e.input(), SceneInput::Frames);
   EXPECT_NE(std::string(e.what()).find("reversed"), std::string::npos) << e.what();
   s.first_frame = 0;
   s.last_frame = int64_t(1) << 40;  // absurdly many samples
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "frames");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(scene, s); }).input(), SceneInput::Frames);
   s.last_frame = 10;
   s.substeps = 0;
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "substeps");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(scene, s); }).input(), SceneInput::Substeps);
   s.substeps = 1;
   s.fps = -3;
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "fps");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(scene, s); }).input(), SceneInput::Fps);
   s.fps = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "fps");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(scene, s); }).input(), SceneInput::Fps);
   s.fps = 0;
   s.sampling = SamplingMode::Surface;
   s.density = 0;
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "density");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(scene, s); }).input(), SceneInput::Density);
   s.density = 1e12;  // billions of points
-  EXPECT_EQ(expect_node_error([&] { LazySamples::create(scene, s); }).param(), "density");
+  EXPECT_EQ(expect_scene_error([&] { LazySamples::create(scene, s); }).input(), SceneInput::Density);
   LoadOptions lo;
   lo.frame_count = 0;
-  EXPECT_EQ(expect_node_error([&] { load_scene("builtin:pendulum", lo); }).param(), "frame_count");
+  EXPECT_EQ(expect_scene_error([&] { load_scene("builtin:pendulum", lo); }).input(), SceneInput::FrameCount);
   lo = {};
   lo.noise_amplitude_deg = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(expect_node_error([&] { load_scene("builtin:pendulum", lo); }).param(), "noise_amplitude");
+  EXPECT_EQ(expect_scene_error([&] { load_scene("builtin:pendulum", lo); }).input(),
+            SceneInput::NoiseAmplitude);
   lo = {};
   lo.fps = -1;
-  EXPECT_EQ(expect_node_error([&] { load_scene("builtin:pendulum", lo); }).param(), "fps");
+  EXPECT_EQ(expect_scene_error([&] { load_scene("builtin:pendulum", lo); }).input(), SceneInput::Fps);
 }
 
 TEST(SceneErrors, NanOrInfiniteTransformsInFiles) {
@@ -185,16 +187,16 @@ TEST(SceneErrors, NanOrInfiniteTransformsInFiles) {
   EXPECT_NEAR(world_transform(*scene, uint32_t(scene->find_node("arm")), 0.5)[3][0], 1.0, 1e-6);
   for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     const std::string f = dir.write("bad.gltf", gltf_with_translation_key(bad));
-    const auto e = expect_node_error([&] { load_scene(f, {}); });
-    EXPECT_EQ(e.param(), "source");
+    const auto e = expect_scene_error([&] { load_scene(f, {}); });
+    EXPECT_EQ(e.input(), SceneInput::Source);
     EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("arm"), std::string::npos) << e.what();
   }
   // A NaN vertex in an OBJ sequence frame.
   dir.write("s.1.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   dir.write("s.2.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
-  const auto e = expect_node_error([&] { load_scene((dir.path() / "s.#.obj").string(), {}); });
-  EXPECT_EQ(e.param(), "source");
+  const auto e = expect_scene_error([&] { load_scene((dir.path() / "s.#.obj").string(), {}); });
+  EXPECT_EQ(e.input(), SceneInput::Source);
 }
 
 TEST(SceneErrors, TransformsThatOverflowAtSampledTimes) {
@@ -215,17 +217,17 @@ TEST(SceneErrors, TransformsThatOverflowAtSampledTimes) {
   plate.name = "plate";
   plate.meshes = {1};
   s->nodes = {big, arm, plate};
-  validate_scene(*s, "source");
+  validate_scene(*s);
   SampleSettings st;
   st.first_frame = st.last_frame = 1;
-  const auto e = expect_node_error([&] { LazySamples::create(s, st); });
-  EXPECT_EQ(e.param(), "frames");
+  const auto e = expect_scene_error([&] { LazySamples::create(s, st); });
+  EXPECT_EQ(e.input(), SceneInput::Frames);
   EXPECT_NE(std::string(e.what()).find("'arm'"), std::string::npos) << e.what();
   // And a NaN placed straight into a scene's channel is refused by validation.
   s->nodes[1].translation.width = 3;
   s->nodes[1].translation.times = {0};
   s->nodes[1].translation.values = {0, std::nan(""), 0};
-  EXPECT_EQ(expect_node_error([&] { validate_scene(*s, "source"); }).param(), "source");
+  EXPECT_EQ(expect_scene_error([&] { validate_scene(*s); }).input(), SceneInput::Source);
 }
 
 // glTF 2.0 section 3.6.2.4: an accessor must lie inside its buffer view. Assimp 5.2 does not check and
@@ -255,8 +257,8 @@ TEST(SceneErrors, GltfAccessorPastItsBufferViewIsRefusedBeforeAssimpReadsIt) {
     text.replace(at, c.from.size(), c.to);
     const auto file = dir.path() / "broken.gltf";
     std::ofstream(file) << text;
-    const auto e = expect_node_error([&] { load_scene(file.string(), {}); });
-    EXPECT_EQ(e.param(), "source");
+    const auto e = expect_scene_error([&] { load_scene(file.string(), {}); });
+    EXPECT_EQ(e.input(), SceneInput::Source);
     EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
   }
   // The unmodified file loads: the check refuses only what the specification forbids.
@@ -289,8 +291,8 @@ TEST(SceneErrors, MalformedColladaArraysAndIndexListsAreRefusedBeforeAssimpReads
   for (const std::string bad : {"0 1 2xxxx", "0 1 2\xe7\xe7", "0 -1 2"}) {
     const auto file = dir.path() / "broken.dae";
     std::ofstream(file, std::ios::binary) << head << bad << tail;
-    const auto e = expect_node_error([&] { load_scene(file.string(), {}); });
-    EXPECT_EQ(e.param(), "source");
+    const auto e = expect_scene_error([&] { load_scene(file.string(), {}); });
+    EXPECT_EQ(e.input(), SceneInput::Source);
     EXPECT_NE(std::string(e.what()).find("<p> holds a character"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("broken.dae"), std::string::npos) << e.what();
   }
@@ -311,8 +313,8 @@ TEST(SceneErrors, MalformedColladaArraysAndIndexListsAreRefusedBeforeAssimpReads
     text.replace(at, e.from.size(), e.to);
     const auto file = dir.path() / "broken.dae";
     std::ofstream(file, std::ios::binary) << text;
-    const auto err = expect_node_error([&] { load_scene(file.string(), {}); });
-    EXPECT_EQ(err.param(), "source");
+    const auto err = expect_scene_error([&] { load_scene(file.string(), {}); });
+    EXPECT_EQ(err.input(), SceneInput::Source);
     EXPECT_NE(std::string(err.what()).find(e.message), std::string::npos) << err.what();
   }
   const auto good = dir.path() / "good.dae";

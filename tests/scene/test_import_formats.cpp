@@ -14,6 +14,7 @@
 
 using namespace texgraph::scene;
 using scene_test::TempDir;
+using texgraph::SceneInput;
 
 namespace {
 
@@ -229,16 +230,16 @@ TEST(ImportObjSequence, PerFramePositionsInterpolationVelocityAndWelding) {
   EXPECT_TRUE(samples->scratchee_rigid(0));  // the plate never moves: stored once, treated as rigid
   // Changed topology in one frame is refused.
   dir.write("arm.0002.obj", obj_frame(1) + "f 1 2 4\n");
-  const auto err = scene_test::expect_node_error([&] { load_scene(pattern, {}); });
-  EXPECT_EQ(err.param(), "source");
+  const auto err = scene_test::expect_scene_error([&] { load_scene(pattern, {}); });
+  EXPECT_EQ(err.input(), SceneInput::Source);
   EXPECT_NE(std::string(err.what()).find("arm.0002.obj"), std::string::npos) << err.what();
 }
 
 TEST(ImportObjSequence, PatternWithNoFiles) {
   TempDir dir;
   const auto err =
-      scene_test::expect_node_error([&] { load_scene((dir.path() / "cloth.####.obj").string(), {}); });
-  EXPECT_EQ(err.param(), "source");
+      scene_test::expect_scene_error([&] { load_scene((dir.path() / "cloth.####.obj").string(), {}); });
+  EXPECT_EQ(err.input(), SceneInput::Source);
   EXPECT_NE(std::string(err.what()).find("no files match"), std::string::npos) << err.what();
 }
 

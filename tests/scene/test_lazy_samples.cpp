@@ -39,7 +39,7 @@ std::shared_ptr<Scene> two_arm_scene() {
   tr.times = {0, 10};
   tr.values = {2, 1, 0, 12, 1, 0};
   s->time_end = 10;
-  validate_scene(*s, "source");
+  validate_scene(*s);
   return s;
 }
 

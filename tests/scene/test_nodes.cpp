@@ -5,6 +5,7 @@
 #include <map>
 
 #include "scene/lazy_samples.h"
+#include "scene/part_select.h"
 #include "scene/scene_load.h"
 #include "scene/scene_model.h"
 #include "test_util.h"
@@ -44,6 +45,17 @@ class FakeContext final : public ComputeContext {
   std::unique_ptr<ParamView> view_;
   std::filesystem::path dir_ = "/tmp";
 };
+
+// Runs the node and returns the NodeError it throws.
+NodeError node_error(FakeContext& node) {
+  try {
+    node.run();
+  } catch (const NodeError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "expected NodeError";
+  return NodeError("", "");
+}
 
 const ParamSpec* param(const NodeSpec& s, const std::string& name) {
   for (const auto& p : s.params)
@@ -115,20 +127,27 @@ TEST(SceneNodes, DefaultGraphStagesCompute) {
 
 TEST(SceneNodes, ErrorsNameTheParam) {
   FakeContext load(*find_node_type("scene.load"), json::object({{"source", "/no/such/file.glb"}}));
-  try {
-    load.run();
-    FAIL() << "expected NodeError";
-  } catch (const NodeError& e) {
-    EXPECT_EQ(e.param(), "source");
-  }
+  EXPECT_EQ(node_error(load).param(), "source");
   FakeContext sample(*find_node_type("animation.sample"), json::object({{"frames", {9, 2}}}));
   sample.in["scene"] = scene::load_scene("builtin:pendulum", {});
-  try {
-    sample.run();
-    FAIL() << "expected NodeError";
-  } catch (const NodeError& e) {
-    EXPECT_EQ(e.param(), "frames");
-  }
+  EXPECT_EQ(node_error(sample).param(), "frames");
+}
+
+// The adapters name the param of the kernel input at fault and keep the kernel's message as it is.
+TEST(SceneNodes, ErrorsAreTheKernelsWithTheParamNamed) {
+  const auto pendulum = scene::load_scene("builtin:pendulum", {});
+  const std::string kernel = scene_test::expect_scene_error([&] {
+                               scene::select_parts(*pendulum, std::string("cog"), SceneInput::Scratcher);
+                             }).what();
+  FakeContext sample(*find_node_type("animation.sample"), json::object({{"scratcher", "cog"}}));
+  sample.in["scene"] = pendulum;
+  const NodeError e = node_error(sample);
+  EXPECT_EQ(e.param(), "scratcher");
+  EXPECT_EQ(e.what(), kernel);
+  FakeContext load(*find_node_type("scene.load"), json::object({{"unit", "furlong"}}));
+  const NodeError u = node_error(load);
+  EXPECT_EQ(u.param(), "unit");
+  EXPECT_NE(std::string(u.what()).find("unknown unit 'furlong'"), std::string::npos) << u.what();
 }
 
 TEST(SceneNodes, CacheKeyMaterialCoversExternalGltfBuffers) {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 namespace scene_test {
 
@@ -46,19 +46,21 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-// Runs f and returns the NodeError it throws (fails the test if it throws nothing or something else).
+// Runs f and returns the SceneError it throws (fails the test if it throws nothing or something else:
+// a NodeError too, which a scene kernel never throws).
 template <class F>
-texgraph::NodeError expect_node_error(F&& f) {
+texgraph::SceneError expect_scene_error(F&& f) {
+  const texgraph::SceneError none(texgraph::SceneInput::Source, "(none)");
   try {
     f();
-  } catch (const texgraph::NodeError& e) {
+  } catch (const texgraph::SceneError& e) {
     return e;
   } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected NodeError, got std::exception: " << e.what();
-    return texgraph::NodeError("", "");
+    ADD_FAILURE() << "expected SceneError, got std::exception: " << e.what();
+    return none;
   }
-  ADD_FAILURE() << "expected NodeError, nothing thrown";
-  return texgraph::NodeError("", "");
+  ADD_FAILURE() << "expected SceneError, nothing thrown";
+  return none;
 }
 
 }  // namespace scene_test

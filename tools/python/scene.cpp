@@ -88,7 +88,7 @@ class PyScene {
       try {
         py::gil_scoped_release release;
         built_ = scene::build_host_scene(name, fps_, frames_, std::move(objects_));
-      } catch (const NodeError& e) {
+      } catch (const SceneError& e) {
         throw py::value_error(std::string("texgraph: ") + e.what());
       }
       objects_.clear();

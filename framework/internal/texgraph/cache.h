@@ -21,7 +21,6 @@ class TEXGRAPH_API Cache {
 
   ValuePtr memory_get(const Hash128& key);
   void memory_put(const Hash128& key, ValuePtr value);
-  void memory_clear();
   void memory_erase(const Hash128& key);
   uint64_t memory_bytes() const;
 
