@@ -164,35 +164,23 @@ struct Builder {
         const int ni = scene.find_node(ch->mNodeName.C_Str());
         if (ni < 0) continue;
         SceneNode& n = scene.nodes[size_t(ni)];
-        if (n.translation.empty() && ch->mNumPositionKeys > 0) {
-          n.translation.width = 3;
-          for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
-            const auto& key = ch->mPositionKeys[k];
-            n.translation.times.push_back(key.mTime / tps);
-            n.translation.values.insert(n.translation.values.end(),
-                                        {key.mValue.x, key.mValue.y, key.mValue.z});
+        // A channel's keys, for a track the file has not filled yet (the first channel wins).
+        auto copy_keys = [&](Track& t, uint32_t width, unsigned count, const auto* keys, auto values) {
+          if (!t.empty() || count == 0) return;
+          t.width = width;
+          for (unsigned k = 0; k < count; ++k) {
+            t.times.push_back(keys[k].mTime / tps);
+            values(t.values, keys[k].mValue);
           }
-          span(n.translation);
-        }
-        if (n.rotation.empty() && ch->mNumRotationKeys > 0) {
-          n.rotation.width = 4;
-          for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
-            const auto& key = ch->mRotationKeys[k];
-            n.rotation.times.push_back(key.mTime / tps);
-            n.rotation.values.insert(n.rotation.values.end(),
-                                     {key.mValue.x, key.mValue.y, key.mValue.z, key.mValue.w});
-          }
-          span(n.rotation);
-        }
-        if (n.scale.empty() && ch->mNumScalingKeys > 0) {
-          n.scale.width = 3;
-          for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
-            const auto& key = ch->mScalingKeys[k];
-            n.scale.times.push_back(key.mTime / tps);
-            n.scale.values.insert(n.scale.values.end(), {key.mValue.x, key.mValue.y, key.mValue.z});
-          }
-          span(n.scale);
-        }
+          span(t);
+        };
+        auto xyz = [](std::vector<double>& v, const aiVector3D& x) { v.insert(v.end(), {x.x, x.y, x.z}); };
+        copy_keys(n.translation, 3, ch->mNumPositionKeys, ch->mPositionKeys, xyz);
+        copy_keys(n.rotation, 4, ch->mNumRotationKeys, ch->mRotationKeys,
+                  [](std::vector<double>& v, const aiQuaternion& q) {
+                    v.insert(v.end(), {q.x, q.y, q.z, q.w});
+                  });
+        copy_keys(n.scale, 3, ch->mNumScalingKeys, ch->mScalingKeys, xyz);
       }
       // Morph weight channels name the node (or mesh) they drive.
       for (unsigned c = 0; c < anim->mNumMorphMeshChannels; ++c) {

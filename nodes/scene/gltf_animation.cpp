@@ -256,38 +256,27 @@ class AccessorReader {
     }
     fail(file_, "unknown accessor componentType " + std::to_string(ctype));
   }
+  // A component of type T at p (an accessor's bytes need not be aligned).
+  template <class T>
+  static T load(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
   static double decode(const char* p, int ctype, bool normalized) {
     switch (ctype) {
-      case kFloat: {
-        float f;
-        std::memcpy(&f, p, 4);
-        return f;
-      }
-      case kByte: {
-        int8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? std::max(v / 127.0, -1.0) : v;
-      }
-      case kUnsignedByte: {
-        uint8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? v / 255.0 : v;
-      }
-      case kShort: {
-        int16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? std::max(v / 32767.0, -1.0) : v;
-      }
-      case kUnsignedShort: {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? v / 65535.0 : v;
-      }
-      default: {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
+      case kFloat:
+        return load<float>(p);
+      case kByte:
+        return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
+      case kUnsignedByte:
+        return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
+      case kShort:
+        return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
+      case kUnsignedShort:
+        return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
+      default:
+        return load<uint32_t>(p);
     }
   }
   const json& view(int i) {

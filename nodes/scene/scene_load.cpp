@@ -41,30 +41,26 @@ std::shared_ptr<Scene> load_scene(const std::string& source, const LoadOptions& 
 
 namespace {
 
+// The options a built-in takes (PendulumParams, RobotParams: the same fields).
+template <class Params>
+Params builtin_params(const LoadOptions& o) {
+  Params p;
+  p.subdivisions = o.subdivisions;
+  p.frame_count = o.frame_count;
+  p.noise_amplitude_deg = o.noise_amplitude_deg;
+  p.seed = o.seed;
+  p.fps = o.fps > 0 ? o.fps : kDefaultFps;
+  return p;
+}
+
 std::shared_ptr<Scene> load_without_unit(const std::string& source, const LoadOptions& o) {
   if (source.empty()) throw SceneError(SceneInput::Source, "no scene given");
   if (!(o.fps >= 0) || !std::isfinite(o.fps))
     throw SceneError(SceneInput::Fps, "must be >= 0 (0 = the file's frame rate)");
   if (is_builtin(source)) {
     const std::string name(builtin_name(source));
-    if (name == "pendulum") {
-      PendulumParams p;
-      p.subdivisions = o.subdivisions;
-      p.frame_count = o.frame_count;
-      p.noise_amplitude_deg = o.noise_amplitude_deg;
-      p.seed = o.seed;
-      p.fps = o.fps > 0 ? o.fps : kDefaultFps;
-      return make_pendulum_scene(p);
-    }
-    if (name == "robot") {
-      RobotParams p;
-      p.subdivisions = o.subdivisions;
-      p.frame_count = o.frame_count;
-      p.noise_amplitude_deg = o.noise_amplitude_deg;
-      p.seed = o.seed;
-      p.fps = o.fps > 0 ? o.fps : kDefaultFps;
-      return make_robot_scene(p);
-    }
+    if (name == "pendulum") return make_pendulum_scene(builtin_params<PendulumParams>(o));
+    if (name == "robot") return make_robot_scene(builtin_params<RobotParams>(o));
     std::string list;
     for (const auto& n : builtin_scene_names())
       list += (list.empty() ? "" : ", ") + (std::string(kBuiltinPrefix) + n);
