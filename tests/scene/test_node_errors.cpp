@@ -101,6 +101,14 @@ TEST(SceneNodeErrors, KernelsCalledWithoutANodeThrowSceneErrors) {
   s = {};
   s.spacing = 0;
   EXPECT_EQ(expect_scene_error([&] { scene::check_settings(s); }).input(), SceneInput::Spacing);
+  // A length with a unit for a scene that declares none: the length's own check, blamed on the input.
+  s = {};
+  s.sampling = scene::SamplingMode::Surface;
+  s.threshold = parse_length(json("2mm"), "threshold");
+  const SceneError unit_less = expect_scene_error([&] { scene::LazySamples::create(pendulum, s); });
+  EXPECT_EQ(unit_less.input(), SceneInput::Threshold);
+  EXPECT_NE(std::string(unit_less.what()).find("has a unit, but the scene declares none"), std::string::npos)
+      << unit_less.what();
   EXPECT_EQ(expect_scene_error([] { scene::find_host_scene("host:nobody-registered-this"); }).input(),
             SceneInput::Source);
   scene::LoadOptions unit;
