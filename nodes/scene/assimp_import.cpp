@@ -13,7 +13,7 @@
 
 #include "scene/collada_check.h"
 #include "scene/gltf_animation.h"
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -114,7 +114,8 @@ struct Builder {
         const aiBone* bone = am->mBones[b];
         const int node = scene.find_node(bone->mName.C_Str());
         if (node < 0)
-          throw NodeError("source", "mesh '" + m.name + "': bone '" + bone->mName.C_Str() + "' has no node");
+          throw SceneError(SceneInput::Source,
+                           "mesh '" + m.name + "': bone '" + bone->mName.C_Str() + "' has no node");
         m.bones.push_back({uint32_t(node), to_glm(bone->mOffsetMatrix)});
         for (unsigned w = 0; w < bone->mNumWeights; ++w) {
           const aiVertexWeight& vw = bone->mWeights[w];
@@ -163,35 +164,23 @@ struct Builder {
         const int ni = scene.find_node(ch->mNodeName.C_Str());
         if (ni < 0) continue;
         SceneNode& n = scene.nodes[size_t(ni)];
-        if (n.translation.empty() && ch->mNumPositionKeys > 0) {
-          n.translation.width = 3;
-          for (unsigned k = 0; k < ch->mNumPositionKeys; ++k) {
-            const auto& key = ch->mPositionKeys[k];
-            n.translation.times.push_back(key.mTime / tps);
-            n.translation.values.insert(n.translation.values.end(),
-                                        {key.mValue.x, key.mValue.y, key.mValue.z});
+        // A channel's keys, for a track the file has not filled yet (the first channel wins).
+        auto copy_keys = [&](Track& t, uint32_t width, unsigned count, const auto* keys, auto values) {
+          if (!t.empty() || count == 0) return;
+          t.width = width;
+          for (unsigned k = 0; k < count; ++k) {
+            t.times.push_back(keys[k].mTime / tps);
+            values(t.values, keys[k].mValue);
           }
-          span(n.translation);
-        }
-        if (n.rotation.empty() && ch->mNumRotationKeys > 0) {
-          n.rotation.width = 4;
-          for (unsigned k = 0; k < ch->mNumRotationKeys; ++k) {
-            const auto& key = ch->mRotationKeys[k];
-            n.rotation.times.push_back(key.mTime / tps);
-            n.rotation.values.insert(n.rotation.values.end(),
-                                     {key.mValue.x, key.mValue.y, key.mValue.z, key.mValue.w});
-          }
-          span(n.rotation);
-        }
-        if (n.scale.empty() && ch->mNumScalingKeys > 0) {
-          n.scale.width = 3;
-          for (unsigned k = 0; k < ch->mNumScalingKeys; ++k) {
-            const auto& key = ch->mScalingKeys[k];
-            n.scale.times.push_back(key.mTime / tps);
-            n.scale.values.insert(n.scale.values.end(), {key.mValue.x, key.mValue.y, key.mValue.z});
-          }
-          span(n.scale);
-        }
+          span(t);
+        };
+        auto xyz = [](std::vector<double>& v, const aiVector3D& x) { v.insert(v.end(), {x.x, x.y, x.z}); };
+        copy_keys(n.translation, 3, ch->mNumPositionKeys, ch->mPositionKeys, xyz);
+        copy_keys(n.rotation, 4, ch->mNumRotationKeys, ch->mRotationKeys,
+                  [](std::vector<double>& v, const aiQuaternion& q) {
+                    v.insert(v.end(), {q.x, q.y, q.z, q.w});
+                  });
+        copy_keys(n.scale, 3, ch->mNumScalingKeys, ch->mScalingKeys, xyz);
       }
       // Morph weight channels name the node (or mesh) they drive.
       for (unsigned c = 0; c < anim->mNumMorphMeshChannels; ++c) {
@@ -286,22 +275,22 @@ void declared_unit(const aiScene* ai, const std::string& ext, Scene& scene) {
 
 std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptions& options) {
   std::error_code ec;
-  if (!fs::exists(file, ec)) throw NodeError("source", "file not found: '" + file.string() + "'");
+  if (!fs::exists(file, ec)) throw SceneError(SceneInput::Source, "file not found: '" + file.string() + "'");
   if (fs::is_directory(file, ec))
-    throw NodeError("source", "'" + file.string() + "' is a folder, not a scene file");
+    throw SceneError(SceneInput::Source, "'" + file.string() + "' is a folder, not a scene file");
   {
     std::ifstream probe(file, std::ios::binary);
     if (!probe || probe.peek() == std::ifstream::traits_type::eof())
-      throw NodeError("source", "cannot read '" + file.string() + "' (unreadable or empty)");
+      throw SceneError(SceneInput::Source, "cannot read '" + file.string() + "' (unreadable or empty)");
   }
   const std::string ext = lower(file.extension().string());
   const auto& exts = supported_scene_extensions();
   if (std::find(exts.begin(), exts.end(), ext) == exts.end())
-    throw NodeError(
-        "source",
+    throw SceneError(
+        SceneInput::Source,
         "unsupported scene file extension '" + ext +
             "' (supported: .gltf, .glb, .fbx, .dae, .obj, OBJ sequences name.####.obj, builtin:NAME)");
-  if (!(options.fps >= 0) || !std::isfinite(options.fps)) throw NodeError("fps", "must be >= 0");
+  if (!(options.fps >= 0) || !std::isfinite(options.fps)) throw SceneError(SceneInput::Fps, "must be >= 0");
   const bool gltf = ext == ".gltf" || ext == ".glb";
 
   Assimp::Importer importer;
@@ -319,8 +308,8 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   if (ext == ".dae") check_collada_layout(file);  // before Assimp's Collada parser
   const aiScene* ai = importer.ReadFile(file.string(), flags);
   if (!ai || !ai->mRootNode)
-    throw NodeError("source",
-                    "cannot import '" + file.filename().string() + "': " + importer.GetErrorString());
+    throw SceneError(SceneInput::Source,
+                     "cannot import '" + file.filename().string() + "': " + importer.GetErrorString());
 
   auto scene = std::make_shared<Scene>();
   scene->source = file.string();
@@ -343,7 +332,7 @@ std::shared_ptr<Scene> import_scene_file(const fs::path& file, const ImportOptio
   }
   scene->fps_from_file = file_fps > 0;
   scene->fps = options.fps > 0 ? options.fps : (file_fps > 0 ? file_fps : kDefaultFps);
-  validate_scene(*scene, "source");
+  validate_scene(*scene);
   return scene;
 }
 

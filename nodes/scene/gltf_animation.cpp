@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "texgraph/node.h"
+#include "texgraph/domain/scene_error.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace scene {
@@ -60,12 +60,12 @@ constexpr int kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort 
               kFloat = 5126;
 
 [[noreturn]] void fail(const fs::path& file, const std::string& msg) {
-  throw NodeError("source", file.filename().string() + ": " + msg);
+  throw SceneError(SceneInput::Source, file.filename().string() + ": " + msg);
 }
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw NodeError("source", "cannot read '" + p.string() + "'");
+  if (!in) throw SceneError(SceneInput::Source, "cannot read '" + p.string() + "'");
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -256,38 +256,27 @@ class AccessorReader {
     }
     fail(file_, "unknown accessor componentType " + std::to_string(ctype));
   }
+  // A component of type T at p (an accessor's bytes need not be aligned).
+  template <class T>
+  static T load(const char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  }
   static double decode(const char* p, int ctype, bool normalized) {
     switch (ctype) {
-      case kFloat: {
-        float f;
-        std::memcpy(&f, p, 4);
-        return f;
-      }
-      case kByte: {
-        int8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? std::max(v / 127.0, -1.0) : v;
-      }
-      case kUnsignedByte: {
-        uint8_t v;
-        std::memcpy(&v, p, 1);
-        return normalized ? v / 255.0 : v;
-      }
-      case kShort: {
-        int16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? std::max(v / 32767.0, -1.0) : v;
-      }
-      case kUnsignedShort: {
-        uint16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? v / 65535.0 : v;
-      }
-      default: {
-        uint32_t v;
-        std::memcpy(&v, p, 4);
-        return v;
-      }
+      case kFloat:
+        return load<float>(p);
+      case kByte:
+        return normalized ? std::max(load<int8_t>(p) / 127.0, -1.0) : load<int8_t>(p);
+      case kUnsignedByte:
+        return normalized ? load<uint8_t>(p) / 255.0 : load<uint8_t>(p);
+      case kShort:
+        return normalized ? std::max(load<int16_t>(p) / 32767.0, -1.0) : load<int16_t>(p);
+      case kUnsignedShort:
+        return normalized ? load<uint16_t>(p) / 65535.0 : load<uint16_t>(p);
+      default:
+        return load<uint32_t>(p);
     }
   }
   const json& view(int i) {
@@ -357,7 +346,7 @@ std::vector<fs::path> gltf_external_files(const fs::path& file) {
   Document d;
   try {
     d = parse_container(file);
-  } catch (const NodeError&) {
+  } catch (const SceneError&) {
     return out;  // the load itself will report it
   }
   for (const auto& b : d.gltf.value("buffers", json::array()))
@@ -533,8 +522,9 @@ void apply_gltf_animations(const GltfDocument& doc, Scene& scene) {
   bool any = false;
   for (const auto& c : doc.channels) {
     if (map[size_t(c.node)] < 0)
-      throw NodeError("source", "glTF node '" + doc.node_names[size_t(c.node)] + "' (animated by '" +
-                                    c.animation + "') has no counterpart among the imported nodes");
+      throw SceneError(SceneInput::Source, "glTF node '" + doc.node_names[size_t(c.node)] +
+                                               "' (animated by '" + c.animation +
+                                               "') has no counterpart among the imported nodes");
     SceneNode& n = scene.nodes[size_t(map[size_t(c.node)])];
     Track* dst = c.path == GltfPath::Translation ? &n.translation
                  : c.path == GltfPath::Rotation  ? &n.rotation
