@@ -487,7 +487,7 @@ TEST(RealAssets, GltfMeshesAreNamedThroughTheNodesThatCarryThem) {
                                          {"material:a", "carries_pair", 2},
                                          {"primitive:pair/1", "carries_pair", 1},
                                          {"material:b", "carries_pair", 1}}) {
-    const auto parts = scene::select_parts(*s, w.selector, "scratchee");
+    const auto parts = scene::select_parts(*s, w.selector, SceneInput::Scratchee);
     ASSERT_EQ(parts.size(), 1u) << w.selector;
     EXPECT_EQ(parts[0].triangle_count(*s), w.triangles) << w.selector;
     for (const auto& piece : parts[0].pieces) EXPECT_EQ(s->nodes[piece.node].name, w.node) << w.selector;
@@ -507,7 +507,7 @@ TEST(RealAssets, KhronosBoxAnimatedPartsByMeshMaterialAndPrimitive) {
                                            {"material:outer", "nodes[3]", 192},
                                            {"primitive:outer_box/0", "nodes[3]", 192},
                                            {"nodes[2]", "nodes[2]", 62}}) {
-    const auto parts = scene::select_parts(*s, std::string(selector), "scratcher");
+    const auto parts = scene::select_parts(*s, std::string(selector), SceneInput::Scratcher);
     ASSERT_EQ(parts.size(), 1u) << selector;
     EXPECT_EQ(parts[0].triangle_count(*s), size_t(triangles)) << selector;
     ASSERT_EQ(parts[0].pieces.size(), 1u) << selector;
@@ -531,10 +531,10 @@ TEST(RealAssets, KhronosCesiumManPartsByJoint) {
   // One mesh, one primitive, one material: 4672 triangles (the file's index count / 3) by each kind.
   for (const char* sel :
        {"mesh:Cesium_Man", "material:Cesium_Man-effect", "primitive:Cesium_Man/0", "Cesium_Man"})
-    EXPECT_EQ(scene::select_parts(*s, std::string(sel), "scratchee").at(0).triangle_count(*s), 4672u) << sel;
+    EXPECT_EQ(scene::select_parts(*s, std::string(sel), SceneInput::Scratchee).at(0).triangle_count(*s), 4672u) << sel;
   // The triangles whose three vertices' JOINTS_0/WEIGHTS_0 sum highest for leg_joint_L_5 (counted from
   // the file with numpy): 172.
-  EXPECT_EQ(scene::select_parts(*s, std::string("joint:leg_joint_L_5"), "scratchee").at(0).triangle_count(*s),
+  EXPECT_EQ(scene::select_parts(*s, std::string("joint:leg_joint_L_5"), SceneInput::Scratchee).at(0).triangle_count(*s),
             172u);
 }
 
