@@ -12,6 +12,7 @@
 
 #include "image/histogram.h"
 #include "proximity/closest_point.h"
+#include "proximity/closest_point_pack.h"
 #include "proximity/proximity_error.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/texel_raster.h"
@@ -150,6 +151,14 @@ class ScratcherCursor {
 
 using Candidates = std::vector<std::pair<float, uint32_t>>;
 
+// A group's candidates as closest_on_pack reads them: candidate k in lane k % 4 of pack k / 4.
+void pack_candidates(const Candidates& candidates, const PreparedTriangle* prepared,
+                     std::vector<TrianglePack>& packs) {
+  packs.assign((candidates.size() + kPackWidth - 1) / kPackWidth, empty_pack());
+  for (size_t k = 0; k < candidates.size(); ++k)
+    set_lane(packs[k / kPackWidth], k % kPackWidth, prepared[candidates[k].second]);
+}
+
 // Per pair and texel group, a lower bound of every texel's distance to the scratcher, offset by the
 // scratcher's moved() when it was measured: the bound now is lower[g] - moved(), since no surface point
 // moved farther than that since. Valid within one epoch of the scratcher's cursor.
@@ -207,6 +216,7 @@ struct TexelJob {
     std::vector<GroupBounds> bounds(pairs);
     const bool track = t1 - t0 > 1;  // bounds carried over frames: worth their farther probes
     Candidates candidates;
+    std::vector<TrianglePack> packs;
     const auto& times = samples.times();
     for (size_t t = t0; t < t1; ++t) {
       begin_time(t);
@@ -231,7 +241,7 @@ struct TexelJob {
           boxes = &world_boxes;
         }
         // The groups' bounds hold while the texels stay put in the query space (a rigid scratchee).
-        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates,
+        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, packs,
                  track && cur.in_reference_space() ? gb.lower.data() : nullptr, emit);
       }
     }
@@ -240,7 +250,7 @@ struct TexelJob {
   template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
                 size_t p, float time, float dt, bool identity, Fields fields, Candidates& candidates,
-                float* lower, Emit& emit) const {
+                std::vector<TrianglePack>& packs, float* lower, Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -278,18 +288,21 @@ struct TexelJob {
       const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // closest_among's limit
       sc.bvh().collect(centre, std::min(std::sqrt(h.distance2) + half, reach_limit) + half, candidates);
       std::sort(candidates.begin(), candidates.end());
+      pack_candidates(candidates, prepared, packs);
       // The centre's closest, then each texel's: neighbouring texels mostly share it.
       size_t seed = index_of(candidates, h.triangle);
       const TexelGroup& gr = texels.groups[g];
       const glm::uvec3 tri = tris[gr.triangle];
-      const glm::vec3 a = v[tri.x], bb = v[tri.y], cc = v[tri.z];
+      // at(a, b, c, b1, b2) with the edges formed once per group (the same float operations).
+      const glm::vec3 a = v[tri.x], ab = v[tri.y] - a, ac = v[tri.z] - a;
       const TriangleFrame frame = cur.frame(gr.triangle);
       const glm::vec3& gn = frame.normal;
       const UvJacobian& jac = frame.jacobian;
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
-        const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
-        if (!closest_among(candidates, seed, x_space, glm::length(x_space - centre), r_space, prepared, h))
+        const glm::vec3 x_space = a + tx.b1 * ab + tx.b2 * ac;
+        if (!closest_among(candidates, packs, seed, x_space, glm::length(x_space - centre), r_space, prepared,
+                           h))
           continue;
         const float dist = std::sqrt(h.distance2) * scale;
         if (!(dist <= radius)) continue;
@@ -324,31 +337,46 @@ struct TexelJob {
   // the least (distance, triangle) over every candidate within the radius whatever the order they are
   // tried in, so candidate `seed` (the previous texel's closest, or none) goes first: the bound is then
   // tight from the start and the scan stops sooner. `seed` becomes this texel's closest.
-  static bool closest_among(const Candidates& candidates, size_t& seed, const glm::vec3& x, float e,
-                            float radius, const PreparedTriangle* prepared, ClosestHit& best) {
+  static bool closest_among(const Candidates& candidates, const std::vector<TrianglePack>& packs,
+                            size_t& seed, const glm::vec3& x, float e, float radius,
+                            const PreparedTriangle* prepared, ClosestHit& best) {
     best = ClosestHit{};
     // Beyond the radius nothing is wanted: the scan stops there too (ties within rounding kept).
     const float limit = radius * (1.f + 1e-5f) + 1e-30f;
     const float limit2 = limit * limit;
     float bound = limit + 1e-5f * (radius + e);
+    const size_t n = candidates.size();
     size_t best_k = seed;
-    auto consider = [&](size_t k) {
-      const auto& [dc, tri] = candidates[k];
-      // As TriangleBvh's queries test it: the group centre's distances and the texel's agree.
-      const TrianglePoint cp = closest_on_prepared(x, prepared[tri]);
-      const glm::vec3 d = cp.point - x;
-      const float d2 = glm::dot(d, d);
-      if (d2 > limit2) return;
-      if (d2 < best.distance2 || (d2 == best.distance2 && tri < best.triangle)) {
-        best = {tri, cp.b1, cp.b2, cp.point, d2};
-        best_k = k;
-        bound = std::sqrt(d2) * (1.f + 1e-5f) + 1e-5f * (dc + e) + 1e-30f;  // rounding in dc, e
+    // Four candidates per step (closest_on_pack gives closest_on_prepared's bits in each lane).
+    auto consider = [&](size_t j) {
+      const TrianglePack& pack = packs[j];
+      const PackPoint r = closest_on_pack(x, pack);
+      const size_t k0 = j * kPackWidth;
+      bool improved = false;
+      for (size_t l = 0; l < kPackWidth && k0 + l < n; ++l) {
+        const uint32_t tri = candidates[k0 + l].second;
+        glm::vec3 point(r.x[l], r.y[l], r.z[l]);
+        float b1 = r.b1[l], b2 = r.b2[l], d2 = r.distance2[l];
+        if (pack.slivers >> l & 1u) {
+          const TrianglePoint cp = closest_on_prepared(x, prepared[tri]);
+          const glm::vec3 d = cp.point - x;
+          point = cp.point, b1 = cp.b1, b2 = cp.b2, d2 = glm::dot(d, d);
+        }
+        if (!(d2 <= limit2)) continue;
+        if (d2 < best.distance2 || (d2 == best.distance2 && tri < best.triangle)) {
+          best = {tri, b1, b2, point, d2};
+          best_k = k0 + l;
+          improved = true;
+        }
       }
+      if (improved)  // rounding in the centre distance and e
+        bound = std::sqrt(best.distance2) * (1.f + 1e-5f) + 1e-5f * (candidates[best_k].first + e) + 1e-30f;
     };
-    if (seed < candidates.size()) consider(seed);
-    for (size_t k = 0; k < candidates.size(); ++k) {
-      if (candidates[k].first - e > bound) break;
-      if (k != seed) consider(k);
+    const size_t seed_pack = seed < n ? seed / kPackWidth : SIZE_MAX;
+    if (seed_pack != SIZE_MAX) consider(seed_pack);
+    for (size_t j = 0; j * kPackWidth < n; ++j) {
+      if (candidates[j * kPackWidth].first - e > bound) break;
+      if (j != seed_pack) consider(j);
     }
     seed = best_k;
     return best.found();
