@@ -9,8 +9,11 @@ texgraph_node_family(proximity
     contact_extract.cpp
     contact_warnings.cpp
     texel_raster.cpp
+    candidate_scan.cpp
     texel_bake.cpp
     node_proximity_common.cpp
     node_proximity_filter.cpp
     node_proximity_texels.cpp
   LIBS embree TBB::tbb)
+# closest_on_pack's lanes must round exactly as closest_on_prepared: no fused multiply-adds anywhere.
+target_compile_options(texgraph_nodes_proximity PRIVATE -ffp-contract=off)

@@ -1,12 +1,14 @@
 #pragma once
-// closest_on_prepared for one point against four triangles at once, branch-free: every Voronoi region's
-// answer is computed in all four lanes and the first region that holds (in closest_on_prepared's order)
+// closest_on_prepared for one point against eight triangles at once, branch-free: every Voronoi region's
+// answer is computed in all lanes and the first region that holds (in closest_on_prepared's order)
 // is selected per lane. Each lane performs the same float operations in the same order as
 // closest_on_prepared, so its point, barycentrics and squared distance are the same bits; a texel's
-// candidate scan can then take four candidates per step and still find exactly the triangle the
-// scalar scan finds. Four lanes are one SSE register, baseline on x86-64 (GCC vector extensions, which
-// also compile to NEON or to scalar code elsewhere). Slivers (closest point in double precision) are
-// recomputed with closest_on_prepared by the caller: see TrianglePack::slivers.
+// candidate scan can then take eight candidates per step and still find exactly the triangle the
+// scalar scan finds. GCC vector extensions: two SSE registers on baseline x86-64, one AVX register in
+// a function built for AVX2 (candidate_scan.cpp), NEON or scalar code elsewhere. Nothing here may be
+// contracted into fused multiply-adds (the proximity library builds with -ffp-contract=off), or the
+// lanes would round differently from closest_on_prepared. Slivers (closest point in double precision)
+// are recomputed with closest_on_prepared by the caller: see TrianglePack::slivers.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -17,11 +19,11 @@
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {
 
-inline constexpr size_t kPackWidth = 4;
-typedef float PackFloat __attribute__((vector_size(16)));
-typedef int32_t PackMask __attribute__((vector_size(16)));
+inline constexpr size_t kPackWidth = 8;
+typedef float PackFloat __attribute__((vector_size(4 * kPackWidth)));
+typedef int32_t PackMask __attribute__((vector_size(4 * kPackWidth)));
 
-// Four prepared triangles, one per lane, with the differences closest_on_prepared forms (b - a, c - a,
+// Eight prepared triangles, one per lane, with the differences closest_on_prepared forms (b - a, c - a,
 // c - b: the same float subtractions, done once). A lane without a triangle has NaN corners, so its
 // squared distance is NaN and compares false with every limit.
 struct alignas(16) TrianglePack {
@@ -33,8 +35,7 @@ struct alignas(16) TrianglePack {
 
 // Every lane empty.
 inline TrianglePack empty_pack() {
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  const PackFloat n = {nan, nan, nan, nan};
+  const PackFloat n = PackFloat{} + std::numeric_limits<float>::quiet_NaN();
   return {n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, n, 0};
 }
 
@@ -58,10 +59,10 @@ struct PackPoint {
   PackFloat x, y, z, b1, b2, distance2;
 };
 
-// closest_on_prepared(q, lane) for the four lanes (slivers excepted: their lanes hold the float
+// closest_on_prepared(q, lane) for every lane (slivers excepted: their lanes hold the float
 // kernel's answer, which closest_on_prepared does not give for them).
-inline PackPoint closest_on_pack(const glm::vec3& q, const TrianglePack& t) {
-  const PackFloat zero = {0.f, 0.f, 0.f, 0.f}, one = {1.f, 1.f, 1.f, 1.f};
+[[gnu::always_inline]] inline PackPoint closest_on_pack(const glm::vec3& q, const TrianglePack& t) {
+  const PackFloat zero = PackFloat{}, one = zero + 1.f;
   const PackFloat apx = q.x - t.ax, apy = q.y - t.ay, apz = q.z - t.az;
   const PackFloat d1 = t.abx * apx + t.aby * apy + t.abz * apz;
   const PackFloat d2 = t.acx * apx + t.acy * apy + t.acz * apz;

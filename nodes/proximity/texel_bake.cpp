@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "image/histogram.h"
+#include "proximity/candidate_scan.h"
 #include "proximity/closest_point.h"
-#include "proximity/closest_point_pack.h"
 #include "proximity/proximity_error.h"
 #include "proximity/scratchee_model.h"
 #include "proximity/texel_raster.h"
@@ -149,15 +149,7 @@ class ScratcherCursor {
   Box box_;
 };
 
-using Candidates = std::vector<std::pair<float, uint32_t>>;
-
-// A group's candidates as closest_on_pack reads them: candidate k in lane k % 4 of pack k / 4.
-void pack_candidates(const Candidates& candidates, const PreparedTriangle* prepared,
-                     std::vector<TrianglePack>& packs) {
-  packs.assign((candidates.size() + kPackWidth - 1) / kPackWidth, empty_pack());
-  for (size_t k = 0; k < candidates.size(); ++k)
-    set_lane(packs[k / kPackWidth], k % kPackWidth, prepared[candidates[k].second]);
-}
+using Candidates = CandidateScan::Candidates;
 
 // Per pair and texel group, a lower bound of every texel's distance to the scratcher, offset by the
 // scratcher's moved() when it was measured: the bound now is lower[g] - moved(), since no surface point
@@ -166,13 +158,6 @@ struct GroupBounds {
   std::vector<float> lower;
   uint64_t epoch = UINT64_MAX;
 };  // (distance to group centre, triangle)
-
-// Index of triangle `tri` among the candidates (candidates.size() if absent).
-size_t index_of(const Candidates& candidates, uint32_t tri) {
-  for (size_t k = 0; k < candidates.size(); ++k)
-    if (candidates[k].second == tri) return k;
-  return candidates.size();
-}
 
 // Which of a contact's fields the consumer reads: without motion, wear is 0 and the direction (0, 0)
 // (velocities are not computed); without direction only the direction is (0, 0).
@@ -216,7 +201,7 @@ struct TexelJob {
     std::vector<GroupBounds> bounds(pairs);
     const bool track = t1 - t0 > 1;  // bounds carried over frames: worth their farther probes
     Candidates candidates;
-    std::vector<TrianglePack> packs;
+    CandidateScan scan;
     const auto& times = samples.times();
     for (size_t t = t0; t < t1; ++t) {
       begin_time(t);
@@ -241,7 +226,7 @@ struct TexelJob {
           boxes = &world_boxes;
         }
         // The groups' bounds hold while the texels stay put in the query space (a rigid scratchee).
-        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, packs,
+        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, scan,
                  track && cur.in_reference_space() ? gb.lower.data() : nullptr, emit);
       }
     }
@@ -250,7 +235,7 @@ struct TexelJob {
   template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
                 size_t p, float time, float dt, bool identity, Fields fields, Candidates& candidates,
-                std::vector<TrianglePack>& packs, float* lower, Emit& emit) const {
+                CandidateScan& scan, float* lower, Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -288,9 +273,8 @@ struct TexelJob {
       const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // closest_among's limit
       sc.bvh().collect(centre, std::min(std::sqrt(h.distance2) + half, reach_limit) + half, candidates);
       std::sort(candidates.begin(), candidates.end());
-      pack_candidates(candidates, prepared, packs);
-      // The centre's closest, then each texel's: neighbouring texels mostly share it.
-      size_t seed = index_of(candidates, h.triangle);
+      // The centre's closest first, then each texel's: neighbouring texels mostly share it.
+      scan.reset(candidates, prepared, h.triangle);
       const TexelGroup& gr = texels.groups[g];
       const glm::uvec3 tri = tris[gr.triangle];
       // at(a, b, c, b1, b2) with the edges formed once per group (the same float operations).
@@ -301,9 +285,7 @@ struct TexelJob {
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
         const glm::vec3 x_space = a + tx.b1 * ab + tx.b2 * ac;
-        if (!closest_among(candidates, packs, seed, x_space, glm::length(x_space - centre), r_space, prepared,
-                           h))
-          continue;
+        if (!scan.closest(x_space, glm::length(x_space - centre), r_space, h)) continue;
         const float dist = std::sqrt(h.distance2) * scale;
         if (!(dist <= radius)) continue;
         const glm::vec3 x_world = identity ? x_space : glm::vec3(cur.from_space() * glm::vec4(x_space, 1.f));
@@ -330,56 +312,6 @@ struct TexelJob {
                            fields.direction ? uv_direction(jac, v_rel, v_tan) : glm::vec2(0.f), -1});
       }
     }
-  }
-
-  // Exact closest triangle for x among the group's candidates (sorted by distance to the centre,
-  // `e` = |x - centre|); ties go to the lower triangle index, as in TriangleBvh::closest. The answer is
-  // the least (distance, triangle) over every candidate within the radius whatever the order they are
-  // tried in, so candidate `seed` (the previous texel's closest, or none) goes first: the bound is then
-  // tight from the start and the scan stops sooner. `seed` becomes this texel's closest.
-  static bool closest_among(const Candidates& candidates, const std::vector<TrianglePack>& packs,
-                            size_t& seed, const glm::vec3& x, float e, float radius,
-                            const PreparedTriangle* prepared, ClosestHit& best) {
-    best = ClosestHit{};
-    // Beyond the radius nothing is wanted: the scan stops there too (ties within rounding kept).
-    const float limit = radius * (1.f + 1e-5f) + 1e-30f;
-    const float limit2 = limit * limit;
-    float bound = limit + 1e-5f * (radius + e);
-    const size_t n = candidates.size();
-    size_t best_k = seed;
-    // Four candidates per step (closest_on_pack gives closest_on_prepared's bits in each lane).
-    auto consider = [&](size_t j) {
-      const TrianglePack& pack = packs[j];
-      const PackPoint r = closest_on_pack(x, pack);
-      const size_t k0 = j * kPackWidth;
-      bool improved = false;
-      for (size_t l = 0; l < kPackWidth && k0 + l < n; ++l) {
-        const uint32_t tri = candidates[k0 + l].second;
-        glm::vec3 point(r.x[l], r.y[l], r.z[l]);
-        float b1 = r.b1[l], b2 = r.b2[l], d2 = r.distance2[l];
-        if (pack.slivers >> l & 1u) {
-          const TrianglePoint cp = closest_on_prepared(x, prepared[tri]);
-          const glm::vec3 d = cp.point - x;
-          point = cp.point, b1 = cp.b1, b2 = cp.b2, d2 = glm::dot(d, d);
-        }
-        if (!(d2 <= limit2)) continue;
-        if (d2 < best.distance2 || (d2 == best.distance2 && tri < best.triangle)) {
-          best = {tri, b1, b2, point, d2};
-          best_k = k0 + l;
-          improved = true;
-        }
-      }
-      if (improved)  // rounding in the centre distance and e
-        bound = std::sqrt(best.distance2) * (1.f + 1e-5f) + 1e-5f * (candidates[best_k].first + e) + 1e-30f;
-    };
-    const size_t seed_pack = seed < n ? seed / kPackWidth : SIZE_MAX;
-    if (seed_pack != SIZE_MAX) consider(seed_pack);
-    for (size_t j = 0; j * kPackWidth < n; ++j) {
-      if (candidates[j * kPackWidth].first - e > bound) break;
-      if (j != seed_pack) consider(j);
-    }
-    seed = best_k;
-    return best.found();
   }
 
   // Does the line from the texel to a scratcher point behind it pass through the scratchee? The ends

@@ -1,4 +1,4 @@
-// closest_on_pack against closest_on_prepared, bit for bit: the texel scan takes four candidates per
+// closest_on_pack against closest_on_prepared, bit for bit: the texel scan takes kPackWidth candidates per
 // step and must pick exactly the triangle, point and barycentrics the scalar kernel gives.
 #include "proximity/closest_point_pack.h"
 
@@ -21,7 +21,7 @@ namespace {
 
 uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 
-// Packs `tris` (up to four; the rest of the lanes empty) and checks every lane that is not a sliver
+// Packs `tris` (up to kPackWidth; the rest of the lanes empty) and checks every lane that is not a sliver
 // against the scalar kernel at q; an empty lane's distance must be NaN. Returns the regions' count of
 // lanes compared.
 int expect_same_bits(const glm::vec3& q, const std::array<PreparedTriangle, kPackWidth>& tris, size_t used,
@@ -99,12 +99,15 @@ TEST(ClosestPointPack, SameBitsOnRegionBoundariesAndLargeCoordinates) {
 // the threshold are compared.
 TEST(ClosestPointPack, SliversAreFlaggedAndNearSliversMatch) {
   const glm::vec3 q(0.3f, 1.f, 0.2f);
-  const std::array<PreparedTriangle, kPackWidth> degenerate = {
-      prepare_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0}), prepare_triangle({0, 0, 0}, {0, 0, 0}, {1, 0, 0}),
-      prepare_triangle({1, 0, 0}, {0, 0, 0}, {0, 0, 0}), prepare_triangle({0, 0, 0}, {0, 0, 0}, {0, 0, 0})};
+  static_assert(kPackWidth >= 4);
+  std::array<PreparedTriangle, kPackWidth> degenerate;
+  degenerate[0] = prepare_triangle({0, 0, 0}, {1, 0, 0}, {2, 0, 0});
+  degenerate[1] = prepare_triangle({0, 0, 0}, {0, 0, 0}, {1, 0, 0});
+  degenerate[2] = prepare_triangle({1, 0, 0}, {0, 0, 0}, {0, 0, 0});
+  degenerate[3] = prepare_triangle({0, 0, 0}, {0, 0, 0}, {0, 0, 0});
   for (size_t l = 0; l < 3; ++l) EXPECT_TRUE(degenerate[l].sliver);
   EXPECT_FALSE(degenerate[3].sliver);
-  EXPECT_EQ(expect_same_bits(q, degenerate, kPackWidth, 0), 1);
+  EXPECT_EQ(expect_same_bits(q, degenerate, 4, 0), 1);
   std::array<PreparedTriangle, kPackWidth> thin;
   for (size_t l = 0; l < kPackWidth; ++l) {
     thin[l] = prepare_triangle({0, 0, 0}, {1, 0, 0}, {0.5f, 0.0125f + 0.01f * float(l), 0});
