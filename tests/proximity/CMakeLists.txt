@@ -2,6 +2,7 @@ texgraph_add_test(proximity_tests
   SOURCES
     closest_point_test.cpp
     closest_point_pack_test.cpp
+    candidate_scan_test.cpp
     query_order_test.cpp
     contact_math_test.cpp
     triangle_bvh_test.cpp

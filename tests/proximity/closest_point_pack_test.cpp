@@ -21,6 +21,13 @@ namespace {
 
 uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 
+// The kernel as CandidateScan's AVX2 clone builds it (no fused multiply-add in AVX2 either).
+__attribute__((target("avx2"))) void closest_on_pack_avx2(const glm::vec3& q,
+                                                          const proximity::TrianglePack& t,
+                                                          proximity::PackPoint& out) {
+  out = closest_on_pack(q, t);
+}
+
 // Packs `tris` (up to kPackWidth; the rest of the lanes empty) and checks every lane that is not a sliver
 // against the scalar kernel at q; an empty lane's distance must be NaN. Returns the regions' count of
 // lanes compared.
@@ -29,6 +36,15 @@ int expect_same_bits(const glm::vec3& q, const std::array<PreparedTriangle, kPac
   proximity::TrianglePack pack = proximity::empty_pack();
   for (size_t l = 0; l < used; ++l) proximity::set_lane(pack, l, tris[l]);
   const proximity::PackPoint r = closest_on_pack(q, pack);
+  if (__builtin_cpu_supports("avx2")) {
+    proximity::PackPoint v;
+    closest_on_pack_avx2(q, pack, v);
+    for (size_t l = 0; l < kPackWidth; ++l) {
+      const float a[] = {r.x[l], r.y[l], r.z[l], r.b1[l], r.b2[l], r.distance2[l]},
+                  b[] = {v.x[l], v.y[l], v.z[l], v.b1[l], v.b2[l], v.distance2[l]};
+      EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0) << k << " lane " << l << " (AVX2)";
+    }
+  }
   int compared = 0;
   for (size_t l = 0; l < kPackWidth; ++l) {
     if (l >= used) {
