@@ -157,6 +157,8 @@ using Candidates = CandidateScan::Candidates;
 struct GroupBounds {
   std::vector<float> lower;
   uint64_t epoch = UINT64_MAX;
+  // Per group, the centre's closest triangle when last queried (any epoch: a hint only, see run_pair).
+  std::vector<uint32_t> hint;
 };  // (distance to group centre, triangle)
 
 // Which of a contact's fields the consumer reads: without motion, wear is 0 and the direction (0, 0)
@@ -221,13 +223,14 @@ struct TexelJob {
           gb.lower.assign(texels.groups.size(), -std::numeric_limits<float>::infinity());
           gb.epoch = sc.epoch();
         }
+        if (gb.hint.size() != texels.groups.size()) gb.hint.assign(texels.groups.size(), UINT32_MAX);
         if (!cur.in_reference_space()) {
           group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
           boxes = &world_boxes;
         }
         // The groups' bounds hold while the texels stay put in the query space (a rigid scratchee).
         run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, scan,
-                 track && cur.in_reference_space() ? gb.lower.data() : nullptr, emit);
+                 track && cur.in_reference_space() ? gb.lower.data() : nullptr, gb.hint.data(), emit);
       }
     }
   }
@@ -235,7 +238,7 @@ struct TexelJob {
   template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
                 size_t p, float time, float dt, bool identity, Fields fields, Candidates& candidates,
-                CandidateScan& scan, float* lower, Emit& emit) const {
+                CandidateScan& scan, float* lower, uint32_t* hint, Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -254,13 +257,26 @@ struct TexelJob {
       const Box& b = boxes[g];
       const glm::vec3 centre = 0.5f * (b.lo + b.hi);
       const float half = 0.5f * glm::length(b.hi - b.lo);
+      // The centre's closest within `probe`. The hint (the centre's closest at an earlier frame) is
+      // within its own distance d, so the closest is too when d < probe: a query bounded by d finds
+      // the same triangle (the least over every triangle within the bound) and visits fewer.
+      auto closest = [&](float probe) {
+        float bound = probe;
+        if (hint[g] < sc.bvh().triangle_count()) {
+          const glm::vec3 d = closest_on_prepared(centre, prepared[hint[g]]).point - centre;
+          bound = std::min(bound, std::sqrt(glm::dot(d, d)));
+        }
+        const bool found = sc.bvh().closest(centre, bound, h);
+        if (found) hint[g] = h.triangle;
+        return found;
+      };
       if (!lower) {
-        if (!sc.bvh().closest(centre, r_space + half, h)) continue;
+        if (!closest(r_space + half)) continue;
       } else {
         // Probed a quarter of the radius farther than needed, so that a group out of reach learns
         // by how much and can be skipped for the frames the scratcher needs to cover that.
         const float probe = r_space * 1.25f + half;
-        const bool found = sc.bvh().closest(centre, probe, h);
+        const bool found = closest(probe);
         const float d_c = found ? std::sqrt(h.distance2) : probe;
         lower[g] = d_c * (1.f - 1e-4f) - half * (1.f + 1e-4f) + moved;
         if (!found || d_c > (r_space + half) * (1.f + 1e-4f)) continue;
