@@ -36,9 +36,8 @@ namespace {
 
 // Built for AVX2 as well where the processor has it (one register per eight lanes, and a select is one
 // instruction); AVX2 brings no fused multiply-add, so the lanes round as in the baseline build.
-__attribute__((target_clones("avx2", "default"))) bool CandidateScan::closest(const glm::vec3& x, float e,
-                                                                              float radius,
-                                                                              ClosestHit& best) {
+TEXGRAPH_PACK_CLONES bool CandidateScan::closest(const glm::vec3& x, float e, float radius,
+                                                 ClosestHit& best) {
   const Candidates& candidates = *candidates_;
   best = ClosestHit{};
   const float mag = std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z)});

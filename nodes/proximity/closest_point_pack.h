@@ -19,6 +19,15 @@
 TEXGRAPH_BEGIN_NAMESPACE
 namespace proximity {
 
+// A function running closest_on_pack, built twice on x86-64: for AVX2 (chosen at load time where the
+// processor has it) and for the baseline. Not under the sanitizers, whose run-time starts after the
+// choice is made.
+#if defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define TEXGRAPH_PACK_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define TEXGRAPH_PACK_CLONES
+#endif
+
 inline constexpr size_t kPackWidth = 8;
 typedef float PackFloat __attribute__((vector_size(4 * kPackWidth)));
 typedef int32_t PackMask __attribute__((vector_size(4 * kPackWidth)));

@@ -32,7 +32,8 @@ struct Box {
   }
 };
 
-glm::vec3 at(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float b1, float b2) {
+[[gnu::always_inline]] inline glm::vec3 at(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                                           float b1, float b2) {
   return a + b1 * (b - a) + b2 * (c - a);
 }
 

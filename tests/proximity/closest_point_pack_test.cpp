@@ -36,6 +36,7 @@ int expect_same_bits(const glm::vec3& q, const std::array<PreparedTriangle, kPac
   proximity::TrianglePack pack = proximity::empty_pack();
   for (size_t l = 0; l < used; ++l) proximity::set_lane(pack, l, tris[l]);
   const proximity::PackPoint r = closest_on_pack(q, pack);
+#if defined(__x86_64__)
   if (__builtin_cpu_supports("avx2")) {
     proximity::PackPoint v;
     closest_on_pack_avx2(q, pack, v);
@@ -45,6 +46,7 @@ int expect_same_bits(const glm::vec3& q, const std::array<PreparedTriangle, kPac
       EXPECT_EQ(std::memcmp(a, b, sizeof(a)), 0) << k << " lane " << l << " (AVX2)";
     }
   }
+#endif
   int compared = 0;
   for (size_t l = 0; l < kPackWidth; ++l) {
     if (l >= used) {
