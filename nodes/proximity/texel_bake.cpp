@@ -258,6 +258,11 @@ struct TexelJob {
       const Box& b = boxes[g];
       const glm::vec3 centre = 0.5f * (b.lo + b.hi);
       const float half = 0.5f * glm::length(b.hi - b.lo);
+      // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
+      // centre's distance), and only texels within the radius are kept, whose closest triangle is
+      // within radius + half of it: the centre's closest and those candidates come from one query per
+      // group, then each texel scans the candidates (CandidateScan).
+      const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // CandidateScan's limit
       // The centre's closest within `probe`. The hint (the centre's closest at an earlier frame) is
       // within its own distance d, so the closest is too when d < probe: a query bounded by d finds
       // the same triangle (the least over every triangle within the bound) and visits fewer.
@@ -267,7 +272,8 @@ struct TexelJob {
           const glm::vec3 d = closest_on_prepared(centre, prepared[hint[g]]).point - centre;
           bound = std::min(bound, std::sqrt(glm::dot(d, d)));
         }
-        const bool found = sc.bvh().closest(centre, bound, h);
+        candidates.clear();
+        const bool found = sc.bvh().closest_and_collect(centre, bound, half, reach_limit, h, candidates);
         if (found) hint[g] = h.triangle;
         return found;
       };
@@ -282,13 +288,6 @@ struct TexelJob {
         lower[g] = d_c * (1.f - 1e-4f) - half * (1.f + 1e-4f) + moved;
         if (!found || d_c > (r_space + half) * (1.f + 1e-4f)) continue;
       }
-      // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
-      // centre's distance), and only texels within the radius are kept, whose closest triangle is
-      // within radius + half of it: one collecting query per group, then each texel scans those
-      // candidates nearest first and stops once the centre-based lower bound exceeds its best distance.
-      candidates.clear();
-      const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // closest_among's limit
-      sc.bvh().collect(centre, std::min(std::sqrt(h.distance2) + half, reach_limit) + half, candidates);
       std::sort(candidates.begin(), candidates.end());
       // The centre's closest first, then each texel's: neighbouring texels mostly share it.
       scan.reset(candidates, prepared, h.triangle);

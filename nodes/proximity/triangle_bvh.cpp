@@ -89,6 +89,47 @@ bool collect_query(RTCPointQueryFunctionArguments* args) {
   return false;
 }
 
+// closest and collect at once: each triangle within the traversal radius is kept with its squared
+// distance, and the radius shrinks to what both still need as the closest improves.
+struct BothState {
+  const PreparedTriangle* t;
+  glm::vec3 q;
+  float closest_limit2;  // closest's squared padded radius, as point_query's limit2
+  float margin, cap;
+  ClosestHit best;
+  std::vector<std::pair<float, uint32_t>>* out;  // (squared distance, triangle) until the end
+};
+
+// What the traversal must still cover once the closest is at distance d: the closest's ties (d) and
+// the collecting radius min(d + margin, cap) + margin.
+inline float both_radius(float d, float margin, float cap) {
+  return padded(std::max(d, std::min(d + margin, cap) + margin));
+}
+
+bool both_query(RTCPointQueryFunctionArguments* args) {
+  auto* s = static_cast<BothState*>(args->userPtr);
+  const uint32_t prim = args->primID;
+  const TrianglePoint cp = closest_on_prepared(s->q, s->t[prim]);
+  const glm::vec3 d = cp.point - s->q;
+  const float d2 = glm::dot(d, d);
+  const float r = args->query->radius;
+  if (d2 <= r * r) s->out->push_back({d2, prim});
+  if (!(d2 <= s->closest_limit2)) return false;
+  if (d2 < s->best.distance2) {
+    s->best = {prim, cp.b1, cp.b2, cp.point, d2};
+    const float closest_r = padded(std::sqrt(d2));
+    if (closest_r * closest_r < s->closest_limit2) s->closest_limit2 = closest_r * closest_r;
+    const float nr = both_radius(std::sqrt(d2), s->margin, s->cap);
+    if (nr < r) {
+      args->query->radius = nr;
+      return true;
+    }
+  } else if (d2 == s->best.distance2 && prim < s->best.triangle) {
+    s->best = {prim, cp.b1, cp.b2, cp.point, d2};
+  }
+  return false;
+}
+
 }  // namespace
 
 struct TriangleBvh::Impl {
@@ -200,6 +241,34 @@ void TriangleBvh::collect(const glm::vec3& q, float radius,
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
   rtcPointQuery(m.scene, &query, &ctx, collect_query, &s);
+}
+
+bool TriangleBvh::closest_and_collect(const glm::vec3& q, float radius, float margin, float cap,
+                                      ClosestHit& hit, std::vector<std::pair<float, uint32_t>>& out) const {
+  const Impl& m = *impl_;
+  hit = ClosestHit{};
+  if (!m.geom || !(radius >= 0.f)) return false;
+  const float r = padded(radius);
+  const size_t first = out.size();
+  BothState s{m.prepared.data(), q, r * r, margin, cap, ClosestHit{}, &out};
+  RTCPointQuery query;
+  query.x = q.x, query.y = q.y, query.z = q.z, query.time = 0.f;
+  query.radius = both_radius(r, margin, cap);  // the closest may lie up to r away
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  rtcPointQuery(m.scene, &query, &ctx, both_query, &s);
+  hit = s.best;
+  if (!hit.found()) {
+    out.resize(first);
+    return false;
+  }
+  // collect's radius and test, from the closest's distance.
+  const float rc = padded(std::min(std::sqrt(hit.distance2) + margin, cap) + margin);
+  size_t kept = first;
+  for (size_t k = first; k < out.size(); ++k)
+    if (out[k].first <= rc * rc) out[kept++] = {std::sqrt(out[k].first), out[k].second};
+  out.resize(kept);
+  return true;
 }
 
 bool TriangleBvh::segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim) const {

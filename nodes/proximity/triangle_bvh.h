@@ -53,6 +53,10 @@ class TriangleBvh {
   // Every triangle within `radius` of q (inclusive, radius padded as above) as (distance, triangle),
   // appended to `out` in no particular order.
   void collect(const glm::vec3& q, float radius, std::vector<std::pair<float, uint32_t>>& out) const;
+  // closest(q, radius, hit) and, when it finds a triangle at distance d, collect(q, min(d + margin, cap) +
+  // margin, out) (margin >= 0), in one traversal: the same hit and the same entries.
+  bool closest_and_collect(const glm::vec3& q, float radius, float margin, float cap, ClosestHit& hit,
+                           std::vector<std::pair<float, uint32_t>>& out) const;
   // True if the segment (a, b) crosses a triangle, ignoring the fraction `trim` of its length at
   // each end (so a segment starting on the surface does not hit its own triangle).
   bool segment_blocked(const glm::vec3& a, const glm::vec3& b, float trim = 1e-4f) const;

@@ -3,8 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
+#include "proximity/closest_point.h"
 #include "test_meshes.h"
 
 using namespace texgraph;
@@ -118,4 +124,51 @@ TEST(TriangleBvh, RejectsOutOfRangeIndices) {
   const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   const std::vector<glm::uvec3> t = {{0, 1, 3}};
   EXPECT_THROW(bvh.build(v, t, TriangleBvh::Usage::Static), std::invalid_argument);
+}
+
+// closest_and_collect against closest, and against every triangle measured by closest_on_prepared with
+// collect's radius min(d + margin, cap) + margin (padded as collect pads it).
+TEST(TriangleBvh, ClosestAndCollectGiveClosestAndCollectInOneQuery) {
+  const TriMesh m = test::random_soup(300, 4.f, 17);
+  TriangleBvh bvh;
+  bvh.build(m.positions, m.triangles, TriangleBvh::Usage::Dynamic);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<float> u(-6.f, 6.f), w(0.f, 1.f);
+  size_t found = 0, entries = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const glm::vec3 q(u(rng), u(rng), u(rng));
+    const float radius = k % 10 == 0 ? std::numeric_limits<float>::infinity() : 2.f * w(rng);
+    const float margin = k % 7 == 0 ? 0.f : 0.5f * w(rng), cap = 2.f * w(rng);
+    ClosestHit want, got;
+    const bool want_found = bvh.closest(q, radius, want);
+    std::vector<std::pair<float, uint32_t>> out = {{-1.f, 7u}};  // kept: the entries are appended
+    ASSERT_EQ(bvh.closest_and_collect(q, radius, margin, cap, got, out), want_found) << k;
+    ASSERT_EQ(out.front(), std::make_pair(-1.f, 7u));
+    if (!want_found) {
+      ASSERT_EQ(out.size(), 1u) << k;
+      continue;
+    }
+    ++found;
+    ASSERT_EQ(got.triangle, want.triangle) << k;
+    ASSERT_EQ(got.distance2, want.distance2) << k;
+    ASSERT_EQ(got.b1, want.b1) << k;
+    ASSERT_EQ(got.b2, want.b2) << k;
+    const float r = std::min(std::sqrt(want.distance2) + margin, cap) + margin;
+    const float padded = r * (1.f + 1e-5f) + 1e-30f;
+    std::vector<std::pair<float, uint32_t>> brute;
+    for (uint32_t t = 0; t < m.triangles.size(); ++t) {
+      const glm::uvec3 i = m.triangles[t];
+      const auto cp = proximity::closest_on_prepared(
+          q, proximity::prepare_triangle(m.positions[i.x], m.positions[i.y], m.positions[i.z]));
+      const float d2 = glm::dot(cp.point - q, cp.point - q);
+      if (d2 <= padded * padded) brute.push_back({std::sqrt(d2), t});
+    }
+    out.erase(out.begin());
+    std::sort(out.begin(), out.end());
+    std::sort(brute.begin(), brute.end());
+    ASSERT_EQ(out, brute) << k;
+    entries += out.size();
+  }
+  EXPECT_GT(found, 500u);
+  EXPECT_GT(entries, 2 * found);
 }
