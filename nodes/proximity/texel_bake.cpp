@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "proximity/candidate_scan.h"
 #include "proximity/closest_point.h"
 #include "proximity/proximity_error.h"
 #include "proximity/scratchee_model.h"
@@ -31,7 +32,8 @@ struct Box {
   }
 };
 
-glm::vec3 at(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, float b1, float b2) {
+[[gnu::always_inline]] inline glm::vec3 at(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                                           float b1, float b2) {
   return a + b1 * (b - a) + b2 * (c - a);
 }
 
@@ -148,7 +150,7 @@ class ScratcherCursor {
   Box box_;
 };
 
-using Candidates = std::vector<std::pair<float, uint32_t>>;
+using Candidates = CandidateScan::Candidates;
 
 // Per pair and texel group, a lower bound of every texel's distance to the scratcher, offset by the
 // scratcher's moved() when it was measured: the bound now is lower[g] - moved(), since no surface point
@@ -156,14 +158,9 @@ using Candidates = std::vector<std::pair<float, uint32_t>>;
 struct GroupBounds {
   std::vector<float> lower;
   uint64_t epoch = UINT64_MAX;
+  // Per group, the centre's closest triangle when last queried (any epoch: a hint only, see run_pair).
+  std::vector<uint32_t> hint;
 };  // (distance to group centre, triangle)
-
-// Index of triangle `tri` among the candidates (candidates.size() if absent).
-size_t index_of(const Candidates& candidates, uint32_t tri) {
-  for (size_t k = 0; k < candidates.size(); ++k)
-    if (candidates[k].second == tri) return k;
-  return candidates.size();
-}
 
 // Which of a contact's fields the consumer reads: without motion, wear is 0 and the direction (0, 0)
 // (velocities are not computed); without direction only the direction is (0, 0).
@@ -207,6 +204,7 @@ struct TexelJob {
     std::vector<GroupBounds> bounds(pairs);
     const bool track = t1 - t0 > 1;  // bounds carried over frames: worth their farther probes
     Candidates candidates;
+    CandidateScan scan;
     const auto& times = samples.times();
     for (size_t t = t0; t < t1; ++t) {
       begin_time(t);
@@ -226,13 +224,14 @@ struct TexelJob {
           gb.lower.assign(texels.groups.size(), -std::numeric_limits<float>::infinity());
           gb.epoch = sc.epoch();
         }
+        if (gb.hint.size() != texels.groups.size()) gb.hint.assign(texels.groups.size(), UINT32_MAX);
         if (!cur.in_reference_space()) {
           group_boxes(texels, cur.model().mesh().triangles, cur.space_vertices(), world_boxes);
           boxes = &world_boxes;
         }
         // The groups' bounds hold while the texels stay put in the query space (a rigid scratchee).
-        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates,
-                 track && cur.in_reference_space() ? gb.lower.data() : nullptr, emit);
+        run_pair(cur, sc, *boxes, p, time, dt, identity, fields, candidates, scan,
+                 track && cur.in_reference_space() ? gb.lower.data() : nullptr, gb.hint.data(), emit);
       }
     }
   }
@@ -240,7 +239,7 @@ struct TexelJob {
   template <class Emit>
   void run_pair(const ScratcheeCursor& cur, const ScratcherCursor& sc, const std::vector<Box>& boxes,
                 size_t p, float time, float dt, bool identity, Fields fields, Candidates& candidates,
-                float* lower, Emit& emit) const {
+                CandidateScan& scan, float* lower, uint32_t* hint, Emit& emit) const {
     const float scale = cur.space_scale();
     const float r_space = radius / scale;
     Box reach = sc.box();
@@ -259,38 +258,50 @@ struct TexelJob {
       const Box& b = boxes[g];
       const glm::vec3 centre = 0.5f * (b.lo + b.hi);
       const float half = 0.5f * glm::length(b.hi - b.lo);
+      // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
+      // centre's distance), and only texels within the radius are kept, whose closest triangle is
+      // within radius + half of it: the centre's closest and those candidates come from one query per
+      // group, then each texel scans the candidates (CandidateScan).
+      const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // CandidateScan's limit
+      // The centre's closest within `probe`. The hint (the centre's closest at an earlier frame) is
+      // within its own distance d, so the closest is too when d < probe: a query bounded by d finds
+      // the same triangle (the least over every triangle within the bound) and visits fewer.
+      auto closest = [&](float probe) {
+        float bound = probe;
+        if (hint[g] < sc.bvh().triangle_count()) {
+          const glm::vec3 d = closest_on_prepared(centre, prepared[hint[g]]).point - centre;
+          bound = std::min(bound, std::sqrt(glm::dot(d, d)));
+        }
+        candidates.clear();
+        const bool found = sc.bvh().closest_and_collect(centre, bound, half, reach_limit, h, candidates);
+        if (found) hint[g] = h.triangle;
+        return found;
+      };
       if (!lower) {
-        if (!sc.bvh().closest(centre, r_space + half, h)) continue;
+        if (!closest(r_space + half)) continue;
       } else {
         // Probed a quarter of the radius farther than needed, so that a group out of reach learns
         // by how much and can be skipped for the frames the scratcher needs to cover that.
         const float probe = r_space * 1.25f + half;
-        const bool found = sc.bvh().closest(centre, probe, h);
+        const bool found = closest(probe);
         const float d_c = found ? std::sqrt(h.distance2) : probe;
         lower[g] = d_c * (1.f - 1e-4f) - half * (1.f + 1e-4f) + moved;
         if (!found || d_c > (r_space + half) * (1.f + 1e-4f)) continue;
       }
-      // Every texel's closest scratcher triangle is within d_c + 2 half of the centre (d_c: the
-      // centre's distance), and only texels within the radius are kept, whose closest triangle is
-      // within radius + half of it: one collecting query per group, then each texel scans those
-      // candidates nearest first and stops once the centre-based lower bound exceeds its best distance.
-      candidates.clear();
-      const float reach_limit = r_space * (1.f + 1e-5f) + 1e-30f;  // closest_among's limit
-      sc.bvh().collect(centre, std::min(std::sqrt(h.distance2) + half, reach_limit) + half, candidates);
       std::sort(candidates.begin(), candidates.end());
-      // The centre's closest, then each texel's: neighbouring texels mostly share it.
-      size_t seed = index_of(candidates, h.triangle);
+      // The centre's closest first, then each texel's: neighbouring texels mostly share it.
+      scan.reset(candidates, prepared, h.triangle);
       const TexelGroup& gr = texels.groups[g];
       const glm::uvec3 tri = tris[gr.triangle];
-      const glm::vec3 a = v[tri.x], bb = v[tri.y], cc = v[tri.z];
+      // at(a, b, c, b1, b2) with the edges formed once per group (the same float operations).
+      const glm::vec3 a = v[tri.x], ab = v[tri.y] - a, ac = v[tri.z] - a;
       const TriangleFrame frame = cur.frame(gr.triangle);
       const glm::vec3& gn = frame.normal;
       const UvJacobian& jac = frame.jacobian;
       for (uint32_t k = gr.begin; k < gr.end; ++k) {
         const Texel& tx = texels.texels[k];
-        const glm::vec3 x_space = at(a, bb, cc, tx.b1, tx.b2);
-        if (!closest_among(candidates, seed, x_space, glm::length(x_space - centre), r_space, prepared, h))
-          continue;
+        const glm::vec3 x_space = a + tx.b1 * ab + tx.b2 * ac;
+        if (!scan.closest(x_space, glm::length(x_space - centre), r_space, h)) continue;
         const float dist = std::sqrt(h.distance2) * scale;
         if (!(dist <= radius)) continue;
         const glm::vec3 x_world = identity ? x_space : glm::vec3(cur.from_space() * glm::vec4(x_space, 1.f));
@@ -317,41 +328,6 @@ struct TexelJob {
                            fields.direction ? uv_direction(jac, v_rel, v_tan) : glm::vec2(0.f), -1});
       }
     }
-  }
-
-  // Exact closest triangle for x among the group's candidates (sorted by distance to the centre,
-  // `e` = |x - centre|); ties go to the lower triangle index, as in TriangleBvh::closest. The answer is
-  // the least (distance, triangle) over every candidate within the radius whatever the order they are
-  // tried in, so candidate `seed` (the previous texel's closest, or none) goes first: the bound is then
-  // tight from the start and the scan stops sooner. `seed` becomes this texel's closest.
-  static bool closest_among(const Candidates& candidates, size_t& seed, const glm::vec3& x, float e,
-                            float radius, const PreparedTriangle* prepared, ClosestHit& best) {
-    best = ClosestHit{};
-    // Beyond the radius nothing is wanted: the scan stops there too (ties within rounding kept).
-    const float limit = radius * (1.f + 1e-5f) + 1e-30f;
-    const float limit2 = limit * limit;
-    float bound = limit + 1e-5f * (radius + e);
-    size_t best_k = seed;
-    auto consider = [&](size_t k) {
-      const auto& [dc, tri] = candidates[k];
-      // As TriangleBvh's queries test it: the group centre's distances and the texel's agree.
-      const TrianglePoint cp = closest_on_prepared(x, prepared[tri]);
-      const glm::vec3 d = cp.point - x;
-      const float d2 = glm::dot(d, d);
-      if (d2 > limit2) return;
-      if (d2 < best.distance2 || (d2 == best.distance2 && tri < best.triangle)) {
-        best = {tri, cp.b1, cp.b2, cp.point, d2};
-        best_k = k;
-        bound = std::sqrt(d2) * (1.f + 1e-5f) + 1e-5f * (dc + e) + 1e-30f;  // rounding in dc, e
-      }
-    };
-    if (seed < candidates.size()) consider(seed);
-    for (size_t k = 0; k < candidates.size(); ++k) {
-      if (candidates[k].first - e > bound) break;
-      if (k != seed) consider(k);
-    }
-    seed = best_k;
-    return best.found();
   }
 
   // Does the line from the texel to a scratcher point behind it pass through the scratchee? The ends
