@@ -32,10 +32,17 @@ AtomicFile::~AtomicFile() {
   if (!committed_) std::remove(temp_.c_str());
 }
 
+namespace {
+std::atomic<bool> g_sync{true};
+}  // namespace
+
+void set_atomic_file_sync(bool sync) { g_sync.store(sync, std::memory_order_relaxed); }
+bool atomic_file_sync() { return g_sync.load(std::memory_order_relaxed); }
+
 void AtomicFile::commit() {
   int fd = ::open(temp_.c_str(), O_RDONLY);
   if (fd < 0) throw std::runtime_error("cannot open temporary file " + temp_);
-  ::fsync(fd);
+  if (atomic_file_sync()) ::fsync(fd);
   ::close(fd);
   if (std::rename(temp_.c_str(), destination_.c_str()) != 0)
     throw std::runtime_error("cannot rename " + temp_ + " to " + destination_.string());

@@ -66,6 +66,7 @@ ValuePtr Cache::memory_get(const Hash128& key) {
   auto it = index_.find(key);
   if (it == index_.end()) return nullptr;
   lru_.splice(lru_.begin(), lru_, it->second);
+  it->second->use = ++use_count_;
   return it->second->value;
 }
 
@@ -78,7 +79,7 @@ void Cache::memory_put(const Hash128& key, ValuePtr value) {
     index_.erase(it);
   }
   if (bytes > options_.memory_budget_bytes) return;
-  lru_.push_front({key, std::move(value), bytes});
+  lru_.push_front({key, std::move(value), bytes, ++use_count_});
   index_[key] = lru_.begin();
   memory_bytes_ += bytes;
   while (memory_bytes_ > options_.memory_budget_bytes && !lru_.empty()) {
@@ -107,6 +108,71 @@ void Cache::memory_erase(const Hash128& key) {
 uint64_t Cache::memory_bytes() const {
   std::lock_guard lock(mutex_);
   return memory_bytes_;
+}
+
+uint64_t Cache::memory_use_mark() const {
+  std::lock_guard lock(mutex_);
+  return use_count_;
+}
+
+void Cache::memory_drop_unused_since(uint64_t mark) {
+  std::list<Entry> dropped;  // released after the lock: freeing large values takes a while
+  {
+    std::lock_guard lock(mutex_);
+    // Most recent first, so the unused ones are a tail of the list.
+    while (!lru_.empty() && lru_.back().use <= mark) {
+      memory_bytes_ -= lru_.back().bytes;
+      index_.erase(lru_.back().key);
+      dropped.splice(dropped.begin(), lru_, std::prev(lru_.end()));
+    }
+  }
+}
+
+void Cache::set_defer_disk_stores(bool defer) {
+  std::lock_guard lock(mutex_);
+  defer_ = defer;
+}
+
+bool Cache::deferring_disk_stores() const {
+  std::lock_guard lock(mutex_);
+  return defer_;
+}
+
+void Cache::disk_store_later(const Hash128& key, ValuePtr value) {
+  {
+    std::lock_guard lock(mutex_);
+    if (defer_) {
+      if (options_.use_disk) deferred_.emplace_back(key, std::move(value));
+      return;
+    }
+  }
+  disk_store(key, *value);
+}
+
+bool Cache::write_one_deferred() {
+  std::pair<Hash128, ValuePtr> next;
+  bool last = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (deferred_.empty()) return false;
+    next = std::move(deferred_.front());
+    deferred_.pop_front();
+    last = deferred_.empty();
+  }
+  disk_store(next.first, *next.second);
+  if (last) disk_evict();
+  return true;
+}
+
+size_t Cache::deferred_count() const {
+  std::lock_guard lock(mutex_);
+  return deferred_.size();
+}
+
+void Cache::drop_deferred() {
+  std::list<std::pair<Hash128, ValuePtr>> dropped;
+  std::lock_guard lock(mutex_);
+  dropped.swap(deferred_);
 }
 
 std::filesystem::path Cache::entry_path(const Hash128& key) const {

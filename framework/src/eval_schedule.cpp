@@ -31,16 +31,16 @@ void store_in_memory(const EvalNode& n, Cache& cache) {
   }
 }
 
-// The same onto the disk cache, for nodes whose policy is Disk.
+// The same onto the disk cache, for nodes whose policy is Disk (held back while the cache defers them).
 void store_on_disk(const EvalNode& n, Cache& cache) {
   const NodeSpec& spec = n.node->type->spec;
   if (spec.cache != CachePolicy::Disk) return;
   for (size_t p = 0; p < spec.outputs.size(); ++p)
-    cache.disk_store(n.port_keys[p], *n.values.at(spec.outputs[p].name));
+    cache.disk_store_later(n.port_keys[p], n.values.at(spec.outputs[p].name));
   if (!n.warnings.empty()) {
-    WarningList list;
-    list.warnings = n.warnings;
-    cache.disk_store(warnings_key(n.key), list);
+    auto list = std::make_shared<WarningList>();
+    list->warnings = n.warnings;
+    cache.disk_store_later(warnings_key(n.key), list);
   }
 }
 

@@ -88,7 +88,10 @@ EvalResult Evaluator::evaluate(const ResolvedGraph& g, const EvalOptions& opt) {
   for (EvalNode* n : nodes.list)
     if (n->state == NodeState::ToCompute && !opt.dry_run) throw CancelledError();
   EvalResult result = collect_result(nodes, run);
-  if (!opt.dry_run && run.cache.disk_enabled() && result.computed_count() > 0) run.cache.disk_evict();
+  // Deferred stores evict once they are written (Cache::write_one_deferred).
+  if (!opt.dry_run && run.cache.disk_enabled() && result.computed_count() > 0 &&
+      !run.cache.deferring_disk_stores())
+    run.cache.disk_evict();
   result.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -158,9 +158,10 @@ class HistogramAccumulator {
  private:
   struct Tile {
     int udim = 1001;
-    std::vector<FixedSum> sum;  // W x H
-    std::vector<FixedSum> dir;  // W x H x 2, empty without direction
-    std::vector<float> lo, hi;  // W x H least distance, greatest depth; empty without extremes
+    // On the huge-page allocator, as images are: a watch session reuses the blocks (see the allocator).
+    HugePageVector<FixedSum> sum;  // W x H
+    HugePageVector<FixedSum> dir;  // W x H x 2, empty without direction
+    HugePageVector<float> lo, hi;  // W x H least distance, greatest depth; empty without extremes
   };
   int slot(int tile_index);  // adds the tile if new
   HistogramParams params_;

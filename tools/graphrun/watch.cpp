@@ -5,12 +5,17 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <set>
 
 #include "report.h"
+#include "texgraph/atomic_file.h"
+#include "texgraph/cache.h"
+#include "texgraph/huge_page_allocator.h"
 
 namespace graphrun {
 namespace {
@@ -46,12 +51,18 @@ class FileWatch {
   }
 
   // Blocks until a watched file changes (returns the names that changed) or `cancel` is set (returns {}).
-  std::set<std::string> wait(const texgraph::CancelToken& cancel) {
+  // Meanwhile it calls `idle` (a small piece of work; false when there is none left) whenever no change
+  // is waiting, so that work never delays a change by more than one piece.
+  std::set<std::string> wait(const texgraph::CancelToken& cancel, const std::function<bool()>& idle) {
     std::set<std::string> changed;
+    bool idle_work = true;
     while (changed.empty()) {
       if (cancel.cancelled()) return {};
       pollfd p{fd_, POLLIN, 0};
-      if (poll(&p, 1, 200) <= 0) continue;
+      if (poll(&p, 1, idle_work ? 0 : 200) <= 0) {
+        if (idle_work) idle_work = idle();
+        continue;
+      }
       drain(changed);
     }
     drain(changed);  // whatever else one save made (a rename and its attribute change)
@@ -105,12 +116,50 @@ std::string join(const std::set<std::string>& names) {
   return s;
 }
 
+// Freed large blocks a session keeps for the next evaluation's images and histograms: an eighth of what a
+// node may allocate, at most 1 GiB (the default graph frees about NNN MiB per threshold change).
+size_t pool_bytes(const texgraph::EvalOptions& options) {
+  const uint64_t budget =
+      options.max_memory_bytes ? options.max_memory_bytes : texgraph::default_max_memory();
+  return size_t(std::min<uint64_t>(budget / 8, uint64_t(1) << 30));
+}
+
+// What a session changes for the latency of its re-evaluations, undone when it ends:
+// - outputs are renamed into place without an fsync first (a reader never sees half a file; a power cut
+//   may leave an empty or an old one, which the next save rewrites),
+// - computed values go to the disk cache while the session waits for a change, not on the way to the
+//   outputs (a change that comes first drops those of the superseded evaluation),
+// - the memory cache keeps the values of the latest evaluation only, and the large blocks they free are
+//   reused by the next one instead of fresh zeroed pages.
+class WatchSettings {
+ public:
+  WatchSettings(texgraph::Cache& cache, const texgraph::EvalOptions& options) : cache_(cache) {
+    texgraph::set_atomic_file_sync(false);
+    cache_.set_defer_disk_stores(true);
+    texgraph::huge_pages::keep_freed_blocks(pool_bytes(options));
+  }
+  ~WatchSettings() {
+    while (cache_.write_one_deferred()) {
+    }
+    cache_.set_defer_disk_stores(false);
+    texgraph::set_atomic_file_sync(true);
+    texgraph::huge_pages::keep_freed_blocks(0);
+  }
+  WatchSettings(const WatchSettings&) = delete;
+  WatchSettings& operator=(const WatchSettings&) = delete;
+
+ private:
+  texgraph::Cache& cache_;
+};
+
 }  // namespace
 
 int run_watch(const GraphRequest& request, texgraph::Evaluator& evaluator,
               const texgraph::EvalOptions& options, const WatchOutput& output,
               texgraph::CancelToken& cancel) {
   FileWatch watch;
+  texgraph::Cache& cache = evaluator.cache();
+  WatchSettings settings(cache, options);
   std::unique_ptr<ReportWriter> report;
   std::string report_dir;
   std::set<std::string> changed;
@@ -128,7 +177,10 @@ int run_watch(const GraphRequest& request, texgraph::Evaluator& evaluator,
       watch.set_files(files_read(l, request));  // before evaluating: a change from now on is seen
       // Every value the outputs depend on stays in hand, so the next change recomputes only what it touches.
       l.resolved.outputs = nodes_needed_by_outputs(l.resolved);
+      cache.drop_deferred();
+      const uint64_t mark = cache.memory_use_mark();
       auto result = evaluator.evaluate(l.resolved, options);
+      cache.memory_drop_unused_since(mark);
       const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
       const double cpu = cpu_seconds() - cpu_start;
       if (!output.quiet) {
@@ -163,7 +215,7 @@ int run_watch(const GraphRequest& request, texgraph::Evaluator& evaluator,
     }
     if (!output.quiet) std::fprintf(stderr, "graphrun: watch: watching for changes (Ctrl-C ends)\n");
     std::fflush(stderr);
-    changed = watch.wait(cancel);
+    changed = watch.wait(cancel, [&] { return cache.write_one_deferred(); });
     if (changed.empty()) break;
   }
   std::fprintf(stderr, "graphrun: watch ended; outputs and the cache are intact\n");

@@ -16,9 +16,16 @@ TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
 
 namespace huge_pages {
 inline constexpr size_t kMinBytes = size_t(1) << 20;
-// Maps `bytes` (rounded up to 2 MiB) aligned to 2 MiB; throws std::bad_alloc. Zero-filled.
+// Maps `bytes` (rounded up to 2 MiB) aligned to 2 MiB; throws std::bad_alloc. A new mapping is
+// zero-filled; a block kept by keep_freed_blocks() is handed out as its last user left it (an allocator
+// returns storage, not values: std::vector constructs its elements over it).
 void* map(size_t bytes);
 void unmap(void* p, size_t bytes);
+// Keeps up to `max_bytes` of unmapped blocks for map() to hand out again (0, the default: none), so a
+// process that allocates the same large arrays over and over (a watch session re-evaluating a graph)
+// does not have the kernel fault in and zero fresh pages each time. Lowering it releases the excess.
+void keep_freed_blocks(size_t max_bytes);
+size_t kept_bytes();  // what the pool holds now
 // False under AddressSanitizer: every block then comes from operator new.
 bool enabled();
 }  // namespace huge_pages

@@ -18,7 +18,8 @@ class TEXGRAPH_API AtomicFile {
 
   // Where to write. Its extension is the destination's, so format-by-extension writers work.
   const std::string& temp_path() const { return temp_; }
-  // fsyncs and renames the temporary file over the destination. Throws std::runtime_error on failure.
+  // fsyncs (unless set_atomic_file_sync(false)) and renames the temporary file over the destination.
+  // Throws std::runtime_error on failure.
   void commit();
 
  private:
@@ -26,6 +27,12 @@ class TEXGRAPH_API AtomicFile {
   std::string temp_;
   bool committed_ = false;
 };
+
+// Whether commit() syncs the content to the disk before the rename (the default, for the whole process).
+// Without it the rename still never shows a half-written file to a reader, but after a power cut the
+// file may be empty or old: a watch session trades that for latency, as each save rewrites the outputs.
+TEXGRAPH_API void set_atomic_file_sync(bool sync);
+TEXGRAPH_API bool atomic_file_sync();
 
 // Writes `bytes` to `path` atomically.
 TEXGRAPH_API void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
