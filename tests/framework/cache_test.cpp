@@ -372,4 +372,68 @@ TEST(Cache, EvaluatorsOnOneFolderAtOnce) {
   EXPECT_TRUE(broken_cache_entries(dir / "cache").empty());
 }
 
+// A watch session holds the disk stores back until it waits for a change.
+TEST(Cache, DeferredDiskStoresAreWrittenOneAtATimeWhenAsked) {
+  TempDir dir;
+  auto rg = load(sleep_chain(), dir.path()).resolve(dir / "out");
+  {
+    Evaluator ev(disk_in(dir / "cache"));
+    ev.cache().set_defer_disk_stores(true);
+    EXPECT_EQ(ev.evaluate(rg).computed_count(), 3u);
+    EXPECT_EQ(ev.cache().deferred_count(), 3u);
+    EXPECT_TRUE(cache_entries(dir / "cache").empty());
+    EXPECT_TRUE(ev.cache().write_one_deferred());
+    EXPECT_EQ(cache_entries(dir / "cache").size(), 1u);
+    while (ev.cache().write_one_deferred()) {
+    }
+    EXPECT_EQ(cache_entries(dir / "cache").size(), 3u);
+  }
+  Evaluator ev(disk_in(dir / "cache"));
+  auto r = ev.evaluate(rg);
+  EXPECT_EQ(r.computed_count(), 0u);
+  EXPECT_EQ(number(r, "s3"), 6.0);
+}
+
+TEST(Cache, DroppedDeferredStoresNeverReachTheDisk) {
+  TempDir dir;
+  Cache cache(disk_in(dir / "cache"));
+  auto image =
+      std::make_shared<texgraph::Image>(texgraph::ImageBuffer(8, 8, 1, 3.f), texgraph::ImageRole::Data);
+  cache.set_defer_disk_stores(true);
+  cache.disk_store_later({1, 2}, image);
+  cache.disk_store_later({3, 4}, image);
+  EXPECT_FALSE(cache.disk_contains({1, 2}));
+  EXPECT_TRUE(cache.write_one_deferred());  // the oldest first
+  EXPECT_TRUE(cache.disk_contains({1, 2}));
+  cache.drop_deferred();
+  EXPECT_FALSE(cache.write_one_deferred());
+  EXPECT_FALSE(cache.disk_contains({3, 4}));
+  cache.set_defer_disk_stores(false);
+  cache.disk_store_later({5, 6}, image);  // not deferring: written at once
+  EXPECT_TRUE(cache.disk_contains({5, 6}));
+  auto back = std::dynamic_pointer_cast<const texgraph::Image>(cache.disk_load({5, 6}));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->first().pixels, image->first().pixels);
+}
+
+TEST(Cache, DropUnusedSinceKeepsWhatWasGotOrPutAfterTheMark) {
+  CacheOptions o;
+  o.use_disk = false;
+  Cache cache(o);
+  auto value = [] {
+    return std::make_shared<texgraph::Image>(texgraph::ImageBuffer(16, 16, 1), texgraph::ImageRole::Data);
+  };
+  for (uint64_t k = 1; k <= 3; ++k) cache.memory_put({k, 9}, value());
+  const uint64_t one = cache.memory_bytes() / 3;
+  const uint64_t mark = cache.memory_use_mark();
+  EXPECT_TRUE(cache.memory_get({1, 9}));
+  cache.memory_put({4, 9}, value());
+  cache.memory_drop_unused_since(mark);
+  EXPECT_TRUE(cache.memory_get({1, 9}));
+  EXPECT_FALSE(cache.memory_get({2, 9}));
+  EXPECT_FALSE(cache.memory_get({3, 9}));
+  EXPECT_TRUE(cache.memory_get({4, 9}));
+  EXPECT_EQ(cache.memory_bytes(), 2 * one);
+}
+
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <numeric>
 
@@ -50,4 +51,43 @@ TEST(HugePageAllocator, VectorKeepsItsContentsAcrossTheSmallToLargeThreshold) {
   v.shrink_to_fit();
   EXPECT_EQ(std::accumulate(copy.begin(), copy.begin() + 4, uint64_t(0)),
             uint64_t(0) + 0u + 2654435761u + uint32_t(2 * 2654435761u) + uint32_t(3 * 2654435761u));
+}
+
+// A watch session keeps freed blocks for the next evaluation. A block handed out again holds what its
+// last user wrote; a vector over it still holds exactly the values it was given, as over a fresh block.
+TEST(HugePageAllocator, KeptBlocksAreHandedOutAgainAndVectorsOverThemHoldTheirOwnValues) {
+  if (!texgraph::huge_pages::enabled()) GTEST_SKIP() << "built with AddressSanitizer: operator new only";
+  namespace hp = texgraph::huge_pages;
+  hp::keep_freed_blocks(size_t(64) << 20);
+  const size_t n = ((size_t(3) << 20) + 12) / sizeof(float);  // rounds up to 4 MiB
+  const float* block = nullptr;
+  {
+    HugePageVector<float> dirty(n);
+    std::iota(dirty.begin(), dirty.end(), 1.f);
+    block = dirty.data();
+  }
+  EXPECT_EQ(hp::kept_bytes(), size_t(4) << 20);
+  {
+    HugePageVector<float> zeros(n);  // value-initialised over the dirty block
+    EXPECT_EQ(zeros.data(), block);
+    EXPECT_EQ(hp::kept_bytes(), 0u);
+    EXPECT_EQ(std::count(zeros.begin(), zeros.end(), 0.f), std::ptrdiff_t(n));
+  }
+  {
+    HugePageVector<float> filled(n, 2.5f);
+    EXPECT_EQ(filled.data(), block);
+    EXPECT_EQ(std::count(filled.begin(), filled.end(), 2.5f), std::ptrdiff_t(n));
+  }
+  {
+    HugePageVector<float> other(n / 2);  // 2 MiB: a block of another size is a new mapping
+    EXPECT_NE(other.data(), block);
+    EXPECT_EQ(std::count(other.begin(), other.end(), 0.f), std::ptrdiff_t(n / 2));
+  }
+  EXPECT_EQ(hp::kept_bytes(), size_t(6) << 20);
+  hp::keep_freed_blocks(size_t(3) << 20);  // the oldest go first: the 4 MiB block
+  EXPECT_EQ(hp::kept_bytes(), size_t(2) << 20);
+  hp::keep_freed_blocks(0);
+  EXPECT_EQ(hp::kept_bytes(), 0u);
+  { HugePageVector<float> gone(n); }
+  EXPECT_EQ(hp::kept_bytes(), 0u);  // without a pool, freed blocks are unmapped
 }

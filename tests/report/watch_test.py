@@ -132,5 +132,56 @@ with tempfile.TemporaryDirectory() as d:
     proc.send_signal(signal.SIGINT)
     check(proc.wait(timeout=30) == 130, "Ctrl-C ends the session with exit code 130")
 
+
+# An image graph through a session with a disk cache: images large enough for the reused blocks (freed by
+# the values a change supersedes), outputs written without an fsync, the cache written while waiting.
+# Each evaluation's files must be the bytes a new process writes for the same values, and after Ctrl-C a
+# new process finds every value in the disk cache.
+def image_graph():
+    return {
+        "texgraph": 1,
+        "parameters": {"radius": {"default": 2, "bind": ["blur.radius"]}},
+        "nodes": {
+            "base": {"type": "image.read", "params": {"path": "builtin:painted_metal", "resolution": [512, 512]}},
+            "blur": {"type": "filter.box", "inputs": {"image": "base"}},
+            "write_png": {"type": "image.write", "inputs": {"image": "blur"}, "params": {"path": "blur.png"}},
+            "write_exr": {"type": "image.write", "inputs": {"image": "blur"}, "params": {"path": "blur.exr"}},
+        },
+        "outputs": ["write_png", "write_exr"],
+    }
+
+
+def read_bytes(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+with tempfile.TemporaryDirectory() as d:
+    g, params, out, cache = (os.path.join(d, n) for n in ("g.json", "params.json", "out", "cache"))
+    write(g, json.dumps(image_graph()))
+    write(params, json.dumps({"radius": 1}))
+    proc = subprocess.Popen([GRAPHRUN, g, "--watch", "--set-file", params, "--out", out, "--cache", cache,
+                             "--threads", "2"], stderr=subprocess.PIPE, text=True)
+    lines = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(l.rstrip("\n")) for l in proc.stderr], daemon=True).start()
+    next_evaluation()
+    for radius in (3, 5, 3, 7):
+        write(params, json.dumps({"radius": radius}))
+        next_evaluation()
+        fresh = os.path.join(d, "fresh-%d" % radius)
+        subprocess.run([GRAPHRUN, g, "--set", "radius=%d" % radius, "--out", fresh, "--no-cache", "-q",
+                        "--threads", "1"], check=True)
+        same = all(read_bytes(os.path.join(out, n)) == read_bytes(os.path.join(fresh, n)) for n in ("blur.png", "blur.exr"))
+        check(same, "radius %d in the session: the bytes a new process writes" % radius)
+    proc.send_signal(signal.SIGINT)
+    check(proc.wait(timeout=30) == 130, "Ctrl-C ends the image session with exit code 130")
+    stats = os.path.join(d, "stats.json")
+    subprocess.run([GRAPHRUN, g, "--set-file", params, "--out", out, "--cache", cache, "-q", "--stats-json", stats],
+                   check=True)
+    with open(stats) as f:
+        computed = [n["id"] for n in json.load(f)["nodes"] if n["cache"] == "computed"]
+    check(computed == [], "after the session a new process finds every value cached: computed %s" % computed)
+    check(not any(n.startswith(".") for n in os.listdir(out)), "no temporary file is left in --out")
+
 print("%d failed" % len(failures) if failures else "watch checks passed")
 sys.exit(1 if failures else 0)

@@ -117,7 +117,7 @@ std::string join(const std::set<std::string>& names) {
 }
 
 // Freed large blocks a session keeps for the next evaluation's images and histograms: an eighth of what a
-// node may allocate, at most 1 GiB (the default graph frees about NNN MiB per threshold change).
+// node may allocate, at most 1 GiB.
 size_t pool_bytes(const texgraph::EvalOptions& options) {
   const uint64_t budget =
       options.max_memory_bytes ? options.max_memory_bytes : texgraph::default_max_memory();
