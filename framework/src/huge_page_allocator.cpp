@@ -86,7 +86,12 @@ void unmap(void* p, size_t bytes) {
   {
     std::lock_guard lock(pl.mutex);
     if (size <= pl.limit) {
-      pl.blocks.emplace_back(p, size);
+      try {
+        pl.blocks.emplace_back(p, size);
+      } catch (const std::bad_alloc&) {  // no room to note it: unmapped after all (deallocate is noexcept)
+        ::munmap(p, size);
+        return;
+      }
       pl.bytes += size;
       pl.trim(pl.limit);
       return;
