@@ -31,6 +31,7 @@ add_library(texgraph_framework OBJECT
   src/log.cpp
   src/version.cpp
   src/json_value.cpp
+  src/param_value.cpp
   src/part_set.cpp
   src/port_checks.cpp
   src/evaluate_async.cpp

@@ -10,11 +10,11 @@ TEXGRAPH_BEGIN_NAMESPACE
 
 GraphBuilder::GraphBuilder(std::filesystem::path base_dir, std::string name)
     : base_dir_(std::move(base_dir)), name_(std::move(name)) {
-  doc_ = {{"texgraph", kGraphFormatVersion}, {"nodes", json::object()}};
+  doc_ = {{"texgraph", kGraphFormatVersion}, {"nodes", ParamValue::object()}};
 }
 
-NodeRef GraphBuilder::add(const std::string& type, const json& params, const std::string& id_in) {
-  json& nodes = doc_["nodes"];
+NodeRef GraphBuilder::add(const std::string& type, const ParamValue& params, const std::string& id_in) {
+  ParamValue& nodes = doc_["nodes"];
   std::string id = id_in;
   if (id.empty()) {
     const std::string word = type.substr(type.rfind('.') + 1);
@@ -26,18 +26,18 @@ NodeRef GraphBuilder::add(const std::string& type, const json& params, const std
     throw GraphError({{name_, "", id, "", "node ids must match [A-Za-z_][A-Za-z0-9_]*"}});
   if (nodes.contains(id))
     throw GraphError({{name_, "", id, "", fmt::format("node '{}' already exists", id)}});
-  json node = {{"type", type}};
+  ParamValue node = {{"type", type}};
   if (!params.is_null() && !(params.is_object() && params.empty())) node["params"] = params;
   nodes[id] = std::move(node);
   return {id, ""};
 }
 
 void GraphBuilder::connect(const NodeRef& from, const NodeRef& to, const std::string& to_port) {
-  json& nodes = doc_["nodes"];
+  ParamValue& nodes = doc_["nodes"];
   for (const NodeRef* r : {&from, &to})
     if (!nodes.contains(r->id))
       throw GraphError({{name_, "", r->id, "", fmt::format("connect: no node '{}' in this builder", r->id)}});
-  json& target = nodes[to.id];
+  ParamValue& target = nodes[to.id];
   const NodeType* type = find_node_type(target["type"].get<std::string>());
   std::string port = to_port;
   const PortSpec* spec = nullptr;
@@ -53,11 +53,11 @@ void GraphBuilder::connect(const NodeRef& from, const NodeRef& to, const std::st
                                    target["type"].get<std::string>())}});
   }
   // An unknown port is left for build(), which reports it like a file's, with a did-you-mean.
-  json& inputs = target["inputs"];
-  if (inputs.is_null()) inputs = json::object();
+  ParamValue& inputs = target["inputs"];
+  if (inputs.is_null()) inputs = ParamValue::object();
   const std::string source = from.source();
   if (spec && spec->multi) {
-    if (!inputs.contains(port)) inputs[port] = json::array();
+    if (!inputs.contains(port)) inputs[port] = ParamValue::array();
     inputs[port].push_back(source);
   } else if (inputs.contains(port)) {
     throw GraphError(
@@ -68,10 +68,10 @@ void GraphBuilder::connect(const NodeRef& from, const NodeRef& to, const std::st
   }
 }
 
-void GraphBuilder::parameter(const std::string& name, const json& default_value,
+void GraphBuilder::parameter(const std::string& name, const ParamValue& default_value,
                              const std::vector<std::string>& bind, const std::string& doc,
-                             const json& extra) {
-  json p = {{"default", default_value}, {"bind", bind}};
+                             const ParamValue& extra) {
+  ParamValue p = {{"default", default_value}, {"bind", bind}};
   if (!doc.empty()) p["doc"] = doc;
   if (extra.is_object())
     for (auto& [k, v] : extra.items()) p[k] = v;
@@ -88,11 +88,11 @@ void GraphBuilder::document(const NodeRef& node, const std::string& doc) {
 }
 
 void GraphBuilder::output(const NodeRef& node) {
-  if (!doc_.contains("outputs")) doc_["outputs"] = json::array();
+  if (!doc_.contains("outputs")) doc_["outputs"] = ParamValue::array();
   doc_["outputs"].push_back(node.id);
 }
 
-json GraphBuilder::to_json() const { return doc_; }
+ParamValue GraphBuilder::to_json() const { return doc_; }
 
 Graph GraphBuilder::build() const { return Graph::load_string(doc_.dump(), base_dir_, name_); }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "texgraph/graph.h"
+#include "texgraph/json.h"
 #include "texgraph/registry.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
@@ -48,7 +49,7 @@ class GraphLoader {
     }
     check_keys(doc, {"texgraph", "description", "parameters", "nodes", "outputs"}, "", "", "top-level");
     for (auto& [k, v] : doc.items())
-      if (!k.empty() && k[0] == '_') g_.tool_keys_[k] = v;
+      if (!k.empty() && k[0] == '_') g_.tool_keys_[k] = to_param_value(v);
     if (!doc.contains("texgraph")) {
       error("/texgraph", "", "", "missing \"texgraph\": 1 (the format version)");
     } else if (!doc["texgraph"].is_number_integer()) {
@@ -102,7 +103,7 @@ class GraphLoader {
       }
       if (n.contains("params")) {
         if (n["params"].is_object())
-          inst.params = n["params"];
+          inst.params = to_param_value(n["params"]);
         else
           error(ptr + "/params", id, "", "\"params\" must be an object");
       }
@@ -156,7 +157,7 @@ class GraphLoader {
       if (!p.contains("default"))
         error(ptr + "/default", "", name, "a parameter needs a \"default\"");
       else
-        gp.default_value = gp.value = p["default"];
+        gp.default_value = gp.value = to_param_value(p["default"]);
       if (p.contains("bind")) {
         const json& b = p["bind"];
         auto add = [&, &name = name](const json& e) {
@@ -181,7 +182,7 @@ class GraphLoader {
       }
       if (p.contains("enum")) {
         if (p["enum"].is_array())
-          for (auto& e : p["enum"]) gp.choices.push_back(e);
+          for (auto& e : p["enum"]) gp.choices.push_back(to_param_value(e));
         else
           error(ptr + "/enum", "", name, "\"enum\" must be an array");
       }
@@ -278,7 +279,7 @@ static std::pair<size_t, size_t> line_and_column(const std::string& text, size_t
 // A graph with structural problems (a misspelt key, a node that is not an object) is not returned, but
 // what could be loaded is still resolved, so one run reports every problem instead of one kind per fix.
 // Left out: problems of nodes already reported, and references to nodes that could not be loaded.
-void Graph::add_semantic_problems(const Graph& g, const json& doc, std::vector<Diagnostic>& diags) {
+static void add_semantic_problems(const Graph& g, const json& doc, std::vector<Diagnostic>& diags) {
   // "/nodes/x/params/y" -> "/nodes/x": the object a diagnostic is about.
   auto owner = [](const std::string& pointer) {
     size_t second = pointer.find('/', 1);
@@ -293,9 +294,9 @@ void Graph::add_semantic_problems(const Graph& g, const json& doc, std::vector<D
   }
   if (doc.is_object() && doc.contains("nodes") && doc["nodes"].is_object())
     for (auto& [id, _] : doc["nodes"].items())
-      if (!g.nodes_.count(id)) dropped.insert(id);
+      if (!g.nodes().count(id)) dropped.insert(id);
   try {
-    (void)g.resolve(g.base_dir_ / "out", /*allow_outside_out=*/true);  // --out is not known yet
+    (void)g.resolve(g.base_dir() / "out", /*allow_outside_out=*/true);  // --out is not known yet
   } catch (const GraphError& e) {
     for (const Diagnostic& d : e.diagnostics()) {
       if (reported.count(d.node) || reported_owners.count(owner(d.pointer)) || d.pointer == "/outputs")
@@ -360,11 +361,11 @@ Graph Graph::load_file(const std::filesystem::path& path) {
   return load_string(ss.str(), abs.parent_path(), path.string());
 }
 
-json Graph::parse_set_value(const std::string& text) {
+ParamValue Graph::parse_set_value(const std::string& text) {
   if (excessive_nesting_at(text) != std::string::npos)
     throw GraphError({{"--set", "", "", "", fmt::format("value nested more than {} levels", kMaxJsonDepth)}});
   try {
-    return json::parse(text);
+    return to_param_value(json::parse(text));
   } catch (const json::out_of_range& e) {
     throw GraphError(
         {{"--set", "", "", "",
@@ -376,13 +377,13 @@ json Graph::parse_set_value(const std::string& text) {
     } catch (const json::type_error&) {
       throw GraphError({{"--set", "", "", "", "the value is not valid UTF-8 text"}});
     }
-    return bare;
+    return to_param_value(bare);
   }
 }
 
-void Graph::set(const std::string& name, const json& value) { set(name, value, file_); }
+void Graph::set(const std::string& name, const ParamValue& value) { set(name, value, file_); }
 
-void Graph::set(const std::string& name, const json& value, const std::string& origin) {
+void Graph::set(const std::string& name, const ParamValue& value, const std::string& origin) {
   auto dot = name.find('.');
   if (dot == std::string::npos) {
     auto it = parameters_.find(name);
@@ -418,7 +419,7 @@ void Graph::set_assignment(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw GraphError({{"--set", "", "", "", fmt::format("'{}' is not NAME=VALUE", assignment)}});
   std::string name = assignment.substr(0, eq);
-  json value;
+  ParamValue value;
   try {
     value = parse_set_value(assignment.substr(eq + 1));
   } catch (const GraphError& e) {

@@ -35,10 +35,10 @@ const char* param_type_name(ParamType t) {
   return "?";
 }
 
-const json& ParamView::raw(const std::string& name) const {
-  auto it = params_.find(name);
-  if (it == params_.end()) throw NodeError(name, "param is not set (node type declares no default)");
-  return *it;
+const ParamValue& ParamView::raw(const std::string& name) const {
+  const ParamValue* v = params_.find(name);
+  if (!v) throw NodeError(name, "param is not set (node type declares no default)");
+  return *v;
 }
 
 void ParamView::throw_unknown_choice(const std::string& name, const std::string& value) const {
@@ -51,12 +51,12 @@ void ParamView::throw_unknown_choice(const std::string& name, const std::string&
 }
 
 std::pair<int64_t, int64_t> ParamView::get_int_pair(const std::string& name) const {
-  const json& v = raw(name);
+  const ParamValue& v = raw(name);
   return {v.at(0).get<int64_t>(), v.at(1).get<int64_t>()};
 }
 
 std::vector<double> ParamView::get_floats(const std::string& name) const {
-  const json& v = raw(name);
+  const ParamValue& v = raw(name);
   std::vector<double> out;
   if (v.is_number()) return {v.get<double>()};
   for (auto& e : v) out.push_back(e.get<double>());
@@ -64,7 +64,7 @@ std::vector<double> ParamView::get_floats(const std::string& name) const {
 }
 
 std::vector<std::string> ParamView::get_strings(const std::string& name) const {
-  const json& v = raw(name);
+  const ParamValue& v = raw(name);
   if (v.is_string()) return {v.get<std::string>()};
   std::vector<std::string> out;
   for (auto& e : v) out.push_back(e.get<std::string>());

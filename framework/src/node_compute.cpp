@@ -16,7 +16,7 @@ std::string human_bytes(double b) {
                                  : fmt::format("{:.1f} MiB", b / double(1ull << 20));
 }
 
-void make_output_folders(const NodeSpec& spec, const json& params, const ResolvedGraph& g) {
+void make_output_folders(const NodeSpec& spec, const ParamValue& params, const ResolvedGraph& g) {
   std::filesystem::create_directories(g.out_dir);
   for (auto& p : spec.params)
     if (p.type == ParamType::OutputPath && params.contains(p.name))
@@ -26,8 +26,8 @@ void make_output_folders(const NodeSpec& spec, const json& params, const Resolve
 
 }  // namespace
 
-NodeComputeContext::NodeComputeContext(EvalNode& self, const EvalNodes& all, EvalRun& run, const json& params,
-                                       size_t part, size_t part_count)
+NodeComputeContext::NodeComputeContext(EvalNode& self, const EvalNodes& all, EvalRun& run,
+                                       const ParamValue& params, size_t part, size_t part_count)
     : self_(self),
       all_(all),
       run_(run),
@@ -170,7 +170,7 @@ std::map<std::string, ValuePtr> compute_node(EvalNode& n, const EvalNodes& all, 
   for (auto& o : spec.outputs) sets[o.name] = std::make_shared<PartSet>();
   for (size_t k = 0; k < parts->parts.size(); ++k) {
     const PartSet::Part& part = parts->parts[k];
-    json params = n.node->params;
+    ParamValue params = n.node->params;
     for (auto& p : spec.params)
       if (p.type == ParamType::OutputPath && params.contains(p.name) && params[p.name].is_string()) {
         const std::filesystem::path path = params[p.name].get<std::string>();

@@ -17,7 +17,7 @@ TEXGRAPH_BEGIN_NAMESPACE
 class NodeComputeContext final : public ComputeContext {
  public:
   static constexpr size_t kWhole = SIZE_MAX;
-  NodeComputeContext(EvalNode& self, const EvalNodes& all, EvalRun& run, const json& params,
+  NodeComputeContext(EvalNode& self, const EvalNodes& all, EvalRun& run, const ParamValue& params,
                      size_t part = kWhole, size_t part_count = 1);
 
   const ParamView& params() const override { return view_; }

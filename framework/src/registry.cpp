@@ -8,6 +8,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "texgraph/json.h"
+
 TEXGRAPH_BEGIN_NAMESPACE
 namespace {
 struct NodeRegistry {
@@ -72,7 +74,7 @@ json param_schema(const ParamSpec& p) {
       break;
   }
   s["description"] = p.doc;
-  if (!p.default_value.is_null()) s["default"] = p.default_value;
+  if (!p.default_value.is_null()) s["default"] = to_json(p.default_value);
   return s;
 }
 }  // namespace
@@ -188,7 +190,7 @@ std::string describe_node_type(const NodeType& t) {
   return out;
 }
 
-json graph_json_schema() {
+ParamValue graph_json_schema() {
   json node_variants = json::array();
   for (const NodeType* t : all_node_types()) {
     const NodeSpec& s = t->spec;
@@ -240,21 +242,22 @@ json graph_json_schema() {
                       {"enum", {{"type", "array"}}}}},
                     {"patternProperties", {{"^_", json::object()}}},
                     {"additionalProperties", false}};
-  return {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
-          {"title", "texgraph graph file (format 1)"},
-          {"type", "object"},
-          {"required", {"texgraph", "nodes"}},
-          {"properties",
-           {{"texgraph", {{"const", 1}}},
-            {"description", {{"type", "string"}}},
-            {"parameters", {{"type", "object"}, {"additionalProperties", parameter}}},
-            {"nodes",
-             {{"type", "object"},
-              {"propertyNames", {{"pattern", "^[A-Za-z_][A-Za-z0-9_]*$"}}},
-              {"additionalProperties", node}}},
-            {"outputs", {{"type", "array"}, {"items", {{"type", "string"}}}}}}},
-          {"patternProperties", {{"^_", json::object()}}},
-          {"additionalProperties", false}};
+  const json schema = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+                       {"title", "texgraph graph file (format 1)"},
+                       {"type", "object"},
+                       {"required", {"texgraph", "nodes"}},
+                       {"properties",
+                        {{"texgraph", {{"const", 1}}},
+                         {"description", {{"type", "string"}}},
+                         {"parameters", {{"type", "object"}, {"additionalProperties", parameter}}},
+                         {"nodes",
+                          {{"type", "object"},
+                           {"propertyNames", {{"pattern", "^[A-Za-z_][A-Za-z0-9_]*$"}}},
+                           {"additionalProperties", node}}},
+                         {"outputs", {{"type", "array"}, {"items", {{"type", "string"}}}}}}},
+                       {"patternProperties", {{"^_", json::object()}}},
+                       {"additionalProperties", false}};
+  return to_param_value(schema);
 }
 
 std::string first_sentence(const std::string& doc) {

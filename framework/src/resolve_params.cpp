@@ -23,28 +23,30 @@ bool inside(const std::filesystem::path& path, const std::filesystem::path& dir)
 // A graph parameter's value against its range and choices.
 void check_parameter(const std::string& name, const GraphParameter& gp, const std::string& pfile,
                      const std::string& pptr, std::vector<Diagnostic>& diags) {
-  if ((gp.min || gp.max) && gp.value.is_number()) {
-    double x = gp.value.get<double>();
+  const json value = to_json(gp.value);
+  if ((gp.min || gp.max) && value.is_number()) {
+    double x = value.get<double>();
     if (!std::isfinite(x) || (gp.min && x < *gp.min) || (gp.max && x > *gp.max))
       diags.push_back({pfile, pptr, "", name,
-                       fmt::format("parameter '{}' = {} is outside [{}, {}]", name, short_dump(gp.value),
+                       fmt::format("parameter '{}' = {} is outside [{}, {}]", name, short_dump(value),
                                    gp.min ? fmt::format("{}", *gp.min) : "-inf",
                                    gp.max ? fmt::format("{}", *gp.max) : "inf")});
   }
   if (!gp.choices.empty() && std::find(gp.choices.begin(), gp.choices.end(), gp.value) == gp.choices.end())
     diags.push_back({pfile, pptr, "", name,
-                     fmt::format("parameter '{}' must be one of {}, got {}", name, json(gp.choices).dump(),
-                                 short_dump(gp.value))});
+                     fmt::format("parameter '{}' must be one of {}, got {}", name,
+                                 ParamValue(gp.choices).dump(), short_dump(value))});
 }
 
 }  // namespace
 
 MergedParams merge_params(const ResolveInput& in, const std::map<std::string, GraphParameter>& parameters,
-                          const json& set_node_params, const std::map<std::string, std::string>& set_origins,
+                          const ParamValue& set_node_params,
+                          const std::map<std::string, std::string>& set_origins,
                           std::vector<Diagnostic>& diags) {
   MergedParams m;
   for (auto& [id, n] : in.nodes) {
-    m.params[id] = n.params;
+    m.params[id] = to_json(n.params);
     for (auto& [k, _] : n.params.items())
       m.origin[id][k] = {in.file, "/nodes/" + id + "/params/" + json_pointer_token(k)};
   }
@@ -68,14 +70,14 @@ MergedParams merge_params(const ResolveInput& in, const std::map<std::string, Gr
         continue;
       }
       if (refused) continue;
-      m.params[node][param] = gp.value;
+      m.params[node][param] = to_json(gp.value);
       m.origin[node][param] = {pfile, from_set ? "" : fmt::format("/parameters/{}", json_pointer_token(name)),
                                from_set};
     }
   }
   for (auto& [node, ps] : set_node_params.items())
     for (auto& [param, v] : ps.items()) {
-      m.params[node][param] = v;
+      m.params[node][param] = to_json(v);
       const auto set_by = set_origins.find(node + "." + param);
       m.origin[node][param] = {set_by != set_origins.end() ? set_by->second : in.file, "", true};
     }
@@ -126,7 +128,7 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
       diags.push_back({in.file, "/nodes/" + id + "/params", id, p.name,
                        fmt::format("required param '{}' is missing", p.name)});
     else
-      resolved[p.name] = p.default_value;
+      resolved[p.name] = to_json(p.default_value);
   }
   // Paths: inputs against the graph's folder, outputs against --out (and kept inside it).
   for (auto& p : spec.params) {
@@ -162,7 +164,7 @@ void resolve_node_params(const ResolveInput& in, const NodeInstance& n, const Me
                          rg.out_dir.string(), fp.string())});
     }
   }
-  rn.params = resolved;
+  rn.params = to_param_value(resolved);
   if (spec.check_params && diags.size() == node_problems_before) {
     try {
       spec.check_params(ParamView(rn.params, spec, id));

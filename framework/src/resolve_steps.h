@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "texgraph/graph.h"
+#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 
@@ -31,7 +32,8 @@ struct ResolveInput {
 };
 
 MergedParams merge_params(const ResolveInput& in, const std::map<std::string, GraphParameter>& parameters,
-                          const json& set_node_params, const std::map<std::string, std::string>& set_origins,
+                          const ParamValue& set_node_params,
+                          const std::map<std::string, std::string>& set_origins,
                           std::vector<Diagnostic>& diags);
 
 // A node's params: checked against the spec, defaults filled, InputPaths against the graph's folder

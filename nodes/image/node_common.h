@@ -58,22 +58,24 @@ inline constexpr std::pair<int, int> kDefaultMapSize{1024, 1024};
 
 // A 'resolution' param that may also be "auto" (the maps follow another image's size).
 inline ParamSpec auto_resolution_spec(const std::string& doc) {
-  return {
-      .name = "resolution", .type = ParamType::Json, .default_value = json::array({1024, 1024}), .doc = doc};
+  return {.name = "resolution",
+          .type = ParamType::Json,
+          .default_value = ParamValue::array({1024, 1024}),
+          .doc = doc};
 }
 
 inline bool resolution_is_auto(const ParamView& p) {
-  const json& v = p.raw("resolution");
+  const ParamValue& v = p.raw("resolution");
   return v.is_string() && v.get<std::string>() == "auto";
 }
 
 // Validation of such a param (NodeSpec::check_params), so a bad value is refused before anything runs.
 inline void check_auto_resolution(const ParamView& p) {
   if (resolution_is_auto(p)) return;
-  const json& v = p.raw("resolution");
+  const ParamValue& v = p.raw("resolution");
   if (!v.is_array() || v.size() != 2 || !v[0].is_number_integer() || !v[1].is_number_integer())
     throw NodeError("resolution", "expected [width, height] (two integers) or \"auto\", got " + v.dump());
-  for (const json& e : v) {
+  for (const ParamValue& e : v) {
     if (e.get<int64_t>() < 1)
       throw NodeError("resolution", std::to_string(e.get<int64_t>()) + " is below the minimum 1");
     if (e.get<int64_t>() > 65536)

@@ -26,7 +26,7 @@ NodeSpec spec() {
       .params = histogram_param_specs(
           {{.name = "parts",
             .type = ParamType::StringList,
-            .default_value = json::array(),
+            .default_value = ParamValue::array(),
             .doc = "the shards' partial-sum files, in shard order"},
            {.name = "digest",
             .type = ParamType::String,

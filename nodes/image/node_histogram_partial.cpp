@@ -23,7 +23,7 @@ NodeSpec spec() {
       .outputs = {{.name = "partial", .type = "histogram_partial", .doc = "the shard's sums, mergeable"}},
       .params = histogram_param_specs({{.name = "shard",
                                         .type = ParamType::IntPair,
-                                        .default_value = json::array({0, 1}),
+                                        .default_value = ParamValue::array({0, 1}),
                                         .doc = "[K, N]: shard K (0-based) of N",
                                         .min = 0.0,
                                         .max = 1e9}}),

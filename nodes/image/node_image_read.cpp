@@ -40,7 +40,7 @@ NodeSpec spec() {
                      "differ from it); \"auto\": builtin textures at 1024x1024, files as they are"),
                  {.name = "channels",
                   .type = ParamType::StringList,
-                  .default_value = json::array(),
+                  .default_value = ParamValue::array(),
                   .doc = "channels to keep, by name (R, A) or index; empty = all"}},
       // <UDIM> paths are not single files: their tiles' sizes and times go into the cache key.
       .hash_extra =

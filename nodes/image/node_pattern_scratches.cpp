@@ -187,7 +187,7 @@ NodeSpec spec() {
             check_auto_resolution(p);
             const bool world = p.get_enum("units", kWorldUnits);
             for (const char* name : {"length", "width", "spacing"}) {
-              const json& v = p.raw(name);
+              const ParamValue& v = p.raw(name);
               if (!world && !v.is_number())
                 throw NodeError(name, "with units = uv expected a number (UV units), got " + v.dump());
               const Length l = parse_length(v, name);

@@ -28,7 +28,7 @@ NodeSpec spec() {
       .outputs = {{.name = "image", .type = "image", .doc = "mask or island ids (data)"}},
       .params = {{.name = "resolution",
                   .type = ParamType::IntPair,
-                  .default_value = json::array({1024, 1024}),
+                  .default_value = ParamValue::array({1024, 1024}),
                   .doc = "[width, height] of each tile",
                   .min = 1.0,
                   .max = 65536.0},

@@ -28,7 +28,7 @@ double diagonal(const std::vector<glm::vec3>& pts) {
 
 }  // namespace
 
-double threshold_in_scene_units(const json& value, const Samples& samples) {
+double threshold_in_scene_units(const ParamValue& value, const Samples& samples) {
   const Length length = parse_length(value, "threshold");
   return to_scene_units(length, samples.metres_per_unit(), "threshold");
 }

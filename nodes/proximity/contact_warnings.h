@@ -14,7 +14,7 @@ namespace proximity {
 
 // The threshold param (a number in scene units or a length such as "2mm") in scene units, converted
 // with the scene's declared unit. Throws NodeError("threshold", ...).
-double threshold_in_scene_units(const json& value, const Samples& samples);
+double threshold_in_scene_units(const ParamValue& value, const Samples& samples);
 // min_speed < 0 means automatic: 1% of the threshold per second, which drops parts moving rigidly
 // together (their relative speed is float noise) and keeps anything that really slides.
 float effective_min_speed(double min_speed, double threshold);

@@ -30,7 +30,7 @@ std::vector<ParamSpec> proximity_params(const ProximityParamDocs& docs, std::vec
 }
 
 void check_proximity_params(const ParamView& p) {
-  const json& t = p.raw("threshold");
+  const ParamValue& t = p.raw("threshold");
   if (t.is_number() && t.get<double>() < 0)
     throw NodeError("threshold", t.dump() + " is below the minimum 0");
   parse_length(t, "threshold");

@@ -40,7 +40,7 @@ NodeSpec spec() {
           },
           {{.name = "resolution",
             .type = ParamType::IntPair,
-            .default_value = json::array({1024, 1024}),
+            .default_value = ParamValue::array({1024, 1024}),
             .doc = "[width, height] of the texel grid per UDIM tile",
             .min = 1.0,
             .max = 65535.0}}),

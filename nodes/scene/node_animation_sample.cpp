@@ -45,7 +45,7 @@ NodeSpec spec() {
             .doc = "scratchee part(s), selectors as for scratcher"},
            {.name = "pairs",
             .type = ParamType::StringList,
-            .default_value = json::array(),
+            .default_value = ParamValue::array(),
             .doc = "explicit pairs 'SCRATCHER>SCRATCHEE' (selectors); when given, scratcher and scratchee "
                    "are ignored"},
            {.name = "frames",
@@ -117,7 +117,7 @@ scene::SampleSettings settings_from(const ParamView& p) {
   s.scratcher = p.get_strings("scratcher");
   s.scratchee = p.get_strings("scratchee");
   s.pairs = p.get_strings("pairs");
-  const json& frames = p.raw("frames");
+  const ParamValue& frames = p.raw("frames");
   if (frames.is_string() && frames.get<std::string>() == "auto") {
     s.frames_auto = true;
   } else if (frames.is_array() && frames.size() == 2 && frames[0].is_number_integer() &&
@@ -130,7 +130,7 @@ scene::SampleSettings settings_from(const ParamView& p) {
   s.fps = p.get_float("fps");
   s.sampling = p.get_enum("sampling", scene::kSamplingModes);
   s.density = p.get_float("density");
-  const json& threshold = p.raw("threshold");
+  const ParamValue& threshold = p.raw("threshold");
   if (!(threshold.is_number() && threshold.get<double>() == 0))
     s.threshold = parse_length(threshold, "threshold");
   s.spacing = p.get_float("spacing");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "scene/scene_model.h"
+#include "texgraph/json.h"
 #include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

@@ -31,7 +31,7 @@ NodeSpec spec() {
       .outputs = {{.name = "image", .type = "image", .doc = "the gradient"}},
       .params = {{.name = "resolution",
                   .type = ParamType::IntPair,
-                  .default_value = json::array({8, 8}),
+                  .default_value = ParamValue::array({8, 8}),
                   .doc = "[width, height]",
                   .min = 1.0,
                   .max = 65536.0},

@@ -20,7 +20,7 @@ NodeSpec spec() {
       .outputs = {{.name = "value", .type = "number", .doc = "the number in the file"}},
       .params = {{.name = "path",
                   .type = ParamType::InputPath,
-                  .default_value = json(),
+                  .default_value = ParamValue(),
                   .doc = "text file holding one number"}},
   };
 }

@@ -1,7 +1,7 @@
 # Embedding tests. They link the shared libtexgraph only and include only <texgraph/...> headers,
 # as a host application does (not texgraph_add_test, which links the framework objects directly).
 add_executable(api_tests api_eval_test.cpp api_host_node_test.cpp api_cancel_test.cpp api_errors_test.cpp
-  api_log_test.cpp api_callbacks_test.cpp api_host_errors_test.cpp api_builder_test.cpp api_shared_work_test.cpp host_nodes.cpp)
+  api_log_test.cpp api_callbacks_test.cpp api_host_errors_test.cpp api_builder_test.cpp api_shared_work_test.cpp api_param_value_test.cpp host_nodes.cpp)
 target_link_libraries(api_tests PRIVATE texgraph GTest::gtest GTest::gtest_main)
 target_compile_options(api_tests PRIVATE ${TEXGRAPH_WARNINGS})
 target_compile_definitions(api_tests PRIVATE TEXGRAPH_GRAPHRUN="$<TARGET_FILE:graphrun>"
@@ -50,6 +50,13 @@ set_tests_properties(api_install PROPERTIES TIMEOUT 600 LABELS "api;install")
 add_test(NAME api_exported_symbols
   COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:texgraph> -P ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.cmake)
 set_tests_properties(api_exported_symbols PROPERTIES TIMEOUT 60 LABELS api)
+
+# The installed headers include no third-party header but glm's (texgraph/json.h and json_value.h, which
+# bring nlohmann::json on purpose, aside): one compilation of them all with g++ -H.
+add_test(NAME api_public_headers
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/public_headers_check.py ${CMAKE_CXX_COMPILER}
+    ${PROJECT_SOURCE_DIR}/framework/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/domain/include)
+set_tests_properties(api_public_headers PROPERTIES TIMEOUT 120 LABELS api)
 
 # Prints an image evaluated through the C++ API, for the Python tests to compare pixels with.
 add_executable(api_dump_image dump_image.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "api_support.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace {

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "api_support.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace {

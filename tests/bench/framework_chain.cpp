@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace {

@@ -46,6 +46,7 @@
 #include "scene_files.h"
 #include "test_meshes.h"
 #include "test_samples.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 using namespace texgraph;

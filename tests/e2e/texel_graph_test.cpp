@@ -7,6 +7,7 @@
 
 #include "e2e_support.h"
 #include "texgraph/export.h"
+#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace e2e {

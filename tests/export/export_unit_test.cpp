@@ -8,6 +8,7 @@
 #include "export/tangents.h"
 #include "export/vertex_wear.h"
 #include "texgraph/export.h"
+#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace gltf {

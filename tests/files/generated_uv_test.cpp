@@ -22,6 +22,7 @@
 #include "../scene/uv_test_meshes.h"
 #include "scene/lazy_samples.h"
 #include "scene_files.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

@@ -16,6 +16,7 @@
 #include "scene/lazy_samples.h"
 #include "scene/part_select.h"
 #include "scene/scene_load.h"
+#include "texgraph/json.h"
 #include "texgraph/node.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

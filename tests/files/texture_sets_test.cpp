@@ -15,6 +15,7 @@
 #include <iterator>
 
 #include "graphrun_support.h"
+#include "texgraph/json.h"
 #include "texgraph/part_set.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

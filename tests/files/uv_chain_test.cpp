@@ -27,6 +27,7 @@
 #include <map>
 
 #include "scene_files.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

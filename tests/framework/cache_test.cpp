@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "support.h"
+#include "texgraph/json.h"
 
 namespace {
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "support.h"
+#include "texgraph/json.h"
 
 namespace {
 

@@ -9,6 +9,7 @@
 
 #include "support.h"
 #include "texgraph/cache.h"
+#include "texgraph/json.h"
 
 namespace {
 

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "support.h"
+#include "texgraph/json.h"
 
 namespace {
 

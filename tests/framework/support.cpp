@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "texgraph/cache.h"
+#include "texgraph/json.h"
 
 extern char** environ;
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace tgtest {

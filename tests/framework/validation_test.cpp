@@ -6,6 +6,7 @@
 
 #include "support.h"
 #include "texgraph/export.h"
+#include "texgraph/json.h"
 
 namespace {
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "support.h"
+#include "texgraph/json.h"
 
 namespace {
 

@@ -10,6 +10,7 @@
 #include "texgraph/domain/contacts.h"
 #include "texgraph/domain/uv_layout.h"
 #include "texgraph/image.h"
+#include "texgraph/json.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;

@@ -8,6 +8,7 @@
 #include "test_samples.h"
 #include "texgraph/domain/contacts.h"
 #include "texgraph/domain/uv_layout.h"
+#include "texgraph/json.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;

@@ -5,6 +5,7 @@
 
 #include "test_support.h"
 #include "texgraph/export.h"
+#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace {

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "test_support.h"
+#include "texgraph/json.h"
 
 namespace {
 

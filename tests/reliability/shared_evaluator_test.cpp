@@ -7,6 +7,7 @@
 
 #include "test_support.h"
 #include "texgraph/cache.h"
+#include "texgraph/json.h"
 
 namespace {
 

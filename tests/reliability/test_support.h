@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace reltest {

@@ -1,5 +1,5 @@
 // The report's image statistics and previews against values worked out by hand, and what it writes.
-#include "thumbnail.h"
+#include "report.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,7 +10,8 @@
 #include <limits>
 #include <sstream>
 
-#include "report.h"
+#include "texgraph/json.h"
+#include "thumbnail.h"
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include "scene/scene_load.h"
 #include "scene/scene_model.h"
 #include "test_util.h"
+#include "texgraph/json.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;

@@ -6,6 +6,8 @@
 
 #include <fstream>
 
+#include "texgraph/json.h"
+
 namespace graphrun {
 namespace {
 

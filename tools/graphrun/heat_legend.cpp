@@ -30,7 +30,7 @@ const texgraph::ResolvedNode* heat_colormap_node(const texgraph::ResolvedGraph& 
 }
 
 template <class T>
-T param_or(const texgraph::json& params, const char* key, T fallback) {
+T param_or(const texgraph::ParamValue& params, const char* key, T fallback) {
   return params.contains(key) ? params[key].get<T>() : fallback;
 }
 

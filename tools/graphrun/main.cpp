@@ -18,6 +18,7 @@
 #include "report.h"
 #include "shard.h"
 #include "texgraph/atomic_file.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 #include "watch.h"
 #include "wedge.h"

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace graphrun {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "texgraph/hash.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 namespace graphrun {

@@ -41,7 +41,7 @@ void bind_builder(py::module_& m) {
       .def(
           "add",
           [](GraphBuilder& b, const std::string& type, py::object params, const std::string& id) {
-            return b.add(type, params.is_none() ? json::object() : to_json(params), id);
+            return b.add(type, params.is_none() ? ParamValue::object() : to_param(params), id);
           },
           py::arg("type"), py::arg("params") = py::none(), py::arg("id") = "",
           "adds a node (id: the type's last word, numbered when taken) and returns its NodeRef")
@@ -56,8 +56,8 @@ void bind_builder(py::module_& m) {
           "parameter",
           [](GraphBuilder& b, const std::string& name, py::handle default_value,
              std::vector<std::string> bind, const std::string& doc, py::object extra) {
-            b.parameter(name, to_json(default_value), bind, doc,
-                        extra.is_none() ? json::object() : to_json(extra));
+            b.parameter(name, to_param(default_value), bind, doc,
+                        extra.is_none() ? ParamValue::object() : to_param(extra));
           },
           py::arg("name"), py::arg("default"), py::arg("bind"), py::arg("doc") = "",
           py::arg("extra") = py::none(),

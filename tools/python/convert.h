@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "texgraph/json_value.h"
 #include "texgraph/texgraph.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
@@ -15,6 +16,9 @@ namespace py = pybind11;
 // py::type_error for anything else.
 json to_json(py::handle obj);
 py::object from_json(const json& j);
+// The same through texgraph's param values.
+inline ParamValue to_param(py::handle obj) { return to_param_value(to_json(obj)); }
+inline py::object from_json(const ParamValue& v) { return from_json(texgraph::to_json(v)); }
 
 // The Python class wrapping an image value (texgraph.Image).
 struct PyImage {

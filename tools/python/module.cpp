@@ -157,7 +157,7 @@ texgraph.Cancelled, with the messages graphrun prints. The GIL is released while
       .def(
           "set",
           [](Graph& g, const std::string& name, py::handle value) {
-            json v = to_json(value);
+            ParamValue v = to_param(value);
             py::gil_scoped_release release;
             g.set(name, v);
           },

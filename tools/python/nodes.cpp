@@ -80,7 +80,7 @@ ParamSpec param_spec(py::handle h) {
     auto d = h.cast<py::dict>();
     p.name = d["name"].cast<std::string>();
     p.type = param_type(get<std::string>(d, "type", "float"));
-    p.default_value = d.contains("default") ? to_json(d["default"]) : json();
+    p.default_value = d.contains("default") ? to_param(d["default"]) : ParamValue();
     p.doc = get<std::string>(d, "doc", "");
     if (d.contains("min") && !d["min"].is_none()) p.min = d["min"].cast<double>();
     if (d.contains("max") && !d["max"].is_none()) p.max = d["max"].cast<double>();
@@ -93,7 +93,7 @@ ParamSpec param_spec(py::handle h) {
     throw py::value_error("texgraph: a param is (name, type, default[, doc]) or a dict");
   p.name = t[0].cast<std::string>();
   p.type = param_type(t[1].cast<std::string>());
-  p.default_value = to_json(t[2]);
+  p.default_value = to_param(t[2]);
   p.doc = t.size() > 3 ? t[3].cast<std::string>() : "";
   return p;
 }

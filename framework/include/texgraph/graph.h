@@ -24,26 +24,26 @@ struct Source {
 struct NodeInstance {
   std::string id;
   std::string type;
-  json params = json::object();  // as written in the file (plus bound parameters and --set)
+  ParamValue params = ParamValue::object();  // as written in the file (plus bound parameters and --set)
   std::map<std::string, std::vector<Source>> inputs;
   std::string doc;
 };
 
 struct GraphParameter {
   std::string name;
-  json default_value;
-  json value;                     // default unless set
+  ParamValue default_value;
+  ParamValue value;               // default unless set
   std::vector<std::string> bind;  // "node.param"
   std::string doc;
   std::optional<double> min, max;
-  std::vector<json> choices;
+  std::vector<ParamValue> choices;
 };
 
 // A node after resolution: params complete (defaults filled, paths resolved) and validated.
 struct ResolvedNode {
   std::string id;
   const struct NodeType* type = nullptr;
-  json params;
+  ParamValue params;                                                // an object
   std::vector<std::pair<std::string, std::vector<Source>>> inputs;  // in the spec's port order
   std::vector<std::string> input_files;  // resolved InputPath files (not builtin), fingerprinted into the key
   Hash128 local_key;  // the node alone: type, version, identity, params, hash_extra (docs/architecture.md)
@@ -73,18 +73,18 @@ class Graph {
   const std::map<std::string, NodeInstance>& nodes() const { return nodes_; }
   const std::vector<std::string>& outputs() const { return outputs_; }
   // Top-level keys starting with '_' (free for comments and tools, e.g. graphrun's "_wedge").
-  const json& tool_keys() const { return tool_keys_; }
+  const ParamValue& tool_keys() const { return tool_keys_; }
 
   // Sets a graph parameter (NAME) or any node param (node.param). Throws GraphError if the name is unknown
   // (with a did-you-mean). Value types and ranges are checked by resolve(). Problems with the value are
   // reported against `origin` (Diagnostic::file); by default the graph's file. A relative InputPath set
   // here is relative to the working folder.
-  void set(const std::string& name, const json& value);
-  void set(const std::string& name, const json& value, const std::string& origin);
+  void set(const std::string& name, const ParamValue& value);
+  void set(const std::string& name, const ParamValue& value, const std::string& origin);
   // "NAME=VALUE" as given to graphrun's --set (and reported as "--set"): VALUE parsed as JSON, or taken as
   // a bare string if it is not JSON.
   void set_assignment(const std::string& assignment);
-  static json parse_set_value(const std::string& text);
+  static ParamValue parse_set_value(const std::string& text);
   // Restricts evaluation to these nodes (default: the graph's outputs).
   void set_outputs(std::vector<std::string> outputs);
 
@@ -92,7 +92,6 @@ class Graph {
   ResolvedGraph resolve(const std::filesystem::path& out_dir, bool allow_outside_out = false) const;
 
  private:
-  static void add_semantic_problems(const Graph& g, const json& doc, std::vector<Diagnostic>& diags);
   std::string file_;
   std::filesystem::path base_dir_;
   std::string description_;
@@ -100,10 +99,10 @@ class Graph {
   std::map<std::string, NodeInstance> nodes_;
   std::vector<std::string> outputs_;
   bool outputs_explicit_ = false;
-  json tool_keys_ = json::object();
-  json set_node_params_ = json::object();           // node.param overrides: {"node": {"param": value}}
-  std::map<std::string, std::string> set_origins_;  // NAME or node.param -> what set it, for messages
-  std::vector<Diagnostic> pending_;                 // problems found by set() that resolve() reports too
+  ParamValue tool_keys_ = ParamValue::object();
+  ParamValue set_node_params_ = ParamValue::object();  // node.param overrides: {"node": {"param": value}}
+  std::map<std::string, std::string> set_origins_;     // NAME or node.param -> what set it, for messages
+  std::vector<Diagnostic> pending_;                    // problems found by set() that resolve() reports too
   friend class GraphLoader;
 };
 

@@ -34,26 +34,29 @@ class GraphBuilder {
 
   // Adds a node; without an id it gets the type's last word ("filter.box" -> "box", then "box_2", ...).
   // Throws GraphError for an id already used or not of the form [A-Za-z_][A-Za-z0-9_]*.
-  NodeRef add(const std::string& type, const json& params = json::object(), const std::string& id = "");
+  NodeRef add(const std::string& type, const ParamValue& params = ParamValue::object(),
+              const std::string& id = "");
   // Connects `from` to the input `to_port` of `to` (empty: `to`'s first declared input). A multi input
   // collects every source connected to it, in order; connecting a single input twice is a GraphError.
   void connect(const NodeRef& from, const NodeRef& to, const std::string& to_port = "");
   // A graph parameter bound to node params ("node.param"), as in a file's "parameters".
-  void parameter(const std::string& name, const json& default_value, const std::vector<std::string>& bind,
-                 const std::string& doc = "", const json& extra = json::object());  // extra: min, max, enum
+  void parameter(const std::string& name, const ParamValue& default_value,
+                 const std::vector<std::string>& bind, const std::string& doc = "",
+                 const ParamValue& extra = ParamValue::object());  // extra: min, max, enum
   void describe(const std::string& description);
   void document(const NodeRef& node, const std::string& doc);  // a node's "doc"
   // The outputs to evaluate (default, as in a file without "outputs": every node nothing reads).
   void output(const NodeRef& node);
 
-  json to_json() const;
+  // The graph file's document (to_json().dump(2) is its text; texgraph/json.h converts it to nlohmann).
+  ParamValue to_json() const;
   // The graph, through the same loader as a file: every problem a file would have is a GraphError.
   Graph build() const;
 
  private:
   std::filesystem::path base_dir_;
   std::string name_;
-  json doc_;
+  ParamValue doc_;
 };
 
 TEXGRAPH_END_PUBLIC_NAMESPACE  // namespace texgraph

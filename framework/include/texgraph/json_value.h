@@ -1,7 +1,6 @@
 #pragma once
 // A JSON document flowing along an edge: reports, statistics, anything structured and small.
-#include <nlohmann/json.hpp>
-
+#include "texgraph/json.h"
 #include "texgraph/value.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE

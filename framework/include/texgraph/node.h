@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,11 +16,10 @@
 
 #include "texgraph/choice.h"
 #include "texgraph/errors.h"
+#include "texgraph/param_value.h"
 #include "texgraph/value.h"
 
 TEXGRAPH_BEGIN_PUBLIC_NAMESPACE
-
-using json = nlohmann::json;
 
 enum class ParamType {
   Bool,
@@ -46,7 +44,7 @@ const char* param_type_name(ParamType t);
 struct ParamSpec {
   std::string name{};
   ParamType type = ParamType::Float;
-  json default_value{};  // null means required
+  ParamValue default_value{};  // null means required
   std::string doc{};
   std::optional<double> min{}, max{};  // inclusive bounds for numbers and each element of pairs/lists
   std::vector<std::string> choices{};  // Enum
@@ -105,10 +103,10 @@ struct NodeSpec {
 // Read-only access to a node's resolved params (defaults filled in, paths resolved).
 class ParamView {
  public:
-  ParamView(const json& params, const NodeSpec& spec, std::string node_id)
+  ParamView(const ParamValue& params, const NodeSpec& spec, std::string node_id)
       : params_(params), spec_(spec), node_id_(std::move(node_id)) {}
-  const json& raw(const std::string& name) const;
-  bool has(const std::string& name) const { return params_.contains(name) && !params_[name].is_null(); }
+  const ParamValue& raw(const std::string& name) const;
+  bool has(const std::string& name) const { return !params_[name].is_null(); }
   bool get_bool(const std::string& name) const { return raw(name).get<bool>(); }
   int64_t get_int(const std::string& name) const { return raw(name).get<int64_t>(); }
   double get_float(const std::string& name) const { return raw(name).get<double>(); }
@@ -130,11 +128,11 @@ class ParamView {
   std::string get_path(const std::string& name) const { return get_string(name); }
   const std::string& node_id() const { return node_id_; }
   const NodeSpec& spec() const { return spec_; }
-  const json& all() const { return params_; }
+  const ParamValue& all() const { return params_; }  // an object
 
  private:
   [[noreturn]] void throw_unknown_choice(const std::string& name, const std::string& value) const;
-  const json& params_;
+  const ParamValue& params_;
   const NodeSpec& spec_;
   std::string node_id_;
 };

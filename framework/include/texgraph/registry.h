@@ -30,7 +30,7 @@ std::vector<const NodeType*> all_node_types();
 
 // Documentation generated from the declarations.
 std::string describe_node_type(const NodeType& t);  // --describe
-json graph_json_schema();                           // --schema
+ParamValue graph_json_schema();                     // --schema (dump(2) is the text)
 // The first sentence of a node's doc, for tables and lists: it ends at a full stop followed by a space
 // (or the end), not inside brackets, not after an abbreviation ("e.g.", "Rec. 709").
 std::string first_sentence(const std::string& doc);

@@ -42,7 +42,7 @@ inline std::string number_text(double v) {
 
 }  // namespace length_detail
 
-inline Length parse_length(const json& value, const std::string& param) {
+inline Length parse_length(const ParamValue& value, const std::string& param) {
   Length out;
   if (value.is_number()) {
     out.value = value.get<double>();
