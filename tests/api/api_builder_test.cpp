@@ -99,7 +99,7 @@ TEST(ApiBuilder, EvaluatesLikeItsJson) {
   NodeRef sum = b.add("math.add", {{"offset", 10}});
   b.connect(a, sum);
   b.connect(c, sum);  // a multi input collects both
-  EXPECT_EQ(b.to_json()["nodes"]["add"]["inputs"]["values"], json({"sleep", "sleep_2"}));
+  EXPECT_EQ(b.to_json()["nodes"]["add"]["inputs"]["values"], ParamValue({"sleep", "sleep_2"}));
   EvalResult r = Evaluator(memory_only()).evaluate(b.build().resolve(tmp.path() / "out"));
   EXPECT_EQ(std::dynamic_pointer_cast<const Number>(r.value("add"))->value, 15.0);
 }

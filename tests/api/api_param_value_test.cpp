@@ -3,6 +3,8 @@
 // runtime made.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
@@ -71,7 +73,7 @@ TEST(ApiParamValue, AccessFollowsNlohmannJson) {
   EXPECT_DOUBLE_EQ(v["res"][1].get<double>(), 32.0);
   EXPECT_EQ(v["name"].get<std::string>(), "plate");
   EXPECT_TRUE(v["on"].get<bool>());
-  EXPECT_TRUE(v["missing"].is_null());
+  EXPECT_TRUE(std::as_const(v)["missing"].is_null());  // reading; the non-const operator[] adds it
   EXPECT_FALSE(v.contains("missing"));
   EXPECT_THROW(v.at("missing"), std::out_of_range);
   EXPECT_THROW(v["res"].at(2), std::out_of_range);

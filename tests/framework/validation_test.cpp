@@ -478,10 +478,10 @@ TEST(Validation, SetBadValues) {
 }
 
 TEST(Validation, SetValuesAreJsonOrBareStrings) {
-  EXPECT_EQ(Graph::parse_set_value("2.5"), json(2.5));
-  EXPECT_EQ(Graph::parse_set_value("[1, 2]"), json::array({1, 2}));
-  EXPECT_EQ(Graph::parse_set_value("robot.glb"), json("robot.glb"));
-  EXPECT_EQ(Graph::parse_set_value("\"quoted\""), json("quoted"));
+  EXPECT_EQ(Graph::parse_set_value("2.5"), texgraph::ParamValue(2.5));
+  EXPECT_EQ(Graph::parse_set_value("[1, 2]"), texgraph::ParamValue::array({1, 2}));
+  EXPECT_EQ(Graph::parse_set_value("robot.glb"), texgraph::ParamValue("robot.glb"));
+  EXPECT_EQ(Graph::parse_set_value("\"quoted\""), texgraph::ParamValue("quoted"));
 }
 
 TEST(Validation, SetReachesParamThroughParameterAndDirectly) {

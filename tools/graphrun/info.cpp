@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "texgraph/json_value.h"
 #include "texgraph/texgraph.h"
 
 namespace graphrun {
