@@ -1,7 +1,7 @@
 # Install rules: `cmake --install <build> --prefix <dir>` lays out a relocatable runtime
 #
 #   <dir>/lib/libtexgraph.so*              the runtime (framework + every node family)
-#   <dir>/include/texgraph/*.h             the public API (needs only nlohmann-json and glm)
+#   <dir>/include/texgraph/*.h             the public API (needs only glm; json.h also nlohmann-json)
 #   <dir>/include/texgraph/domain/*.h      the domain value types (contacts, UV layouts, samples, meshes)
 #   <dir>/bin/graphrun                     finds libtexgraph through RPATH $ORIGIN/../lib
 #   <dir>/share/texgraph/graphs/*.json     the shipped graphs (`graphrun scratch_default.json`)

@@ -11,7 +11,6 @@
 
 #include "e2e_support.h"
 #include "texgraph/export.h"
-#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace e2e {
@@ -59,7 +58,7 @@ const ImageBuffer& density(Evaluator& ev, const char* sampling, int subdivisions
                        {{"scene.noise_amplitude", 0.0},
                         {"scene.subdivisions", subdivisions},
                         {"sampling", sampling},
-                        {"resolution", json::array({256, 256})},
+                        {"resolution", ParamValue::array({256, 256})},
                         {"smooth.radius", 4},
                         {"smooth.radius_uv", 0.0}},
                        {"smooth"});

@@ -11,7 +11,7 @@ namespace e2e {
 
 inline std::string graphs_dir() { return std::string(TEXGRAPH_SOURCE_DIR) + "/graphs"; }
 
-using Settings = std::vector<std::pair<std::string, json>>;
+using Settings = std::vector<std::pair<std::string, ParamValue>>;
 
 inline EvalResult run_default(Evaluator& ev, const Settings& settings,
                               const std::vector<std::string>& outputs, int threads = 0) {

@@ -11,7 +11,6 @@
 #include "e2e_support.h"
 #include "scene/builtin_pendulum.h"
 #include "texgraph/export.h"
-#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace e2e {
@@ -139,7 +138,7 @@ TEST(PendulumMap, ContactsNeverFallAsThresholdOrFramesGrow) {
   EXPECT_GT(last, 0u);
   last = 0;
   for (int f : {64, 128, 192, 256}) {
-    size_t n = contacts_of(ev, {{"frames", json::array({1, f})}})->size();
+    size_t n = contacts_of(ev, {{"frames", ParamValue::array({1, f})}})->size();
     EXPECT_GE(n, last) << "frames 1.." << f;
     last = n;
   }

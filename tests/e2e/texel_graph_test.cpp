@@ -7,7 +7,6 @@
 
 #include "e2e_support.h"
 #include "texgraph/export.h"
-#include "texgraph/json.h"
 
 TEXGRAPH_BEGIN_NAMESPACE
 namespace e2e {
@@ -26,7 +25,8 @@ const ImageBuffer& hist_of(Evaluator& ev, const std::string& graph, const Settin
 TEST(TexelGraph, CoversEveryTexelThatSurfaceSamplesReachCountingOncePerFrame) {
   constexpr int kFrames = 64, kRes = 256;
   Evaluator ev(memory_only());
-  const Settings s = {{"frames", json::array({1, kFrames})}, {"resolution", json::array({kRes, kRes})}};
+  const Settings s = {{"frames", ParamValue::array({1, kFrames})},
+                      {"resolution", ParamValue::array({kRes, kRes})}};
   const ImageBuffer& texels = hist_of(ev, "scratch_texels.json", s);
   const ImageBuffer& points = hist_of(ev, "scratch_default.json", s);
   ASSERT_EQ(texels.width, kRes);

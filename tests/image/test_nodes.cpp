@@ -145,7 +145,7 @@ TEST(ImageNodes, InterfacesKeepTheirNames) {
     EXPECT_TRUE(has_all(names(s.params), w.params)) << w.type;
   }
   EXPECT_EQ(type("histogram").spec.outputs.at(0).name, "image");
-  EXPECT_EQ(type("histogram").spec.params.at(0).default_value, json::array({1024, 1024}));
+  EXPECT_EQ(type("histogram").spec.params.at(0).default_value, ParamValue::array({1024, 1024}));
   EXPECT_TRUE(type("image.write").spec.writes_files);
   EXPECT_EQ(type("image.write").spec.cache, CachePolicy::Disk);
 }

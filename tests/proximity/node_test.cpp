@@ -88,7 +88,7 @@ TEST(ProximityNodes, DeclaredInterface) {
   }
   const NodeType* tex = find_node_type("proximity.texels");
   EXPECT_EQ(tex->spec.params[1].name, "resolution");
-  EXPECT_EQ(tex->spec.params[1].default_value, json::array({1024, 1024}));
+  EXPECT_EQ(tex->spec.params[1].default_value, ParamValue::array({1024, 1024}));
 }
 
 TEST(ProximityNodes, FilterComputesContactsAndLayout) {
