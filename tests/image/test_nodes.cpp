@@ -20,7 +20,7 @@ namespace {
 
 class FakeContext final : public ComputeContext {
  public:
-  FakeContext(const NodeType& type, json params, std::map<std::string, ValuePtr> in, fs::path out = {})
+  FakeContext(const NodeType& type, ParamValue params, std::map<std::string, ValuePtr> in, fs::path out = {})
       : params_json_(std::move(params)), in_(std::move(in)), dir_(std::move(out)) {
     for (const auto& p : type.spec.params)
       if (!params_json_.contains(p.name)) params_json_[p.name] = p.default_value;
@@ -44,7 +44,7 @@ class FakeContext final : public ComputeContext {
   std::map<std::string, ValuePtr> outputs;
 
  private:
-  json params_json_;
+  ParamValue params_json_;
   std::map<std::string, ValuePtr> in_;
   std::unique_ptr<ParamView> view_;
   fs::path dir_;

@@ -18,7 +18,7 @@ namespace {
 // Runs one node type's compute with the spec's defaults overridden by `params`.
 class FakeContext final : public ComputeContext {
  public:
-  FakeContext(const NodeType& type, json params, ValuePtr samples)
+  FakeContext(const NodeType& type, ParamValue params, ValuePtr samples)
       : params_json_(std::move(params)), samples_(std::move(samples)) {
     for (const auto& p : type.spec.params)
       if (!params_json_.contains(p.name)) params_json_[p.name] = p.default_value;
@@ -41,7 +41,7 @@ class FakeContext final : public ComputeContext {
   double last_progress = -1;
 
  private:
-  json params_json_;
+  ParamValue params_json_;
   ValuePtr samples_;
   std::unique_ptr<ParamView> view_;
   std::filesystem::path dir_;

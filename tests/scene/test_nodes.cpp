@@ -17,7 +17,7 @@ namespace {
 
 class FakeContext final : public ComputeContext {
  public:
-  FakeContext(const NodeType& type, json params) : type_(type), params_(std::move(params)) {
+  FakeContext(const NodeType& type, ParamValue params) : type_(type), params_(std::move(params)) {
     for (const auto& p : type.spec.params)
       if (!params_.contains(p.name)) params_[p.name] = p.default_value;
     view_ = std::make_unique<ParamView>(params_, type_.spec, "n");
@@ -41,7 +41,7 @@ class FakeContext final : public ComputeContext {
 
  private:
   const NodeType& type_;
-  json params_;
+  ParamValue params_;
   std::unique_ptr<ParamView> view_;
   std::filesystem::path dir_ = "/tmp";
 };
