@@ -58,7 +58,7 @@ const ImageBuffer& density(Evaluator& ev, const char* sampling, int subdivisions
                        {{"scene.noise_amplitude", 0.0},
                         {"scene.subdivisions", subdivisions},
                         {"sampling", sampling},
-                        {"resolution", json::array({256, 256})},
+                        {"resolution", ParamValue::array({256, 256})},
                         {"smooth.radius", 4},
                         {"smooth.radius_uv", 0.0}},
                        {"smooth"});

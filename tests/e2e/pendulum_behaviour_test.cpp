@@ -138,7 +138,7 @@ TEST(PendulumMap, ContactsNeverFallAsThresholdOrFramesGrow) {
   EXPECT_GT(last, 0u);
   last = 0;
   for (int f : {64, 128, 192, 256}) {
-    size_t n = contacts_of(ev, {{"frames", json::array({1, f})}})->size();
+    size_t n = contacts_of(ev, {{"frames", ParamValue::array({1, f})}})->size();
     EXPECT_GE(n, last) << "frames 1.." << f;
     last = n;
   }

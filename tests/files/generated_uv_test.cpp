@@ -35,6 +35,7 @@
 #include "scene/lazy_samples.h"
 #include "scene/scene_load.h"
 #include "scene_files.h"
+#include "texgraph/json.h"
 #include "texgraph/texgraph.h"
 
 TEXGRAPH_BEGIN_NAMESPACE

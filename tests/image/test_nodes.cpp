@@ -10,6 +10,7 @@
 #include "texgraph/domain/contacts.h"
 #include "texgraph/domain/uv_layout.h"
 #include "texgraph/image.h"
+#include "texgraph/json.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;
@@ -19,7 +20,7 @@ namespace {
 
 class FakeContext final : public ComputeContext {
  public:
-  FakeContext(const NodeType& type, json params, std::map<std::string, ValuePtr> in, fs::path out = {})
+  FakeContext(const NodeType& type, ParamValue params, std::map<std::string, ValuePtr> in, fs::path out = {})
       : params_json_(std::move(params)), in_(std::move(in)), dir_(std::move(out)) {
     for (const auto& p : type.spec.params)
       if (!params_json_.contains(p.name)) params_json_[p.name] = p.default_value;
@@ -43,7 +44,7 @@ class FakeContext final : public ComputeContext {
   std::map<std::string, ValuePtr> outputs;
 
  private:
-  json params_json_;
+  ParamValue params_json_;
   std::map<std::string, ValuePtr> in_;
   std::unique_ptr<ParamView> view_;
   fs::path dir_;
@@ -144,7 +145,7 @@ TEST(ImageNodes, InterfacesKeepTheirNames) {
     EXPECT_TRUE(has_all(names(s.params), w.params)) << w.type;
   }
   EXPECT_EQ(type("histogram").spec.outputs.at(0).name, "image");
-  EXPECT_EQ(type("histogram").spec.params.at(0).default_value, json::array({1024, 1024}));
+  EXPECT_EQ(type("histogram").spec.params.at(0).default_value, ParamValue::array({1024, 1024}));
   EXPECT_TRUE(type("image.write").spec.writes_files);
   EXPECT_EQ(type("image.write").spec.cache, CachePolicy::Disk);
 }

@@ -8,6 +8,7 @@
 #include "test_samples.h"
 #include "texgraph/domain/contacts.h"
 #include "texgraph/domain/uv_layout.h"
+#include "texgraph/json.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;
@@ -17,7 +18,7 @@ namespace {
 // Runs one node type's compute with the spec's defaults overridden by `params`.
 class FakeContext final : public ComputeContext {
  public:
-  FakeContext(const NodeType& type, json params, ValuePtr samples)
+  FakeContext(const NodeType& type, ParamValue params, ValuePtr samples)
       : params_json_(std::move(params)), samples_(std::move(samples)) {
     for (const auto& p : type.spec.params)
       if (!params_json_.contains(p.name)) params_json_[p.name] = p.default_value;
@@ -40,7 +41,7 @@ class FakeContext final : public ComputeContext {
   double last_progress = -1;
 
  private:
-  json params_json_;
+  ParamValue params_json_;
   ValuePtr samples_;
   std::unique_ptr<ParamView> view_;
   std::filesystem::path dir_;
@@ -87,7 +88,7 @@ TEST(ProximityNodes, DeclaredInterface) {
   }
   const NodeType* tex = find_node_type("proximity.texels");
   EXPECT_EQ(tex->spec.params[1].name, "resolution");
-  EXPECT_EQ(tex->spec.params[1].default_value, json::array({1024, 1024}));
+  EXPECT_EQ(tex->spec.params[1].default_value, ParamValue::array({1024, 1024}));
 }
 
 TEST(ProximityNodes, FilterComputesContactsAndLayout) {
