@@ -1,6 +1,7 @@
 #include "texgraph/param_value.h"
 
 #include <algorithm>
+#include <ostream>
 #include <stdexcept>
 
 #include "texgraph/json_value.h"
@@ -274,6 +275,8 @@ ParamValue to_param_value(const nlohmann::json& j) {
   }
   throw std::invalid_argument("binary JSON values are not param values");
 }
+
+std::ostream& operator<<(std::ostream& os, const ParamValue& value) { return os << value.dump(); }
 
 ParamValue json_document(const Value& value) {
   if (auto* j = dynamic_cast<const JsonValue*>(&value)) return to_param_value(j->doc);

@@ -3,15 +3,13 @@
 // runtime made.
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <type_traits>
 #include <utility>
 
 #include "texgraph/json.h"
 #include "texgraph/texgraph.h"
-
-TEXGRAPH_BEGIN_NAMESPACE
-// gtest prints a failing ParamValue as its JSON text (not as a range of itself).
-inline void PrintTo(const ParamValue& v, std::ostream* os) { *os << v.dump(); }
-TEXGRAPH_END_NAMESPACE
 
 namespace {
 
@@ -124,3 +122,12 @@ TEST(ApiParamValue, CacheKeysAreThoseOfTheNlohmannRuntime) {
 }
 
 }  // namespace
+
+TEST(ApiParamValue, PrintsAsItsJsonText) {
+  std::ostringstream os;
+  os << ParamValue::array({1, "a", nullptr});
+  EXPECT_EQ(os.str(), R"([1,"a",null])");
+  static_assert(
+      !std::is_constructible_v<texgraph::ParamView, ParamValue&&, const texgraph::NodeSpec&, std::string>,
+      "a ParamView over a temporary would dangle");
+}

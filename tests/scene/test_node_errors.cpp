@@ -14,6 +14,7 @@
 #include "scene/part_select.h"
 #include "scene/scene_load.h"
 #include "test_util.h"
+#include "texgraph/param_value.h"
 #include "texgraph/registry.h"
 
 using namespace texgraph;
@@ -104,7 +105,7 @@ TEST(SceneNodeErrors, KernelsCalledWithoutANodeThrowSceneErrors) {
   // A length with a unit for a scene that declares none: the length's own check, blamed on the input.
   s = {};
   s.sampling = scene::SamplingMode::Surface;
-  s.threshold = parse_length(json("2mm"), "threshold");
+  s.threshold = parse_length(texgraph::ParamValue("2mm"), "threshold");
   const SceneError unit_less = expect_scene_error([&] { scene::LazySamples::create(pendulum, s); });
   EXPECT_EQ(unit_less.input(), SceneInput::Threshold);
   EXPECT_NE(std::string(unit_less.what()).find("has a unit, but the scene declares none"), std::string::npos)

@@ -105,6 +105,8 @@ class ParamView {
  public:
   ParamView(const ParamValue& params, const NodeSpec& spec, std::string node_id)
       : params_(params), spec_(spec), node_id_(std::move(node_id)) {}
+  // The view keeps a reference: a temporary (a json converted on the way in) would leave it dangling.
+  ParamView(ParamValue&&, const NodeSpec&, std::string) = delete;
   const ParamValue& raw(const std::string& name) const;
   bool has(const std::string& name) const { return !params_[name].is_null(); }
   bool get_bool(const std::string& name) const { return raw(name).get<bool>(); }

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -151,6 +152,9 @@ class ParamValue {
   Array array_;
   Object object_;
 };
+
+// Writes dump()'s text, so that test frameworks and logs print a value as JSON (not as a range of itself).
+TEXGRAPH_API std::ostream& operator<<(std::ostream& os, const ParamValue& value);
 
 // The document of a "json" value (JsonValue, texgraph/json_value.h: what scene.info and report.hotspots
 // give) as a ParamValue; null for a value of another type.
