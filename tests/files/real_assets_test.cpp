@@ -532,10 +532,14 @@ TEST(RealAssets, KhronosCesiumManPartsByJoint) {
   // One mesh, one primitive, one material: 4672 triangles (the file's index count / 3) by each kind.
   for (const char* sel :
        {"mesh:Cesium_Man", "material:Cesium_Man-effect", "primitive:Cesium_Man/0", "Cesium_Man"})
-    EXPECT_EQ(scene::select_parts(*s, std::string(sel), SceneInput::Scratchee).at(0).triangle_count(*s), 4672u) << sel;
+    EXPECT_EQ(scene::select_parts(*s, std::string(sel), SceneInput::Scratchee).at(0).triangle_count(*s),
+              4672u)
+        << sel;
   // The triangles whose three vertices' JOINTS_0/WEIGHTS_0 sum highest for leg_joint_L_5 (counted from
   // the file with numpy): 172.
-  EXPECT_EQ(scene::select_parts(*s, std::string("joint:leg_joint_L_5"), SceneInput::Scratchee).at(0).triangle_count(*s),
+  EXPECT_EQ(scene::select_parts(*s, std::string("joint:leg_joint_L_5"), SceneInput::Scratchee)
+                .at(0)
+                .triangle_count(*s),
             172u);
 }
 
