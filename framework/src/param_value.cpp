@@ -21,7 +21,7 @@ const ParamValue::Object kNoMembers;
 template <class O>
 auto lower_bound_of(O& members, std::string_view key) {
   return std::lower_bound(members.begin(), members.end(), key,
-                          [](const ParamValue::Member& m, std::string_view k) { return m.first < k; });
+                          [](const ParamValue::Member& m, std::string_view k) { return std::string_view(m.first) < k; });
 }
 
 }  // namespace
@@ -158,7 +158,7 @@ const ParamValue& ParamValue::element(size_t index) const {
 const ParamValue* ParamValue::find(std::string_view key) const {
   if (kind_ != Kind::Object) return nullptr;
   auto it = lower_bound_of(object_, key);
-  return it != object_.end() && it->first == key ? &it->second : nullptr;
+  return it != object_.end() && std::string_view(it->first) == key ? &it->second : nullptr;
 }
 
 const ParamValue& ParamValue::at(std::string_view key) const {

@@ -35,7 +35,7 @@ typedef int32_t PackMask __attribute__((vector_size(4 * kPackWidth)));
 // Eight prepared triangles, one per lane, with the differences closest_on_prepared forms (b - a, c - a,
 // c - b: the same float subtractions, done once). A lane without a triangle has NaN corners, so its
 // squared distance is NaN and compares false with every limit.
-struct alignas(16) TrianglePack {
+struct alignas(32) TrianglePack {
   PackFloat ax, ay, az, bx, by, bz, cx, cy, cz;
   PackFloat abx, aby, abz, acx, acy, acz, bcx, bcy, bcz;
   PackFloat d00, d01, d11;

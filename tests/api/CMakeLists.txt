@@ -53,8 +53,10 @@ set_tests_properties(api_exported_symbols PROPERTIES TIMEOUT 60 LABELS api)
 
 # The installed headers include no third-party header but glm's (texgraph/json.h and json_value.h, which
 # bring nlohmann::json on purpose, aside): one compilation of them all with g++ -H.
+# Debian's own interpreter: the asan preset builds no Python module and finds no Python3_EXECUTABLE.
+find_program(TEXGRAPH_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME api_public_headers
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/public_headers_check.py ${CMAKE_CXX_COMPILER}
+  COMMAND ${TEXGRAPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/public_headers_check.py ${CMAKE_CXX_COMPILER}
     ${PROJECT_SOURCE_DIR}/framework/include ${PROJECT_BINARY_DIR}/include ${PROJECT_SOURCE_DIR}/domain/include)
 set_tests_properties(api_public_headers PROPERTIES TIMEOUT 120 LABELS api)
 
